@@ -10,6 +10,7 @@ pub mod cli;
 pub mod db;
 pub mod error;
 pub mod import;
+pub mod jobs;
 pub mod planning;
 pub mod sample_data;
 pub mod web;

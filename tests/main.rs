@@ -4,6 +4,7 @@
 mod util;
 
 mod auth;
+mod browser;
 mod cli;
 mod db;
 mod import_command;

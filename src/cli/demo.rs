@@ -102,7 +102,9 @@ async fn load_sample_season(db: &Db) -> Result<()> {
         Error::Invalid("the sample season (sample_data/season) is missing; run `harvest sample-data --out sample_data/season`".into())
     })?;
     let options = ImportOptions::default();
-    let files = data_files_in(&dir, &options.read)?;
+    let (files, tomorrow): (Vec<PathBuf>, Vec<PathBuf>) = data_files_in(&dir, &options.read)?
+        .into_iter()
+        .partition(|path| !is_tomorrows_yields(path));
     outln!(
         "Loading the sample season from {} ({} files)…",
         dir.display(),
@@ -121,5 +123,23 @@ async fn load_sample_season(db: &Db) -> Result<()> {
         "Loaded {accepted} rows ({rejected} rejected); modelled {} worker–fruit pairs.",
         model.details().len()
     );
+    for path in tomorrow {
+        outln!(
+            "Tomorrow's estimates are left for you to import: upload {} on the Imports page, then plan that day.",
+            path.display()
+        );
+    }
     Ok(())
+}
+
+/// Whether `path` is a yield-estimate sheet of a day without check-ins (`yields_D.csv` with
+/// no `checkins_D.csv` beside it): the evening sheet for "tomorrow", which the demo leaves to
+/// the person trying it, as a farm manager would import it.
+fn is_tomorrows_yields(path: &std::path::Path) -> bool {
+    let name = path
+        .file_name()
+        .and_then(|n| n.to_str())
+        .unwrap_or_default();
+    name.strip_prefix("yields_")
+        .is_some_and(|rest| !path.with_file_name(format!("checkins_{rest}")).exists())
 }

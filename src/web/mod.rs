@@ -23,6 +23,7 @@ use tower_http::trace::{DefaultOnResponse, TraceLayer};
 
 use crate::db::Db;
 use crate::error::{Error, Result};
+use crate::jobs::Jobs;
 
 pub mod auth;
 pub mod error;
@@ -70,6 +71,9 @@ pub struct AppState {
     pub config: Arc<WebConfig>,
     /// Held by the import running now: imports run one at a time.
     import_slot: Arc<tokio::sync::Semaphore>,
+    /// Background work (simulations, replays), one job at a time: the machine's other cores
+    /// serve the pages meanwhile.
+    pub jobs: Jobs,
 }
 
 impl AppState {
@@ -84,6 +88,7 @@ impl AppState {
             db,
             config: Arc::new(config),
             import_slot: Arc::new(tokio::sync::Semaphore::new(1)),
+            jobs: Jobs::new(1),
         }
     }
 }
@@ -136,16 +141,20 @@ pub fn app(state: AppState) -> Router {
 }
 
 /// Serves [`app`] on an already-bound listener until Ctrl-C or SIGTERM, then finishes the
-/// requests in flight.
+/// requests in flight (an upload's import included) and the background jobs.
 pub async fn serve(listener: tokio::net::TcpListener, state: AppState) -> Result<()> {
     let address = listener
         .local_addr()
         .map_err(|e| Error::io("listener", e))?;
     tracing::info!(%address, "serving");
+    let jobs = state.jobs.clone();
     axum::serve(listener, app(state))
         .with_graceful_shutdown(shutdown_signal())
         .await
-        .map_err(|e| Error::io(address.to_string(), e))
+        .map_err(|e| Error::io(address.to_string(), e))?;
+    tracing::info!("finishing background jobs");
+    jobs.wait_idle().await;
+    Ok(())
 }
 
 /// Binds `address`, with a message naming it when that fails.

@@ -7,6 +7,8 @@ use std::sync::atomic::{AtomicU32, Ordering};
 
 use harvest::db::Db;
 
+pub mod browser;
+
 /// Defines one async database test per backend: `NAME::sqlite` always, and `NAME::postgres`
 /// when `TEST_DATABASE_URL` was set at build time (otherwise it is reported as ignored).
 /// The body receives a fresh, migrated [`TestDb`].
@@ -87,6 +89,16 @@ impl TestDb {
             db,
             url,
             cleanup: Cleanup::Postgres { base_url, schema },
+        }
+    }
+}
+
+impl TestDb {
+    /// `sqlite` or `postgres`, for naming artefacts.
+    pub fn backend(&self) -> &'static str {
+        match self.cleanup {
+            Cleanup::Sqlite(_) => "sqlite",
+            Cleanup::Postgres { .. } => "postgres",
         }
     }
 }

@@ -1,0 +1,281 @@
+//! A real headless Chromium driven over the W3C WebDriver protocol by `chromedriver` (Debian's
+//! `chromium` and `chromium-driver`; `.ci/run` installs them when missing). The client is the
+//! few WebDriver calls the browser tests need, over reqwest: no mock, no third-party driver.
+//!
+//! Every [`Browser`] gets its own chromedriver on a free port and a fresh profile folder, and
+//! saves screenshots under `target/browser-screenshots/` (the test artefacts).
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use serde_json::{Value, json};
+
+/// The WebDriver id of an element.
+const ELEMENT_KEY: &str = "element-6066-11e4-a52e-4f735466cecf";
+
+/// A headless Chromium session.
+pub struct Browser {
+    http: reqwest::Client,
+    session: String,
+    driver: Child,
+    _profile: tempfile::TempDir,
+    /// Where [`Browser::screenshot`] writes.
+    shots: PathBuf,
+}
+
+/// An element found on the page.
+#[derive(Clone, Debug)]
+pub struct Element(String);
+
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .and_then(|listener| listener.local_addr())
+        .expect("a free port")
+        .port()
+}
+
+fn find_program(candidates: &[&str]) -> Option<PathBuf> {
+    candidates
+        .iter()
+        .map(PathBuf::from)
+        .find(|path| path.exists())
+}
+
+impl Browser {
+    /// Starts chromedriver and a headless Chromium whose window is `width`×`height` px.
+    /// Panics with what to install when Chromium or chromedriver is missing: a browser test
+    /// is never skipped.
+    pub async fn start(width: u32, height: u32) -> Browser {
+        let driver_path =
+            find_program(&["/usr/bin/chromedriver", "/usr/lib/chromium/chromedriver"]).expect(
+                "chromedriver is missing: apt-get install chromium chromium-driver (.ci/run does)",
+            );
+        let chromium = find_program(&["/usr/bin/chromium", "/usr/lib/chromium/chromium"])
+            .expect("chromium is missing: apt-get install chromium chromium-driver (.ci/run does)");
+        let port = free_port();
+        let driver = Command::new(driver_path)
+            .arg(format!("--port={port}"))
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("start chromedriver");
+        let profile = tempfile::tempdir().expect("profile folder");
+        let http = reqwest::Client::builder()
+            .timeout(Duration::from_secs(60))
+            .build()
+            .expect("HTTP client");
+        let base = format!("http://127.0.0.1:{port}");
+        let deadline = Instant::now() + Duration::from_secs(20);
+        while http.get(format!("{base}/status")).send().await.is_err() {
+            assert!(
+                Instant::now() < deadline,
+                "chromedriver did not start on port {port}"
+            );
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+        let args = [
+            "--headless".to_owned(),
+            "--no-sandbox".to_owned(),
+            "--disable-gpu".to_owned(),
+            "--disable-dev-shm-usage".to_owned(),
+            "--disable-quic".to_owned(),
+            "--no-first-run".to_owned(),
+            "--disable-background-networking".to_owned(),
+            "--disable-component-update".to_owned(),
+            "--disable-sync".to_owned(),
+            format!("--window-size={width},{height}"),
+            format!("--user-data-dir={}", profile.path().display()),
+        ];
+        let capabilities = json!({
+            "capabilities": { "alwaysMatch": {
+                "browserName": "chrome",
+                "goog:chromeOptions": { "binary": chromium, "args": args },
+            }}
+        });
+        let created: Value = http
+            .post(format!("{base}/session"))
+            .json(&capabilities)
+            .send()
+            .await
+            .expect("new WebDriver session")
+            .json()
+            .await
+            .expect("session JSON");
+        let session = created["value"]["sessionId"]
+            .as_str()
+            .unwrap_or_else(|| panic!("no WebDriver session: {created}"))
+            .to_owned();
+        let shots = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/browser-screenshots");
+        std::fs::create_dir_all(&shots).expect("screenshot folder");
+        let browser = Browser {
+            http,
+            session: format!("{base}/session/{session}"),
+            driver,
+            _profile: profile,
+            shots,
+        };
+        // Headless windows ignore --window-size for the viewport on some versions.
+        browser
+            .call(
+                "POST",
+                "/window/rect",
+                json!({"width": width, "height": height}),
+            )
+            .await;
+        browser
+    }
+
+    async fn call(&self, method: &str, path: &str, body: Value) -> Value {
+        let url = format!("{}{path}", self.session);
+        let request = match method {
+            "GET" => self.http.get(&url),
+            "DELETE" => self.http.delete(&url),
+            _ => self.http.post(&url).json(&body),
+        };
+        let answer: Value = request
+            .send()
+            .await
+            .unwrap_or_else(|e| panic!("WebDriver {method} {path}: {e}"))
+            .json()
+            .await
+            .expect("WebDriver JSON");
+        if let Some(error) = answer["value"]["error"].as_str() {
+            panic!(
+                "WebDriver {method} {path} failed: {error}: {}",
+                answer["value"]["message"]
+            );
+        }
+        answer["value"].clone()
+    }
+
+    /// Opens `url` and waits for it to load.
+    pub async fn goto(&self, url: &str) {
+        self.call("POST", "/url", json!({ "url": url })).await;
+    }
+
+    /// The current URL.
+    pub async fn url(&self) -> String {
+        self.call("GET", "/url", Value::Null)
+            .await
+            .as_str()
+            .unwrap_or_default()
+            .to_owned()
+    }
+
+    /// The first element matching the CSS `selector`, waiting up to 10 s for it to appear.
+    pub async fn find(&self, selector: &str) -> Element {
+        let deadline = Instant::now() + Duration::from_secs(10);
+        loop {
+            let found = self.find_all(selector).await;
+            if let Some(element) = found.into_iter().next() {
+                return element;
+            }
+            assert!(
+                Instant::now() < deadline,
+                "no element matches {selector} on {}",
+                self.url().await
+            );
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        }
+    }
+
+    /// Every element matching the CSS `selector` now.
+    pub async fn find_all(&self, selector: &str) -> Vec<Element> {
+        let found = self
+            .call(
+                "POST",
+                "/elements",
+                json!({ "using": "css selector", "value": selector }),
+            )
+            .await;
+        found
+            .as_array()
+            .map(|elements| {
+                elements
+                    .iter()
+                    .filter_map(|e| e[ELEMENT_KEY].as_str())
+                    .map(|id| Element(id.to_owned()))
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+
+    /// The visible text of the first element matching `selector`.
+    pub async fn text(&self, selector: &str) -> String {
+        let element = self.find(selector).await;
+        self.text_of(&element).await
+    }
+
+    /// The visible text of `element`.
+    pub async fn text_of(&self, element: &Element) -> String {
+        self.call("GET", &format!("/element/{}/text", element.0), Value::Null)
+            .await
+            .as_str()
+            .unwrap_or_default()
+            .to_owned()
+    }
+
+    /// Clicks the first element matching `selector`.
+    pub async fn click(&self, selector: &str) {
+        let element = self.find(selector).await;
+        self.call("POST", &format!("/element/{}/click", element.0), json!({}))
+            .await;
+    }
+
+    /// Clears the field matching `selector` and types `text` into it.
+    pub async fn fill(&self, selector: &str, text: &str) {
+        let element = self.find(selector).await;
+        self.call("POST", &format!("/element/{}/clear", element.0), json!({}))
+            .await;
+        self.call(
+            "POST",
+            &format!("/element/{}/value", element.0),
+            json!({ "text": text }),
+        )
+        .await;
+    }
+
+    /// Runs `script` in the page and returns its value.
+    pub async fn script(&self, script: &str) -> Value {
+        self.call(
+            "POST",
+            "/execute/sync",
+            json!({ "script": script, "args": [] }),
+        )
+        .await
+    }
+
+    /// Waits up to `seconds` for `condition` (a JavaScript expression) to be true.
+    pub async fn wait_for(&self, condition: &str, seconds: u64) {
+        let deadline = Instant::now() + Duration::from_secs(seconds);
+        while self.script(&format!("return !!({condition});")).await != Value::Bool(true) {
+            assert!(
+                Instant::now() < deadline,
+                "waited {seconds} s for `{condition}` on {}",
+                self.url().await
+            );
+            tokio::time::sleep(Duration::from_millis(200)).await;
+        }
+    }
+
+    /// Saves a PNG of the window as `target/browser-screenshots/NAME.png` and returns its path.
+    pub async fn screenshot(&self, name: &str) -> PathBuf {
+        use base64::Engine;
+        let data = self.call("GET", "/screenshot", Value::Null).await;
+        let bytes = base64::engine::general_purpose::STANDARD
+            .decode(data.as_str().expect("screenshot data"))
+            .expect("screenshot base64");
+        let path = self.shots.join(format!("{name}.png"));
+        std::fs::write(&path, bytes).expect("write screenshot");
+        path
+    }
+}
+
+impl Drop for Browser {
+    fn drop(&mut self) {
+        // Ending the session closes Chromium; killing the driver is enough if that fails.
+        let _ = self.driver.kill();
+        let _ = self.driver.wait();
+    }
+}
