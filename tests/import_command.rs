@@ -1,13 +1,12 @@
 //! `harvest import` end to end: the real binary on a real database of either backend.
 
-use std::io::Write;
 use std::path::Path;
 
 use harvest::db::stats::table_counts;
 use harvest::on_pool;
 
 use crate::db_test;
-use crate::util::{TestDb, harvest};
+use crate::util::{TestDb, harvest, import_is_writing, write_big_check_ins};
 
 const HEADER: &str = "WorkerID,FieldID,Weight,Date,Time\n";
 
@@ -143,14 +142,7 @@ db_test! {
     async fn a_killed_import_leaves_the_database_as_it_was(test: TestDb) {
         let dir = tempfile::tempdir().expect("temporary folder");
         let path = dir.path().join("big.csv");
-        let mut file = std::io::BufWriter::new(std::fs::File::create(&path).expect("create"));
-        file.write_all(HEADER.as_bytes()).expect("header");
-        for i in 0..600_000u32 {
-            let (worker, second) = (i % 500, 21_600 + i / 500);
-            writeln!(file, "W{worker},F{},{},2026-05-04,{:02}:{:02}:{:02}", worker % 7, 3500 + i % 1000,
-                second / 3600, second / 60 % 60, second % 60).expect("row");
-        }
-        drop(file);
+        write_big_check_ins(&path, 600_000);
         let before = table_counts(&test.db).await.expect("counts");
 
         let mut child = std::process::Command::new(crate::util::harvest_bin())
@@ -173,23 +165,5 @@ db_test! {
 
         assert!(!status.success(), "the import was not killed");
         assert_eq!(table_counts(&test.db).await.expect("counts"), before);
-    }
-}
-
-async fn import_is_writing(test: &TestDb) -> bool {
-    match &test.db {
-        harvest::db::Db::Sqlite(_) => {
-            let wal = test.url.trim_start_matches("sqlite://").to_owned() + "-wal";
-            std::fs::metadata(wal).is_ok_and(|m| m.len() > 4 << 20)
-        }
-        harvest::db::Db::Postgres(pool) => {
-            let rows: i64 = sqlx::query_scalar(
-                "SELECT COUNT(*) FROM pg_stat_activity WHERE query LIKE 'INSERT INTO check_ins%' AND state <> 'idle'",
-            )
-            .fetch_one(pool)
-            .await
-            .expect("activity");
-            rows > 0
-        }
     }
 }

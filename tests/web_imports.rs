@@ -7,7 +7,7 @@ use reqwest::multipart::{Form, Part};
 use reqwest::{Client, StatusCode};
 
 use crate::db_test;
-use crate::util::{TestDb, harvest};
+use crate::util::{TestDb, harvest, import_is_writing, write_big_check_ins};
 use crate::web::TestApp;
 
 /// A day of check-ins with two bad rows: row 4 (a negative weight) and row 5 (no worker).
@@ -310,5 +310,66 @@ db_test! {
         assert_eq!(status, StatusCode::OK);
         assert!(!page.contains("<script>alert(1)</script>"), "{page}");
         assert!(page.contains("&#60;script&#62;alert(1)&#60;/script&#62;"), "{page}");
+    }
+}
+
+db_test! {
+    async fn a_shutdown_signal_lets_the_running_upload_finish_its_import(test: TestDb) {
+        let dir = tempfile::tempdir().expect("temporary folder");
+        let path = dir.path().join("checkins_2026-05-04.csv");
+        write_big_check_ins(&path, 400_000);
+        let body = std::fs::read(&path).expect("read the file");
+        let token = {
+            let app = TestApp::spawn(&test).await;
+            app.api_token(Role::Manager).await
+        };
+        let mut server = std::process::Command::new(crate::util::harvest_bin())
+            .args(["serve", "--bind", "127.0.0.1:0"])
+            .env("DATABASE_URL", &test.url)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .expect("spawn harvest serve");
+        let mut banner = String::new();
+        std::io::BufRead::read_line(
+            &mut std::io::BufReader::new(server.stdout.take().expect("stdout")),
+            &mut banner,
+        )
+        .expect("the serving line");
+        let base = banner
+            .split_whitespace()
+            .find(|word| word.starts_with("http://"))
+            .unwrap_or_else(|| panic!("no address in {banner:?}"))
+            .trim_end_matches('/')
+            .to_owned();
+
+        let upload = tokio::spawn(
+            Client::new()
+                .post(format!("{base}/api/v1/imports?name=checkins_2026-05-04.csv"))
+                .bearer_auth(&token)
+                .body(body)
+                .send(),
+        );
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+        while !import_is_writing(&test).await {
+            assert!(std::time::Instant::now() < deadline, "the upload's import never started writing");
+            assert!(!upload.is_finished(), "the import finished before the signal could be sent");
+            tokio::time::sleep(std::time::Duration::from_millis(10)).await;
+        }
+        let terminated = std::process::Command::new("kill")
+            .args(["-TERM", &server.id().to_string()])
+            .status()
+            .expect("send SIGTERM");
+        let response = upload.await.expect("join").expect("the upload is answered");
+        let status = response.status();
+        let report: serde_json::Value = response.json().await.expect("JSON");
+        let exit = server.wait().expect("the server exits");
+
+        assert!(terminated.success());
+        assert_eq!(status, StatusCode::OK, "{report}");
+        assert_eq!(report["files"][0]["accepted"], 400_000, "{report}");
+        assert!(exit.success(), "the server exited with {exit}");
+        let stored: i64 = harvest::on_pool!(&test.db, pool => sqlx::query_scalar("SELECT COUNT(*) FROM check_ins").fetch_one(pool).await.expect("count"));
+        assert_eq!(stored, 400_000);
     }
 }

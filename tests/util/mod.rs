@@ -189,3 +189,46 @@ pub fn files_under(dir: &Path) -> Vec<String> {
     out.sort();
     out
 }
+
+/// Writes `rows` valid check-ins of 2026-05-04 (500 workers, 7 fields) to `path`: a file big
+/// enough that its import can be caught half-way.
+pub fn write_big_check_ins(path: &Path, rows: u32) {
+    use std::io::Write;
+    let mut file = std::io::BufWriter::new(std::fs::File::create(path).expect("create"));
+    file.write_all(b"WorkerID,FieldID,Weight,Date,Time\n")
+        .expect("header");
+    for i in 0..rows {
+        let (worker, second) = (i % 500, 21_600 + i / 500);
+        writeln!(
+            file,
+            "W{worker},F{},{},2026-05-04,{:02}:{:02}:{:02}",
+            worker % 7,
+            3500 + i % 1000,
+            second / 3600,
+            second / 60 % 60,
+            second % 60
+        )
+        .expect("row");
+    }
+    file.flush().expect("flush");
+}
+
+/// Whether an import into `test` is writing check-ins now, uncommitted: SQLite's
+/// write-ahead log has grown past 4 MB, or PostgreSQL shows the insert running.
+pub async fn import_is_writing(test: &TestDb) -> bool {
+    match &test.db {
+        Db::Sqlite(_) => {
+            let wal = test.url.trim_start_matches("sqlite://").to_owned() + "-wal";
+            std::fs::metadata(wal).is_ok_and(|m| m.len() > 4 << 20)
+        }
+        Db::Postgres(pool) => {
+            let rows: i64 = sqlx::query_scalar(
+                "SELECT COUNT(*) FROM pg_stat_activity WHERE query LIKE 'INSERT INTO check_ins%' AND state <> 'idle'",
+            )
+            .fetch_one(pool)
+            .await
+            .expect("activity");
+            rows > 0
+        }
+    }
+}
