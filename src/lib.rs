@@ -13,5 +13,6 @@ pub mod import;
 pub mod jobs;
 pub mod planning;
 pub mod sample_data;
+pub mod season;
 pub mod web;
 pub mod workforce;

@@ -5,13 +5,11 @@ use std::process::ExitCode;
 use chrono::NaiveDate;
 use clap::{Args, ValueEnum};
 use indicatif::ProgressBar;
-use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::db::{days, picking_days::picking_days, worker_model};
 use crate::error::{Error, Result};
-use crate::planning::{DataMode, Method, PlanOptions, Replay, ReplayDay, replay};
-use crate::workforce::{WorkerModel, WorkerModelParams};
+use crate::planning::{DataMode, Method, Replay};
+use crate::season::{self, ReplayRequest};
 
 /// Which data the replay may use (§4.3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Serialize)]
@@ -52,97 +50,29 @@ fn parse_method(text: &str) -> std::result::Result<Method, String> {
         .ok_or_else(|| format!("'{text}' is not a method: actual, rr0, rr1, rr2 or rr3"))
 }
 
-#[derive(Serialize)]
-struct Report<'a> {
-    mode: Mode,
-    from: NaiveDate,
-    to: NaiveDate,
-    #[serde(flatten)]
-    replay: &'a Replay,
-}
-
 /// Replays the season and prints the comparison.
 pub(super) async fn run(database_url: &str, args: EvaluateArgs) -> Result<ExitCode> {
     let db = super::connect(database_url).await?;
-    let from = args.from.unwrap_or(days::EARLIEST);
-    let to = args.to.unwrap_or(days::LATEST);
-    let teams = days::team_work(&db, from, to).await?;
-    let (Some(first), Some(last)) = (teams.keys().next().copied(), teams.keys().last().copied())
-    else {
-        return Err(Error::Invalid(
-            "no yield estimates in that range: nothing to replay".into(),
-        ));
-    };
-    let mut check_ins = days::check_ins(&db, first, last).await?;
-    let all_days = picking_days(&db, None).await?;
-    let overrides = worker_model::overrides(&db).await?;
-    let params = WorkerModelParams::new().seed(args.seed);
-    let fit = |days: &[crate::workforce::PickingDay]| {
-        params
-            .fit(days, &overrides)
-            .map_err(|e| Error::Invalid(e.to_string()))
-    };
-
-    let bar = ProgressBar::new(teams.len() as u64);
-    let models: Vec<WorkerModel> = match args.mode {
-        Mode::Historic => vec![fit(&all_days)?],
-        Mode::Live => {
-            // One model a day from the days before it (a prefix of the days in date order);
-            // the fits are independent.
-            let mut by_date = all_days;
-            by_date.sort_by_key(|d| d.date);
-            let dates: Vec<NaiveDate> = teams.keys().copied().collect();
-            dates
-                .par_iter()
-                .map(|date| {
-                    let known = by_date.partition_point(|d| d.date < *date);
-                    bar.inc(1);
-                    fit(&by_date[..known])
-                })
-                .collect::<Result<_>>()?
-        }
-    };
-    let mut workers = Vec::new();
-    for date in teams.keys() {
-        workers.push(match args.mode {
-            Mode::Historic => days::workers_who_came(check_ins.get(date).map_or(&[], |c| c)),
-            Mode::Live => days::listed_workers(&db, *date).await?,
-        });
-    }
-    bar.finish_and_clear();
-    db.close().await;
-
-    let replay_days: Vec<ReplayDay<'_, WorkerModel>> = teams
-        .into_iter()
-        .zip(workers)
-        .enumerate()
-        .map(|(i, ((date, teams), workers))| ReplayDay {
-            date,
-            teams,
-            workers,
-            check_ins: check_ins.remove(&date).unwrap_or_default(),
-            model: &models[if args.mode == Mode::Live { i } else { 0 }],
-        })
-        .collect();
-    let options = PlanOptions {
+    let request = ReplayRequest {
         mode: match args.mode {
             Mode::Historic => DataMode::Historic,
             Mode::Live => DataMode::Live,
         },
-        ..PlanOptions::default()
+        methods: args.methods,
+        from: args.from,
+        to: args.to,
+        seed: args.seed,
     };
-    let result = replay(&replay_days, &args.methods, &options);
+    let input = season::load(&db, &request).await?;
+    db.close().await;
+    let bar = ProgressBar::new(input.steps());
+    let result = input.run(&|| bar.inc(1))?;
+    bar.finish_and_clear();
     if args.json {
-        let report = Report {
-            mode: args.mode,
-            from: first,
-            to: last,
-            replay: &result,
-        };
-        let json = serde_json::to_string(&report).map_err(|e| Error::Invalid(e.to_string()))?;
+        let json = serde_json::to_string(&result).map_err(|e| Error::Invalid(e.to_string()))?;
         outln!("{json}");
     } else {
-        print_text(&result, args.mode, first, last, replay_days.len());
+        print_text(&result.replay, args.mode, result.from, result.to, result.days);
     }
     Ok(ExitCode::SUCCESS)
 }

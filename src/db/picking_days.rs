@@ -46,6 +46,29 @@ pub async fn picking_days(db: &Db, before: Option<NaiveDate>) -> Result<Vec<Pick
     let rows: Vec<Row> = on_pool!(db, pool => {
         sqlx::query_as(PICKING_DAYS).bind(before).bind(TIME_KEY).fetch_all(pool).await?
     });
+    into_days(rows)
+}
+
+/// One worker's picking days, sorted by fruit and date (for the worker's page).
+#[tracing::instrument(skip(db))]
+pub async fn worker_picking_days(db: &Db, worker_id: &str) -> Result<Vec<PickingDay>> {
+    // The same aggregate, narrowed to one worker; the id is a bound parameter.
+    let sql = sqlx::AssertSqlSafe(PICKING_DAYS.replace(
+        "GROUP BY",
+        "AND c.worker_id = $3 GROUP BY",
+    ));
+    let rows: Vec<Row> = on_pool!(db, pool => {
+        sqlx::query_as(sql)
+            .bind(crate::db::days::LATEST)
+            .bind(TIME_KEY)
+            .bind(worker_id)
+            .fetch_all(pool)
+            .await?
+    });
+    into_days(rows)
+}
+
+fn into_days(rows: Vec<Row>) -> Result<Vec<PickingDay>> {
     let mut days = rows
         .into_iter()
         .map(|row| {

@@ -2,13 +2,14 @@
 //! manager's level overrides, which are kept.
 
 use chrono::{NaiveDate, SecondsFormat, Utc};
+use linfa::ParamGuard;
 use importers::Fruit;
 use sqlx::QueryBuilder;
 
 use crate::db::Db;
 use crate::db::picking_days::picking_days;
 use crate::error::{Error, Result};
-use crate::workforce::{LevelOverride, WorkerModel, WorkerModelParams};
+use crate::workforce::{LevelOverride, WorkerFruitDetail, WorkerModel, WorkerModelParams};
 use crate::{on_pool, on_tx};
 
 /// Builds the model from the check-ins before `as_of` (all of them when `None`) and the
@@ -70,6 +71,107 @@ pub async fn set_override(db: &Db, worker_id: &str, fruit: Fruit, level: i8) -> 
         .await?;
     });
     Ok(())
+}
+
+/// Removes a manager's override of one worker's level at one fruit (the data decides again).
+#[tracing::instrument(skip(db))]
+pub async fn clear_override(db: &Db, worker_id: &str, fruit: Fruit) -> Result<()> {
+    on_pool!(db, pool => {
+        sqlx::query("DELETE FROM expertise_overrides WHERE worker_id = $1 AND fruit = $2")
+            .bind(worker_id)
+            .bind(fruit.as_str())
+            .execute(pool)
+            .await?;
+    });
+    Ok(())
+}
+
+/// The highest level a manager may set: the top level of the stored model.
+pub fn highest_level() -> i8 {
+    let levels = WorkerModelParams::new()
+        .check_ref()
+        .map_or(6, |params| params.levels());
+    i8::try_from(levels - 1).unwrap_or(i8::MAX)
+}
+
+/// Sets (`Some(level)`, 0 up to [`highest_level`]) or clears (`None`) a manager's override of
+/// a known worker's level at a fruit, then rebuilds the stored model so that it shows at once.
+/// An unknown worker or a level out of range is [`Error::Invalid`] and changes nothing.
+#[tracing::instrument(skip(db))]
+pub async fn change_override(
+    db: &Db,
+    worker_id: &str,
+    fruit: Fruit,
+    level: Option<i8>,
+) -> Result<WorkerModel> {
+    let known: Option<String> = on_pool!(db, pool => {
+        sqlx::query_scalar("SELECT id FROM workers WHERE id = $1")
+            .bind(worker_id)
+            .fetch_optional(pool)
+            .await?
+    });
+    if known.is_none() {
+        return Err(Error::Invalid(format!("there is no worker {worker_id:?}")));
+    }
+    match level {
+        Some(level) if !(0..=highest_level()).contains(&level) => {
+            return Err(Error::Invalid(format!(
+                "level {level} is not between 0 and {}",
+                highest_level()
+            )));
+        }
+        Some(level) => set_override(db, worker_id, fruit, level).await?,
+        None => clear_override(db, worker_id, fruit).await?,
+    }
+    rebuild(db).await
+}
+
+#[derive(sqlx::FromRow)]
+struct SkillRow {
+    worker_id: String,
+    fruit: String,
+    level: i32,
+    speed_g_per_s: f64,
+    measured_speed_g_per_s: Option<f64>,
+    days_used: i32,
+    trays_used: i32,
+    days_picked: i32,
+    overridden: bool,
+}
+
+/// The stored model's worker–fruit pairs (of one worker, or of everyone), sorted by worker
+/// then fruit: what the pages show without refitting.
+#[tracing::instrument(skip(db))]
+pub async fn stored_details(db: &Db, worker_id: Option<&str>) -> Result<Vec<WorkerFruitDetail>> {
+    let rows: Vec<SkillRow> = on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT worker_id, fruit, level, speed_g_per_s, measured_speed_g_per_s, days_used,
+                    trays_used, days_picked, overridden
+             FROM worker_skills WHERE $1 = '' OR worker_id = $1",
+        )
+        .bind(worker_id.unwrap_or_default())
+        .fetch_all(pool)
+        .await?
+    });
+    let mut details = rows
+        .into_iter()
+        .map(|row| {
+            Ok(WorkerFruitDetail {
+                fruit: parse_fruit(&row.fruit)?,
+                worker_id: row.worker_id,
+                measured_speed_g_per_s: row.measured_speed_g_per_s,
+                level: row.level as i8,
+                speed_g_per_s: row.speed_g_per_s,
+                days_used: row.days_used as u32,
+                trays_used: row.trays_used as u32,
+                days_picked: row.days_picked as u32,
+                overridden: row.overridden,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    // Sorted here, not in SQL, for the same order on both backends.
+    details.sort_by(|a, b| (&a.worker_id, a.fruit).cmp(&(&b.worker_id, b.fruit)));
+    Ok(details)
 }
 
 /// Replaces the stored model with `model`, in one transaction.

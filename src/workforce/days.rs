@@ -42,6 +42,17 @@ pub struct PickingDay {
     pub weight_after_first_g: u64,
 }
 
+impl PickingDay {
+    /// The day's picking speed in g/s: the weight after the first tray over the time from the
+    /// first to the last check-in; `None` for a day with fewer than two trays or no positive
+    /// duration, which says nothing about speed (see [`super::measure_speeds`]).
+    pub fn speed_g_per_s(&self) -> Option<f64> {
+        let duration_s = self.last_time_s.saturating_sub(self.first_time_s);
+        (self.trays >= 2 && duration_s > 0)
+            .then(|| self.weight_after_first_g as f64 / f64::from(duration_s))
+    }
+}
+
 /// A worker, fruit and date.
 type DayKey<'a> = (&'a str, Fruit, NaiveDate);
 

@@ -50,9 +50,8 @@ pub fn measure_speeds(days: &[PickingDay]) -> Vec<MeasuredSpeed> {
             continue;
         }
         tally.days_picked += 1;
-        let duration_s = day.last_time_s.saturating_sub(day.first_time_s);
-        if day.trays >= 2 && duration_s > 0 {
-            tally.speed_sum += day.weight_after_first_g as f64 / f64::from(duration_s);
+        if let Some(speed_g_per_s) = day.speed_g_per_s() {
+            tally.speed_sum += speed_g_per_s;
             tally.days_used += 1;
             tally.trays_used = tally.trays_used.saturating_add(day.trays);
         }

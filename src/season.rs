@@ -1,0 +1,168 @@
+//! A season replay from the stored data (`harvest evaluate` and the Season review page): read
+//! the teams' work, check-ins, picking days and weekly lists from the database, then fit the
+//! models and replay every method with `planning::replay`.
+//!
+//! Reading ([`load`]) is async and quick; the replay itself ([`SeasonInput::run`]) is CPU work
+//! for seconds, which the web layer runs on a blocking thread and the CLI under a progress bar.
+
+use std::collections::BTreeMap;
+
+use chrono::NaiveDate;
+use importers::CheckIn;
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::db::{Db, days, picking_days::picking_days, worker_model};
+use crate::error::{Error, Result};
+use crate::planning::{DataMode, Method, PlanOptions, Replay, ReplayDay, TeamWork, replay};
+use crate::workforce::{LevelOverride, PickingDay, WorkerModel, WorkerModelParams};
+
+/// What to replay.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ReplayRequest {
+    /// Historic (the whole season known) or live (each day what was known the evening before).
+    pub mode: DataMode,
+    /// The methods to compare.
+    pub methods: Vec<Method>,
+    /// First date (default: the first with yield estimates).
+    pub from: Option<NaiveDate>,
+    /// Last date (default: the last with yield estimates).
+    pub to: Option<NaiveDate>,
+    /// Seed of the k-means initialisation.
+    pub seed: u64,
+}
+
+/// The stored data a replay needs, read and ready to run.
+#[derive(Clone, Debug)]
+pub struct SeasonInput {
+    request: ReplayRequest,
+    teams: BTreeMap<NaiveDate, Vec<TeamWork>>,
+    check_ins: BTreeMap<NaiveDate, Vec<CheckIn>>,
+    picking_days: Vec<PickingDay>,
+    overrides: Vec<LevelOverride>,
+    /// The workers the methods allocate, per date of `teams`.
+    workers: Vec<Vec<String>>,
+}
+
+/// A finished replay with the dates it covered.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SeasonReplay {
+    /// The data mode.
+    pub mode: DataMode,
+    /// The first date replayed.
+    pub from: NaiveDate,
+    /// The last date replayed.
+    pub to: NaiveDate,
+    /// How many dates were replayed.
+    #[serde(skip)]
+    pub days: usize,
+    /// Rows, summary and tests.
+    #[serde(flatten)]
+    pub replay: Replay,
+}
+
+/// Reads what `request` needs. A range without yield estimates is [`Error::Invalid`].
+#[tracing::instrument(skip(db))]
+pub async fn load(db: &Db, request: &ReplayRequest) -> Result<SeasonInput> {
+    let from = request.from.unwrap_or(days::EARLIEST);
+    let to = request.to.unwrap_or(days::LATEST);
+    let teams = days::team_work(db, from, to).await?;
+    let (Some(first), Some(last)) = (teams.keys().next().copied(), teams.keys().last().copied())
+    else {
+        return Err(Error::Invalid(
+            "no yield estimates in that range: nothing to replay".into(),
+        ));
+    };
+    let check_ins = days::check_ins(db, first, last).await?;
+    let picking_days = picking_days(db, None).await?;
+    let overrides = worker_model::overrides(db).await?;
+    let mut workers = Vec::with_capacity(teams.len());
+    for date in teams.keys() {
+        workers.push(match request.mode {
+            DataMode::Historic => days::workers_who_came(check_ins.get(date).map_or(&[], |c| c)),
+            DataMode::Live => days::listed_workers(db, *date).await?,
+        });
+    }
+    Ok(SeasonInput {
+        request: request.clone(),
+        teams,
+        check_ins,
+        picking_days,
+        overrides,
+        workers,
+    })
+}
+
+impl SeasonInput {
+    /// The steps [`SeasonInput::run`] reports: one per model fitted, and the replay.
+    pub fn steps(&self) -> u64 {
+        match self.request.mode {
+            DataMode::Historic => 2,
+            DataMode::Live => self.teams.len() as u64 + 1,
+        }
+    }
+
+    /// Fits the models (live: one a day from the days before it) and replays every method,
+    /// calling `step` after each of [`SeasonInput::steps`] steps. CPU-bound for seconds.
+    pub fn run(self, step: &(dyn Fn() + Sync)) -> Result<SeasonReplay> {
+        let SeasonInput {
+            request,
+            teams,
+            mut check_ins,
+            picking_days,
+            overrides,
+            workers,
+        } = self;
+        let params = WorkerModelParams::new().seed(request.seed);
+        let fit = |days: &[PickingDay]| {
+            let model = params
+                .fit(days, &overrides)
+                .map_err(|e| Error::Invalid(e.to_string()));
+            step();
+            model
+        };
+        let models: Vec<WorkerModel> = match request.mode {
+            DataMode::Historic => vec![fit(&picking_days)?],
+            DataMode::Live => {
+                // One model a day from the days before it (a prefix of the days in date
+                // order); the fits are independent.
+                let mut by_date = picking_days;
+                by_date.sort_by_key(|d| d.date);
+                let dates: Vec<NaiveDate> = teams.keys().copied().collect();
+                dates
+                    .par_iter()
+                    .map(|date| fit(&by_date[..by_date.partition_point(|d| d.date < *date)]))
+                    .collect::<Result<_>>()?
+            }
+        };
+        let (from, to) = match (teams.keys().next(), teams.keys().last()) {
+            (Some(first), Some(last)) => (*first, *last),
+            _ => return Err(Error::Invalid("nothing to replay".into())),
+        };
+        let replay_days: Vec<ReplayDay<'_, WorkerModel>> = teams
+            .into_iter()
+            .zip(workers)
+            .enumerate()
+            .map(|(i, ((date, teams), workers))| ReplayDay {
+                date,
+                teams,
+                workers,
+                check_ins: check_ins.remove(&date).unwrap_or_default(),
+                model: &models[if request.mode == DataMode::Live { i } else { 0 }],
+            })
+            .collect();
+        let options = PlanOptions {
+            mode: request.mode,
+            ..PlanOptions::default()
+        };
+        let result = replay(&replay_days, &request.methods, &options);
+        step();
+        Ok(SeasonReplay {
+            mode: request.mode,
+            from,
+            to,
+            days: replay_days.len(),
+            replay: result,
+        })
+    }
+}
