@@ -30,9 +30,37 @@ pub struct ModelArgs {
     /// Seed of the k-means initialisation.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Set a manager's level before printing: `WORKER:FRUIT:LEVEL` (level 0–5), repeatable.
+    /// The level wins over the data and survives rebuilds; the stored model is rebuilt.
+    #[arg(long, value_name = "WORKER:FRUIT:LEVEL", value_parser = parse_set_level)]
+    pub set_level: Vec<(String, Fruit, i8)>,
+    /// Remove a manager's level (the data decides again): `WORKER:FRUIT`, repeatable.
+    #[arg(long, value_name = "WORKER:FRUIT", value_parser = parse_clear_level)]
+    pub clear_level: Vec<(String, Fruit)>,
     /// Print one JSON document instead of text.
     #[arg(long)]
     pub json: bool,
+}
+
+fn parse_clear_level(text: &str) -> std::result::Result<(String, Fruit), String> {
+    let (worker, fruit) = text
+        .rsplit_once(':')
+        .ok_or_else(|| format!("'{text}' is not WORKER:FRUIT"))?;
+    Ok((worker.to_owned(), parse_fruit(fruit)?))
+}
+
+fn parse_set_level(text: &str) -> std::result::Result<(String, Fruit, i8), String> {
+    let (pair, level) = text
+        .rsplit_once(':')
+        .ok_or_else(|| format!("'{text}' is not WORKER:FRUIT:LEVEL"))?;
+    let (worker, fruit) = parse_clear_level(pair)?;
+    let highest = worker_model::highest_level();
+    let level = level
+        .parse::<i8>()
+        .ok()
+        .filter(|l| (0..=highest).contains(l))
+        .ok_or_else(|| format!("'{level}' is not a level from 0 to {highest}"))?;
+    Ok((worker, fruit, level))
 }
 
 fn parse_fruit(text: &str) -> std::result::Result<Fruit, String> {
@@ -55,6 +83,12 @@ pub(super) async fn run(database_url: &str, args: ModelArgs) -> Result<ExitCode>
         .default_factor(args.default_factor)
         .seed(args.seed);
     let db = super::connect(database_url).await?;
+    for (worker, fruit, level) in &args.set_level {
+        worker_model::change_override(&db, worker, *fruit, Some(*level)).await?;
+    }
+    for (worker, fruit) in &args.clear_level {
+        worker_model::change_override(&db, worker, *fruit, None).await?;
+    }
     let model = worker_model::build(&db, &params, args.as_of).await?;
     db.close().await;
     let wanted = |fruit: Fruit| args.fruit.is_none_or(|f| f == fruit);

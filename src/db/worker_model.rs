@@ -126,6 +126,30 @@ pub async fn change_override(
     rebuild(db).await
 }
 
+/// A worker as stored: the farm's id, an optional display name, whether they are active.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, sqlx::FromRow)]
+pub struct StoredWorker {
+    /// The id as the farm writes it.
+    pub id: String,
+    /// The display name, when a worker list gave one.
+    pub name: Option<String>,
+    /// Whether the worker is active.
+    pub active: bool,
+}
+
+/// The stored workers (one, or everyone), sorted by id.
+#[tracing::instrument(skip(db))]
+pub async fn stored_workers(db: &Db, worker_id: Option<&str>) -> Result<Vec<StoredWorker>> {
+    let mut workers: Vec<StoredWorker> = on_pool!(db, pool => {
+        sqlx::query_as("SELECT id, name, active FROM workers WHERE $1 = '' OR id = $1")
+            .bind(worker_id.unwrap_or_default())
+            .fetch_all(pool)
+            .await?
+    });
+    workers.sort_by(|a, b| a.id.cmp(&b.id));
+    Ok(workers)
+}
+
 #[derive(sqlx::FromRow)]
 struct SkillRow {
     worker_id: String,

@@ -30,6 +30,8 @@ pub mod error;
 mod imports;
 mod login;
 mod overview;
+mod review;
+mod workers;
 
 pub use error::{ApiError, WebError};
 
@@ -74,6 +76,8 @@ pub struct AppState {
     /// Background work (simulations, replays), one job at a time: the machine's other cores
     /// serve the pages meanwhile.
     pub jobs: Jobs,
+    /// Finished season reviews, by the data they were computed from.
+    reviews: review::Reviews,
 }
 
 impl AppState {
@@ -89,6 +93,7 @@ impl AppState {
             config: Arc::new(config),
             import_slot: Arc::new(tokio::sync::Semaphore::new(1)),
             jobs: Jobs::new(1),
+            reviews: review::Reviews::default(),
         }
     }
 }
@@ -99,6 +104,8 @@ pub fn app(state: AppState) -> Router {
     let pages = Router::new()
         .merge(login::router())
         .merge(overview::router())
+        .merge(workers::router())
+        .merge(review::router())
         .merge(imports::router())
         .route("/healthz", get(|| async { "ok" }))
         .route("/static/app.css", get(stylesheet))
@@ -195,4 +202,12 @@ async fn stylesheet() -> impl IntoResponse {
 /// Renders an askama template into an HTML response.
 fn render(template: &impl askama::Template) -> Result<Html<String>> {
     Ok(Html(template.render()?))
+}
+
+/// A chart to embed in a page as it is (plotters escapes its text); a chart that cannot be
+/// drawn is logged and left out rather than failing the page.
+fn embed_chart(chart: std::result::Result<String, crate::charts::ChartError>) -> Option<String> {
+    chart
+        .inspect_err(|error| tracing::warn!(%error, "chart left out"))
+        .ok()
 }

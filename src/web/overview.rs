@@ -1,14 +1,20 @@
-//! The overview page: what the database holds. Managers only.
+//! The overview page: the season at a glance (the last import, what is stored, today's and
+//! tomorrow's plans), the warnings that need a person, and the kilograms picked per day.
+//! Managers only; `GET /api/v1/stats` gives the same facts as JSON.
 
 use askama::Template;
 use axum::extract::State;
 use axum::response::Html;
 use axum::routing::get;
 use axum::{Json, Router};
+use chrono::NaiveDate;
+use serde::Serialize;
 
 use super::auth::{ApiManager, Manager};
 use super::error::{ApiError, WebError};
-use super::{AppState, render};
+use super::{AppState, embed_chart, render};
+use crate::charts::daily_kg_svg;
+use crate::db::overview::{Overview, overview};
 use crate::db::stats::{TableCount, table_counts};
 use crate::db::users::User;
 
@@ -18,33 +24,69 @@ pub(super) fn router() -> Router<AppState> {
         .route("/api/v1/stats", get(json))
 }
 
+/// The server's date: what "today" means on the overview.
+fn today() -> NaiveDate {
+    chrono::Local::now().date_naive()
+}
+
 #[derive(Template)]
 #[template(path = "overview.html")]
 struct OverviewPage {
     signed_in: Option<User>,
-    counts: Vec<TableCount>,
+    overview: Overview,
     backend: &'static str,
+    /// The kilograms-per-day chart (SVG from plotters), when there are check-ins.
+    daily_chart: Option<String>,
+}
+
+impl OverviewPage {
+    fn warnings(&self) -> usize {
+        let o = &self.overview;
+        o.fields_to_review.len() + o.rejects_waiting.len() + o.workers_without_data.len()
+    }
+
+    fn started(&self) -> String {
+        self.overview.last_import.as_ref().map_or_else(String::new, |i| {
+            i.started_at.replace('T', " ").replace('Z', " UTC")
+        })
+    }
 }
 
 async fn page(
     State(state): State<AppState>,
     Manager(user): Manager,
 ) -> Result<Html<String>, WebError> {
-    let counts = table_counts(&state.db).await?;
+    let overview = overview(&state.db, today()).await?;
+    let days: Vec<(NaiveDate, f64)> = overview.daily_kg.iter().map(|d| (d.date, d.kg)).collect();
+    let daily_chart = (!days.is_empty())
+        .then(|| embed_chart(daily_kg_svg(&days)))
+        .flatten();
     let backend = match state.db.backend() {
         crate::db::Backend::Sqlite => "SQLite",
         crate::db::Backend::Postgres => "PostgreSQL",
     };
     Ok(render(&OverviewPage {
         signed_in: Some(user),
-        counts,
+        overview,
         backend,
+        daily_chart,
     })?)
+}
+
+/// The overview's facts and the row count of every table.
+#[derive(Serialize)]
+struct Stats {
+    tables: Vec<TableCount>,
+    #[serde(flatten)]
+    overview: Overview,
 }
 
 async fn json(
     State(state): State<AppState>,
     ApiManager(_): ApiManager,
-) -> Result<Json<Vec<TableCount>>, ApiError> {
-    Ok(Json(table_counts(&state.db).await?))
+) -> Result<Json<Stats>, ApiError> {
+    Ok(Json(Stats {
+        tables: table_counts(&state.db).await?,
+        overview: overview(&state.db, today()).await?,
+    }))
 }

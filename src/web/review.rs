@@ -1,0 +1,301 @@
+//! The Season review page: the replay of `harvest evaluate`, historic and live, as box plots
+//! per metric per method (like the paper's Figs. 3–7) with the Kruskal–Wallis result under
+//! each.
+//!
+//! A replay takes seconds, so it runs as a background job ([`crate::jobs::Jobs`]), the CPU
+//! work on a blocking thread. The finished review (its charts already drawn) is kept in
+//! memory under the data it was computed from — the newest import, the overrides and the
+//! date range — so the page answers at once until the data changes. While the job runs the
+//! page shows its progress and reloads itself every two seconds (no JavaScript).
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, PoisonError};
+
+use askama::Template;
+use axum::extract::{Query, State};
+use axum::http::StatusCode;
+use axum::response::{IntoResponse, Response};
+use axum::routing::get;
+use axum::Router;
+use chrono::NaiveDate;
+use serde::Deserialize;
+
+use super::auth::Manager;
+use super::error::WebError;
+use super::{AppState, render};
+use crate::charts::{BoxGroup, box_plot_svg};
+use crate::db::overview::data_version;
+use crate::db::users::User;
+use crate::error::Error;
+use crate::jobs::Status;
+use crate::planning::{DataMode, Method, Metric};
+use crate::season::{self, ReplayRequest, SeasonReplay};
+
+/// Reviews kept at most; older ones are dropped (they are recomputed when asked for).
+const KEPT_REVIEWS: usize = 8;
+
+/// The metrics of the paper's Figs. 3–7, how to show them: (metric, title, unit, scale).
+const SHOWN: [(Metric, &str, &str, f64); 5] = [
+    (Metric::ExecutionTimeS, "Execution time", "min", 1.0 / 60.0),
+    (Metric::StaffTimeS, "Staff time", "h", 1.0 / 3600.0),
+    (Metric::UnskilledPct, "Pickers unskilled at their fruit", "%", 1.0),
+    (Metric::MaxMinEptS, "Max − min ept between teams", "min", 1.0 / 60.0),
+    (Metric::MeanSpeedEntropy, "Mean picking-speed entropy", "entropy", 1.0),
+];
+
+/// Finished reviews by key, shared by every request of one app.
+#[derive(Clone, Debug, Default)]
+pub(super) struct Reviews(Arc<Mutex<HashMap<String, Arc<Review>>>>);
+
+impl Reviews {
+    fn get(&self, key: &str) -> Option<Arc<Review>> {
+        self.lock().get(key).cloned()
+    }
+
+    fn insert(&self, key: String, review: Review) {
+        let mut reviews = self.lock();
+        if reviews.len() >= KEPT_REVIEWS {
+            reviews.clear();
+        }
+        reviews.insert(key, Arc::new(review));
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, HashMap<String, Arc<Review>>> {
+        self.0.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+}
+
+/// A finished review: one part per data mode.
+#[derive(Debug)]
+struct Review {
+    modes: Vec<ModeReview>,
+}
+
+/// One mode's replay, ready to show.
+#[derive(Debug)]
+struct ModeReview {
+    name: &'static str,
+    explanation: &'static str,
+    from: NaiveDate,
+    to: NaiveDate,
+    days: usize,
+    skipped: usize,
+    metrics: Vec<MetricReview>,
+}
+
+/// One metric: its box plot and its test.
+#[derive(Debug)]
+struct MetricReview {
+    title: &'static str,
+    chart: Option<String>,
+    test: Option<String>,
+    sentence: &'static str,
+}
+
+fn mode_review(result: &SeasonReplay) -> ModeReview {
+    let (name, explanation) = match result.mode {
+        DataMode::Historic => (
+            "Historic",
+            "the model from the whole season; each day the workers who came",
+        ),
+        DataMode::Live => (
+            "Live",
+            "each day the model from the days before it; the workers on that week's list",
+        ),
+    };
+    let methods: Vec<Method> = result.replay.summary.iter().map(|s| s.method).collect();
+    let metrics = SHOWN
+        .iter()
+        .map(|&(metric, title, unit, scale)| {
+            let groups: Vec<BoxGroup> = methods
+                .iter()
+                .map(|&method| BoxGroup {
+                    label: method.as_str().to_owned(),
+                    values: result
+                        .replay
+                        .rows
+                        .iter()
+                        .filter(|r| r.method == method)
+                        .map(|r| metric.of(&r.metrics) * scale)
+                        .collect(),
+                })
+                .collect();
+            let test = result.replay.tests.iter().find(|t| t.metric == metric);
+            MetricReview {
+                title,
+                chart: super::embed_chart(box_plot_svg(&format!("{title} ({name})"), unit, &groups)),
+                test: test.map(|t| {
+                    format!("Kruskal–Wallis H = {:.1}, df = {}, p = {}", t.h, t.df, p_text(t.p))
+                }),
+                sentence: match test {
+                    Some(t) if t.p < 0.05 => {
+                        "The methods differ: a spread this large would arise by chance less than 5 % of the time."
+                    }
+                    Some(_) => "No significant difference between the methods (p ≥ 0.05).",
+                    None => "Too few methods with days to compare.",
+                },
+            }
+        })
+        .collect();
+    ModeReview {
+        name,
+        explanation,
+        from: result.from,
+        to: result.to,
+        days: result.days,
+        skipped: result.replay.skipped.len(),
+        metrics,
+    }
+}
+
+fn p_text(p: f64) -> String {
+    if p < 0.001 {
+        format!("{p:.1e}")
+    } else {
+        format!("{p:.3}")
+    }
+}
+
+pub(super) fn router() -> Router<AppState> {
+    Router::new().route("/review", get(page))
+}
+
+/// `?from=&to=` (ISO dates, both optional) and `retry=1` after a failure.
+#[derive(Debug, Default, Deserialize)]
+struct RangeQuery {
+    #[serde(default)]
+    from: String,
+    #[serde(default)]
+    to: String,
+    #[serde(default)]
+    retry: String,
+}
+
+/// What the page shows besides the range form.
+enum Shown {
+    Result(Arc<Review>),
+    Progress { percent: u64, done: u64, total: u64 },
+    Failed(String),
+    /// The range was refused; nothing runs.
+    Nothing,
+}
+
+#[derive(Template)]
+#[template(path = "review.html")]
+struct ReviewPage {
+    signed_in: Option<User>,
+    from_text: String,
+    to_text: String,
+    from_error: Option<String>,
+    to_error: Option<String>,
+    shown: Shown,
+}
+
+impl ReviewPage {
+    fn refreshing(&self) -> bool {
+        matches!(self.shown, Shown::Progress { .. })
+    }
+}
+
+fn parse_date(text: &str, which: &str) -> Result<Option<NaiveDate>, String> {
+    let text = text.trim();
+    if text.is_empty() {
+        return Ok(None);
+    }
+    NaiveDate::parse_from_str(text, "%Y-%m-%d")
+        .map(Some)
+        .map_err(|_| format!("the {which} date must look like 2026-05-04, not '{text}'"))
+}
+
+async fn page(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Query(query): Query<RangeQuery>,
+) -> Result<Response, WebError> {
+    let from = parse_date(&query.from, "first");
+    let mut to = parse_date(&query.to, "last");
+    if let (Ok(Some(first)), Ok(Some(last))) = (&from, &to)
+        && last < first
+    {
+        to = Err(format!("the last date must not be before the first ({first})"));
+    }
+    let mut page = ReviewPage {
+        signed_in: Some(user),
+        from_text: query.from.trim().to_owned(),
+        to_text: query.to.trim().to_owned(),
+        from_error: from.as_ref().err().cloned(),
+        to_error: to.as_ref().err().cloned(),
+        shown: Shown::Nothing,
+    };
+    let (Ok(from), Ok(to)) = (from, to) else {
+        return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
+    };
+    let version = data_version(&state.db).await?;
+    let key = format!(
+        "review/{version}/{}/{}",
+        from.map(|d| d.to_string()).unwrap_or_default(),
+        to.map(|d| d.to_string()).unwrap_or_default()
+    );
+    page.shown = match (state.reviews.get(&key), state.jobs.status(&key)) {
+        (Some(review), _) => Shown::Result(review),
+        (None, Some(Status::Failed { message })) if query.retry != "1" => Shown::Failed(message),
+        (None, Some(Status::Running { done, total })) => Shown::Progress {
+            percent: Status::Running { done, total }.percent(),
+            done,
+            total,
+        },
+        (None, Some(Status::Queued)) => Shown::Progress {
+            percent: 0,
+            done: 0,
+            total: 0,
+        },
+        (None, _) => {
+            start(&state, key, from, to);
+            Shown::Progress {
+                percent: 0,
+                done: 0,
+                total: 0,
+            }
+        }
+    };
+    Ok(render(&page)?.into_response())
+}
+
+/// Starts the replay of both modes over the range as a background job.
+fn start(state: &AppState, key: String, from: Option<NaiveDate>, to: Option<NaiveDate>) {
+    let db = state.db.clone();
+    let reviews = state.reviews.clone();
+    let job_key = key.clone();
+    state.jobs.start(job_key, move |progress| async move {
+        let run = async {
+            let request = |mode| ReplayRequest {
+                mode,
+                methods: Method::ALL.to_vec(),
+                from,
+                to,
+                seed: 0,
+            };
+            let historic = season::load(&db, &request(DataMode::Historic)).await?;
+            let live = season::load(&db, &request(DataMode::Live)).await?;
+            progress.set_total(historic.steps() + live.steps());
+            let review = tokio::task::spawn_blocking(move || {
+                let step = || progress.step();
+                let replays = [historic.run(&step)?, live.run(&step)?];
+                Ok::<_, Error>(Review {
+                    modes: replays.iter().map(mode_review).collect(),
+                })
+            })
+            .await
+            .map_err(|e| Error::Invalid(format!("the replay stopped: {e}")))??;
+            reviews.insert(key, review);
+            Ok::<_, Error>(())
+        };
+        run.await.map_err(|e| match e {
+            Error::Invalid(message) => message,
+            other => {
+                tracing::error!(error = %other, "season review failed");
+                "the replay failed; it has been logged".to_owned()
+            }
+        })
+    });
+}
