@@ -14,4 +14,5 @@ mod sample_data;
 mod simulate;
 mod web;
 mod web_imports;
+mod web_pages;
 mod worker_model;

@@ -144,9 +144,10 @@ db_test! {
 
         assert_eq!(response.status(), 200);
         let page = response.text().await.expect("body");
-        assert!(page.contains("<td>workers</td><td class=\"num\">2</td>"), "{page}");
-        assert!(page.contains("<td>check_ins</td><td class=\"num\">0</td>"), "{page}");
-        assert!(page.contains("<td>users</td><td class=\"num\">1</td>"), "{page}");
+        assert!(page.contains("<dt>Workers</dt><dd><a href=\"/workers\">2</a></dd>"), "{page}");
+        assert!(page.contains("<dt>Days of data</dt><dd>0</dd>"), "{page}");
+        assert!(page.contains("nothing imported yet"), "{page}");
+        assert!(page.contains("Nothing waiting."), "{page}");
     }
 }
 
@@ -164,8 +165,11 @@ db_test! {
 
         assert_eq!(response.status(), 200);
         let body: serde_json::Value = response.json().await.expect("JSON");
-        assert_eq!(body[0]["table"], "workers");
-        assert_eq!(body[0]["rows"], 0);
+        assert_eq!(body["tables"][0]["table"], "workers");
+        assert_eq!(body["tables"][0]["rows"], 0);
+        assert_eq!(body["workers"], 0);
+        assert_eq!(body["last_import"], serde_json::Value::Null);
+        assert_eq!(body["tomorrow"]["status"], "none");
     }
 }
 
