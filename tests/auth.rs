@@ -12,10 +12,21 @@ use crate::util::harvest;
 use crate::web::TestApp;
 
 /// Every page only a manager may open (GET).
-const MANAGER_PAGES: [&str; 6] = ["/", "/imports", "/imports/1", "/workers", "/workers/W001", "/review"];
+const MANAGER_PAGES: [&str; 6] = [
+    "/",
+    "/imports",
+    "/imports/1",
+    "/workers",
+    "/workers/W001",
+    "/review",
+];
 
 /// Every manager form other than the upload (POST, with a form body).
-const MANAGER_FORMS: [&str; 3] = ["/imports/tokens", "/imports/tokens/1/revoke", "/workers/W001/levels"];
+const MANAGER_FORMS: [&str; 3] = [
+    "/imports/tokens",
+    "/imports/tokens/1/revoke",
+    "/workers/W001/levels",
+];
 
 /// Every API route (GET); `POST /api/v1/imports` is tested on its own.
 const API_READS: [&str; 3] = ["/api/v1/stats", "/api/v1/imports", "/api/v1/workers"];

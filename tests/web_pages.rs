@@ -156,7 +156,10 @@ fn level_cell(page: &str, fruit: &str) -> String {
         .split(&format!("<tr><th scope=\"row\">{fruit}</th>"))
         .nth(1)
         .expect("the fruit's row");
-    let cell = row.split("<td class=\"num level\">").nth(1).expect("the level cell");
+    let cell = row
+        .split("<td class=\"num level\">")
+        .nth(1)
+        .expect("the level cell");
     cell.split("</td>").next().expect("cell end").to_owned()
 }
 

@@ -66,7 +66,9 @@ pub fn box_plot_svg(title: &str, y_desc: &str, groups: &[BoxGroup]) -> Result<St
         .iter()
         .flat_map(|(_, b)| b.outliers.iter().copied().chain([b.high]))
         .fold(f64::NEG_INFINITY, f64::max);
-    let pad = ((highest - lowest) * 0.08).max(highest.abs() * 0.02).max(1e-6);
+    let pad = ((highest - lowest) * 0.08)
+        .max(highest.abs() * 0.02)
+        .max(1e-6);
     let (bottom, top) = (lowest - pad, highest + pad);
     let count = boxes.len() as f64;
     let mut svg = String::new();
@@ -94,7 +96,13 @@ pub fn box_plot_svg(title: &str, y_desc: &str, groups: &[BoxGroup]) -> Result<St
                 BOX.filled(),
             )))?;
             let lines = [
-                vec![(left, b.q1), (right, b.q1), (right, b.q3), (left, b.q3), (left, b.q1)],
+                vec![
+                    (left, b.q1),
+                    (right, b.q1),
+                    (right, b.q3),
+                    (left, b.q3),
+                    (left, b.q1),
+                ],
                 vec![(left, b.median), (right, b.median)],
                 vec![(centre, b.q3), (centre, b.high)],
                 vec![(centre, b.q1), (centre, b.low)],

@@ -79,12 +79,10 @@ pub fn speed_days_svg(series: &[SpeedSeries]) -> Result<String, ChartError> {
             chart
                 .draw_series(LineSeries::new(points.clone(), colour.stroke_width(1)))?
                 .label(s.name.clone())
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2)));
-            chart.draw_series(
-                points
-                    .iter()
-                    .map(|&p| Circle::new(p, 3, colour.filled())),
-            )?;
+                .legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2))
+                });
+            chart.draw_series(points.iter().map(|&p| Circle::new(p, 3, colour.filled())))?;
             chart.draw_series(DashedLineSeries::new(
                 [(-0.5, s.modelled_g_per_s), (span + 0.5, s.modelled_g_per_s)],
                 6,

@@ -72,7 +72,13 @@ pub(super) async fn run(database_url: &str, args: EvaluateArgs) -> Result<ExitCo
         let json = serde_json::to_string(&result).map_err(|e| Error::Invalid(e.to_string()))?;
         outln!("{json}");
     } else {
-        print_text(&result.replay, args.mode, result.from, result.to, result.days);
+        print_text(
+            &result.replay,
+            args.mode,
+            result.from,
+            result.to,
+            result.days,
+        );
     }
     Ok(ExitCode::SUCCESS)
 }

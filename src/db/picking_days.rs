@@ -53,10 +53,8 @@ pub async fn picking_days(db: &Db, before: Option<NaiveDate>) -> Result<Vec<Pick
 #[tracing::instrument(skip(db))]
 pub async fn worker_picking_days(db: &Db, worker_id: &str) -> Result<Vec<PickingDay>> {
     // The same aggregate, narrowed to one worker; the id is a bound parameter.
-    let sql = sqlx::AssertSqlSafe(PICKING_DAYS.replace(
-        "GROUP BY",
-        "AND c.worker_id = $3 GROUP BY",
-    ));
+    let sql =
+        sqlx::AssertSqlSafe(PICKING_DAYS.replace("GROUP BY", "AND c.worker_id = $3 GROUP BY"));
     let rows: Vec<Row> = on_pool!(db, pool => {
         sqlx::query_as(sql)
             .bind(crate::db::days::LATEST)

@@ -2,8 +2,8 @@
 //! manager's level overrides, which are kept.
 
 use chrono::{NaiveDate, SecondsFormat, Utc};
-use linfa::ParamGuard;
 use importers::Fruit;
+use linfa::ParamGuard;
 use sqlx::QueryBuilder;
 
 use crate::db::Db;

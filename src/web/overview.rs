@@ -46,9 +46,12 @@ impl OverviewPage {
     }
 
     fn started(&self) -> String {
-        self.overview.last_import.as_ref().map_or_else(String::new, |i| {
-            i.started_at.replace('T', " ").replace('Z', " UTC")
-        })
+        self.overview
+            .last_import
+            .as_ref()
+            .map_or_else(String::new, |i| {
+                i.started_at.replace('T', " ").replace('Z', " UTC")
+            })
     }
 }
 

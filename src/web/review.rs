@@ -12,11 +12,11 @@ use std::collections::HashMap;
 use std::sync::{Arc, Mutex, PoisonError};
 
 use askama::Template;
+use axum::Router;
 use axum::extract::{Query, State};
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use axum::routing::get;
-use axum::Router;
 use chrono::NaiveDate;
 use serde::Deserialize;
 
@@ -38,9 +38,24 @@ const KEPT_REVIEWS: usize = 8;
 const SHOWN: [(Metric, &str, &str, f64); 5] = [
     (Metric::ExecutionTimeS, "Execution time", "min", 1.0 / 60.0),
     (Metric::StaffTimeS, "Staff time", "h", 1.0 / 3600.0),
-    (Metric::UnskilledPct, "Pickers unskilled at their fruit", "%", 1.0),
-    (Metric::MaxMinEptS, "Max − min ept between teams", "min", 1.0 / 60.0),
-    (Metric::MeanSpeedEntropy, "Mean picking-speed entropy", "entropy", 1.0),
+    (
+        Metric::UnskilledPct,
+        "Pickers unskilled at their fruit",
+        "%",
+        1.0,
+    ),
+    (
+        Metric::MaxMinEptS,
+        "Max − min ept between teams",
+        "min",
+        1.0 / 60.0,
+    ),
+    (
+        Metric::MeanSpeedEntropy,
+        "Mean picking-speed entropy",
+        "entropy",
+        1.0,
+    ),
 ];
 
 /// Finished reviews by key, shared by every request of one app.
@@ -174,7 +189,11 @@ struct RangeQuery {
 /// What the page shows besides the range form.
 enum Shown {
     Result(Arc<Review>),
-    Progress { percent: u64, done: u64, total: u64 },
+    Progress {
+        percent: u64,
+        done: u64,
+        total: u64,
+    },
     Failed(String),
     /// The range was refused; nothing runs.
     Nothing,
@@ -217,7 +236,9 @@ async fn page(
     if let (Ok(Some(first)), Ok(Some(last))) = (&from, &to)
         && last < first
     {
-        to = Err(format!("the last date must not be before the first ({first})"));
+        to = Err(format!(
+            "the last date must not be before the first ({first})"
+        ));
     }
     let mut page = ReviewPage {
         signed_in: Some(user),

@@ -98,7 +98,9 @@ fn rows(workers: Vec<StoredWorker>, details: &[WorkerFruitDetail]) -> Vec<Worker
             WorkerRow {
                 fruits: Fruit::ALL
                     .iter()
-                    .map(|&fruit| FruitCell::new(fruit, mine.iter().copied().find(|d| d.fruit == fruit)))
+                    .map(|&fruit| {
+                        FruitCell::new(fruit, mine.iter().copied().find(|d| d.fruit == fruit))
+                    })
                     .collect(),
                 id: worker.id,
                 name: worker.name,
@@ -146,7 +148,12 @@ impl SortKey {
     /// Compares two rows by this column; a missing value sorts after every known one,
     /// whichever the direction.
     fn compare(self, a: &WorkerRow, b: &WorkerRow, descending: bool) -> Ordering {
-        fn known<T>(a: Option<T>, b: Option<T>, cmp: impl Fn(T, T) -> Ordering, descending: bool) -> Ordering {
+        fn known<T>(
+            a: Option<T>,
+            b: Option<T>,
+            cmp: impl Fn(T, T) -> Ordering,
+            descending: bool,
+        ) -> Ordering {
             match (a, b) {
                 (Some(a), Some(b)) if descending => cmp(b, a),
                 (Some(a), Some(b)) => cmp(a, b),
@@ -254,7 +261,10 @@ impl Filter {
         let q = self.q.to_lowercase();
         let matches_text = q.is_empty()
             || row.id.to_lowercase().contains(&q)
-            || row.name.as_ref().is_some_and(|n| n.to_lowercase().contains(&q));
+            || row
+                .name
+                .as_ref()
+                .is_some_and(|n| n.to_lowercase().contains(&q));
         let at_least = self.min_level.unwrap_or(0);
         let matches_level = match (self.fruit, self.min_level) {
             (Some(fruit), _) => row.fruits[fruit.index()].level >= at_least,
@@ -299,7 +309,10 @@ struct WorkersPage {
 impl WorkersPage {
     fn new(user: User, filter: Filter, query: &TableQuery, rows: Vec<WorkerRow>) -> WorkersPage {
         let sorted = filter.sort.unwrap_or(SortKey::Id);
-        let mut keys = vec![(SortKey::Id, "ID".to_owned()), (SortKey::Name, "Name".to_owned())];
+        let mut keys = vec![
+            (SortKey::Id, "ID".to_owned()),
+            (SortKey::Name, "Name".to_owned()),
+        ];
         for fruit in Fruit::ALL {
             let name = capitalised(fruit);
             keys.push((SortKey::Speed(fruit), format!("{name} g/s")));
@@ -312,7 +325,11 @@ impl WorkersPage {
                 Column {
                     label,
                     key: key.as_string(),
-                    dir: if current && !filter.descending { "desc" } else { "asc" },
+                    dir: if current && !filter.descending {
+                        "desc"
+                    } else {
+                        "asc"
+                    },
                     aria_sort: match (current, filter.descending) {
                         (false, _) => "none",
                         (true, false) => "ascending",
@@ -492,9 +509,8 @@ async fn set_level(
     Path(worker_id): Path<String>,
     Form(form): Form<LevelForm>,
 ) -> Result<Response, WebError> {
-    let fruit = Fruit::parse(&form.fruit).ok_or_else(|| {
-        WebError::App(Error::Invalid(format!("'{}' is not a fruit", form.fruit)))
-    })?;
+    let fruit = Fruit::parse(&form.fruit)
+        .ok_or_else(|| WebError::App(Error::Invalid(format!("'{}' is not a fruit", form.fruit))))?;
     let sent = form.level.trim();
     let level = match sent {
         "" | "model" => Ok(None),
@@ -560,8 +576,16 @@ mod tests {
                 .iter()
                 .map(|&fruit| FruitCell {
                     fruit,
-                    level: if fruit == Fruit::Strawberry { strawberry } else { -1 },
-                    speed_g_per_s: if fruit == Fruit::Strawberry { speed } else { None },
+                    level: if fruit == Fruit::Strawberry {
+                        strawberry
+                    } else {
+                        -1
+                    },
+                    speed_g_per_s: if fruit == Fruit::Strawberry {
+                        speed
+                    } else {
+                        None
+                    },
                     measured_speed_g_per_s: None,
                     overridden: false,
                 })
@@ -571,14 +595,22 @@ mod tests {
 
     #[test]
     fn workers_without_data_sort_last_in_both_directions() {
-        let rows = vec![row("a", -1, None), row("b", 2, Some(3.0)), row("c", 4, Some(5.0))];
+        let rows = vec![
+            row("a", -1, None),
+            row("b", 2, Some(3.0)),
+            row("c", 4, Some(5.0)),
+        ];
         for (dir, expected) in [("asc", ["b", "c", "a"]), ("desc", ["c", "b", "a"])] {
             let filter = Filter::parse(&TableQuery {
                 sort: "strawberry_speed".into(),
                 dir: dir.into(),
                 ..TableQuery::default()
             });
-            let ids: Vec<String> = filter.apply(rows.clone()).into_iter().map(|r| r.id).collect();
+            let ids: Vec<String> = filter
+                .apply(rows.clone())
+                .into_iter()
+                .map(|r| r.id)
+                .collect();
             assert_eq!(ids, expected, "{dir}");
         }
     }
@@ -591,7 +623,12 @@ mod tests {
             sort: "height".into(),
             ..TableQuery::default()
         });
-        assert!(filter.fruit_error.as_deref().is_some_and(|e| e.contains("kiwi")));
+        assert!(
+            filter
+                .fruit_error
+                .as_deref()
+                .is_some_and(|e| e.contains("kiwi"))
+        );
         assert!(filter.min_level_error.is_some() && filter.sort_error.is_some());
         assert_eq!(percent_path("a b/c"), "a%20b%2Fc");
     }
