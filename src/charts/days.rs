@@ -45,6 +45,54 @@ fn date_label(first: NaiveDate, day: f64) -> String {
         .to_string()
 }
 
+/// A chart with day numbers across (labelled with their dates) and values up.
+type DayChart<'a, 'b> = ChartContext<
+    'a,
+    SVGBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// Draws an SVG document titled `title` over the days `first`..`first + span` and the values
+/// 0..`top`, the axis described by `y_desc`; `draw` adds the data and says whether it labelled
+/// series for a legend.
+fn over_days(
+    title: &str,
+    y_desc: &str,
+    (first, span): (NaiveDate, f64),
+    top: f64,
+    draw: impl FnOnce(&mut DayChart<'_, '_>) -> Result<bool, ChartError>,
+) -> Result<String, ChartError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE_PX).into_drawing_area();
+        root.fill(&WHITE)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 16))
+            .margin(10)
+            .x_label_area_size(30)
+            .y_label_area_size(60)
+            .build_cartesian_2d(-0.5..span + 0.5, 0.0..top)?;
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(8)
+            .x_label_formatter(&|day| date_label(first, *day))
+            .y_desc(y_desc)
+            .draw()?;
+        let labelled = draw(&mut chart)?;
+        if labelled {
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK.mix(0.3))
+                .position(SeriesLabelPosition::LowerRight)
+                .draw()?;
+        }
+        root.present()?;
+    }
+    Ok(svg)
+}
+
 /// Draws each series' speeds per day as points joined by a line, and its modelled speed as a
 /// dashed line, as an SVG document: one `<circle>` per measured day.
 pub fn speed_days_svg(series: &[SpeedSeries]) -> Result<String, ChartError> {
@@ -54,83 +102,50 @@ pub fn speed_days_svg(series: &[SpeedSeries]) -> Result<String, ChartError> {
         .iter()
         .flat_map(|s| s.days.iter().map(|d| d.1).chain([s.modelled_g_per_s]))
         .fold(0.0f64, f64::max);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE_PX).into_drawing_area();
-        root.fill(&WHITE)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption("Picking speed per day", ("sans-serif", 16))
-            .margin(10)
-            .x_label_area_size(30)
-            .y_label_area_size(50)
-            .build_cartesian_2d(-0.5..span + 0.5, 0.0..highest * 1.1 + 0.1)?;
-        chart
-            .configure_mesh()
-            .x_labels(8)
-            .x_label_formatter(&|day| date_label(first, *day))
-            .y_desc("speed (g/s)")
-            .draw()?;
-        for (s, colour) in series.iter().zip(SERIES.iter().cycle()) {
-            let points: Vec<(f64, f64)> = s
-                .days
-                .iter()
-                .map(|(date, speed)| (day_number(first, *date), *speed))
-                .collect();
-            chart
-                .draw_series(LineSeries::new(points.clone(), colour.stroke_width(1)))?
-                .label(s.name.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2))
-                });
-            chart.draw_series(points.iter().map(|&p| Circle::new(p, 3, colour.filled())))?;
-            chart.draw_series(DashedLineSeries::new(
-                [(-0.5, s.modelled_g_per_s), (span + 0.5, s.modelled_g_per_s)],
-                6,
-                4,
-                colour.stroke_width(1),
-            ))?;
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.3))
-            .position(SeriesLabelPosition::LowerRight)
-            .draw()?;
-        root.present()?;
-    }
-    Ok(svg)
+    let top = highest * 1.1 + 0.1;
+    over_days(
+        "Picking speed per day",
+        "speed (g/s)",
+        (first, span),
+        top,
+        |chart| {
+            for (s, colour) in series.iter().zip(SERIES.iter().cycle()) {
+                let points: Vec<(f64, f64)> = s
+                    .days
+                    .iter()
+                    .map(|(date, speed)| (day_number(first, *date), *speed))
+                    .collect();
+                chart
+                    .draw_series(LineSeries::new(points.clone(), colour.stroke_width(1)))?
+                    .label(s.name.clone())
+                    .legend(move |(x, y)| {
+                        PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2))
+                    });
+                chart.draw_series(points.iter().map(|&p| Circle::new(p, 3, colour.filled())))?;
+                chart.draw_series(DashedLineSeries::new(
+                    [(-0.5, s.modelled_g_per_s), (span + 0.5, s.modelled_g_per_s)],
+                    6,
+                    4,
+                    colour.stroke_width(1),
+                ))?;
+            }
+            Ok(true)
+        },
+    )
 }
 
 /// Draws the kilograms picked per date as bars, as an SVG document: one bar (`<rect>`) per
 /// date besides the background.
 pub fn daily_kg_svg(days: &[(NaiveDate, f64)]) -> Result<String, ChartError> {
-    let (first, span) =
-        day_range(days.iter().map(|d| d.0)).ok_or(ChartError::Empty("no picking days"))?;
-    let highest = days.iter().map(|d| d.1).fold(0.0f64, f64::max);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE_PX).into_drawing_area();
-        root.fill(&WHITE)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption("Fruit picked per day", ("sans-serif", 16))
-            .margin(10)
-            .x_label_area_size(30)
-            .y_label_area_size(60)
-            .build_cartesian_2d(-0.5..span + 0.5, 0.0..highest * 1.1 + 1.0)?;
-        chart
-            .configure_mesh()
-            .disable_x_mesh()
-            .x_labels(8)
-            .x_label_formatter(&|day| date_label(first, *day))
-            .y_desc("kg")
-            .draw()?;
+    let range = day_range(days.iter().map(|d| d.0)).ok_or(ChartError::Empty("no picking days"))?;
+    let top = days.iter().map(|d| d.1).fold(0.0f64, f64::max) * 1.1 + 1.0;
+    over_days("Fruit picked per day", "kg", range, top, |chart| {
         chart.draw_series(days.iter().map(|(date, kg)| {
-            let x = day_number(first, *date);
+            let x = day_number(range.0, *date);
             Rectangle::new([(x - 0.35, 0.0), (x + 0.35, *kg)], BARS.filled())
         }))?;
-        root.present()?;
-    }
-    Ok(svg)
+        Ok(false)
+    })
 }
 
 #[cfg(test)]
