@@ -45,12 +45,15 @@ impl OverviewPage {
         o.fields_to_review.len() + o.rejects_waiting.len() + o.workers_without_data.len()
     }
 
+    /// When the last import started, to the second: `2026-05-04 21:03:11 UTC`.
     fn started(&self) -> String {
         self.overview
             .last_import
             .as_ref()
             .map_or_else(String::new, |i| {
-                i.started_at.replace('T', " ").replace('Z', " UTC")
+                let text = i.started_at.replace('T', " ");
+                text.get(..19)
+                    .map_or(text.clone(), |seconds| format!("{seconds} UTC"))
             })
     }
 }

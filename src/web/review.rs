@@ -111,11 +111,11 @@ fn mode_review(result: &SeasonReplay) -> ModeReview {
     let (name, explanation) = match result.mode {
         DataMode::Historic => (
             "Historic",
-            "the model from the whole season; each day the workers who came",
+            "The model from the whole season; each day the workers who came",
         ),
         DataMode::Live => (
             "Live",
-            "each day the model from the days before it; the workers on that week's list",
+            "Each day the model from the days before it; the workers on that week's list",
         ),
     };
     let methods: Vec<Method> = result.replay.summary.iter().map(|s| s.method).collect();
