@@ -265,7 +265,7 @@ db_test! {
         let running = first.contains("Replaying the season");
         assert!(running || first.contains("Kruskal–Wallis H ="), "{first}");
         if running {
-            assert!(first.contains("<meta http-equiv=\"refresh\" content=\"2\">"), "{first}");
+            assert!(first.contains("<meta http-equiv=\"refresh\" content=\"2; url=/review?from=&amp;to=\">"), "{first}");
         }
         let mut page = first;
         // The page polls itself while the replay runs; so does the test (bounded, not timed).
@@ -290,5 +290,24 @@ db_test! {
         let (status, short) = get(&manager, app.url("/review?from=2026-05-04&to=2026-05-12")).await;
         assert_eq!(status, StatusCode::OK);
         assert!(short.contains("Replaying the season") || short.contains("Historic: 2026-05-04 – 2026-05-12"));
+    }
+}
+
+db_test! {
+    async fn a_review_without_yield_estimates_says_why_it_cannot_run(test: TestDb) {
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+
+        let mut page = get(&manager, app.url("/review")).await.1;
+        for _ in 0..100 {
+            if !page.contains("Replaying the season") {
+                break;
+            }
+            tokio::time::sleep(std::time::Duration::from_millis(100)).await;
+            page = get(&manager, app.url("/review")).await.1;
+        }
+
+        assert!(page.contains("The replay could not run: no yield estimates in that range"), "{page}");
+        assert!(page.contains("href=\"/review?from=&amp;to=&amp;retry=1\">Try again</a>"), "{page}");
     }
 }
