@@ -3,7 +3,7 @@
 
 use crate::util::{harvest, harvest_bin};
 
-const COMMANDS: [&str; 11] = [
+const COMMANDS: [&str; 12] = [
     "demo",
     "serve",
     "import",
@@ -11,6 +11,7 @@ const COMMANDS: [&str; 11] = [
     "plan",
     "evaluate",
     "simulate",
+    "status",
     "robots",
     "sample-data",
     "user",

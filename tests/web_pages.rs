@@ -83,6 +83,12 @@ db_test! {
         assert_eq!(stats["workers_without_data"], serde_json::json!(["W900"]));
         assert_eq!(stats["tables"][0]["table"], "workers");
         assert_eq!(stats["tables"][0]["rows"], workers);
+
+        let text = run_ok(&test, &["status", "--today", "2026-06-05"]);
+        assert!(text.contains("tomorrow's plan (2026-06-06): none"), "{text}");
+        assert!(text.contains("warning: field FX9: its fruit is unknown"), "{text}");
+        let json: serde_json::Value = serde_json::from_str(&run_ok(&test, &["status", "--json"])).expect("JSON");
+        assert_eq!(json["workers_without_data"], stats["workers_without_data"]);
     }
 }
 

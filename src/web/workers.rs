@@ -528,13 +528,13 @@ async fn set_level(
     };
     match level {
         Ok(level) => {
-            worker_model::change_override(&state.db, &worker_id, fruit, level)
-                .await
-                .map_err(|e| match e {
-                    // Only an unknown worker gets here: the level was checked above.
-                    Error::Invalid(_) => WebError::NotFound,
-                    other => WebError::App(other),
-                })?;
+            if worker_model::stored_workers(&state.db, Some(&worker_id))
+                .await?
+                .is_empty()
+            {
+                return Err(WebError::NotFound);
+            }
+            worker_model::change_override(&state.db, &worker_id, fruit, level).await?;
             let target = format!("/workers/{}#levels", percent_path(&worker_id));
             Ok(Redirect::to(&target).into_response())
         }
