@@ -39,7 +39,21 @@ struct OverviewPage {
     daily_chart: Option<String>,
 }
 
+/// Workers without data listed by name on the page; the rest are counted.
+const WORKERS_LISTED: usize = 20;
+
 impl OverviewPage {
+    /// The workers without data the page names.
+    fn workers_listed(&self) -> &[String] {
+        let all = &self.overview.workers_without_data;
+        &all[..all.len().min(WORKERS_LISTED)]
+    }
+
+    /// How many workers without data are only counted.
+    fn workers_not_listed(&self) -> usize {
+        self.overview.workers_without_data.len() - self.workers_listed().len()
+    }
+
     fn warnings(&self) -> usize {
         let o = &self.overview;
         o.fields_to_review.len() + o.rejects_waiting.len() + o.workers_without_data.len()
