@@ -11,6 +11,7 @@ pub mod db;
 pub mod error;
 pub mod import;
 pub mod jobs;
+pub mod planner;
 pub mod planning;
 pub mod sample_data;
 pub mod web;

@@ -1,102 +1,204 @@
-//! `harvest plan`.
+//! `harvest plan`: generate a date's draft (with edited yields, team leaders and absences),
+//! move workers in it, publish it, list and show stored plans — what the Plan pages do.
 
+use std::collections::BTreeSet;
 use std::process::ExitCode;
 
 use chrono::NaiveDate;
 use clap::Args;
-use serde::Serialize;
 
-use crate::db::{days, plans, worker_model};
+use crate::db::Db;
+use crate::db::plans::{self, PlanListing, StoredPlan};
 use crate::error::{Error, Result};
-use crate::planning::{DataMode, Method, Plan, PlanOptions, plan};
-use crate::workforce::WorkerModelParams;
+use crate::planner::{self, Edits, MoveError, hours, hours_change, kilograms_to_grams};
+use crate::planning::{Method, Metrics};
 
 /// Options of `plan`.
+///
+/// Without `--move`, `--publish`, `--list` or `--show`, plans `--date` afresh and stores it as
+/// the date's draft (replacing an earlier draft). `--move` and `--publish` change the date's
+/// stored draft instead: the moves first, in order, then the publication.
 #[derive(Debug, Args)]
 pub struct PlanArgs {
-    /// The picking date to plan (its yield estimates and weekly worker list must be imported).
-    #[arg(long)]
-    pub date: NaiveDate,
-    /// Allocation method: rr0, rr1, rr2 or rr3.
-    #[arg(long, default_value = "rr3", value_parser = parse_method)]
-    pub method: Method,
+    /// The picking date (its yield estimates and weekly worker list must be imported).
+    #[arg(long, required_unless_present_any = ["list", "show"])]
+    pub date: Option<NaiveDate>,
+    /// Allocation method: rr0, rr1, rr2 or rr3 [default: rr3].
+    #[arg(long, value_parser = parse_method)]
+    pub method: Option<Method>,
     /// Workers on the weekly list who will not come, comma-separated.
     #[arg(long, value_delimiter = ',')]
     pub absent: Vec<String>,
+    /// A field's estimated yield in kg instead of the sheet's, e.g. `F03=2100` (repeatable).
+    #[arg(long = "yield", value_name = "FIELD=KG", value_parser = parse_yield)]
+    pub yields: Vec<(String, u64)>,
+    /// A field's team leader instead of the sheet's, e.g. `F03=Ivana Horvat` (repeatable).
+    #[arg(long = "team-leader", value_name = "FIELD=NAME", value_parser = parse_pair)]
+    pub team_leaders: Vec<(String, String)>,
+    /// Move a worker of the date's draft to a team leader's team, e.g. `W123=Ivana Horvat`
+    /// (repeatable; each move rescores the plan).
+    #[arg(long = "move", value_name = "WORKER=LEADER", value_parser = parse_pair,
+          conflicts_with_all = ["method", "absent", "yields", "team_leaders"])]
+    pub moves: Vec<(String, String)>,
+    /// Publish the date's draft (after any moves); the date's published plan is superseded.
+    #[arg(long, conflicts_with_all = ["method", "absent", "yields", "team_leaders"])]
+    pub publish: bool,
+    /// List the stored plans (of `--date` when given), newest first.
+    #[arg(long, conflicts_with_all = ["method", "absent", "yields", "team_leaders", "moves", "publish", "show"])]
+    pub list: bool,
+    /// Show the stored plan with this id, as stored.
+    #[arg(long, value_name = "PLAN_ID",
+          conflicts_with_all = ["date", "method", "absent", "yields", "team_leaders", "moves", "publish"])]
+    pub show: Option<i64>,
     /// Print one JSON document instead of text.
     #[arg(long)]
     pub json: bool,
 }
 
 fn parse_method(text: &str) -> std::result::Result<Method, String> {
-    Method::parse(text).ok_or_else(|| format!("'{text}' is not a method: rr0, rr1, rr2 or rr3"))
+    Method::parse(text)
+        .filter(|m| *m != Method::Actual)
+        .ok_or_else(|| format!("'{text}' is not a method: rr0, rr1, rr2 or rr3"))
 }
 
-#[derive(Serialize)]
-struct Report<'a> {
-    plan_id: i64,
-    status: &'static str,
-    #[serde(flatten)]
-    plan: &'a Plan,
-}
-
-/// Plans the date from what is known the evening before and stores the plan as a draft.
-pub(super) async fn run(database_url: &str, args: PlanArgs) -> Result<ExitCode> {
-    if args.method == Method::Actual {
-        return Err(Error::Invalid(
-            "the actual teams come from the check-ins; plan with rr0, rr1, rr2 or rr3".into(),
-        ));
+fn parse_pair(text: &str) -> std::result::Result<(String, String), String> {
+    let (key, value) = text
+        .split_once('=')
+        .ok_or_else(|| format!("'{text}': write KEY=VALUE"))?;
+    let (key, value) = (key.trim(), value.trim());
+    if key.is_empty() || value.is_empty() {
+        return Err(format!("'{text}': both sides of = must be given"));
     }
+    Ok((key.to_owned(), value.to_owned()))
+}
+
+fn parse_yield(text: &str) -> std::result::Result<(String, u64), String> {
+    let (field, kg) = parse_pair(text)?;
+    let grams = kilograms_to_grams(&kg)
+        .ok_or_else(|| format!("'{text}': the yield must be a number of kg, 0 or more"))?;
+    Ok((field, grams))
+}
+
+/// Runs `plan`.
+pub(super) async fn run(database_url: &str, args: PlanArgs) -> Result<ExitCode> {
     let db = super::connect(database_url).await?;
-    let date = args.date;
-    let teams = days::team_work(&db, date, date).await?.remove(&date).ok_or_else(|| {
+    let outcome = dispatch(&db, &args).await;
+    db.close().await;
+    outcome.map(|()| ExitCode::SUCCESS)
+}
+
+async fn dispatch(db: &Db, args: &PlanArgs) -> Result<()> {
+    if args.list {
+        let listing = plans::list(db, args.date, 200).await?;
+        return print_listing(&listing, args.json);
+    }
+    if let Some(id) = args.show {
+        let stored = plans::load(db, id)
+            .await?
+            .ok_or_else(|| Error::Invalid(format!("there is no plan #{id}")))?;
+        return print_plan(&stored, args.json);
+    }
+    let date = args
+        .date
+        .ok_or_else(|| Error::Invalid("--date is needed".into()))?;
+    if args.moves.is_empty() && !args.publish {
+        return generate(db, date, args).await;
+    }
+    let id = plans::draft_of(db, date).await?.ok_or_else(|| {
         Error::Invalid(format!(
-            "no yield estimates for {date}: import that evening's sheet (yields_{date}.csv) first"
+            "{date} has no draft plan: generate one with harvest plan --date {date}"
         ))
     })?;
-    let listed = days::listed_workers(&db, date).await?;
-    if listed.is_empty() {
-        return Err(Error::Invalid(format!(
-            "no workers are listed as available for the week of {}: import that week's worker list first",
-            days::week_start(date)
-        )));
+    let mut stored = plans::load(db, id)
+        .await?
+        .ok_or_else(|| Error::Invalid(format!("there is no plan #{id}")))?;
+    for (worker, leader) in &args.moves {
+        let position = stored
+            .plan
+            .teams
+            .iter()
+            .position(|t| t.team_leader.eq_ignore_ascii_case(leader))
+            .ok_or_else(|| {
+                let leaders: Vec<&str> =
+                    stored.plan.teams.iter().map(|t| t.team_leader.as_str()).collect();
+                Error::Invalid(format!(
+                    "--move {worker}={leader}: no team of {leader} in plan #{id}; its teams: {}",
+                    leaders.join(", ")
+                ))
+            })?;
+        stored = planner::move_worker(db, id, worker, position)
+            .await
+            .map_err(|e| match e {
+                MoveError::App(error) => error,
+                other => Error::Invalid(format!("--move {worker}={leader}: {other}")),
+            })?;
     }
-    if let Some(unknown) = args.absent.iter().find(|w| !listed.contains(w)) {
-        return Err(Error::Invalid(format!(
-            "--absent {unknown}: not on the week's worker list"
-        )));
+    if args.publish {
+        plans::publish(db, id)
+            .await?
+            .ok_or_else(|| Error::Invalid(format!("there is no plan #{id}")))?;
+        stored = plans::load(db, id)
+            .await?
+            .ok_or_else(|| Error::Invalid(format!("there is no plan #{id}")))?;
     }
-    let workers: Vec<String> = listed
-        .into_iter()
-        .filter(|w| !args.absent.contains(w))
-        .collect();
-    // Live: tonight's plan for tomorrow knows only the check-ins before tomorrow (§4.1.1).
-    let model = worker_model::build(&db, &WorkerModelParams::new(), Some(date)).await?;
-    let options = PlanOptions {
-        mode: DataMode::Live,
-        ..PlanOptions::default()
-    };
-    let plan = plan(date, args.method, &teams, &workers, &model, &options)
-        .map_err(|e| Error::Invalid(format!("cannot plan {date}: {e}")))?;
-    let plan_id = plans::store_draft(&db, &plan).await?;
-    db.close().await;
-    if args.json {
-        let report = Report {
-            plan_id,
-            status: "draft",
-            plan: &plan,
-        };
-        let json = serde_json::to_string(&report).map_err(|e| Error::Invalid(e.to_string()))?;
-        outln!("{json}");
-    } else {
-        print_text(&plan, plan_id);
-    }
-    Ok(ExitCode::SUCCESS)
+    print_plan(&stored, args.json)
 }
 
-fn print_text(plan: &Plan, plan_id: i64) {
+async fn generate(db: &Db, date: NaiveDate, args: &PlanArgs) -> Result<()> {
+    let edits = Edits {
+        method: args.method.unwrap_or(Method::Rr3),
+        yields_g: args.yields.iter().cloned().collect(),
+        team_leaders: args.team_leaders.iter().cloned().collect(),
+        absent: args.absent.iter().cloned().collect::<BTreeSet<_>>(),
+    };
+    let basis = planner::day_basis(db, date).await?;
+    let generated = planner::generate(db, &basis, &edits).await?;
+    let stored = plans::load(db, generated.plan_id)
+        .await?
+        .ok_or_else(|| Error::Invalid(format!("plan #{} vanished", generated.plan_id)))?;
+    print_plan(&stored, args.json)
+}
+
+fn json_line<T: serde::Serialize>(value: &T) -> Result<()> {
+    let json = serde_json::to_string(value).map_err(|e| Error::Invalid(e.to_string()))?;
+    outln!("{json}");
+    Ok(())
+}
+
+fn print_listing(listing: &[PlanListing], json: bool) -> Result<()> {
+    if json {
+        return json_line(&listing);
+    }
+    if listing.is_empty() {
+        outln!("No plans stored.");
+    }
+    for plan in listing {
+        outln!(
+            "#{:<5} {}  {:<4} {:<10} execution time {}{}",
+            plan.id,
+            plan.date,
+            plan.method,
+            plan.status,
+            hours(plan.execution_time_s),
+            if plan.edited { " (edited by hand)" } else { "" }
+        );
+    }
+    Ok(())
+}
+
+fn print_plan(stored: &StoredPlan, json: bool) -> Result<()> {
+    if json {
+        return json_line(stored);
+    }
+    let plan = &stored.plan;
+    let status = match stored.status {
+        plans::PlanStatus::Draft => "Draft",
+        plans::PlanStatus::Published => "Published",
+        plans::PlanStatus::Superseded => "Superseded",
+    };
     outln!(
-        "Draft plan #{plan_id} for {} by {} ({} workers in {} teams)",
+        "{status} plan #{} for {} by {} ({} workers in {} teams)",
+        stored.id,
         plan.date,
         plan.method,
         plan.teams.iter().map(|t| t.workers.len()).sum::<usize>(),
@@ -124,25 +226,38 @@ fn print_text(plan: &Plan, plan_id: i64) {
             fields.join(", ")
         );
     }
-    let m = &plan.metrics;
-    outln!(
-        "Execution time {} (lower bound {}), staff time {}, unskilled {:.1} %, max−min ept {}, \
+    outln!("{}", metrics_line(&plan.metrics, stored.previous_metrics.as_ref()));
+    if let Some(change) = &stored.last_move {
+        outln!("Last move: {change}");
+    }
+    for other in stored.comparison.iter().filter(|c| c.method != plan.method) {
+        outln!(
+            "  by {}: execution time {}, staff time {}, unskilled {:.1} %, max−min ept {}",
+            other.method,
+            hours(other.metrics.execution_time_s),
+            hours(other.metrics.staff_time_s),
+            other.metrics.unskilled_pct,
+            hours(other.metrics.max_min_ept_s)
+        );
+    }
+    Ok(())
+}
+
+fn metrics_line(m: &Metrics, before: Option<&Metrics>) -> String {
+    let change = |now: f64, then: fn(&Metrics) -> f64| {
+        before.map_or_else(String::new, |b| format!(" ({})", hours_change(now - then(b))))
+    };
+    format!(
+        "Execution time {}{} (lower bound {}), staff time {}{}, unskilled {:.1} %, max−min ept {}, \
          mean speed entropy {:.2} bits, minimum-wage top-up £{:.2}",
         hours(m.execution_time_s),
+        change(m.execution_time_s, |b| b.execution_time_s),
         hours(m.lower_bound_s),
         hours(m.staff_time_s),
+        change(m.staff_time_s, |b| b.staff_time_s),
         m.unskilled_pct,
         hours(m.max_min_ept_s),
         m.mean_speed_entropy,
         m.topup_cost
-    );
-}
-
-/// Seconds as `H:MM`.
-pub(super) fn hours(seconds: f64) -> String {
-    if !seconds.is_finite() {
-        return "never".into();
-    }
-    let minutes = (seconds / 60.0).round() as i64;
-    format!("{}:{:02}", minutes / 60, minutes % 60)
+    )
 }

@@ -149,3 +149,58 @@ pub fn workers_who_came(check_ins: &[CheckIn]) -> Vec<String> {
     workers.dedup();
     workers
 }
+
+/// One field's estimate for a date as the evening sheet gave it, before any planning rule is
+/// applied: the fruit or team leader may still be unknown.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FieldEstimate {
+    /// The field.
+    pub field_id: String,
+    /// Its fruit, when a field map gave it.
+    pub fruit: Option<Fruit>,
+    /// The estimated ripe yield, in grams.
+    pub estimated_yield_g: u64,
+    /// The day's team leader from the sheet, else the field map's.
+    pub team_leader: Option<String>,
+}
+
+/// The yield estimates of `date`, by field id.
+#[tracing::instrument(skip(db))]
+pub async fn estimates(db: &Db, date: NaiveDate) -> Result<Vec<FieldEstimate>> {
+    let rows: Vec<EstimateRow> = on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT y.date, y.field_id, f.fruit, y.estimated_yield_g,
+                    COALESCE(y.team_leader, f.team_leader) AS team_leader
+             FROM yield_estimates y JOIN fields f ON f.id = y.field_id
+             WHERE y.date = $1 ORDER BY y.field_id",
+        )
+        .bind(date)
+        .fetch_all(pool)
+        .await?
+    });
+    Ok(rows
+        .into_iter()
+        .map(|row| FieldEstimate {
+            field_id: row.field_id,
+            fruit: row.fruit.as_deref().and_then(Fruit::parse),
+            estimated_yield_g: row.estimated_yield_g.max(0) as u64,
+            team_leader: row.team_leader.filter(|t| !t.trim().is_empty()),
+        })
+        .collect())
+}
+
+/// The date to plan next: the first date after the last check-in that has yield estimates,
+/// or `None` when there is none.
+#[tracing::instrument(skip(db))]
+pub async fn next_date_to_plan(db: &Db) -> Result<Option<NaiveDate>> {
+    let found: Option<NaiveDate> = on_pool!(db, pool => {
+        sqlx::query_scalar(
+            "SELECT MIN(y.date) FROM yield_estimates y
+             WHERE y.date > COALESCE((SELECT MAX(c.date) FROM check_ins c), $1)",
+        )
+        .bind(EARLIEST)
+        .fetch_one(pool)
+        .await?
+    });
+    Ok(found)
+}

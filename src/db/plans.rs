@@ -1,20 +1,203 @@
-//! Stored plans: a day's teams by one method, a draft until a manager publishes it.
+//! Stored plans: a day's teams by one method, a draft until a manager publishes it. A plan
+//! keeps what it was planned from (the fields with their yields and team leaders, the
+//! absences), every method's metrics on the same input, and the metrics before its last
+//! hand move; publishing it supersedes the date's earlier published plan.
+
+use std::collections::BTreeMap;
 
 use chrono::{NaiveDate, SecondsFormat, Utc};
+use importers::Fruit;
+use serde::{Deserialize, Serialize};
 use sqlx::QueryBuilder;
 
 use crate::db::Db;
 use crate::error::{Error, Result};
-use crate::planning::Plan;
+use crate::planning::{FieldWork, Method, Metrics, Plan, PlannedTeam, PlannedWorker};
 use crate::{on_pool, on_tx};
 
+/// Where a stored plan stands.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlanStatus {
+    /// Being prepared: a manager may move workers; one per date.
+    Draft,
+    /// The date's plan, read-only; team leaders see it. One per date.
+    Published,
+    /// Was published, until a later plan of its date was published. Read-only.
+    Superseded,
+}
+
+impl PlanStatus {
+    /// The name stored and shown.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            PlanStatus::Draft => "draft",
+            PlanStatus::Published => "published",
+            PlanStatus::Superseded => "superseded",
+        }
+    }
+
+    fn parse(text: &str) -> Result<PlanStatus> {
+        match text {
+            "draft" => Ok(PlanStatus::Draft),
+            "published" => Ok(PlanStatus::Published),
+            "superseded" => Ok(PlanStatus::Superseded),
+            other => Err(Error::Invalid(format!("unknown plan status {other:?} stored"))),
+        }
+    }
+}
+
+impl std::fmt::Display for PlanStatus {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// One method's metrics on a plan's input, for the side-by-side comparison.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MethodMetrics {
+    /// The allocation method.
+    pub method: Method,
+    /// Its metrics on the same fields, yields and workers.
+    pub metrics: Metrics,
+}
+
+/// What a draft was planned from, beyond its teams (which carry the fields, their edited
+/// yields and team leaders).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PlanBasis<'a> {
+    /// The workers on the week's list marked absent for the date.
+    pub absent: &'a [String],
+    /// Every method's metrics on the same input.
+    pub comparison: &'a [MethodMetrics],
+}
+
+/// A stored plan, as it was stored: nothing is recomputed when it is read. Its JSON is
+/// `harvest plan --json`'s: `plan_id`, `status`, the plan's fields, then what it came from.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StoredPlan {
+    /// Its id.
+    #[serde(rename = "plan_id")]
+    pub id: i64,
+    /// Draft, published or superseded.
+    pub status: PlanStatus,
+    /// When it was generated (RFC 3339, UTC).
+    pub created_at: String,
+    /// When it was published (RFC 3339, UTC).
+    pub published_at: Option<String>,
+    /// The teams, with their fields (edited yields), members and ept, and the metrics.
+    #[serde(flatten)]
+    pub plan: Plan,
+    /// Every method's metrics on the same input (empty for plans stored before they were kept).
+    pub comparison: Vec<MethodMetrics>,
+    /// The metrics before the last hand move.
+    pub previous_metrics: Option<Metrics>,
+    /// What the last hand move was, e.g. `W017 to Ivana Horvat`.
+    pub last_move: Option<String>,
+    /// The workers marked absent.
+    pub absent: Vec<String>,
+}
+
+/// A plan in a list.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PlanListing {
+    /// Its id.
+    pub id: i64,
+    /// The picking date.
+    pub date: NaiveDate,
+    /// The method it was generated with.
+    pub method: Method,
+    /// Draft, published or superseded.
+    pub status: PlanStatus,
+    /// When it was generated (RFC 3339, UTC).
+    pub created_at: String,
+    /// When it was published.
+    pub published_at: Option<String>,
+    /// Its execution time, in seconds.
+    pub execution_time_s: f64,
+    /// Whether a manager moved workers by hand after it was generated.
+    pub edited: bool,
+}
+
+/// What publishing a plan did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Publication {
+    /// The plan, now the date's published plan.
+    pub plan_id: i64,
+    /// The date's plan published before, now superseded.
+    pub superseded: Option<i64>,
+    /// Whether it was published already (nothing changed).
+    pub already: bool,
+}
+
+fn json_text<T: Serialize + ?Sized>(value: &T) -> Result<String> {
+    serde_json::to_string(value).map_err(|e| Error::Invalid(e.to_string()))
+}
+
+fn from_json<T: for<'de> Deserialize<'de>>(text: &str) -> Result<T> {
+    serde_json::from_str(text).map_err(|e| Error::Invalid(format!("a stored plan is unreadable: {e}")))
+}
+
+fn now() -> String {
+    Utc::now().to_rfc3339_opts(SecondsFormat::Secs, true)
+}
+
+/// Inserts a plan's teams and members (and, with `fields`, its fields) on `$conn`.
+macro_rules! insert_teams {
+    ($conn:expr, $plan_id:expr, $plan:expr, fields: $fields:expr) => {
+        for (position, team) in $plan.teams.iter().enumerate() {
+            let field_ids: Vec<&str> = team.fields.iter().map(|f| f.field_id.as_str()).collect();
+            sqlx::query(
+                "INSERT INTO plan_teams (plan_id, position, team_leader, fields, ept_s)
+                 VALUES ($1, $2, $3, $4, $5)",
+            )
+            .bind($plan_id)
+            .bind(position as i32)
+            .bind(&team.team_leader)
+            .bind(field_ids.join(";"))
+            .bind(team.ept_s)
+            .execute(&mut *$conn)
+            .await?;
+            if $fields {
+                for field in &team.fields {
+                    sqlx::query(
+                        "INSERT INTO plan_fields (plan_id, field_id, fruit, team_leader, estimated_yield_g)
+                         VALUES ($1, $2, $3, $4, $5)",
+                    )
+                    .bind($plan_id)
+                    .bind(&field.field_id)
+                    .bind(field.fruit.as_str())
+                    .bind(&team.team_leader)
+                    .bind(field.estimated_yield_g as i64)
+                    .execute(&mut *$conn)
+                    .await?;
+                }
+            }
+            // 6 values a row: 1,000 rows stay inside both backends' parameter limits.
+            for chunk in team.workers.chunks(1000) {
+                let mut insert = QueryBuilder::new(
+                    "INSERT INTO plan_members (plan_id, team_position, worker_id, fruit_level, speed_g_per_s) ",
+                );
+                insert.push_values(chunk, |mut row, worker| {
+                    row.push_bind($plan_id)
+                        .push_bind(position as i32)
+                        .push_bind(&worker.worker)
+                        .push_bind(i32::from(worker.fruit_level))
+                        .push_bind(worker.speed_g_per_s);
+                });
+                insert.build().execute(&mut *$conn).await?;
+            }
+        }
+    };
+}
+
 /// Stores `plan` as the draft of its date, replacing an earlier draft of that date (a
-/// published plan stays). Returns the new plan's id.
-#[tracing::instrument(skip(db, plan), fields(date = %plan.date, method = %plan.method))]
-pub async fn store_draft(db: &Db, plan: &Plan) -> Result<i64> {
-    let metrics =
-        serde_json::to_string(&plan.metrics).map_err(|e| Error::Invalid(e.to_string()))?;
-    let created_at = Utc::now().to_rfc3339_opts(SecondsFormat::Secs, true);
+/// published plan stays), with what it was planned from. Returns the new plan's id.
+#[tracing::instrument(skip(db, plan, basis), fields(date = %plan.date, method = %plan.method))]
+pub async fn store_draft(db: &Db, plan: &Plan, basis: PlanBasis<'_>) -> Result<i64> {
+    let metrics = json_text(&plan.metrics)?;
+    let comparison = json_text(basis.comparison)?;
+    let created_at = now();
     let mut tx = db.begin().await?;
     let plan_id: i64 = on_tx!(&mut tx, conn => {
         sqlx::query("DELETE FROM plans WHERE date = $1 AND status = 'draft'")
@@ -22,42 +205,23 @@ pub async fn store_draft(db: &Db, plan: &Plan) -> Result<i64> {
             .execute(&mut *conn)
             .await?;
         let plan_id: i64 = sqlx::query_scalar(
-            "INSERT INTO plans (date, method, status, created_at, metrics)
-             VALUES ($1, $2, 'draft', $3, $4) RETURNING id",
+            "INSERT INTO plans (date, method, status, created_at, metrics, comparison)
+             VALUES ($1, $2, 'draft', $3, $4, $5) RETURNING id",
         )
         .bind(plan.date)
         .bind(plan.method.as_str())
         .bind(&created_at)
         .bind(&metrics)
+        .bind(&comparison)
         .fetch_one(&mut *conn)
         .await?;
-        for (position, team) in plan.teams.iter().enumerate() {
-            let fields: Vec<&str> = team.fields.iter().map(|f| f.field_id.as_str()).collect();
-            sqlx::query(
-                "INSERT INTO plan_teams (plan_id, position, team_leader, fields, ept_s)
-                 VALUES ($1, $2, $3, $4, $5)",
-            )
-            .bind(plan_id)
-            .bind(position as i32)
-            .bind(&team.team_leader)
-            .bind(fields.join(";"))
-            .bind(team.ept_s)
-            .execute(&mut *conn)
-            .await?;
-            // 6 values a row: 1,000 rows stay inside both backends' parameter limits.
-            for chunk in team.workers.chunks(1000) {
-                let mut insert = QueryBuilder::new(
-                    "INSERT INTO plan_members (plan_id, team_position, worker_id, fruit_level, speed_g_per_s) ",
-                );
-                insert.push_values(chunk, |mut row, worker| {
-                    row.push_bind(plan_id)
-                        .push_bind(position as i32)
-                        .push_bind(&worker.worker)
-                        .push_bind(i32::from(worker.fruit_level))
-                        .push_bind(worker.speed_g_per_s);
-                });
-                insert.build().execute(&mut *conn).await?;
-            }
+        insert_teams!(conn, plan_id, plan, fields: true);
+        for worker in basis.absent {
+            sqlx::query("INSERT INTO plan_absences (plan_id, worker_id) VALUES ($1, $2)")
+                .bind(plan_id)
+                .bind(worker)
+                .execute(&mut *conn)
+                .await?;
         }
         plan_id
     });
@@ -65,12 +229,298 @@ pub async fn store_draft(db: &Db, plan: &Plan) -> Result<i64> {
     Ok(plan_id)
 }
 
+/// Replaces the teams of draft `plan_id` with `plan` (the same fields, workers moved by hand,
+/// rescored), keeping `previous` as the metrics before the move and `last_move` as what it
+/// was. Returns false, changing nothing, when the plan is not a draft (or does not exist).
+#[tracing::instrument(skip(db, plan, previous))]
+pub async fn replace_draft_teams(
+    db: &Db,
+    plan_id: i64,
+    plan: &Plan,
+    previous: &Metrics,
+    last_move: &str,
+) -> Result<bool> {
+    let metrics = json_text(&plan.metrics)?;
+    let previous = json_text(previous)?;
+    let mut tx = db.begin().await?;
+    let updated = on_tx!(&mut tx, conn => {
+        let updated = sqlx::query(
+            "UPDATE plans SET metrics = $2, previous_metrics = $3, last_move = $4
+             WHERE id = $1 AND status = 'draft'",
+        )
+        .bind(plan_id)
+        .bind(&metrics)
+        .bind(&previous)
+        .bind(last_move)
+        .execute(&mut *conn)
+        .await?
+        .rows_affected();
+        if updated == 1 {
+            sqlx::query("DELETE FROM plan_members WHERE plan_id = $1")
+                .bind(plan_id)
+                .execute(&mut *conn)
+                .await?;
+            sqlx::query("DELETE FROM plan_teams WHERE plan_id = $1")
+                .bind(plan_id)
+                .execute(&mut *conn)
+                .await?;
+            insert_teams!(conn, plan_id, plan, fields: false);
+        }
+        updated == 1
+    });
+    if updated {
+        tx.commit().await?;
+    } else {
+        tx.rollback().await?;
+    }
+    Ok(updated)
+}
+
+/// Makes `plan_id` its date's published plan; the date's plan published before becomes
+/// superseded. A published plan stays as it is; a superseded one cannot be published again
+/// (generate a new draft instead). `None` when there is no such plan.
+#[tracing::instrument(skip(db))]
+pub async fn publish(db: &Db, plan_id: i64) -> Result<Option<Publication>> {
+    let published_at = now();
+    let mut tx = db.begin().await?;
+    let outcome = on_tx!(&mut tx, conn => {
+        let found: Option<(NaiveDate, String)> =
+            sqlx::query_as("SELECT date, status FROM plans WHERE id = $1")
+                .bind(plan_id)
+                .fetch_optional(&mut *conn)
+                .await?;
+        match found {
+            None => None,
+            Some((date, status)) => match PlanStatus::parse(&status)? {
+                PlanStatus::Published => Some(Publication { plan_id, superseded: None, already: true }),
+                PlanStatus::Superseded => {
+                    return Err(Error::Invalid(format!(
+                        "plan #{plan_id} was superseded by a later plan of {date} and stays read-only; \
+                         generate a new draft to change the day"
+                    )));
+                }
+                PlanStatus::Draft => {
+                    let superseded: Option<i64> = sqlx::query_scalar(
+                        "UPDATE plans SET status = 'superseded'
+                         WHERE date = $1 AND status = 'published' RETURNING id",
+                    )
+                    .bind(date)
+                    .fetch_optional(&mut *conn)
+                    .await?;
+                    sqlx::query("UPDATE plans SET status = 'published', published_at = $2 WHERE id = $1")
+                        .bind(plan_id)
+                        .bind(&published_at)
+                        .execute(&mut *conn)
+                        .await?;
+                    Some(Publication { plan_id, superseded, already: false })
+                }
+            },
+        }
+    });
+    tx.commit().await?;
+    Ok(outcome)
+}
+
+/// The id of `date`'s draft, if it has one.
+#[tracing::instrument(skip(db))]
+pub async fn draft_of(db: &Db, date: NaiveDate) -> Result<Option<i64>> {
+    Ok(on_pool!(db, pool => {
+        sqlx::query_scalar("SELECT id FROM plans WHERE date = $1 AND status = 'draft'")
+            .bind(date)
+            .fetch_optional(pool)
+            .await?
+    }))
+}
+
+#[derive(sqlx::FromRow)]
+struct ListingRow {
+    id: i64,
+    date: NaiveDate,
+    method: String,
+    status: String,
+    created_at: String,
+    published_at: Option<String>,
+    metrics: String,
+    last_move: Option<String>,
+}
+
+/// The plans of `date` (every date when `None`), newest first, at most `limit`.
+#[tracing::instrument(skip(db))]
+pub async fn list(db: &Db, date: Option<NaiveDate>, limit: i64) -> Result<Vec<PlanListing>> {
+    let rows: Vec<ListingRow> = on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT id, date, method, status, created_at, published_at, metrics, last_move
+             FROM plans WHERE ($1 IS NULL OR date = $1) ORDER BY date DESC, id DESC LIMIT $2",
+        )
+        .bind(date)
+        .bind(limit)
+        .fetch_all(pool)
+        .await?
+    });
+    rows.into_iter()
+        .map(|row| {
+            let metrics: Metrics = from_json(&row.metrics)?;
+            Ok(PlanListing {
+                id: row.id,
+                date: row.date,
+                method: parse_method(&row.method)?,
+                status: PlanStatus::parse(&row.status)?,
+                created_at: row.created_at,
+                published_at: row.published_at,
+                execution_time_s: metrics.execution_time_s,
+                edited: row.last_move.is_some(),
+            })
+        })
+        .collect()
+}
+
+fn parse_method(text: &str) -> Result<Method> {
+    Method::parse(text).ok_or_else(|| Error::Invalid(format!("unknown method {text:?} stored")))
+}
+
+#[derive(sqlx::FromRow)]
+struct PlanRow {
+    date: NaiveDate,
+    method: String,
+    status: String,
+    created_at: String,
+    published_at: Option<String>,
+    metrics: String,
+    comparison: String,
+    previous_metrics: Option<String>,
+    last_move: Option<String>,
+}
+
+type StoredParts = (
+    PlanRow,
+    Vec<(i32, String, String, f64)>,
+    Vec<(i32, String, i32, f64)>,
+    Vec<(String, Option<String>, Option<i64>)>,
+    Vec<String>,
+);
+
+/// The stored plan `plan_id` with its teams, members, fields and absences, as stored.
+#[tracing::instrument(skip(db))]
+pub async fn load(db: &Db, plan_id: i64) -> Result<Option<StoredPlan>> {
+    let parts: Option<StoredParts> = on_pool!(db, pool => {
+        let row: Option<PlanRow> = sqlx::query_as(
+            "SELECT date, method, status, created_at, published_at, metrics, comparison,
+                    previous_metrics, last_move
+             FROM plans WHERE id = $1",
+        )
+        .bind(plan_id)
+        .fetch_optional(pool)
+        .await?;
+        match row {
+            None => None,
+            Some(row) => {
+                let teams = sqlx::query_as(
+                    "SELECT position, team_leader, fields, ept_s FROM plan_teams
+                     WHERE plan_id = $1 ORDER BY position",
+                )
+                .bind(plan_id)
+                .fetch_all(pool)
+                .await?;
+                let members = sqlx::query_as(
+                    "SELECT team_position, worker_id, fruit_level, speed_g_per_s FROM plan_members
+                     WHERE plan_id = $1 ORDER BY team_position, worker_id",
+                )
+                .bind(plan_id)
+                .fetch_all(pool)
+                .await?;
+                // Plans stored before their fields were kept read the date's estimates.
+                let fields = sqlx::query_as(
+                    "SELECT f.id, COALESCE(pf.fruit, f.fruit),
+                            COALESCE(pf.estimated_yield_g, y.estimated_yield_g)
+                     FROM fields f
+                     LEFT JOIN plan_fields pf ON pf.field_id = f.id AND pf.plan_id = $1
+                     LEFT JOIN yield_estimates y ON y.field_id = f.id AND y.date = $2
+                     WHERE pf.field_id IS NOT NULL OR y.field_id IS NOT NULL",
+                )
+                .bind(plan_id)
+                .bind(row.date)
+                .fetch_all(pool)
+                .await?;
+                let absent = sqlx::query_scalar(
+                    "SELECT worker_id FROM plan_absences WHERE plan_id = $1 ORDER BY worker_id",
+                )
+                .bind(plan_id)
+                .fetch_all(pool)
+                .await?;
+                Some((row, teams, members, fields, absent))
+            }
+        }
+    });
+    let Some((row, teams, members, fields, absent)) = parts else {
+        return Ok(None);
+    };
+    let fields: BTreeMap<String, (Option<String>, Option<i64>)> = fields
+        .into_iter()
+        .map(|(id, fruit, yield_g)| (id, (fruit, yield_g)))
+        .collect();
+    let mut planned: Vec<PlannedTeam> = teams
+        .into_iter()
+        .map(|(_, team_leader, field_ids, ept_s)| {
+            let fields = field_ids
+                .split(';')
+                .filter(|id| !id.is_empty())
+                .map(|id| field_work(id, fields.get(id)))
+                .collect::<Result<Vec<_>>>()?;
+            Ok(PlannedTeam {
+                team_leader,
+                fields,
+                workers: Vec::new(),
+                ept_s,
+            })
+        })
+        .collect::<Result<_>>()?;
+    for (position, worker, fruit_level, speed_g_per_s) in members {
+        let team = usize::try_from(position)
+            .ok()
+            .and_then(|p| planned.get_mut(p))
+            .ok_or_else(|| Error::Invalid(format!("plan #{plan_id}: member {worker} of no team")))?;
+        team.workers.push(PlannedWorker {
+            worker,
+            fruit_level: i8::try_from(fruit_level).unwrap_or(i8::MAX),
+            speed_g_per_s,
+        });
+    }
+    Ok(Some(StoredPlan {
+        id: plan_id,
+        status: PlanStatus::parse(&row.status)?,
+        created_at: row.created_at,
+        published_at: row.published_at,
+        plan: Plan {
+            date: row.date,
+            method: parse_method(&row.method)?,
+            teams: planned,
+            metrics: from_json(&row.metrics)?,
+        },
+        comparison: from_json(&row.comparison)?,
+        previous_metrics: row.previous_metrics.as_deref().map(from_json).transpose()?,
+        last_move: row.last_move,
+        absent,
+    }))
+}
+
+fn field_work(id: &str, stored: Option<&(Option<String>, Option<i64>)>) -> Result<FieldWork> {
+    let (fruit, yield_g) = stored.cloned().unwrap_or((None, None));
+    Ok(FieldWork {
+        field_id: id.to_owned(),
+        fruit: fruit
+            .as_deref()
+            .and_then(Fruit::parse)
+            .ok_or_else(|| Error::Invalid(format!("field {id} of a stored plan has no fruit")))?,
+        estimated_yield_g: yield_g.unwrap_or(0).max(0) as u64,
+    })
+}
+
 /// A planned team as the simulator needs it: its field to simulate and its workers' speeds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlannedTeamField {
     /// The plan it comes from.
     pub plan_id: i64,
-    /// `draft` or `published`.
+    /// `draft` or `published` (a superseded plan is never chosen).
     pub status: String,
     /// Every field of the team, in picking order.
     pub fields: Vec<String>,
@@ -80,14 +530,14 @@ pub struct PlannedTeamField {
     pub fruit: Option<String>,
     /// Its geometry, when the field map gave it: rows, row length m, row spacing m, stations.
     pub geometry: Option<(i32, f64, f64, String)>,
-    /// Its estimated yield for the date, in grams.
+    /// Its estimated yield for the date as planned (the manager's edit, else the sheet's), in grams.
     pub estimated_yield_g: i64,
     /// The members' modelled speeds at the team's fruit, in g/s, by worker id.
     pub speeds_g_per_s: Vec<f64>,
 }
 
 /// The team of `team_leader` in the date's plan (the published one, else the latest draft),
-/// with its largest field: what `harvest simulate --plan-date D --team LEADER` simulates.
+/// with its largest field by the yields the plan was made from: what `harvest simulate --plan-date D --team LEADER` simulates.
 #[tracing::instrument(skip(db))]
 pub async fn planned_team_field(
     db: &Db,
@@ -104,7 +554,7 @@ pub async fn planned_team_field(
     );
     let found = on_pool!(db, pool => {
         let plan: Option<(i64, String)> = sqlx::query_as(
-            "SELECT id, status FROM plans WHERE date = $1
+            "SELECT id, status FROM plans WHERE date = $1 AND status <> 'superseded'
              ORDER BY CASE status WHEN 'published' THEN 0 ELSE 1 END, id DESC LIMIT 1",
         )
         .bind(date)
@@ -130,12 +580,16 @@ pub async fn planned_team_field(
         let mut largest: Option<(String, FieldRow)> = None;
         for field_id in fields.split(';').filter(|f| !f.is_empty()) {
             let row: FieldRow = sqlx::query_as(
-                "SELECT f.fruit, f.rows, f.row_length_m, f.row_spacing_m, f.stations, y.estimated_yield_g
-                 FROM fields f JOIN yield_estimates y ON y.field_id = f.id AND y.date = $2
+                "SELECT f.fruit, f.rows, f.row_length_m, f.row_spacing_m, f.stations,
+                        COALESCE(pf.estimated_yield_g, y.estimated_yield_g, 0)
+                 FROM fields f
+                 LEFT JOIN plan_fields pf ON pf.field_id = f.id AND pf.plan_id = $3
+                 LEFT JOIN yield_estimates y ON y.field_id = f.id AND y.date = $2
                  WHERE f.id = $1",
             )
             .bind(field_id)
             .bind(date)
+            .bind(plan_id)
             .fetch_one(pool)
             .await?;
             if largest.as_ref().is_none_or(|(_, best)| row.5 > best.5) {

@@ -3,7 +3,7 @@
 use std::collections::BTreeMap;
 
 use importers::Fruit;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::roster::{Roster, field_time_s};
 use super::smoothing::gap;
@@ -37,7 +37,7 @@ impl PayRates {
 }
 
 /// The five metrics of §4.2, the LP lower bound and the top-up cost of one day's plan.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Metrics {
     /// The longest team ept, in seconds.
     pub execution_time_s: f64,

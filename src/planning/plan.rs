@@ -1,7 +1,7 @@
 //! The public entry points: allocate workers with a method, score an allocation, plan a day.
 
 use chrono::NaiveDate;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::lower_bound::lower_bound_s;
 use super::metrics::{Metrics, PayRates, metrics};
@@ -11,7 +11,7 @@ use super::smoothing::{CandidateRule, smooth};
 use super::{DataMode, FieldWork, PlanError, SpeedModel, TeamWork};
 
 /// Where a day's teams come from: the farm's own, or one of the four variants (§4.3).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Method {
     /// The teams the farm deployed, from its check-ins.

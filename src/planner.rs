@@ -1,0 +1,403 @@
+//! A date's plan from the stored data and a manager's edits, shared by `harvest plan`, the
+//! Plan pages and the plans API: check the edits against the evening's sheet and the week's
+//! list, generate a draft (the chosen method plus every other method's metrics on the same
+//! input), move a worker between a draft's teams and rescore it, publish.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use chrono::NaiveDate;
+
+use crate::db::days::{self, FieldEstimate};
+use crate::db::plans::{self, MethodMetrics, PlanBasis, PlanStatus, StoredPlan};
+use crate::db::{Db, worker_model};
+use crate::error::{Error, Result};
+use crate::planning::{
+    Allocation, DataMode, FieldWork, Method, Plan, PlanOptions, TeamWork, plan, score,
+};
+use crate::workforce::{WorkerModel, WorkerModelParams};
+
+/// The allocation methods a manager may plan with, in the paper's order.
+pub const METHODS: [Method; 4] = [Method::Rr0, Method::Rr1, Method::Rr2, Method::Rr3];
+
+/// What a manager changed about the evening's sheet before generating.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Edits {
+    /// The method to plan with.
+    pub method: Method,
+    /// Estimated yields (grams) replacing the sheet's, by field id.
+    pub yields_g: BTreeMap<String, u64>,
+    /// Team leaders replacing the sheet's, by field id.
+    pub team_leaders: BTreeMap<String, String>,
+    /// Workers of the week's list who will not come.
+    pub absent: BTreeSet<String>,
+}
+
+impl Edits {
+    /// No edits: the sheet as it is, planned with `method`.
+    pub fn new(method: Method) -> Edits {
+        Edits {
+            method,
+            yields_g: BTreeMap::new(),
+            team_leaders: BTreeMap::new(),
+            absent: BTreeSet::new(),
+        }
+    }
+}
+
+/// Which input a problem is about.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ProblemAt {
+    /// A field's estimated yield (or the field itself).
+    Yield(String),
+    /// A field's team leader.
+    TeamLeader(String),
+    /// The absences or the week's list.
+    Absent,
+    /// The method.
+    Method,
+    /// The day as a whole.
+    Day,
+}
+
+/// Why the edits cannot be planned, said to the person who made them.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Problem {
+    /// The input it is about.
+    pub at: ProblemAt,
+    /// What is wrong and what to do.
+    pub message: String,
+}
+
+impl Problem {
+    fn new(at: ProblemAt, message: impl Into<String>) -> Problem {
+        Problem {
+            at,
+            message: message.into(),
+        }
+    }
+}
+
+/// What a date can be planned from: the evening's sheet and the week's list.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DayBasis {
+    /// The picking date.
+    pub date: NaiveDate,
+    /// The date's yield estimates, by field id.
+    pub fields: Vec<FieldEstimate>,
+    /// The workers on the week's list marked available, sorted.
+    pub listed: Vec<String>,
+}
+
+/// Reads what `date` can be planned from.
+pub async fn day_basis(db: &Db, date: NaiveDate) -> Result<DayBasis> {
+    Ok(DayBasis {
+        date,
+        fields: days::estimates(db, date).await?,
+        listed: days::listed_workers(db, date).await?,
+    })
+}
+
+impl DayBasis {
+    /// The teams' work (fields grouped by their team leader, teams and fields sorted as
+    /// [`days::team_work`] sorts them) and the available workers, or every problem found.
+    pub fn input(&self, edits: &Edits) -> std::result::Result<(Vec<TeamWork>, Vec<String>), Vec<Problem>> {
+        let date = self.date;
+        let mut problems = Vec::new();
+        if self.fields.is_empty() {
+            problems.push(Problem::new(
+                ProblemAt::Day,
+                format!("no yield estimates for {date}: import yields_{date}.csv (on the Imports page or with harvest import) first"),
+            ));
+        }
+        if edits.method == Method::Actual {
+            problems.push(Problem::new(
+                ProblemAt::Method,
+                "the actual teams come from the check-ins; plan with rr0, rr1, rr2 or rr3",
+            ));
+        }
+        let known: BTreeSet<&str> = self.fields.iter().map(|f| f.field_id.as_str()).collect();
+        for field in edits.yields_g.keys().filter(|f| !known.contains(f.as_str())) {
+            problems.push(Problem::new(
+                ProblemAt::Yield(field.clone()),
+                format!("field {field} has no yield estimate for {date}"),
+            ));
+        }
+        for field in edits.team_leaders.keys().filter(|f| !known.contains(f.as_str())) {
+            problems.push(Problem::new(
+                ProblemAt::TeamLeader(field.clone()),
+                format!("field {field} has no yield estimate for {date}"),
+            ));
+        }
+        let mut teams: BTreeMap<String, Vec<FieldWork>> = BTreeMap::new();
+        for field in &self.fields {
+            let id = &field.field_id;
+            let Some(fruit) = field.fruit else {
+                problems.push(Problem::new(
+                    ProblemAt::Yield(id.clone()),
+                    format!("field {id} has no fruit yet: import a field map that gives it"),
+                ));
+                continue;
+            };
+            let leader = edits
+                .team_leaders
+                .get(id)
+                .map(|t| t.trim().to_owned())
+                .or_else(|| field.team_leader.clone())
+                .unwrap_or_default();
+            if leader.is_empty() {
+                problems.push(Problem::new(
+                    ProblemAt::TeamLeader(id.clone()),
+                    format!("field {id} is in no team: enter the team leader who picks it"),
+                ));
+                continue;
+            }
+            teams.entry(leader).or_default().push(FieldWork {
+                field_id: id.clone(),
+                fruit,
+                estimated_yield_g: edits
+                    .yields_g
+                    .get(id)
+                    .copied()
+                    .unwrap_or(field.estimated_yield_g),
+            });
+        }
+        if self.listed.is_empty() {
+            problems.push(Problem::new(
+                ProblemAt::Absent,
+                format!(
+                    "no workers are listed as available for the week of {}: import that week's worker list first",
+                    days::week_start(date)
+                ),
+            ));
+        }
+        let listed: BTreeSet<&str> = self.listed.iter().map(String::as_str).collect();
+        for worker in edits.absent.iter().filter(|w| !listed.contains(w.as_str())) {
+            problems.push(Problem::new(
+                ProblemAt::Absent,
+                format!("{worker} is not on the week's worker list"),
+            ));
+        }
+        let workers: Vec<String> = self
+            .listed
+            .iter()
+            .filter(|w| !edits.absent.contains(*w))
+            .cloned()
+            .collect();
+        if problems.is_empty() && workers.len() < teams.len() {
+            problems.push(Problem::new(
+                ProblemAt::Absent,
+                format!("{} workers cannot staff {} teams", workers.len(), teams.len()),
+            ));
+        }
+        if !problems.is_empty() {
+            return Err(problems);
+        }
+        let teams = teams
+            .into_iter()
+            .map(|(team_leader, mut fields)| {
+                fields.sort_by(|a, b| a.field_id.cmp(&b.field_id));
+                TeamWork { team_leader, fields }
+            })
+            .collect();
+        Ok((teams, workers))
+    }
+}
+
+/// A generated draft.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Generated {
+    /// The stored draft's id.
+    pub plan_id: i64,
+    /// The plan by the chosen method.
+    pub plan: Plan,
+    /// Every method's metrics on the same input, the chosen one included.
+    pub comparison: Vec<MethodMetrics>,
+}
+
+/// The live worker model for planning `date`: only the check-ins before it (§4.1.1).
+pub async fn model_for(db: &Db, date: NaiveDate) -> Result<WorkerModel> {
+    worker_model::build(db, &WorkerModelParams::new(), Some(date)).await
+}
+
+fn options() -> PlanOptions {
+    PlanOptions {
+        mode: DataMode::Live,
+        ..PlanOptions::default()
+    }
+}
+
+/// Plans `date` with `edits` (checked by [`DayBasis::input`] first) by every method, and
+/// stores the chosen method's plan as the date's draft, with what it was planned from.
+pub async fn generate(db: &Db, basis: &DayBasis, edits: &Edits) -> Result<Generated> {
+    let (teams, workers) = basis.input(edits).map_err(|problems| {
+        let messages: Vec<String> = problems.into_iter().map(|p| p.message).collect();
+        Error::Invalid(messages.join("; "))
+    })?;
+    let date = basis.date;
+    let model = model_for(db, date).await?;
+    let chosen = edits.method;
+    // Four allocations and four linear programmes: off the async workers.
+    let planned = tokio::task::spawn_blocking(move || {
+        METHODS
+            .iter()
+            .map(|&method| plan(date, method, &teams, &workers, &model, &options()))
+            .collect::<std::result::Result<Vec<Plan>, _>>()
+    })
+    .await
+    .map_err(|e| Error::Invalid(format!("planning stopped: {e}")))?
+    .map_err(|e| Error::Invalid(format!("cannot plan {date}: {e}")))?;
+    let comparison: Vec<MethodMetrics> = planned
+        .iter()
+        .map(|p| MethodMetrics {
+            method: p.method,
+            metrics: p.metrics,
+        })
+        .collect();
+    let plan = planned
+        .into_iter()
+        .find(|p| p.method == chosen)
+        .ok_or_else(|| Error::Invalid(format!("{chosen} is not an allocation method")))?;
+    let absent: Vec<String> = edits.absent.iter().cloned().collect();
+    let plan_id = plans::store_draft(
+        db,
+        &plan,
+        PlanBasis {
+            absent: &absent,
+            comparison: &comparison,
+        },
+    )
+    .await?;
+    Ok(Generated {
+        plan_id,
+        plan,
+        comparison,
+    })
+}
+
+/// Why a move was not made.
+#[derive(Debug, thiserror::Error)]
+pub enum MoveError {
+    /// There is no such plan.
+    #[error("there is no plan #{0}")]
+    NoPlan(i64),
+    /// The plan is published or superseded.
+    #[error("plan #{0} is {1}: only a draft can be changed")]
+    ReadOnly(i64, PlanStatus),
+    /// The move makes no sense (unknown worker or team, same team, an emptied team).
+    #[error("{0}")]
+    Refused(String),
+    /// The layers below failed.
+    #[error(transparent)]
+    App(#[from] Error),
+}
+
+/// Moves `worker` of draft `plan_id` to the team at `to_position`, rescores the edited
+/// allocation (metrics and lower bound) with the live model and stores it, keeping the
+/// metrics from before. Returns the plan as now stored.
+pub async fn move_worker(
+    db: &Db,
+    plan_id: i64,
+    worker: &str,
+    to_position: usize,
+) -> std::result::Result<StoredPlan, MoveError> {
+    let stored = plans::load(db, plan_id)
+        .await?
+        .ok_or(MoveError::NoPlan(plan_id))?;
+    if stored.status != PlanStatus::Draft {
+        return Err(MoveError::ReadOnly(plan_id, stored.status));
+    }
+    let teams = &stored.plan.teams;
+    let from = teams
+        .iter()
+        .position(|t| t.workers.iter().any(|w| w.worker == worker))
+        .ok_or_else(|| MoveError::Refused(format!("{worker} is not in plan #{plan_id}")))?;
+    let target = teams.get(to_position).ok_or_else(|| {
+        MoveError::Refused(format!("plan #{plan_id} has no team number {}", to_position + 1))
+    })?;
+    if from == to_position {
+        return Err(MoveError::Refused(format!(
+            "{worker} is already in the team of {}",
+            target.team_leader
+        )));
+    }
+    if teams[from].workers.len() == 1 {
+        return Err(MoveError::Refused(format!(
+            "{worker} is the only member of the team of {}: a team cannot be left empty",
+            teams[from].team_leader
+        )));
+    }
+    let mut members: Vec<Vec<String>> = teams
+        .iter()
+        .map(|t| t.workers.iter().map(|w| w.worker.clone()).filter(|w| w != worker).collect())
+        .collect();
+    members[to_position].push(worker.to_owned());
+    members[to_position].sort();
+    let work: Vec<TeamWork> = teams
+        .iter()
+        .map(|t| TeamWork {
+            team_leader: t.team_leader.clone(),
+            fields: t.fields.clone(),
+        })
+        .collect();
+    let date = stored.plan.date;
+    let method = stored.plan.method;
+    let model = model_for(db, date).await?;
+    let rescored = tokio::task::spawn_blocking(move || {
+        score(date, method, &work, &Allocation { members }, &model, &options())
+    })
+    .await
+    .map_err(|e| Error::Invalid(format!("scoring stopped: {e}")))?
+    .map_err(|e| Error::Invalid(format!("cannot score the moved plan: {e}")))?;
+    let description = format!(
+        "{worker} from {} to {}",
+        teams[from].team_leader, target.team_leader
+    );
+    if !plans::replace_draft_teams(db, plan_id, &rescored, &stored.plan.metrics, &description)
+        .await?
+    {
+        // Published (or replaced) between the read and the write.
+        return Err(MoveError::Refused(format!(
+            "plan #{plan_id} changed meanwhile: it is no longer a draft"
+        )));
+    }
+    plans::load(db, plan_id)
+        .await?
+        .ok_or(MoveError::NoPlan(plan_id))
+}
+
+/// Seconds as `H:MM` (`never` when infinite).
+pub fn hours(seconds: f64) -> String {
+    if !seconds.is_finite() {
+        return "never".into();
+    }
+    let minutes = (seconds / 60.0).round() as i64;
+    format!("{}:{:02}", minutes / 60, minutes % 60)
+}
+
+/// A change of seconds as a signed `H:MM`: `+0:08`, `−0:08` (a minus sign), `±0:00`.
+pub fn hours_change(delta_s: f64) -> String {
+    if !delta_s.is_finite() {
+        return String::new();
+    }
+    let minutes = (delta_s / 60.0).round() as i64;
+    let sign = match minutes.signum() {
+        1 => "+",
+        -1 => "−",
+        _ => "±",
+    };
+    let minutes = minutes.abs();
+    format!("{sign}{}:{:02}", minutes / 60, minutes % 60)
+}
+
+/// Kilograms as typed (`2100`, `2100.5`, `2 100`, `2100,5`) in whole grams; `None` for
+/// anything that is not a finite number ≥ 0.
+pub fn kilograms_to_grams(text: &str) -> Option<u64> {
+    let cleaned: String = text
+        .trim()
+        .chars()
+        .filter(|c| !c.is_whitespace())
+        .map(|c| if c == ',' { '.' } else { c })
+        .collect();
+    let kg: f64 = cleaned.parse().ok()?;
+    (kg.is_finite() && kg >= 0.0 && kg < 1e12).then(|| (kg * 1000.0).round() as u64)
+}
