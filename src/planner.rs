@@ -100,7 +100,10 @@ pub async fn day_basis(db: &Db, date: NaiveDate) -> Result<DayBasis> {
 impl DayBasis {
     /// The teams' work (fields grouped by their team leader, teams and fields sorted as
     /// [`days::team_work`] sorts them) and the available workers, or every problem found.
-    pub fn input(&self, edits: &Edits) -> std::result::Result<(Vec<TeamWork>, Vec<String>), Vec<Problem>> {
+    pub fn input(
+        &self,
+        edits: &Edits,
+    ) -> std::result::Result<(Vec<TeamWork>, Vec<String>), Vec<Problem>> {
         let date = self.date;
         let mut problems = Vec::new();
         if self.fields.is_empty() {
@@ -116,13 +119,21 @@ impl DayBasis {
             ));
         }
         let known: BTreeSet<&str> = self.fields.iter().map(|f| f.field_id.as_str()).collect();
-        for field in edits.yields_g.keys().filter(|f| !known.contains(f.as_str())) {
+        for field in edits
+            .yields_g
+            .keys()
+            .filter(|f| !known.contains(f.as_str()))
+        {
             problems.push(Problem::new(
                 ProblemAt::Yield(field.clone()),
                 format!("field {field} has no yield estimate for {date}"),
             ));
         }
-        for field in edits.team_leaders.keys().filter(|f| !known.contains(f.as_str())) {
+        for field in edits
+            .team_leaders
+            .keys()
+            .filter(|f| !known.contains(f.as_str()))
+        {
             problems.push(Problem::new(
                 ProblemAt::TeamLeader(field.clone()),
                 format!("field {field} has no yield estimate for {date}"),
@@ -186,7 +197,11 @@ impl DayBasis {
         if problems.is_empty() && workers.len() < teams.len() {
             problems.push(Problem::new(
                 ProblemAt::Absent,
-                format!("{} workers cannot staff {} teams", workers.len(), teams.len()),
+                format!(
+                    "{} workers cannot staff {} teams",
+                    workers.len(),
+                    teams.len()
+                ),
             ));
         }
         if !problems.is_empty() {
@@ -196,7 +211,10 @@ impl DayBasis {
             .into_iter()
             .map(|(team_leader, mut fields)| {
                 fields.sort_by(|a, b| a.field_id.cmp(&b.field_id));
-                TeamWork { team_leader, fields }
+                TeamWork {
+                    team_leader,
+                    fields,
+                }
             })
             .collect();
         Ok((teams, workers))
@@ -312,7 +330,10 @@ pub async fn move_worker(
         .position(|t| t.workers.iter().any(|w| w.worker == worker))
         .ok_or_else(|| MoveError::Refused(format!("{worker} is not in plan #{plan_id}")))?;
     let target = teams.get(to_position).ok_or_else(|| {
-        MoveError::Refused(format!("plan #{plan_id} has no team number {}", to_position + 1))
+        MoveError::Refused(format!(
+            "plan #{plan_id} has no team number {}",
+            to_position + 1
+        ))
     })?;
     if from == to_position {
         return Err(MoveError::Refused(format!(
@@ -328,7 +349,13 @@ pub async fn move_worker(
     }
     let mut members: Vec<Vec<String>> = teams
         .iter()
-        .map(|t| t.workers.iter().map(|w| w.worker.clone()).filter(|w| w != worker).collect())
+        .map(|t| {
+            t.workers
+                .iter()
+                .map(|w| w.worker.clone())
+                .filter(|w| w != worker)
+                .collect()
+        })
         .collect();
     members[to_position].push(worker.to_owned());
     members[to_position].sort();
@@ -343,7 +370,14 @@ pub async fn move_worker(
     let method = stored.plan.method;
     let model = model_for(db, date).await?;
     let rescored = tokio::task::spawn_blocking(move || {
-        score(date, method, &work, &Allocation { members }, &model, &options())
+        score(
+            date,
+            method,
+            &work,
+            &Allocation { members },
+            &model,
+            &options(),
+        )
     })
     .await
     .map_err(|e| Error::Invalid(format!("scoring stopped: {e}")))?
@@ -399,5 +433,5 @@ pub fn kilograms_to_grams(text: &str) -> Option<u64> {
         .map(|c| if c == ',' { '.' } else { c })
         .collect();
     let kg: f64 = cleaned.parse().ok()?;
-    (kg.is_finite() && kg >= 0.0 && kg < 1e12).then(|| (kg * 1000.0).round() as u64)
+    (0.0..1e12).contains(&kg).then(|| (kg * 1000.0).round() as u64)
 }

@@ -12,13 +12,31 @@ use crate::util::harvest;
 use crate::web::TestApp;
 
 /// Every page only a manager may open (GET).
-const MANAGER_PAGES: [&str; 3] = ["/", "/imports", "/imports/1"];
+const MANAGER_PAGES: [&str; 6] = [
+    "/",
+    "/imports",
+    "/imports/1",
+    "/plan",
+    "/plan/2026-06-06",
+    "/plans/1",
+];
 
 /// Every manager form other than the upload (POST, with a form body).
-const MANAGER_FORMS: [&str; 2] = ["/imports/tokens", "/imports/tokens/1/revoke"];
+const MANAGER_FORMS: [&str; 5] = [
+    "/imports/tokens",
+    "/imports/tokens/1/revoke",
+    "/plan/2026-06-06",
+    "/plans/1/move",
+    "/plans/1/publish",
+];
 
 /// Every API route (GET); `POST /api/v1/imports` is tested on its own.
-const API_READS: [&str; 2] = ["/api/v1/stats", "/api/v1/imports"];
+const API_READS: [&str; 4] = [
+    "/api/v1/stats",
+    "/api/v1/imports",
+    "/api/v1/plans",
+    "/api/v1/plans/1",
+];
 
 fn a_small_upload() -> Form {
     let csv = "WorkerID,FieldID,Weight,Date,Time\n001,F0,4000,2026-05-04,07:00:00\n";
@@ -317,6 +335,10 @@ db_test! {
             assert_eq!(response.status(), StatusCode::FORBIDDEN);
             let page = response.text().await.expect("body");
             assert!(page.contains("sent from another site"), "{page}");
+        }
+        for path in MANAGER_FORMS {
+            let response = evil(manager.post(app.url(path))).form(&[("name", "sneaky")]).send().await.expect("POST");
+            assert_eq!(response.status(), StatusCode::FORBIDDEN, "{path}");
         }
         assert_eq!(app.count("SELECT COUNT(*) FROM imports").await, 0);
         assert_eq!(app.count("SELECT COUNT(*) FROM sessions").await, 1);

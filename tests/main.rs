@@ -9,6 +9,7 @@ mod cli;
 mod db;
 mod import_command;
 mod imports;
+mod plan_pages;
 mod planning;
 mod sample_data;
 mod simulate;

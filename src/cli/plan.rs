@@ -119,8 +119,12 @@ async fn dispatch(db: &Db, args: &PlanArgs) -> Result<()> {
             .iter()
             .position(|t| t.team_leader.eq_ignore_ascii_case(leader))
             .ok_or_else(|| {
-                let leaders: Vec<&str> =
-                    stored.plan.teams.iter().map(|t| t.team_leader.as_str()).collect();
+                let leaders: Vec<&str> = stored
+                    .plan
+                    .teams
+                    .iter()
+                    .map(|t| t.team_leader.as_str())
+                    .collect();
                 Error::Invalid(format!(
                     "--move {worker}={leader}: no team of {leader} in plan #{id}; its teams: {}",
                     leaders.join(", ")
@@ -226,7 +230,10 @@ fn print_plan(stored: &StoredPlan, json: bool) -> Result<()> {
             fields.join(", ")
         );
     }
-    outln!("{}", metrics_line(&plan.metrics, stored.previous_metrics.as_ref()));
+    outln!(
+        "{}",
+        metrics_line(&plan.metrics, stored.previous_metrics.as_ref())
+    );
     if let Some(change) = &stored.last_move {
         outln!("Last move: {change}");
     }
@@ -245,7 +252,9 @@ fn print_plan(stored: &StoredPlan, json: bool) -> Result<()> {
 
 fn metrics_line(m: &Metrics, before: Option<&Metrics>) -> String {
     let change = |now: f64, then: fn(&Metrics) -> f64| {
-        before.map_or_else(String::new, |b| format!(" ({})", hours_change(now - then(b))))
+        before.map_or_else(String::new, |b| {
+            format!(" ({})", hours_change(now - then(b)))
+        })
     };
     format!(
         "Execution time {}{} (lower bound {}), staff time {}{}, unskilled {:.1} %, max−min ept {}, \

@@ -42,7 +42,9 @@ impl PlanStatus {
             "draft" => Ok(PlanStatus::Draft),
             "published" => Ok(PlanStatus::Published),
             "superseded" => Ok(PlanStatus::Superseded),
-            other => Err(Error::Invalid(format!("unknown plan status {other:?} stored"))),
+            other => Err(Error::Invalid(format!(
+                "unknown plan status {other:?} stored"
+            ))),
         }
     }
 }
@@ -135,7 +137,8 @@ fn json_text<T: Serialize + ?Sized>(value: &T) -> Result<String> {
 }
 
 fn from_json<T: for<'de> Deserialize<'de>>(text: &str) -> Result<T> {
-    serde_json::from_str(text).map_err(|e| Error::Invalid(format!("a stored plan is unreadable: {e}")))
+    serde_json::from_str(text)
+        .map_err(|e| Error::Invalid(format!("a stored plan is unreadable: {e}")))
 }
 
 fn now() -> String {
@@ -478,7 +481,9 @@ pub async fn load(db: &Db, plan_id: i64) -> Result<Option<StoredPlan>> {
         let team = usize::try_from(position)
             .ok()
             .and_then(|p| planned.get_mut(p))
-            .ok_or_else(|| Error::Invalid(format!("plan #{plan_id}: member {worker} of no team")))?;
+            .ok_or_else(|| {
+                Error::Invalid(format!("plan #{plan_id}: member {worker} of no team"))
+            })?;
         team.workers.push(PlannedWorker {
             worker,
             fruit_level: i8::try_from(fruit_level).unwrap_or(i8::MAX),

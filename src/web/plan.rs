@@ -17,9 +17,9 @@ use serde::Deserialize;
 use super::auth::{ApiManager, Manager};
 use super::error::{ApiError, WebError, capitalise};
 use super::{AppState, render};
+use crate::db::days;
 use crate::db::plans::{self, PlanListing, PlanStatus, Publication, StoredPlan};
 use crate::db::users::User;
-use crate::db::days;
 use crate::error::Error;
 use crate::planner::{
     self, DayBasis, Edits, METHODS, MoveError, ProblemAt, hours, hours_change, kilograms_to_grams,
@@ -208,7 +208,9 @@ impl FormPage {
                 .map(|(index, f)| FieldRow {
                     index,
                     id: f.field_id.clone(),
-                    fruit: f.fruit.map_or_else(|| "unknown".to_owned(), |x| x.to_string()),
+                    fruit: f
+                        .fruit
+                        .map_or_else(|| "unknown".to_owned(), |x| x.to_string()),
                     yield_kg: kilograms(f.estimated_yield_g),
                     team_leader: f.team_leader.clone().unwrap_or_default(),
                     yield_error: None,
@@ -327,7 +329,8 @@ async fn generate(
                 None => {
                     parse_errors = true;
                     row.yield_error = Some(if text.trim().is_empty() {
-                        "Enter the estimated yield in kg (0 when nothing is to be picked).".to_owned()
+                        "Enter the estimated yield in kg (0 when nothing is to be picked)."
+                            .to_owned()
                     } else if text.trim().starts_with('-') {
                         "The yield cannot be negative.".to_owned()
                     } else {
@@ -540,7 +543,14 @@ impl PlanPage {
                 fields: team
                     .fields
                     .iter()
-                    .map(|f| format!("{} ({}, {} kg)", f.field_id, f.fruit, kilograms(f.estimated_yield_g)))
+                    .map(|f| {
+                        format!(
+                            "{} ({}, {} kg)",
+                            f.field_id,
+                            f.fruit,
+                            kilograms(f.estimated_yield_g)
+                        )
+                    })
                     .collect(),
                 ept: hours(team.ept_s),
                 unskilled: team.workers.iter().filter(|w| w.fruit_level < 0).count(),
@@ -564,7 +574,11 @@ impl PlanPage {
             is_draft: stored.status == PlanStatus::Draft,
             superseded: stored.status == PlanStatus::Superseded,
             created_at: instant(&stored.created_at),
-            published_at: stored.published_at.as_deref().map(instant).unwrap_or_default(),
+            published_at: stored
+                .published_at
+                .as_deref()
+                .map(instant)
+                .unwrap_or_default(),
             team_choices: plan
                 .teams
                 .iter()
@@ -593,7 +607,9 @@ fn instant(text: &str) -> String {
 }
 
 async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, WebError> {
-    let stored = plans::load(&state.db, id).await?.ok_or(WebError::NotFound)?;
+    let stored = plans::load(&state.db, id)
+        .await?
+        .ok_or(WebError::NotFound)?;
     Ok(PlanPage::new(user, stored))
 }
 
@@ -621,14 +637,20 @@ async fn move_worker(
 ) -> Result<Response, WebError> {
     let refused = |status: StatusCode, message: String| (status, message);
     let outcome = match form.to.trim().parse::<usize>() {
-        Err(_) => Err(refused(StatusCode::BAD_REQUEST, "Choose the team to move to.".to_owned())),
+        Err(_) => Err(refused(
+            StatusCode::BAD_REQUEST,
+            "Choose the team to move to.".to_owned(),
+        )),
         Ok(to) => match planner::move_worker(&state.db, id, form.worker.trim(), to).await {
             Ok(_) => Ok(()),
             Err(MoveError::NoPlan(_)) => return Err(WebError::NotFound),
-            Err(error @ MoveError::ReadOnly(..)) => {
-                Err(refused(StatusCode::CONFLICT, capitalise(&error.to_string())))
+            Err(error @ MoveError::ReadOnly(..)) => Err(refused(
+                StatusCode::CONFLICT,
+                capitalise(&error.to_string()),
+            )),
+            Err(MoveError::Refused(message)) => {
+                Err(refused(StatusCode::BAD_REQUEST, capitalise(&message)))
             }
-            Err(MoveError::Refused(message)) => Err(refused(StatusCode::BAD_REQUEST, capitalise(&message))),
             Err(MoveError::App(Error::Invalid(message))) => {
                 Err(refused(StatusCode::BAD_REQUEST, capitalise(&message)))
             }
@@ -694,7 +716,11 @@ async fn api_plan(
     ApiManager(_): ApiManager,
     Path(id): Path<i64>,
 ) -> Result<Json<StoredPlan>, ApiError> {
-    Ok(Json(plans::load(&state.db, id).await?.ok_or(WebError::NotFound)?))
+    Ok(Json(
+        plans::load(&state.db, id)
+            .await?
+            .ok_or(WebError::NotFound)?,
+    ))
 }
 
 /// `POST /api/v1/plans/{id}/publish`: publishes the plan, superseding the date's earlier one.
@@ -703,5 +729,9 @@ async fn api_publish(
     ApiManager(_): ApiManager,
     Path(id): Path<i64>,
 ) -> Result<Json<Publication>, ApiError> {
-    Ok(Json(plans::publish(&state.db, id).await?.ok_or(WebError::NotFound)?))
+    Ok(Json(
+        plans::publish(&state.db, id)
+            .await?
+            .ok_or(WebError::NotFound)?,
+    ))
 }
