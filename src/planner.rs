@@ -207,16 +207,7 @@ impl DayBasis {
         if !problems.is_empty() {
             return Err(problems);
         }
-        let teams = teams
-            .into_iter()
-            .map(|(team_leader, mut fields)| {
-                fields.sort_by(|a, b| a.field_id.cmp(&b.field_id));
-                TeamWork {
-                    team_leader,
-                    fields,
-                }
-            })
-            .collect();
+        let teams = TeamWork::by_team_leader(teams);
         Ok((teams, workers))
     }
 }
@@ -433,5 +424,7 @@ pub fn kilograms_to_grams(text: &str) -> Option<u64> {
         .map(|c| if c == ',' { '.' } else { c })
         .collect();
     let kg: f64 = cleaned.parse().ok()?;
-    (0.0..1e12).contains(&kg).then(|| (kg * 1000.0).round() as u64)
+    (0.0..1e12)
+        .contains(&kg)
+        .then(|| (kg * 1000.0).round() as u64)
 }

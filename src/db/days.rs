@@ -77,19 +77,7 @@ pub async fn team_work(
     }
     Ok(days
         .into_iter()
-        .map(|(date, teams)| {
-            let teams = teams
-                .into_iter()
-                .map(|(team_leader, mut fields)| {
-                    fields.sort_by(|a, b| a.field_id.cmp(&b.field_id));
-                    TeamWork {
-                        team_leader,
-                        fields,
-                    }
-                })
-                .collect();
-            (date, teams)
-        })
+        .map(|(date, teams)| (date, TeamWork::by_team_leader(teams)))
         .collect())
 }
 

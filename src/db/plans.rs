@@ -335,24 +335,13 @@ pub async fn draft_of(db: &Db, date: NaiveDate) -> Result<Option<i64>> {
     }))
 }
 
-#[derive(sqlx::FromRow)]
-struct ListingRow {
-    id: i64,
-    date: NaiveDate,
-    method: String,
-    status: String,
-    created_at: String,
-    published_at: Option<String>,
-    metrics: String,
-    last_move: Option<String>,
-}
-
 /// The plans of `date` (every date when `None`), newest first, at most `limit`.
 #[tracing::instrument(skip(db))]
 pub async fn list(db: &Db, date: Option<NaiveDate>, limit: i64) -> Result<Vec<PlanListing>> {
-    let rows: Vec<ListingRow> = on_pool!(db, pool => {
+    let rows: Vec<PlanRow> = on_pool!(db, pool => {
         sqlx::query_as(
-            "SELECT id, date, method, status, created_at, published_at, metrics, last_move
+            "SELECT id, date, method, status, created_at, published_at, metrics, comparison,
+                    previous_metrics, last_move
              FROM plans WHERE ($1 IS NULL OR date = $1) ORDER BY date DESC, id DESC LIMIT $2",
         )
         .bind(date)
@@ -383,6 +372,7 @@ fn parse_method(text: &str) -> Result<Method> {
 
 #[derive(sqlx::FromRow)]
 struct PlanRow {
+    id: i64,
     date: NaiveDate,
     method: String,
     status: String,
@@ -407,7 +397,7 @@ type StoredParts = (
 pub async fn load(db: &Db, plan_id: i64) -> Result<Option<StoredPlan>> {
     let parts: Option<StoredParts> = on_pool!(db, pool => {
         let row: Option<PlanRow> = sqlx::query_as(
-            "SELECT date, method, status, created_at, published_at, metrics, comparison,
+            "SELECT id, date, method, status, created_at, published_at, metrics, comparison,
                     previous_metrics, last_move
              FROM plans WHERE id = $1",
         )

@@ -1,5 +1,7 @@
 //! What a day's planning starts from: the teams' work and a model of the workers.
 
+use std::collections::BTreeMap;
+
 use importers::Fruit;
 use serde::Serialize;
 
@@ -26,6 +28,21 @@ pub struct TeamWork {
 }
 
 impl TeamWork {
+    /// One team per team leader of `fields_by_leader`, in team-leader order, each team's
+    /// fields sorted by field id.
+    pub fn by_team_leader(fields_by_leader: BTreeMap<String, Vec<FieldWork>>) -> Vec<TeamWork> {
+        fields_by_leader
+            .into_iter()
+            .map(|(team_leader, mut fields)| {
+                fields.sort_by(|a, b| a.field_id.cmp(&b.field_id));
+                TeamWork {
+                    team_leader,
+                    fields,
+                }
+            })
+            .collect()
+    }
+
     /// The team's total estimated yield in grams.
     pub fn estimated_yield_g(&self) -> u64 {
         self.fields.iter().map(|f| f.estimated_yield_g).sum()

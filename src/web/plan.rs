@@ -410,28 +410,25 @@ struct MetricDef {
     change: fn(f64) -> String,
 }
 
+/// A metric in hours and minutes.
+const fn time_metric(
+    name: &'static str,
+    cell_id: &'static str,
+    get: fn(&Metrics) -> f64,
+) -> MetricDef {
+    MetricDef {
+        name,
+        cell_id,
+        get,
+        show: hours,
+        change: hours_change,
+    }
+}
+
 const METRICS: [MetricDef; 7] = [
-    MetricDef {
-        name: "Execution time",
-        cell_id: "execution-time",
-        get: |m| m.execution_time_s,
-        show: hours,
-        change: hours_change,
-    },
-    MetricDef {
-        name: "Lower bound",
-        cell_id: "lower-bound",
-        get: |m| m.lower_bound_s,
-        show: hours,
-        change: hours_change,
-    },
-    MetricDef {
-        name: "Staff time",
-        cell_id: "staff-time",
-        get: |m| m.staff_time_s,
-        show: hours,
-        change: hours_change,
-    },
+    time_metric("Execution time", "execution-time", |m| m.execution_time_s),
+    time_metric("Lower bound", "lower-bound", |m| m.lower_bound_s),
+    time_metric("Staff time", "staff-time", |m| m.staff_time_s),
     MetricDef {
         name: "Pickers new to their fruit",
         cell_id: "unskilled",
@@ -439,13 +436,9 @@ const METRICS: [MetricDef; 7] = [
         show: |v| format!("{v:.1} %"),
         change: |d| signed(d, 1, " pp"),
     },
-    MetricDef {
-        name: "Longest − shortest team ept",
-        cell_id: "max-min-ept",
-        get: |m| m.max_min_ept_s,
-        show: hours,
-        change: hours_change,
-    },
+    time_metric("Longest − shortest team ept", "max-min-ept", |m| {
+        m.max_min_ept_s
+    }),
     MetricDef {
         name: "Mean speed entropy",
         cell_id: "entropy",
