@@ -249,7 +249,7 @@ db_test! {
         assert_eq!(after["teams"], before["teams"]);
         let shown = page(&app, &manager, &format!("/plans/{id}")).await;
         assert!(shown.contains("This plan is published and read-only."));
-        assert!(!shown.contains("id=\"publish\"") && !shown.contains("class=\"move\""));
+        assert!(!shown.contains("id=\"publish\"") && !shown.contains("/move\""));
     }
 }
 

@@ -389,6 +389,15 @@ struct TeamView {
     ept: String,
     unskilled: usize,
     members: Vec<MemberView>,
+    /// The `<option>`s of the other teams, rendered once for all members' move menus.
+    move_options: String,
+}
+
+/// The options of a move menu: every team but the member's own.
+#[derive(Template)]
+#[template(path = "_plan_move_options.html")]
+struct MoveOptions<'a> {
+    choices: Vec<(usize, &'a str)>,
 }
 
 /// One row of the metrics table: this plan now, the change from before the last move, and
@@ -482,7 +491,6 @@ struct PlanPage {
     created_at: String,
     published_at: String,
     teams: Vec<TeamView>,
-    team_choices: Vec<(usize, String)>,
     metrics: Vec<MetricRow>,
     method_names: Vec<String>,
     has_change: bool,
@@ -493,7 +501,7 @@ struct PlanPage {
 }
 
 impl PlanPage {
-    fn new(user: User, stored: StoredPlan) -> PlanPage {
+    fn new(user: User, stored: StoredPlan) -> Result<PlanPage, askama::Error> {
         let plan = &stored.plan;
         let compared: Vec<&Metrics> = METHODS
             .iter()
@@ -530,35 +538,45 @@ impl PlanPage {
             .teams
             .iter()
             .enumerate()
-            .map(|(position, team)| TeamView {
-                position,
-                team_leader: team.team_leader.clone(),
-                fields: team
-                    .fields
+            .map(|(position, team)| -> Result<TeamView, askama::Error> {
+                let choices = plan
+                    .teams
                     .iter()
-                    .map(|f| {
-                        format!(
-                            "{} ({}, {} kg)",
-                            f.field_id,
-                            f.fruit,
-                            kilograms(f.estimated_yield_g)
-                        )
-                    })
-                    .collect(),
-                ept: hours(team.ept_s),
-                unskilled: team.workers.iter().filter(|w| w.fruit_level < 0).count(),
-                members: team
-                    .workers
-                    .iter()
-                    .map(|w| MemberView {
-                        id: w.worker.clone(),
-                        level: w.fruit_level,
-                        speed: format!("{:.2}", w.speed_g_per_s),
-                    })
-                    .collect(),
+                    .enumerate()
+                    .filter(|(other, _)| *other != position)
+                    .map(|(other, t)| (other, t.team_leader.as_str()))
+                    .collect();
+                Ok(TeamView {
+                    position,
+                    team_leader: team.team_leader.clone(),
+                    fields: team
+                        .fields
+                        .iter()
+                        .map(|f| {
+                            format!(
+                                "{} ({}, {} kg)",
+                                f.field_id,
+                                f.fruit,
+                                kilograms(f.estimated_yield_g)
+                            )
+                        })
+                        .collect(),
+                    ept: hours(team.ept_s),
+                    unskilled: team.workers.iter().filter(|w| w.fruit_level < 0).count(),
+                    members: team
+                        .workers
+                        .iter()
+                        .map(|w| MemberView {
+                            id: w.worker.clone(),
+                            level: w.fruit_level,
+                            speed: format!("{:.2}", w.speed_g_per_s),
+                        })
+                        .collect(),
+                    move_options: MoveOptions { choices }.render()?,
+                })
             })
-            .collect();
-        PlanPage {
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(PlanPage {
             signed_in: Some(user),
             id: stored.id,
             date: plan.date,
@@ -572,12 +590,6 @@ impl PlanPage {
                 .as_deref()
                 .map(instant)
                 .unwrap_or_default(),
-            team_choices: plan
-                .teams
-                .iter()
-                .enumerate()
-                .map(|(i, t)| (i, t.team_leader.clone()))
-                .collect(),
             teams,
             metrics,
             method_names,
@@ -586,7 +598,7 @@ impl PlanPage {
             workers: plan.teams.iter().map(|t| t.workers.len()).sum(),
             absent: stored.absent,
             error: None,
-        }
+        })
     }
 }
 
@@ -603,7 +615,7 @@ async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, We
     let stored = plans::load(&state.db, id)
         .await?
         .ok_or(WebError::NotFound)?;
-    Ok(PlanPage::new(user, stored))
+    Ok(PlanPage::new(user, stored).map_err(Error::from)?)
 }
 
 async fn plan_page(
