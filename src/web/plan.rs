@@ -251,8 +251,11 @@ async fn form_page(
     let date = parse_date(&date).ok_or(WebError::NotFound)?;
     let basis = planner::day_basis(&state.db, date).await?;
     let mut page = FormPage::new(&state, user, &basis).await?;
-    if let Err(problems) = basis.input(&Edits::new(Method::Rr3)) {
-        // The sheet as imported may already need a person (no estimates, a field in no team).
+    // The sheet as imported may already need a person (a field in no team, no worker list);
+    // a date without estimates says so in the page itself.
+    if !basis.fields.is_empty()
+        && let Err(problems) = basis.input(&Edits::new(Method::Rr3))
+    {
         apply_problems(&mut page, problems);
     }
     Ok(render(&page)?.into_response())
