@@ -14,7 +14,7 @@ use crate::error::{Error, Result};
 use crate::planning::{
     Allocation, DataMode, FieldWork, Method, Plan, PlanOptions, TeamWork, plan, score,
 };
-use crate::workforce::{WorkerModel, WorkerModelParams};
+use crate::workforce::WorkerModel;
 
 /// The allocation methods a manager may plan with, in the paper's order.
 pub const METHODS: [Method; 4] = [Method::Rr0, Method::Rr1, Method::Rr2, Method::Rr3];
@@ -225,7 +225,7 @@ pub struct Generated {
 
 /// The live worker model for planning `date`: only the check-ins before it (§4.1.1).
 pub async fn model_for(db: &Db, date: NaiveDate) -> Result<WorkerModel> {
-    worker_model::build(db, &WorkerModelParams::new(), Some(date)).await
+    worker_model::for_plan_date(db, date).await
 }
 
 fn options() -> PlanOptions {

@@ -404,3 +404,31 @@ db_test! {
         }
     }
 }
+
+db_test! {
+    async fn tomorrows_plan_reads_the_stored_model_only_when_it_is_the_live_model(test: TestDb) {
+        use harvest::db::worker_model;
+        use harvest::workforce::WorkerModelParams;
+        import_season_before_tomorrow(&test);
+        let params = WorkerModelParams::new();
+        let tomorrow = DATE.parse().expect("date");
+        let in_season = "2026-05-20".parse().expect("date");
+
+        let stored = worker_model::stored(&test.db, &params).await.expect("read").expect("a stored model");
+        let live = worker_model::build(&test.db, &params, Some(tomorrow)).await.expect("build");
+        let served = worker_model::for_plan_date(&test.db, tomorrow).await.expect("serve");
+        let earlier = worker_model::for_plan_date(&test.db, in_season).await.expect("serve");
+        let earlier_live = worker_model::build(&test.db, &params, Some(in_season)).await.expect("build");
+
+        assert_eq!(stored, live, "the stored model is not tomorrow's live model");
+        assert_eq!(served, live);
+        assert_eq!(earlier, earlier_live, "a date inside the season must not use the whole season");
+        assert_ne!(earlier, live);
+
+        // An override set after the last rebuild makes the store stale: the model is built.
+        worker_model::set_override(&test.db, "W004", importers::Fruit::Cherry, 0).await.expect("override");
+        let with_override = worker_model::for_plan_date(&test.db, tomorrow).await.expect("serve");
+        assert_eq!(with_override, worker_model::build(&test.db, &params, Some(tomorrow)).await.expect("build"));
+        assert_ne!(with_override, stored);
+    }
+}

@@ -150,6 +150,21 @@ fn unclustered(measured: &MeasuredSpeed) -> WorkerFruitDetail {
 }
 
 impl WorkerModel {
+    /// Reassembles a model from its parts as they were stored: one [`FruitClusters`] per
+    /// fruit in [`Fruit::ALL`] order, and the details (sorted here). `None` when the fruits
+    /// are not exactly that.
+    pub fn from_parts(
+        fruits: Vec<FruitClusters>,
+        mut workers: Vec<WorkerFruitDetail>,
+    ) -> Option<WorkerModel> {
+        if !fruits.iter().map(|f| f.fruit).eq(Fruit::ALL) {
+            return None;
+        }
+        workers
+            .sort_by(|a, b| (a.worker_id.as_str(), a.fruit).cmp(&(b.worker_id.as_str(), b.fruit)));
+        Some(WorkerModel { fruits, workers })
+    }
+
     fn apply_overrides(&mut self, overrides: &[LevelOverride]) {
         let last: BTreeMap<(&str, Fruit), i8> = overrides
             .iter()
