@@ -73,7 +73,8 @@ fn holds_exactly(model: &WorkerModel, overrides: &[LevelOverride]) -> bool {
 #[tracing::instrument(skip(db, params))]
 pub async fn stored(db: &Db, params: &WorkerModelParams) -> Result<Option<WorkerModel>> {
     type SkillRow = (String, String, i32, f64, Option<f64>, i32, i32, i32, bool);
-    let (skills, levels): (Vec<SkillRow>, Vec<(String, i32, f64, i32)>) = on_pool!(db, pool => {
+    type LevelRow = (String, i32, f64, i32);
+    let (skills, levels): (Vec<SkillRow>, Vec<LevelRow>) = on_pool!(db, pool => {
         let skills = sqlx::query_as(
             "SELECT worker_id, fruit, level, speed_g_per_s, measured_speed_g_per_s, days_used,
                     trays_used, days_picked, overridden FROM worker_skills",
