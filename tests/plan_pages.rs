@@ -220,6 +220,17 @@ db_test! {
         let cell = |page: &str| page.split("id=\"staff-time\">").nth(1).and_then(|r| r.split('<').next()).map(str::to_owned);
         assert_ne!(cell(&shown), cell(&shown_before), "the shown staff time did not change");
         assert!(shown.contains(&format!("id=\"worker-{worker}\"")));
+
+        let same_team = manager
+            .post(app.url(&format!("/plans/{id}/move")))
+            .form(&[("worker", worker.as_str()), ("to", "1")])
+            .send()
+            .await
+            .expect("POST move");
+        assert_eq!(same_team.status(), StatusCode::BAD_REQUEST);
+        let refusal = same_team.text().await.expect("body");
+        assert!(refusal.contains(&format!("{worker} is already in the team of {target}.")), "{refusal}");
+        assert_eq!(plan_json(&app, &manager, id).await["metrics"], after["metrics"], "a refused move changed the plan");
     }
 }
 
