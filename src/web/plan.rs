@@ -190,14 +190,13 @@ struct FormPage {
 
 impl FormPage {
     async fn new(state: &AppState, user: User, basis: &DayBasis) -> Result<FormPage, WebError> {
-        let mut leaders: Vec<String> = basis
+        let leaders: Vec<String> = basis
             .fields
             .iter()
             .filter_map(|f| f.team_leader.clone())
             .collect::<BTreeSet<_>>()
             .into_iter()
             .collect();
-        leaders.sort();
         Ok(FormPage {
             signed_in: Some(user),
             date: basis.date,
@@ -303,7 +302,6 @@ async fn generate(
     let basis = planner::day_basis(&state.db, date).await?;
     let mut page = FormPage::new(&state, user, &basis).await?;
     let mut edits = Edits::new(Method::Rr3);
-    let mut method_text = None;
     let values: BTreeMap<&str, &str> = form
         .iter()
         .filter(|(name, _)| name != "absent")
@@ -315,7 +313,6 @@ async fn generate(
         .map(|(_, value)| value.clone())
         .collect();
     if let Some(text) = values.get("method") {
-        method_text = Some(*text);
         match Method::parse(text).filter(|m| METHODS.contains(m)) {
             Some(method) => edits.method = method,
             None => page.method_error = Some(format!("Choose RR0, RR1, RR2 or RR3, not '{text}'.")),
@@ -354,9 +351,6 @@ async fn generate(
     }
     page.absent_count = page.workers.iter().filter(|w| w.absent).count();
     page.methods = MethodChoice::all(edits.method);
-    if method_text.is_none() {
-        page.methods = MethodChoice::all(Method::Rr3);
-    }
     let problems = basis.input(&edits).err().unwrap_or_default();
     if parse_errors || !problems.is_empty() {
         apply_problems(&mut page, problems);
