@@ -30,6 +30,7 @@ pub mod error;
 mod imports;
 mod login;
 mod overview;
+mod plan;
 mod review;
 mod workers;
 
@@ -107,6 +108,7 @@ pub fn app(state: AppState) -> Router {
         .merge(workers::router())
         .merge(review::router())
         .merge(imports::router())
+        .merge(plan::router())
         .route("/healthz", get(|| async { "ok" }))
         .route("/static/app.css", get(stylesheet))
         .fallback(|| async { WebError::NotFound })
