@@ -102,9 +102,11 @@ async fn load_sample_season(db: &Db) -> Result<()> {
         Error::Invalid("the sample season (sample_data/season) is missing; run `harvest sample-data --out sample_data/season`".into())
     })?;
     let options = ImportOptions::default();
-    let (files, tomorrow): (Vec<PathBuf>, Vec<PathBuf>) = data_files_in(&dir, &options.read)?
+    let all = data_files_in(&dir, &options.read)?;
+    let tomorrow = last_yield_date(&all);
+    let (files, held_back): (Vec<PathBuf>, Vec<PathBuf>) = all
         .into_iter()
-        .partition(|path| !is_tomorrows_yields(path));
+        .partition(|path| tomorrow.as_deref().is_none_or(|date| !is_file_of(path, date)));
     outln!(
         "Loading the sample season from {} ({} files)…",
         dir.display(),
@@ -123,23 +125,35 @@ async fn load_sample_season(db: &Db) -> Result<()> {
         "Loaded {accepted} rows ({rejected} rejected); modelled {} worker–fruit pairs.",
         model.details().len()
     );
-    for path in tomorrow {
+    if let Some(date) = tomorrow {
+        let names: Vec<String> = held_back
+            .iter()
+            .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
+            .collect();
         outln!(
-            "Tomorrow's estimates are left for you to import: upload {} on the Imports page, then plan that day.",
-            path.display()
+            "The season's last day, {date}, is left as \"tomorrow\": upload its evening sheet \
+             (yields_{date}.csv in {}) on the Imports page, then plan it. Not loaded: {}.",
+            dir.display(),
+            names.join(", ")
         );
     }
     Ok(())
 }
 
-/// Whether `path` is a yield-estimate sheet of a day without check-ins (`yields_D.csv` with
-/// no `checkins_D.csv` beside it): the evening sheet for "tomorrow", which the demo leaves to
-/// the person trying it, as a farm manager would import it.
-fn is_tomorrows_yields(path: &std::path::Path) -> bool {
-    let name = path
-        .file_name()
-        .and_then(|n| n.to_str())
-        .unwrap_or_default();
-    name.strip_prefix("yields_")
-        .is_some_and(|rest| !path.with_file_name(format!("checkins_{rest}")).exists())
+/// The last date with an evening sheet (`yields_D.csv`) among `files`: the demo leaves that
+/// day's sheet and check-ins out, so that the person trying it imports "tomorrow's" yields and
+/// plans the day, as a farm manager would.
+fn last_yield_date(files: &[PathBuf]) -> Option<String> {
+    files
+        .iter()
+        .filter_map(|path| path.file_name()?.to_str())
+        .filter_map(|name| name.strip_prefix("yields_")?.strip_suffix(".csv"))
+        .max()
+        .map(str::to_owned)
+}
+
+/// Whether `path` is that date's evening sheet or check-ins.
+fn is_file_of(path: &std::path::Path, date: &str) -> bool {
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default();
+    name == format!("yields_{date}.csv") || name == format!("checkins_{date}.csv")
 }
