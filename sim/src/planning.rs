@@ -32,6 +32,10 @@ pub struct PlannedFill {
 pub struct Plan {
     /// Each picker's patches in the order it will pick them.
     pub picker_tasks: Vec<Vec<usize>>,
+    /// Beside `picker_tasks`: when each task is planned to start (the picker reaches the patch)
+    /// and finish, seconds from the start, by the bids' estimates. In mode P the runners' delays
+    /// are added after allocation and show only in `planned_end_s`.
+    pub picker_task_times_s: Vec<Vec<(f64, f64)>>,
     /// Every planned transport task.
     pub fills: Vec<PlannedFill>,
     /// Each runner's transport tasks as (picker, fill), in schedule order (modes W and P; empty
@@ -119,6 +123,7 @@ struct Planner<'a> {
     book: RunnerBook<'a>,
     states: Vec<PickerState>,
     tasks: Vec<Vec<usize>>,
+    task_times: Vec<Vec<(f64, f64)>>,
     fills: Vec<PlannedFill>,
     provisional: Vec<Award>,
 }
@@ -146,6 +151,7 @@ impl<'a> Planner<'a> {
             ),
             states,
             tasks: vec![Vec::new(); input.pickers.len()],
+            task_times: vec![Vec::new(); input.pickers.len()],
             fills: Vec::new(),
             provisional: Vec::new(),
         }
@@ -215,6 +221,7 @@ impl<'a> Planner<'a> {
                 fills: st.fills + fills,
             };
             self.tasks[p].push(k);
+            self.task_times[p].push((start, t));
         }
         Bid { end_s: t, fills }
     }
@@ -412,6 +419,7 @@ impl<'a> Planner<'a> {
         };
         Plan {
             picker_tasks: self.tasks,
+            picker_task_times_s: self.task_times,
             fills: self.fills,
             runner_tasks,
             planned_end_s,
@@ -591,5 +599,28 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn each_planned_task_starts_after_the_previous_one_finishes_and_the_last_ends_the_day() {
+        let sim = Simulator::new(Scenario::small_field()).unwrap();
+        let strategy = Strategy::new(PickerMechanism::Ssi, RunnerMode::W, RunnerMechanism::Osi);
+        let day = sim.day(2, 7).unwrap();
+        let plan = sim.plan(&day, strategy);
+        assert_eq!(plan.picker_task_times_s.len(), plan.picker_tasks.len());
+        let mut latest: f64 = 0.0;
+        for (tasks, times) in plan.picker_tasks.iter().zip(&plan.picker_task_times_s) {
+            assert_eq!(tasks.len(), times.len());
+            let mut previous_end = 0.0;
+            for &(start, end) in times {
+                assert!(
+                    start >= previous_end && end > start,
+                    "{start}..{end} after {previous_end}"
+                );
+                previous_end = end;
+            }
+            latest = latest.max(previous_end);
+        }
+        assert_eq!(latest, plan.planned_end_s);
     }
 }
