@@ -23,6 +23,7 @@ macro_rules! outln {
 
 mod demo;
 mod evaluate;
+mod export;
 mod import;
 mod model;
 mod plan;
@@ -63,6 +64,8 @@ pub enum Command {
     Evaluate(evaluate::EvaluateArgs),
     /// Simulate a team in its field and recommend how many should run rather than pick.
     Simulate(simulate::SimulateArgs),
+    /// Write a date's published plan as CSV or XLSX, one row per member.
+    Export(export::ExportArgs),
     /// Compare human runners with crop-transport robots under predictive scheduling.
     Robots(NotBuilt),
     /// Write a synthetic, realistic season of farm files (deterministic for a seed).
@@ -176,6 +179,7 @@ async fn run(cli: Cli) -> Result<ExitCode> {
         Command::Evaluate(args) => evaluate::run(&cli.database_url, args).await,
         Command::User(args) => user::run(&cli.database_url, args).await,
         Command::Simulate(args) => simulate::run(&cli.database_url, &args).await,
+        Command::Export(args) => export::run(&cli.database_url, &args).await,
         Command::Robots(_) | Command::Backup(_) => {
             eprintln!("harvest {name}: not built yet; see the open issues for its plan");
             Ok(ExitCode::from(EXIT_NOT_BUILT))
@@ -192,6 +196,7 @@ fn command_name(command: &Command) -> &'static str {
         Command::Plan(_) => "plan",
         Command::Evaluate(_) => "evaluate",
         Command::Simulate(_) => "simulate",
+        Command::Export(_) => "export",
         Command::Robots(_) => "robots",
         Command::SampleData(_) => "sample-data",
         Command::User(_) => "user",

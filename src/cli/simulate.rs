@@ -22,13 +22,6 @@ use sim::{
 use crate::charts;
 use crate::error::{Error, Result};
 
-/// Mean weight of one fruit, in grams, by fruit (strawberry, raspberry, blackberry, cherry):
-/// the simulator counts fruit. Typical UK picking weights; `--fruit-weight-g` overrides them.
-const FRUIT_WEIGHT_G: [f64; 4] = [15.0, 4.0, 6.0, 8.0];
-
-/// Depth of the headland beyond each row end, in metres, where the field map gives none.
-const HEADLAND_M: f64 = 5.0;
-
 /// Options of `simulate`.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
@@ -97,53 +90,6 @@ async fn planned_team(
             "no plan for {date} has a team led by {team:?}: run `harvest plan --date {date}` first"
         ))
     })?;
-    let (rows, row_length_m, row_spacing_m, stations) = planned.geometry.ok_or_else(|| {
-        invalid(format!(
-            "field {} has no geometry (rows, row length, spacing, stations): import a field map",
-            planned.field_id
-        ))
-    })?;
-    let fruit = planned.fruit.as_deref().and_then(importers::Fruit::parse);
-    let fruit_weight_g = match (args.fruit_weight_g, fruit) {
-        (Some(weight), _) => weight,
-        (None, Some(fruit)) => FRUIT_WEIGHT_G[fruit.index()],
-        (None, None) => {
-            return Err(invalid(format!(
-                "field {} has no fruit: import a field map, or give --fruit-weight-g",
-                planned.field_id
-            )));
-        }
-    };
-    // The field map writes a station as `x:y` with x across the rows and y along them (y < 0
-    // before the rows start); the simulator's x runs along the rows and y across.
-    let stations = stations
-        .split(';')
-        .filter(|s| !s.trim().is_empty())
-        .map(|pair| {
-            let (across, along) = pair
-                .split_once(':')
-                .and_then(|(x, y)| {
-                    Some((x.trim().parse::<f64>().ok()?, y.trim().parse::<f64>().ok()?))
-                })
-                .ok_or_else(|| {
-                    invalid(format!(
-                        "field {}: station {pair:?} is not x:y",
-                        planned.field_id
-                    ))
-                })?;
-            Ok(sim::Point {
-                x_m: along,
-                y_m: across,
-            })
-        })
-        .collect::<Result<Vec<_>>>()?;
-    let geometry = sim::FieldGeometry {
-        rows: rows as usize,
-        row_length_m,
-        row_spacing_m,
-        headland_m: HEADLAND_M,
-        stations,
-    };
     if !args.json {
         outln!(
             "Plan #{} ({}) for {date}: {team}'s {} workers on field {} ({} kg estimated; the team picks {})",
@@ -155,13 +101,7 @@ async fn planned_team(
             planned.fields.join(", ")
         );
     }
-    Scenario::custom(
-        geometry,
-        planned.estimated_yield_g as f64,
-        fruit_weight_g,
-        &planned.speeds_g_per_s,
-    )
-    .map_err(|e| invalid(format!("field {}: {e}", planned.field_id)))
+    crate::runner_split::scenario(&planned, args.fruit_weight_g).map_err(invalid)
 }
 
 /// The `--json` document.

@@ -18,6 +18,7 @@ pub mod days;
 pub mod imports;
 pub mod picking_days;
 pub mod plans;
+pub mod runner_splits;
 pub mod stats;
 pub mod users;
 pub mod worker_model;

@@ -82,7 +82,9 @@ pub struct PlannedTeamField {
     pub geometry: Option<(i32, f64, f64, String)>,
     /// Its estimated yield for the date, in grams.
     pub estimated_yield_g: i64,
-    /// The members' modelled speeds at the team's fruit, in g/s, by worker id.
+    /// The members' worker ids, sorted.
+    pub worker_ids: Vec<String>,
+    /// The members' modelled speeds at the team's fruit, in g/s, beside `worker_ids`.
     pub speeds_g_per_s: Vec<f64>,
 }
 
@@ -94,6 +96,31 @@ pub async fn planned_team_field(
     date: NaiveDate,
     team_leader: &str,
 ) -> Result<Option<PlannedTeamField>> {
+    let team: Option<(i64, i32)> = on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT p.id, t.position FROM plans p
+             JOIN plan_teams t ON t.plan_id = p.id AND t.team_leader = $2
+             WHERE p.date = $1
+             ORDER BY CASE p.status WHEN 'published' THEN 0 ELSE 1 END, p.id DESC LIMIT 1",
+        )
+        .bind(date)
+        .bind(team_leader)
+        .fetch_optional(pool)
+        .await?
+    });
+    match team {
+        Some((plan_id, position)) => planned_team_at(db, plan_id, position).await,
+        None => Ok(None),
+    }
+}
+
+/// The team at `position` of plan `plan_id` with its largest field, as the simulator needs it.
+#[tracing::instrument(skip(db))]
+pub async fn planned_team_at(
+    db: &Db,
+    plan_id: i64,
+    position: i32,
+) -> Result<Option<PlannedTeamField>> {
     type FieldRow = (
         Option<String>,
         Option<i32>,
@@ -103,25 +130,19 @@ pub async fn planned_team_field(
         i64,
     );
     let found = on_pool!(db, pool => {
-        let plan: Option<(i64, String)> = sqlx::query_as(
-            "SELECT id, status FROM plans WHERE date = $1
-             ORDER BY CASE status WHEN 'published' THEN 0 ELSE 1 END, id DESC LIMIT 1",
-        )
-        .bind(date)
-        .fetch_optional(pool)
-        .await?;
-        let Some((plan_id, status)) = plan else { return Ok(None) };
-        let team: Option<(i32, String)> = sqlx::query_as(
-            "SELECT position, fields FROM plan_teams WHERE plan_id = $1 AND team_leader = $2",
+        let team: Option<(String, NaiveDate, String)> = sqlx::query_as(
+            "SELECT p.status, p.date, t.fields FROM plans p
+             JOIN plan_teams t ON t.plan_id = p.id AND t.position = $2
+             WHERE p.id = $1",
         )
         .bind(plan_id)
-        .bind(team_leader)
+        .bind(position)
         .fetch_optional(pool)
         .await?;
-        let Some((position, fields)) = team else { return Ok(None) };
-        let speeds: Vec<f64> = sqlx::query_scalar(
-            "SELECT speed_g_per_s FROM plan_members WHERE plan_id = $1 AND team_position = $2
-             ORDER BY worker_id",
+        let Some((status, date, fields)) = team else { return Ok(None) };
+        let members: Vec<(String, f64)> = sqlx::query_as(
+            "SELECT worker_id, speed_g_per_s FROM plan_members
+             WHERE plan_id = $1 AND team_position = $2 ORDER BY worker_id",
         )
         .bind(plan_id)
         .bind(position)
@@ -142,9 +163,9 @@ pub async fn planned_team_field(
                 largest = Some((field_id.to_owned(), row));
             }
         }
-        (plan_id, status, fields, speeds, largest)
+        (status, fields, members, largest)
     });
-    let (plan_id, status, fields, speeds_g_per_s, largest) = found;
+    let (status, fields, members, largest) = found;
     let Some((field_id, (fruit, rows, length, spacing, stations, estimated_yield_g))) = largest
     else {
         return Ok(None);
@@ -155,6 +176,7 @@ pub async fn planned_team_field(
         }
         _ => None,
     };
+    let (worker_ids, speeds_g_per_s) = members.into_iter().unzip();
     Ok(Some(PlannedTeamField {
         plan_id,
         status,
@@ -163,6 +185,7 @@ pub async fn planned_team_field(
         fruit,
         geometry,
         estimated_yield_g,
+        worker_ids,
         speeds_g_per_s,
     }))
 }

@@ -1,4 +1,4 @@
-//! Logging in and out, and the team leader's landing page.
+//! Logging in and out.
 //!
 //! A failed login is recorded per login name (known or not); after
 //! [`users::FREE_FAILURES`] in a row the login is locked for a doubling time
@@ -13,7 +13,7 @@ use axum::response::{IntoResponse, Redirect, Response};
 use axum::routing::{get, post};
 use serde::Deserialize;
 
-use super::auth::{SignedIn, cleared_session_cookie, session_cookie, session_token, session_user};
+use super::auth::{cleared_session_cookie, session_cookie, session_token, session_user};
 use super::error::{WebError, capitalise};
 use super::{AppState, render};
 use crate::db::users::{self, Login, Role, User};
@@ -22,7 +22,6 @@ pub(super) fn router() -> Router<AppState> {
     Router::new()
         .route("/login", get(login_page).post(log_in))
         .route("/logout", post(log_out))
-        .route("/team", get(team_page))
 }
 
 #[derive(Template)]
@@ -147,21 +146,6 @@ async fn log_out(State(state): State<AppState>, headers: HeaderMap) -> Result<Re
     }
     let cookie = cleared_session_cookie(state.config.secure_cookies);
     Ok(([(SET_COOKIE, cookie)], Redirect::to("/login")).into_response())
-}
-
-#[derive(Template)]
-#[template(path = "team.html")]
-struct TeamPage {
-    signed_in: Option<User>,
-    team_leader: Option<String>,
-}
-
-async fn team_page(SignedIn(user): SignedIn) -> Result<Response, WebError> {
-    let page = TeamPage {
-        team_leader: user.team_leader.clone(),
-        signed_in: Some(user),
-    };
-    Ok(render(&page)?.into_response())
 }
 
 /// Where to go after logging in: `next` when it is a path on this site, else the role's

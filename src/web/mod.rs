@@ -30,6 +30,7 @@ pub mod error;
 mod imports;
 mod login;
 mod overview;
+mod team;
 
 pub use error::{ApiError, WebError};
 
@@ -100,6 +101,7 @@ pub fn app(state: AppState) -> Router {
         .merge(login::router())
         .merge(overview::router())
         .merge(imports::router())
+        .merge(team::router())
         .route("/healthz", get(|| async { "ok" }))
         .route("/static/app.css", get(stylesheet))
         .fallback(|| async { WebError::NotFound })

@@ -1,0 +1,364 @@
+//! Stored runner splits (migration 0006) and what the team pages and exports read: a
+//! plan's team with its members, the team leaders' published plans, one row per member.
+
+use chrono::{NaiveDate, SecondsFormat, Utc};
+
+use crate::db::Db;
+use crate::error::Result;
+use crate::{on_pool, on_tx};
+
+/// A split to store for a plan's team.
+#[derive(Clone, Debug)]
+pub struct NewSplit<'a> {
+    /// The plan.
+    pub plan_id: i64,
+    /// The team's position in the plan.
+    pub position: i32,
+    /// The members it was computed for, sorted.
+    pub members: &'a [String],
+    /// The recommended strategy, e.g. `SSI_W-OSI`.
+    pub strategy: &'a str,
+    /// First seed and number of seeds.
+    pub seeds: (u64, u64),
+    /// The recommended number of runners and their share of the team.
+    pub runners: usize,
+    /// Runners ÷ team size.
+    pub runner_share: f64,
+    /// The sweep's points and recommendation, JSON.
+    pub report: &'a str,
+    /// The sweep chart, SVG.
+    pub sweep_svg: &'a str,
+    /// The field plan at the recommendation, JSON.
+    pub field_plan: &'a str,
+    /// Who runs: these members get the role `runner`, the others `picker`.
+    pub runner_ids: &'a [&'a str],
+}
+
+/// A stored split.
+#[derive(Clone, Debug, PartialEq, sqlx::FromRow)]
+pub struct StoredSplit {
+    /// The members it was computed for, `;`-separated.
+    pub members: String,
+    /// The recommended strategy.
+    pub strategy: String,
+    /// First seed.
+    pub first_seed: i64,
+    /// Number of seeds per split.
+    pub seed_count: i32,
+    /// Recommended runners.
+    pub runners: i32,
+    /// Their share of the team.
+    pub runner_share: f64,
+    /// JSON: points and recommendation.
+    pub report: String,
+    /// SVG.
+    pub sweep_svg: String,
+    /// JSON: [`crate::runner_split::FieldPlan`].
+    pub field_plan: String,
+    /// When, RFC 3339.
+    pub computed_at: String,
+}
+
+/// Stores (or replaces) the split of a plan's team and, when the plan is still a draft, sets
+/// its members' roles so that publishing carries who runs.
+#[tracing::instrument(skip(db, split), fields(plan_id = split.plan_id, position = split.position))]
+pub async fn store(db: &Db, split: &NewSplit<'_>) -> Result<()> {
+    let computed_at = Utc::now().to_rfc3339_opts(SecondsFormat::Secs, true);
+    let mut tx = db.begin().await?;
+    on_tx!(&mut tx, conn => {
+        sqlx::query("DELETE FROM runner_splits WHERE plan_id = $1 AND team_position = $2")
+            .bind(split.plan_id)
+            .bind(split.position)
+            .execute(&mut *conn)
+            .await?;
+        sqlx::query(
+            "INSERT INTO runner_splits (plan_id, team_position, members, strategy, first_seed,
+                 seed_count, runners, runner_share, report, sweep_svg, field_plan, computed_at)
+             VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12)",
+        )
+        .bind(split.plan_id)
+        .bind(split.position)
+        .bind(split.members.join(";"))
+        .bind(split.strategy)
+        .bind(split.seeds.0 as i64)
+        .bind(split.seeds.1 as i32)
+        .bind(split.runners as i32)
+        .bind(split.runner_share)
+        .bind(split.report)
+        .bind(split.sweep_svg)
+        .bind(split.field_plan)
+        .bind(&computed_at)
+        .execute(&mut *conn)
+        .await?;
+        let status: String = sqlx::query_scalar("SELECT status FROM plans WHERE id = $1")
+            .bind(split.plan_id)
+            .fetch_one(&mut *conn)
+            .await?;
+        if status == "draft" {
+            sqlx::query(
+                "UPDATE plan_members SET role = 'picker' WHERE plan_id = $1 AND team_position = $2",
+            )
+            .bind(split.plan_id)
+            .bind(split.position)
+            .execute(&mut *conn)
+            .await?;
+            for runner in split.runner_ids {
+                sqlx::query(
+                    "UPDATE plan_members SET role = 'runner'
+                     WHERE plan_id = $1 AND team_position = $2 AND worker_id = $3",
+                )
+                .bind(split.plan_id)
+                .bind(split.position)
+                .bind(runner)
+                .execute(&mut *conn)
+                .await?;
+            }
+        }
+    });
+    tx.commit().await?;
+    Ok(())
+}
+
+/// The stored split of a plan's team.
+#[tracing::instrument(skip(db))]
+pub async fn find(db: &Db, plan_id: i64, position: i32) -> Result<Option<StoredSplit>> {
+    Ok(on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT members, strategy, first_seed, seed_count, runners, runner_share, report,
+                    sweep_svg, field_plan, computed_at
+             FROM runner_splits WHERE plan_id = $1 AND team_position = $2",
+        )
+        .bind(plan_id)
+        .bind(position)
+        .fetch_optional(pool)
+        .await?
+    }))
+}
+
+/// One member of a planned team.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, sqlx::FromRow)]
+pub struct Member {
+    /// The worker's id.
+    pub worker_id: String,
+    /// `picker` or `runner`.
+    pub role: String,
+    /// Expertise level at the team's fruit (−1 unknown, 0–5).
+    pub fruit_level: i32,
+    /// Modelled picking speed at the team's fruit, g/s.
+    pub speed_g_per_s: f64,
+}
+
+/// A plan's team as the team pages show it.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct PlanTeam {
+    /// The plan.
+    pub plan_id: i64,
+    /// The plan's date.
+    pub date: NaiveDate,
+    /// `draft` or `published`.
+    pub status: String,
+    /// The team's position in the plan.
+    pub position: i32,
+    /// Its team leader.
+    pub team_leader: String,
+    /// Its fields in picking order.
+    pub fields: Vec<String>,
+    /// Its members, runners first, then by worker id.
+    pub members: Vec<Member>,
+}
+
+impl PlanTeam {
+    /// The members' worker ids, sorted (what a stored split is compared with).
+    pub fn member_ids(&self) -> Vec<String> {
+        let mut ids: Vec<String> = self.members.iter().map(|m| m.worker_id.clone()).collect();
+        ids.sort_unstable();
+        ids
+    }
+}
+
+/// The team at `position` of plan `plan_id`, with its members.
+#[tracing::instrument(skip(db))]
+pub async fn plan_team(db: &Db, plan_id: i64, position: i32) -> Result<Option<PlanTeam>> {
+    let found = on_pool!(db, pool => {
+        let team: Option<(NaiveDate, String, String, String)> = sqlx::query_as(
+            "SELECT p.date, p.status, t.team_leader, t.fields FROM plans p
+             JOIN plan_teams t ON t.plan_id = p.id AND t.position = $2 WHERE p.id = $1",
+        )
+        .bind(plan_id)
+        .bind(position)
+        .fetch_optional(pool)
+        .await?;
+        match team {
+            Some(team) => {
+                let members: Vec<Member> = sqlx::query_as(
+                    "SELECT worker_id, role, fruit_level, speed_g_per_s FROM plan_members
+                     WHERE plan_id = $1 AND team_position = $2
+                     ORDER BY CASE role WHEN 'runner' THEN 0 ELSE 1 END, worker_id",
+                )
+                .bind(plan_id)
+                .bind(position)
+                .fetch_all(pool)
+                .await?;
+                Some((team, members))
+            }
+            None => None,
+        }
+    });
+    Ok(
+        found.map(|((date, status, team_leader, fields), members)| PlanTeam {
+            plan_id,
+            date,
+            status,
+            position,
+            team_leader,
+            fields: split_fields(&fields),
+            members,
+        }),
+    )
+}
+
+/// The positions of a plan's teams, in order (empty for an unknown plan).
+#[tracing::instrument(skip(db))]
+pub async fn team_positions(db: &Db, plan_id: i64) -> Result<Vec<i32>> {
+    Ok(on_pool!(db, pool => {
+        sqlx::query_scalar("SELECT position FROM plan_teams WHERE plan_id = $1 ORDER BY position")
+            .bind(plan_id)
+            .fetch_all(pool)
+            .await?
+    }))
+}
+
+/// The published plan of `team_leader` to show: on `date` when given; otherwise `today`'s,
+/// else the next upcoming one, else the latest. Returns (plan id, team position).
+#[tracing::instrument(skip(db))]
+pub async fn leader_plan(
+    db: &Db,
+    team_leader: &str,
+    date: Option<NaiveDate>,
+    today: NaiveDate,
+) -> Result<Option<(i64, i32)>> {
+    Ok(on_pool!(db, pool => {
+        match date {
+            Some(date) => sqlx::query_as(
+                "SELECT p.id, t.position FROM plans p
+                 JOIN plan_teams t ON t.plan_id = p.id AND t.team_leader = $1
+                 WHERE p.status = 'published' AND p.date = $2 ORDER BY p.id DESC LIMIT 1",
+            )
+            .bind(team_leader)
+            .bind(date)
+            .fetch_optional(pool)
+            .await?,
+            None => sqlx::query_as(
+                "SELECT p.id, t.position FROM plans p
+                 JOIN plan_teams t ON t.plan_id = p.id AND t.team_leader = $1
+                 WHERE p.status = 'published'
+                 ORDER BY CASE WHEN p.date >= $2 THEN 0 ELSE 1 END,
+                          CASE WHEN p.date >= $2 THEN p.date END ASC,
+                          p.date DESC, p.id DESC
+                 LIMIT 1",
+            )
+            .bind(team_leader)
+            .bind(today)
+            .fetch_optional(pool)
+            .await?,
+        }
+    }))
+}
+
+/// The team leaders with a team in a published plan, for a manager's chooser: (date, plan id,
+/// position, team leader), latest date first.
+#[tracing::instrument(skip(db))]
+pub async fn published_teams(db: &Db, limit: i64) -> Result<Vec<(NaiveDate, i64, i32, String)>> {
+    Ok(on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT p.date, p.id, t.position, t.team_leader FROM plans p
+             JOIN plan_teams t ON t.plan_id = p.id
+             WHERE p.status = 'published'
+             ORDER BY p.date DESC, t.position LIMIT $1",
+        )
+        .bind(limit)
+        .fetch_all(pool)
+        .await?
+    }))
+}
+
+/// The published plan of a date.
+#[tracing::instrument(skip(db))]
+pub async fn published_plan_on(db: &Db, date: NaiveDate) -> Result<Option<i64>> {
+    Ok(on_pool!(db, pool => {
+        sqlx::query_scalar(
+            "SELECT id FROM plans WHERE date = $1 AND status = 'published' ORDER BY id DESC LIMIT 1",
+        )
+        .bind(date)
+        .fetch_optional(pool)
+        .await?
+    }))
+}
+
+/// One row of a plan's export: a member of a team.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ExportRow {
+    /// The plan's date.
+    pub date: NaiveDate,
+    /// The team leader.
+    pub team_leader: String,
+    /// The team's fields in picking order, `;`-separated.
+    pub fields: String,
+    /// The worker's id.
+    pub worker_id: String,
+    /// `picker` or `runner`.
+    pub role: String,
+    /// Expertise level at the team's fruit.
+    pub level: i32,
+    /// Modelled picking speed, g/s.
+    pub speed_g_per_s: f64,
+}
+
+/// Every member of every team of a plan, by team then runners first then worker id; `None`
+/// for an unknown plan.
+#[tracing::instrument(skip(db))]
+pub async fn export_rows(db: &Db, plan_id: i64) -> Result<Option<Vec<ExportRow>>> {
+    type Row = (NaiveDate, String, String, String, String, i32, f64);
+    let (exists, rows): (Option<i64>, Vec<Row>) = on_pool!(db, pool => {
+        let exists = sqlx::query_scalar("SELECT id FROM plans WHERE id = $1")
+            .bind(plan_id)
+            .fetch_optional(pool)
+            .await?;
+        let rows = sqlx::query_as(
+            "SELECT p.date, t.team_leader, t.fields, m.worker_id, m.role, m.fruit_level,
+                    m.speed_g_per_s
+             FROM plans p
+             JOIN plan_teams t ON t.plan_id = p.id
+             JOIN plan_members m ON m.plan_id = p.id AND m.team_position = t.position
+             WHERE p.id = $1
+             ORDER BY t.position, CASE m.role WHEN 'runner' THEN 0 ELSE 1 END, m.worker_id",
+        )
+        .bind(plan_id)
+        .fetch_all(pool)
+        .await?;
+        (exists, rows)
+    });
+    Ok(exists.map(|_| {
+        rows.into_iter()
+            .map(
+                |(date, team_leader, fields, worker_id, role, level, speed_g_per_s)| ExportRow {
+                    date,
+                    team_leader,
+                    fields,
+                    worker_id,
+                    role,
+                    level,
+                    speed_g_per_s,
+                },
+            )
+            .collect()
+    }))
+}
+
+fn split_fields(fields: &str) -> Vec<String> {
+    fields
+        .split(';')
+        .filter(|f| !f.is_empty())
+        .map(str::to_owned)
+        .collect()
+}

@@ -1,0 +1,73 @@
+//! A plan as a file: one row per member (date, team leader, fields, worker, role, level,
+//! speed), as CSV or XLSX. The web's export routes and `harvest export` write the same bytes.
+
+use rust_xlsxwriter::{Format, Workbook};
+
+use crate::db::runner_splits::ExportRow;
+use crate::error::{Error, Result};
+
+/// The header row of both formats.
+pub const HEADER: [&str; 7] = [
+    "date",
+    "team_leader",
+    "fields",
+    "worker",
+    "role",
+    "level",
+    "speed_g_per_s",
+];
+
+/// The rows as CSV (comma-separated, a header row, speeds to 0.01 g/s).
+pub fn to_csv(rows: &[ExportRow]) -> Result<Vec<u8>> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    let failed = |e: csv::Error| Error::Invalid(format!("export: {e}"));
+    writer.write_record(HEADER).map_err(failed)?;
+    for row in rows {
+        writer
+            .write_record([
+                row.date.to_string(),
+                row.team_leader.clone(),
+                row.fields.clone(),
+                row.worker_id.clone(),
+                row.role.clone(),
+                row.level.to_string(),
+                format!("{:.2}", row.speed_g_per_s),
+            ])
+            .map_err(failed)?;
+    }
+    writer
+        .into_inner()
+        .map_err(|e| Error::Invalid(format!("export: {e}")))
+}
+
+/// The rows as an XLSX workbook with one sheet, `plan`; level and speed are numbers.
+pub fn to_xlsx(rows: &[ExportRow]) -> Result<Vec<u8>> {
+    let failed = |e: rust_xlsxwriter::XlsxError| Error::Invalid(format!("export: {e}"));
+    let mut workbook = Workbook::new();
+    let bold = Format::new().set_bold();
+    let speed = Format::new().set_num_format("0.00");
+    let sheet = workbook.add_worksheet();
+    sheet.set_name("plan").map_err(failed)?;
+    for (col, name) in HEADER.iter().enumerate() {
+        sheet
+            .write_string_with_format(0, col as u16, *name, &bold)
+            .map_err(failed)?;
+    }
+    for (i, row) in rows.iter().enumerate() {
+        let r = i as u32 + 1;
+        sheet
+            .write_string(r, 0, row.date.to_string())
+            .map_err(failed)?;
+        sheet.write_string(r, 1, &row.team_leader).map_err(failed)?;
+        sheet.write_string(r, 2, &row.fields).map_err(failed)?;
+        sheet.write_string(r, 3, &row.worker_id).map_err(failed)?;
+        sheet.write_string(r, 4, &row.role).map_err(failed)?;
+        sheet
+            .write_number(r, 5, f64::from(row.level))
+            .map_err(failed)?;
+        sheet
+            .write_number_with_format(r, 6, row.speed_g_per_s, &speed)
+            .map_err(failed)?;
+    }
+    workbook.save_to_buffer().map_err(failed)
+}

@@ -1,0 +1,345 @@
+//! The runner split of a planned team: the team on its largest field as a [`sim::Scenario`],
+//! the sweep over runner shares, and the team's field plan at the recommended split — who
+//! picks which patches when, who takes whose trays, and when the day ends.
+//!
+//! Plain data in, plain data out: `harvest simulate --plan-date` and the web's background
+//! job both call it (the job stores the result; pages only read it).
+
+use serde::{Deserialize, Serialize};
+use sim::{Scenario, Simulator, Strategy, SweepReport};
+
+use crate::db::plans::PlannedTeamField;
+
+/// Mean weight of one fruit, in grams, by fruit (strawberry, raspberry, blackberry, cherry):
+/// the simulator counts fruit. Typical UK picking weights; `--fruit-weight-g` overrides them.
+pub const FRUIT_WEIGHT_G: [f64; 4] = [15.0, 4.0, 6.0, 8.0];
+
+/// Depth of the headland beyond each row end, in metres, where the field map gives none.
+pub const HEADLAND_M: f64 = 5.0;
+
+/// Seeds per split in the web's background job. The CLI's default is 20; five keep a team of
+/// 30 under about 10 s on one core of a small machine (a 27-worker team takes about 3.5 s in
+/// a debug build) while the 95 % intervals stay a few per cent of the mean.
+pub const WEB_SEEDS: u64 = 5;
+
+/// The first seed of the web's job (seeds 1..=WEB_SEEDS, as the CLI's default `--seed 1`).
+pub const WEB_FIRST_SEED: u64 = 1;
+
+/// The strategy the web's job sweeps with: the CLI's defaults (SSI pickers, runners
+/// scheduled whilst scheduling picking, OSI runners).
+pub fn default_strategy() -> Strategy {
+    Strategy::new(
+        sim::PickerMechanism::Ssi,
+        sim::RunnerMode::W,
+        sim::RunnerMechanism::Osi,
+    )
+}
+
+/// The seeds of the web's job.
+pub fn web_seeds() -> Vec<u64> {
+    (0..WEB_SEEDS).map(|i| WEB_FIRST_SEED + i).collect()
+}
+
+/// The scenario of a planned team on its largest field of the day. `fruit_weight_g`
+/// overrides the fruit's default weight. The error is one sentence for a person.
+pub fn scenario(
+    planned: &PlannedTeamField,
+    fruit_weight_g: Option<f64>,
+) -> Result<Scenario, String> {
+    let (rows, row_length_m, row_spacing_m, stations) =
+        planned.geometry.as_ref().ok_or_else(|| {
+            format!(
+                "field {} has no geometry (rows, row length, spacing, stations): import a field map",
+                planned.field_id
+            )
+        })?;
+    let fruit = planned.fruit.as_deref().and_then(importers::Fruit::parse);
+    let fruit_weight_g = match (fruit_weight_g, fruit) {
+        (Some(weight), _) => weight,
+        (None, Some(fruit)) => FRUIT_WEIGHT_G[fruit.index()],
+        (None, None) => {
+            return Err(format!(
+                "field {} has no fruit: import a field map, or give --fruit-weight-g",
+                planned.field_id
+            ));
+        }
+    };
+    // The field map writes a station as `x:y` with x across the rows and y along them (y < 0
+    // before the rows start); the simulator's x runs along the rows and y across.
+    let stations = stations
+        .split(';')
+        .filter(|s| !s.trim().is_empty())
+        .map(|pair| {
+            let (across, along) = pair
+                .split_once(':')
+                .and_then(|(x, y)| {
+                    Some((x.trim().parse::<f64>().ok()?, y.trim().parse::<f64>().ok()?))
+                })
+                .ok_or_else(|| format!("field {}: station {pair:?} is not x:y", planned.field_id))?;
+            Ok(sim::Point {
+                x_m: along,
+                y_m: across,
+            })
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let geometry = sim::FieldGeometry {
+        rows: *rows as usize,
+        row_length_m: *row_length_m,
+        row_spacing_m: *row_spacing_m,
+        headland_m: HEADLAND_M,
+        stations,
+    };
+    Scenario::custom(
+        geometry,
+        planned.estimated_yield_g as f64,
+        fruit_weight_g,
+        &planned.speeds_g_per_s,
+    )
+    .map_err(|e| format!("field {}: {e}", planned.field_id))
+}
+
+/// One patch in a picker's day.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PatchTask {
+    /// The row (bed), counted from 1.
+    pub row: usize,
+    /// How far along the row the patch's middle is, metres.
+    pub along_m: f64,
+    /// When the picker is expected to start it, seconds after the start of the day.
+    pub start_s: f64,
+    /// When the picker is expected to finish it.
+    pub finish_s: f64,
+}
+
+impl PatchTask {
+    /// The start as `h:mm` after the start of the day.
+    pub fn start_clock(&self) -> String {
+        clock(self.start_s)
+    }
+
+    /// The finish as `h:mm` after the start of the day.
+    pub fn finish_clock(&self) -> String {
+        clock(self.finish_s)
+    }
+}
+
+/// A picker's patches in order.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PickerPlan {
+    /// The worker.
+    pub worker_id: String,
+    /// Patches in picking order.
+    pub patches: Vec<PatchTask>,
+}
+
+/// One tray a runner takes from a picker.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Pickup {
+    /// Whose tray.
+    pub picker_id: String,
+    /// Which of that picker's trays, from 1.
+    pub tray: u32,
+    /// The row where the picker will be, counted from 1.
+    pub row: usize,
+    /// When the tray is expected to be full, seconds after the start of the day.
+    pub at_s: f64,
+}
+
+impl Pickup {
+    /// When, as `h:mm` after the start of the day.
+    pub fn at_clock(&self) -> String {
+        clock(self.at_s)
+    }
+}
+
+/// A runner's pickups in order.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunnerPlan {
+    /// The worker.
+    pub worker_id: String,
+    /// Trays to collect, in schedule order (empty when runners are dispatched during the day,
+    /// mode E).
+    pub pickups: Vec<Pickup>,
+}
+
+/// A team's day in its field at one split, from one seeded run of the simulator.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FieldPlan {
+    /// The field simulated (the team's largest of the day).
+    pub field_id: String,
+    /// The strategy, e.g. `SSI_W-OSI`.
+    pub strategy: String,
+    /// The seed of the patch layout and start positions.
+    pub seed: u64,
+    /// When the last picker is expected to finish, seconds after the start (the simulated
+    /// execution of the plan).
+    pub finish_s: f64,
+    /// The plan's own estimate of the finish, before execution.
+    pub planned_finish_s: f64,
+    /// Pickers, fastest first.
+    pub pickers: Vec<PickerPlan>,
+    /// Runners, fastest walker first.
+    pub runners: Vec<RunnerPlan>,
+}
+
+impl FieldPlan {
+    /// The worker ids of the runners.
+    pub fn runner_ids(&self) -> Vec<&str> {
+        self.runners.iter().map(|r| r.worker_id.as_str()).collect()
+    }
+
+    /// The expected finish as `h:mm` after the start of the day.
+    pub fn finish_clock(&self) -> String {
+        clock(self.finish_s)
+    }
+}
+
+/// The field plan of `runners` runners under `strategy` for `seed`. `worker_ids` names the
+/// scenario's workers in order.
+pub fn field_plan(
+    sim: &Simulator,
+    field_id: &str,
+    worker_ids: &[String],
+    runners: usize,
+    strategy: Strategy,
+    seed: u64,
+) -> Result<FieldPlan, String> {
+    if worker_ids.len() != sim.team_size() {
+        return Err(format!(
+            "{} worker ids for a team of {}",
+            worker_ids.len(),
+            sim.team_size()
+        ));
+    }
+    let day = sim.day(runners, seed).map_err(|e| e.to_string())?;
+    let plan = sim.plan(&day, strategy);
+    let metrics = sim
+        .execution(&day, &plan, strategy)
+        .run()
+        .map_err(|e| e.to_string())?;
+    let picker_id = |p: usize| worker_ids[day.pickers[p].worker].clone();
+    let pickers = plan
+        .picker_tasks
+        .iter()
+        .zip(&plan.picker_task_times_s)
+        .enumerate()
+        .map(|(p, (tasks, times))| PickerPlan {
+            worker_id: picker_id(p),
+            patches: tasks
+                .iter()
+                .zip(times)
+                .map(|(&k, &(start_s, finish_s))| PatchTask {
+                    row: day.patches[k].row + 1,
+                    along_m: day.patches[k].position.x_m,
+                    start_s,
+                    finish_s,
+                })
+                .collect(),
+        })
+        .collect();
+    let runners = plan
+        .runner_tasks
+        .iter()
+        .enumerate()
+        .map(|(r, tasks)| RunnerPlan {
+            worker_id: worker_ids[day.runners[r].worker].clone(),
+            pickups: tasks
+                .iter()
+                .filter_map(|&(p, fill)| {
+                    let planned = plan
+                        .fills
+                        .iter()
+                        .find(|f| f.picker == p && f.fill == fill)?;
+                    Some(Pickup {
+                        picker_id: picker_id(p),
+                        tray: fill,
+                        row: day.patches[planned.patch].row + 1,
+                        at_s: planned.required_s,
+                    })
+                })
+                .collect(),
+        })
+        .collect();
+    Ok(FieldPlan {
+        field_id: field_id.to_owned(),
+        strategy: strategy.to_string(),
+        seed,
+        finish_s: metrics.execution_time_s,
+        planned_finish_s: plan.planned_end_s,
+        pickers,
+        runners,
+    })
+}
+
+/// The field plan at a sweep's recommendation, for its first seed.
+pub fn recommended_field_plan(
+    sim: &Simulator,
+    field_id: &str,
+    worker_ids: &[String],
+    report: &SweepReport,
+    seed: u64,
+) -> Result<FieldPlan, String> {
+    let r = &report.recommendation;
+    let strategy = Strategy::new(r.picker_mechanism, r.runner_mode, r.runner_mechanism);
+    field_plan(sim, field_id, worker_ids, r.runners, strategy, seed)
+}
+
+/// Seconds after the start as `h:mm` (rounded to the minute), for people.
+pub fn clock(seconds: f64) -> String {
+    let minutes = (seconds.max(0.0) / 60.0).round() as u64;
+    format!("{}:{:02}", minutes / 60, minutes % 60)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use sim::{PickerMechanism, RunnerMechanism, RunnerMode};
+
+    fn ids(n: usize) -> Vec<String> {
+        (0..n).map(|i| format!("W{i:02}")).collect()
+    }
+
+    #[test]
+    fn the_field_plan_names_every_worker_once_with_the_slowest_pickers_running() {
+        let sim = Simulator::new(Scenario::small_field()).unwrap();
+        let strategy = Strategy::new(PickerMechanism::Ssi, RunnerMode::W, RunnerMechanism::Osi);
+        let plan = field_plan(&sim, "F1", &ids(7), 2, strategy, 3).unwrap();
+
+        let mut everyone: Vec<&str> = plan
+            .pickers
+            .iter()
+            .map(|p| p.worker_id.as_str())
+            .chain(plan.runner_ids())
+            .collect();
+        everyone.sort_unstable();
+        assert_eq!(everyone, ids(7).iter().map(String::as_str).collect::<Vec<_>>());
+        // The small field's speeds fall with the index: the last two are the slowest.
+        let mut runners = plan.runner_ids();
+        runners.sort_unstable();
+        assert_eq!(runners, ["W05", "W06"]);
+        assert!(plan.pickers.iter().all(|p| !p.patches.is_empty()));
+        let pickups: usize = plan.runners.iter().map(|r| r.pickups.len()).sum();
+        assert!(pickups > 0);
+        for runner in &plan.runners {
+            for pair in runner.pickups.windows(2) {
+                assert!(pair[0].at_s <= pair[1].at_s, "{pair:?}");
+            }
+        }
+        assert!(plan.finish_s > 0.0 && plan.planned_finish_s > 0.0);
+        assert_eq!(plan.strategy, "SSI_W-OSI");
+    }
+
+    #[test]
+    fn a_wrong_number_of_worker_ids_is_refused() {
+        let sim = Simulator::new(Scenario::small_field()).unwrap();
+        let strategy = Strategy::new(PickerMechanism::Rr, RunnerMode::W, RunnerMechanism::Rr);
+        assert!(field_plan(&sim, "F1", &ids(3), 2, strategy, 1).is_err());
+    }
+
+    #[test]
+    fn clock_shows_hours_and_minutes_after_the_start() {
+        assert_eq!(clock(0.0), "0:00");
+        assert_eq!(clock(3_930.0), "1:06");
+        assert_eq!(clock(28_192.0), "7:50");
+    }
+}

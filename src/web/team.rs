@@ -1,0 +1,571 @@
+//! What hangs off a plan's team: the team page with its runner split (simulated in the
+//! background, shown as progress and then as the sweep chart and the field plan), the team
+//! leader's phone page, the printable plan and the exports.
+//!
+//! GET handlers only read: the stored split (`runner_splits`) and the job's status. The
+//! split is computed by a job of [`crate::jobs::Jobs`] keyed `runners/PLAN/POSITION`, its CPU
+//! work on a blocking thread; when it finishes for a draft, the team's members get their
+//! roles, so that publishing carries who runs.
+
+use std::sync::Arc;
+
+use askama::Template;
+use axum::extract::{Path, State};
+use axum::http::header;
+use axum::response::{IntoResponse, Redirect, Response};
+use axum::routing::{get, post};
+use axum::{Json, Router};
+use chrono::NaiveDate;
+use serde::Serialize;
+
+use super::auth::{ApiManager, Manager, SignedIn};
+use super::error::{ApiError, WebError};
+use super::{AppState, render};
+use crate::charts;
+use crate::db::runner_splits::{self, NewSplit, PlanTeam, StoredSplit};
+use crate::db::users::{Role, User};
+use crate::db::{Db, plans};
+use crate::export;
+use crate::jobs::{Progress, Status};
+use crate::runner_split::{self, FieldPlan};
+
+/// Published teams listed in a manager's chooser on `/team`.
+const CHOOSER_LENGTH: i64 = 50;
+
+pub(super) fn router() -> Router<AppState> {
+    Router::new()
+        .route("/team", get(my_team))
+        .route("/team/{date}", get(my_team_on))
+        .route("/plans/{id}/teams/{position}", get(team_page))
+        .route("/plans/{id}/teams/{position}/split", post(start_split))
+        .route("/plans/{id}/runners", post(start_all_splits))
+        .route("/plans/{id}/print", get(print_page))
+        .route("/plans/{id}/export.csv", get(export_csv))
+        .route("/plans/{id}/export.xlsx", get(export_xlsx))
+        .route("/api/v1/plans/{id}/teams/{position}", get(api_team))
+}
+
+fn job_key(plan_id: i64, position: i32) -> String {
+    format!("runners/{plan_id}/{position}")
+}
+
+/// Starts the split job of a team unless it is already queued or running.
+fn start_job(state: &AppState, plan_id: i64, position: i32) {
+    let db = state.db.clone();
+    state.jobs.start(job_key(plan_id, position), move |progress| {
+        compute_split(db, plan_id, position, progress)
+    });
+}
+
+/// The job: load the team, sweep on a blocking thread, store the result.
+async fn compute_split(
+    db: Db,
+    plan_id: i64,
+    position: i32,
+    progress: Arc<Progress>,
+) -> Result<(), String> {
+    let failed = |e: crate::error::Error| {
+        tracing::error!(plan_id, position, error = %e, "runner split failed");
+        "the split could not be computed; it has been logged".to_owned()
+    };
+    let planned = plans::planned_team_at(&db, plan_id, position)
+        .await
+        .map_err(failed)?
+        .ok_or("the team has no field with an estimated yield for the day")?;
+    let computed = tokio::task::spawn_blocking(move || simulate_team(&planned, &progress))
+        .await
+        .map_err(|e| format!("the simulation stopped: {e}"))??;
+    let runner_ids: Vec<&str> = computed.plan.runner_ids();
+    let field_plan = serde_json::to_string(&computed.plan).map_err(|e| e.to_string())?;
+    let seeds = runner_split::web_seeds();
+    runner_splits::store(
+        &db,
+        &NewSplit {
+            plan_id,
+            position,
+            members: &computed.members,
+            strategy: &computed.plan.strategy,
+            seeds: (seeds[0], seeds.len() as u64),
+            runners: computed.runners,
+            runner_share: computed.runner_share,
+            report: &computed.report,
+            sweep_svg: &computed.sweep_svg,
+            field_plan: &field_plan,
+            runner_ids: &runner_ids,
+        },
+    )
+    .await
+    .map_err(failed)
+}
+
+/// A finished sweep, ready to store.
+struct Computed {
+    members: Vec<String>,
+    runners: usize,
+    runner_share: f64,
+    report: String,
+    sweep_svg: String,
+    plan: FieldPlan,
+}
+
+fn simulate_team(
+    planned: &plans::PlannedTeamField,
+    progress: &Progress,
+) -> Result<Computed, String> {
+    let scenario = runner_split::scenario(planned, None)?;
+    let sim = sim::Simulator::new(scenario).map_err(|e| e.to_string())?;
+    let counts = sim::default_runner_counts(sim.team_size());
+    let seeds = runner_split::web_seeds();
+    progress.set_total((counts.len() * seeds.len()) as u64);
+    let strategies = [runner_split::default_strategy()];
+    let report = sim::sweep_with_progress(&sim, &counts, &strategies, &seeds, &|| progress.step())
+        .map_err(|e| e.to_string())?;
+    let sweep_svg = charts::sweep_svg(&report.points, &report.recommendation)
+        .map_err(|e| e.to_string())?;
+    let plan = runner_split::recommended_field_plan(
+        &sim,
+        &planned.field_id,
+        &planned.worker_ids,
+        &report,
+        seeds[0],
+    )?;
+    let json = serde_json::json!({
+        "points": report.points,
+        "recommendation": report.recommendation,
+    });
+    Ok(Computed {
+        members: planned.worker_ids.clone(),
+        runners: report.recommendation.runners,
+        runner_share: report.recommendation.runner_share,
+        report: json.to_string(),
+        sweep_svg,
+        plan,
+    })
+}
+
+/// May `user` see this team? Managers always; a team leader only their own team's
+/// published plan.
+fn may_see(user: &User, team: &PlanTeam) -> Result<(), WebError> {
+    match user.role {
+        Role::Manager => Ok(()),
+        Role::TeamLeader
+            if team.status == "published"
+                && user.team_leader.as_deref() == Some(team.team_leader.as_str()) =>
+        {
+            Ok(())
+        }
+        Role::TeamLeader => Err(WebError::Forbidden(
+            "This plan is not one of your team's published plans.",
+        )),
+    }
+}
+
+/// One member as shown.
+struct MemberView {
+    worker_id: String,
+    role: String,
+    level: String,
+    speed: String,
+}
+
+/// The stored split as shown.
+struct SplitView {
+    stale: bool,
+    runners: i32,
+    pickers: usize,
+    share_percent: String,
+    strategy: String,
+    seeds: String,
+    computed_at: String,
+    sweep_svg: String,
+    plan: FieldPlan,
+}
+
+/// A team with what is known of its split, for the templates.
+struct TeamView {
+    plan_id: i64,
+    position: i32,
+    date: String,
+    status: String,
+    team_leader: String,
+    fields: String,
+    members: Vec<MemberView>,
+    split: Option<SplitView>,
+    /// Appended to element ids: empty on a one-team page, `-POSITION` on the print page.
+    anchor: String,
+}
+
+fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> TeamView {
+    let split = stored.and_then(|s| {
+        let plan: FieldPlan = serde_json::from_str(&s.field_plan).ok()?;
+        let stale = s.members != team.member_ids().join(";");
+        Some(SplitView {
+            stale,
+            runners: s.runners,
+            pickers: plan.pickers.len(),
+            share_percent: format!("{:.0}", s.runner_share * 100.0),
+            strategy: s.strategy,
+            seeds: format!(
+                "{} seeds from {}",
+                s.seed_count, s.first_seed
+            ),
+            computed_at: s.computed_at,
+            sweep_svg: s.sweep_svg,
+            plan,
+        })
+    });
+    // A fresh split says who runs even when the plan was published before it was computed.
+    let runners: Option<Vec<&str>> = split
+        .as_ref()
+        .filter(|s| !s.stale)
+        .map(|s| s.plan.runner_ids());
+    let members = team
+        .members
+        .iter()
+        .map(|m| MemberView {
+            worker_id: m.worker_id.clone(),
+            role: match &runners {
+                Some(ids) if ids.contains(&m.worker_id.as_str()) => "runner".into(),
+                Some(_) => "picker".into(),
+                None => m.role.clone(),
+            },
+            level: m.fruit_level.to_string(),
+            speed: format!("{:.2}", m.speed_g_per_s),
+        })
+        .collect();
+    TeamView {
+        plan_id: team.plan_id,
+        position: team.position,
+        date: team.date.to_string(),
+        status: team.status.clone(),
+        team_leader: team.team_leader.clone(),
+        fields: team.fields.join(", "),
+        members,
+        split,
+        anchor,
+    }
+}
+
+/// The job's status as shown.
+struct JobView {
+    /// Queued or running: "done of total".
+    running: Option<String>,
+    /// The last run failed with this.
+    failed: Option<String>,
+}
+
+fn job_view(status: Option<Status>) -> JobView {
+    match status {
+        Some(Status::Queued) => JobView {
+            running: Some("waiting for its turn".into()),
+            failed: None,
+        },
+        Some(Status::Running { done, total }) => JobView {
+            running: Some(format!("{done} of {total} runs")),
+            failed: None,
+        },
+        Some(Status::Failed { message }) => JobView {
+            running: None,
+            failed: Some(message),
+        },
+        Some(Status::Finished) | None => JobView {
+            running: None,
+            failed: None,
+        },
+    }
+}
+
+#[derive(Template)]
+#[template(path = "team_plan.html")]
+struct TeamPlanPage {
+    signed_in: Option<User>,
+    team: TeamView,
+    job: JobView,
+    manager: bool,
+}
+
+async fn load_team(state: &AppState, plan_id: i64, position: i32) -> Result<PlanTeam, WebError> {
+    runner_splits::plan_team(&state.db, plan_id, position)
+        .await?
+        .ok_or(WebError::NotFound)
+}
+
+async fn team_page(
+    State(state): State<AppState>,
+    SignedIn(user): SignedIn,
+    Path((plan_id, position)): Path<(i64, i32)>,
+) -> Result<Response, WebError> {
+    let team = load_team(&state, plan_id, position).await?;
+    may_see(&user, &team)?;
+    let page = team_plan_page(&state, user, team).await?;
+    Ok(render(&page)?.into_response())
+}
+
+async fn team_plan_page(
+    state: &AppState,
+    user: User,
+    team: PlanTeam,
+) -> Result<TeamPlanPage, WebError> {
+    let stored = runner_splits::find(&state.db, team.plan_id, team.position).await?;
+    let status = state.jobs.status(&job_key(team.plan_id, team.position));
+    let manager = user.role == Role::Manager;
+    if !manager
+        && stored.is_none()
+        && !matches!(status, Some(Status::Failed { .. }))
+    {
+        // A team leader's first look at a plan whose split nobody ran: prepare it now.
+        start_job(state, team.plan_id, team.position);
+    }
+    let status = state.jobs.status(&job_key(team.plan_id, team.position));
+    Ok(TeamPlanPage {
+        team: team_view(&team, stored, String::new()),
+        job: job_view(status),
+        manager,
+        signed_in: Some(user),
+    })
+}
+
+async fn start_split(
+    State(state): State<AppState>,
+    Manager(_): Manager,
+    Path((plan_id, position)): Path<(i64, i32)>,
+) -> Result<Response, WebError> {
+    load_team(&state, plan_id, position).await?;
+    start_job(&state, plan_id, position);
+    Ok(Redirect::to(&format!("/plans/{plan_id}/teams/{position}")).into_response())
+}
+
+async fn start_all_splits(
+    State(state): State<AppState>,
+    Manager(_): Manager,
+    Path(plan_id): Path<i64>,
+) -> Result<Response, WebError> {
+    let positions = runner_splits::team_positions(&state.db, plan_id).await?;
+    if positions.is_empty() {
+        return Err(WebError::NotFound);
+    }
+    for position in positions {
+        start_job(&state, plan_id, position);
+    }
+    Ok(Redirect::to(&format!("/plans/{plan_id}")).into_response())
+}
+
+#[derive(Template)]
+#[template(path = "team_home.html")]
+struct TeamHomePage {
+    signed_in: Option<User>,
+    message: String,
+    /// For a manager: (date, link, team leader) of published teams.
+    chooser: Vec<(String, String, String)>,
+}
+
+async fn my_team(
+    State(state): State<AppState>,
+    SignedIn(user): SignedIn,
+) -> Result<Response, WebError> {
+    leader_page(&state, user, None).await
+}
+
+async fn my_team_on(
+    State(state): State<AppState>,
+    SignedIn(user): SignedIn,
+    Path(date): Path<String>,
+) -> Result<Response, WebError> {
+    let date = NaiveDate::parse_from_str(&date, "%Y-%m-%d").map_err(|_| WebError::NotFound)?;
+    leader_page(&state, user, Some(date)).await
+}
+
+async fn leader_page(
+    state: &AppState,
+    user: User,
+    date: Option<NaiveDate>,
+) -> Result<Response, WebError> {
+    let name = match (user.role, user.team_leader.clone()) {
+        (Role::Manager, _) => {
+            let chooser = runner_splits::published_teams(&state.db, CHOOSER_LENGTH)
+                .await?
+                .into_iter()
+                .map(|(date, plan_id, position, leader)| {
+                    (
+                        date.to_string(),
+                        format!("/plans/{plan_id}/teams/{position}"),
+                        leader,
+                    )
+                })
+                .collect::<Vec<_>>();
+            let message = if chooser.is_empty() {
+                "No plan has been published yet.".into()
+            } else {
+                "Team leaders see their own team's published plan here. Open a team:".into()
+            };
+            return home(user, message, chooser);
+        }
+        (Role::TeamLeader, None) => {
+            let message = "Your login is not linked to a team leader yet; ask the manager.";
+            return home(user, message.into(), Vec::new());
+        }
+        (Role::TeamLeader, Some(name)) => name,
+    };
+    let today = chrono::Local::now().date_naive();
+    let Some((plan_id, position)) =
+        runner_splits::leader_plan(&state.db, &name, date, today).await?
+    else {
+        let message = match date {
+            Some(date) => format!("No plan for your team has been published for {date}."),
+            None => "No plan has been published for your team yet. Check again later.".into(),
+        };
+        return home(user, message, Vec::new());
+    };
+    let team = load_team(state, plan_id, position).await?;
+    let page = team_plan_page(state, user, team).await?;
+    Ok(render(&page)?.into_response())
+}
+
+fn home(
+    user: User,
+    message: String,
+    chooser: Vec<(String, String, String)>,
+) -> Result<Response, WebError> {
+    Ok(render(&TeamHomePage {
+        signed_in: Some(user),
+        message,
+        chooser,
+    })?
+    .into_response())
+}
+
+#[derive(Template)]
+#[template(path = "plan_print.html")]
+struct PrintPage {
+    signed_in: Option<User>,
+    date: String,
+    teams: Vec<TeamView>,
+}
+
+async fn print_page(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Path(plan_id): Path<i64>,
+) -> Result<Response, WebError> {
+    let positions = runner_splits::team_positions(&state.db, plan_id).await?;
+    if positions.is_empty() {
+        return Err(WebError::NotFound);
+    }
+    let mut teams = Vec::with_capacity(positions.len());
+    for position in positions {
+        let team = load_team(&state, plan_id, position).await?;
+        let stored = runner_splits::find(&state.db, plan_id, position).await?;
+        teams.push(team_view(&team, stored, format!("-{position}")));
+    }
+    Ok(render(&PrintPage {
+        signed_in: Some(user),
+        date: teams.first().map(|t| t.date.clone()).unwrap_or_default(),
+        teams,
+    })?
+    .into_response())
+}
+
+async fn export_rows(
+    state: &AppState,
+    plan_id: i64,
+) -> Result<Vec<runner_splits::ExportRow>, WebError> {
+    runner_splits::export_rows(&state.db, plan_id)
+        .await?
+        .ok_or(WebError::NotFound)
+}
+
+fn attachment(bytes: Vec<u8>, content_type: &'static str, name: String) -> Response {
+    (
+        [
+            (header::CONTENT_TYPE, content_type.to_owned()),
+            (
+                header::CONTENT_DISPOSITION,
+                format!("attachment; filename=\"{name}\""),
+            ),
+        ],
+        bytes,
+    )
+        .into_response()
+}
+
+fn export_name(plan_id: i64, rows: &[runner_splits::ExportRow], extension: &str) -> String {
+    match rows.first() {
+        Some(row) => format!("plan-{}.{extension}", row.date),
+        None => format!("plan-{plan_id}.{extension}"),
+    }
+}
+
+async fn export_csv(
+    State(state): State<AppState>,
+    Manager(_): Manager,
+    Path(plan_id): Path<i64>,
+) -> Result<Response, WebError> {
+    let rows = export_rows(&state, plan_id).await?;
+    let name = export_name(plan_id, &rows, "csv");
+    Ok(attachment(
+        export::to_csv(&rows)?,
+        "text/csv; charset=utf-8",
+        name,
+    ))
+}
+
+async fn export_xlsx(
+    State(state): State<AppState>,
+    Manager(_): Manager,
+    Path(plan_id): Path<i64>,
+) -> Result<Response, WebError> {
+    let rows = export_rows(&state, plan_id).await?;
+    let name = export_name(plan_id, &rows, "xlsx");
+    Ok(attachment(
+        export::to_xlsx(&rows)?,
+        "application/vnd.openxmlformats-officedocument.spreadsheetml.sheet",
+        name,
+    ))
+}
+
+/// `GET /api/v1/plans/{id}/teams/{position}`.
+#[derive(Serialize)]
+struct TeamJson {
+    #[serde(flatten)]
+    team: PlanTeam,
+    job: Option<Status>,
+    split: Option<SplitJson>,
+}
+
+#[derive(Serialize)]
+struct SplitJson {
+    stale: bool,
+    strategy: String,
+    first_seed: i64,
+    seed_count: i32,
+    runners: i32,
+    runner_share: f64,
+    computed_at: String,
+    report: serde_json::Value,
+    field_plan: serde_json::Value,
+}
+
+async fn api_team(
+    State(state): State<AppState>,
+    ApiManager(_): ApiManager,
+    Path((plan_id, position)): Path<(i64, i32)>,
+) -> Result<Json<TeamJson>, ApiError> {
+    let team = load_team(&state, plan_id, position).await?;
+    let stored = runner_splits::find(&state.db, plan_id, position).await?;
+    let split = stored.map(|s| SplitJson {
+        stale: s.members != team.member_ids().join(";"),
+        strategy: s.strategy,
+        first_seed: s.first_seed,
+        seed_count: s.seed_count,
+        runners: s.runners,
+        runner_share: s.runner_share,
+        computed_at: s.computed_at,
+        report: serde_json::from_str(&s.report).unwrap_or_default(),
+        field_plan: serde_json::from_str(&s.field_plan).unwrap_or_default(),
+    });
+    Ok(Json(TeamJson {
+        job: state.jobs.status(&job_key(plan_id, position)),
+        team,
+        split,
+    }))
+}
