@@ -75,7 +75,9 @@ pub fn scenario(
                 .and_then(|(x, y)| {
                     Some((x.trim().parse::<f64>().ok()?, y.trim().parse::<f64>().ok()?))
                 })
-                .ok_or_else(|| format!("field {}: station {pair:?} is not x:y", planned.field_id))?;
+                .ok_or_else(|| {
+                    format!("field {}: station {pair:?} is not x:y", planned.field_id)
+                })?;
             Ok(sim::Point {
                 x_m: along,
                 y_m: across,
@@ -132,6 +134,21 @@ pub struct PickerPlan {
     pub patches: Vec<PatchTask>,
 }
 
+impl PickerPlan {
+    /// The patches with consecutive ones in the same row merged (from the first's start to
+    /// the last's finish): what a person reads.
+    pub fn stints(&self) -> Vec<PatchTask> {
+        let mut stints: Vec<PatchTask> = Vec::new();
+        for patch in &self.patches {
+            match stints.last_mut() {
+                Some(last) if last.row == patch.row => last.finish_s = patch.finish_s,
+                _ => stints.push(patch.clone()),
+            }
+        }
+        stints
+    }
+}
+
 /// One tray a runner takes from a picker.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Pickup {
@@ -141,7 +158,7 @@ pub struct Pickup {
     pub tray: u32,
     /// The row where the picker will be, counted from 1.
     pub row: usize,
-    /// When the tray is expected to be full, seconds after the start of the day.
+    /// When the runner is expected to reach the picker, seconds after the start of the day.
     pub at_s: f64,
 }
 
@@ -240,12 +257,14 @@ pub fn field_plan(
     let runners = plan
         .runner_tasks
         .iter()
+        .zip(&plan.runner_arrivals_s)
         .enumerate()
-        .map(|(r, tasks)| RunnerPlan {
+        .map(|(r, (tasks, arrivals))| RunnerPlan {
             worker_id: worker_ids[day.runners[r].worker].clone(),
             pickups: tasks
                 .iter()
-                .filter_map(|&(p, fill)| {
+                .zip(arrivals)
+                .filter_map(|(&(p, fill), &at_s)| {
                     let planned = plan
                         .fills
                         .iter()
@@ -254,7 +273,7 @@ pub fn field_plan(
                         picker_id: picker_id(p),
                         tray: fill,
                         row: day.patches[planned.patch].row + 1,
-                        at_s: planned.required_s,
+                        at_s,
                     })
                 })
                 .collect(),
@@ -312,7 +331,10 @@ mod tests {
             .chain(plan.runner_ids())
             .collect();
         everyone.sort_unstable();
-        assert_eq!(everyone, ids(7).iter().map(String::as_str).collect::<Vec<_>>());
+        assert_eq!(
+            everyone,
+            ids(7).iter().map(String::as_str).collect::<Vec<_>>()
+        );
         // The small field's speeds fall with the index: the last two are the slowest.
         let mut runners = plan.runner_ids();
         runners.sort_unstable();
@@ -327,6 +349,33 @@ mod tests {
         }
         assert!(plan.finish_s > 0.0 && plan.planned_finish_s > 0.0);
         assert_eq!(plan.strategy, "SSI_W-OSI");
+    }
+
+    #[test]
+    fn consecutive_patches_in_one_row_read_as_one_stint() {
+        let task = |row, start_s, finish_s| PatchTask {
+            row,
+            along_m: 0.0,
+            start_s,
+            finish_s,
+        };
+        let picker = PickerPlan {
+            worker_id: "W1".into(),
+            patches: vec![
+                task(2, 0.0, 60.0),
+                task(2, 70.0, 120.0),
+                task(3, 130.0, 200.0),
+                task(2, 210.0, 300.0),
+            ],
+        };
+        assert_eq!(
+            picker.stints(),
+            vec![
+                task(2, 0.0, 120.0),
+                task(3, 130.0, 200.0),
+                task(2, 210.0, 300.0)
+            ]
+        );
     }
 
     #[test]

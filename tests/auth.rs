@@ -12,13 +12,29 @@ use crate::util::harvest;
 use crate::web::TestApp;
 
 /// Every page only a manager may open (GET).
-const MANAGER_PAGES: [&str; 3] = ["/", "/imports", "/imports/1"];
+const MANAGER_PAGES: [&str; 6] = [
+    "/",
+    "/imports",
+    "/imports/1",
+    "/plans/1/print",
+    "/plans/1/export.csv",
+    "/plans/1/export.xlsx",
+];
 
 /// Every manager form other than the upload (POST, with a form body).
-const MANAGER_FORMS: [&str; 2] = ["/imports/tokens", "/imports/tokens/1/revoke"];
+const MANAGER_FORMS: [&str; 4] = [
+    "/imports/tokens",
+    "/imports/tokens/1/revoke",
+    "/plans/1/runners",
+    "/plans/1/teams/0/split",
+];
 
 /// Every API route (GET); `POST /api/v1/imports` is tested on its own.
-const API_READS: [&str; 2] = ["/api/v1/stats", "/api/v1/imports"];
+const API_READS: [&str; 3] = [
+    "/api/v1/stats",
+    "/api/v1/imports",
+    "/api/v1/plans/1/teams/0",
+];
 
 fn a_small_upload() -> Form {
     let csv = "WorkerID,FieldID,Weight,Date,Time\n001,F0,4000,2026-05-04,07:00:00\n";
@@ -50,7 +66,7 @@ db_test! {
         let app = TestApp::spawn(&test).await;
         let browser = app.browser();
 
-        for path in MANAGER_PAGES.into_iter().chain(["/team", "/imports?x=1"]) {
+        for path in MANAGER_PAGES.into_iter().chain(["/team", "/team/2026-06-06", "/plans/1/teams/0", "/imports?x=1"]) {
             let response = browser.get(app.url(path)).send().await.expect("GET");
             assert_eq!(response.status(), StatusCode::SEE_OTHER, "{path}");
             let expected = format!("/login?next={}", path.replace('?', "%3F").replace('=', "%3D"));
@@ -318,7 +334,12 @@ db_test! {
             let page = response.text().await.expect("body");
             assert!(page.contains("sent from another site"), "{page}");
         }
+        for path in MANAGER_FORMS {
+            let response = evil(manager.post(app.url(path))).form(&[("name", "sneaky")]).send().await.expect("POST");
+            assert_eq!(response.status(), StatusCode::FORBIDDEN, "{path}");
+        }
         assert_eq!(app.count("SELECT COUNT(*) FROM imports").await, 0);
+        assert_eq!(app.count("SELECT COUNT(*) FROM api_tokens").await, 0);
         assert_eq!(app.count("SELECT COUNT(*) FROM sessions").await, 1);
         let still_in = manager.get(app.url("/")).send().await.expect("GET /");
         assert_eq!(still_in.status(), StatusCode::OK);

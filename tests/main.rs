@@ -12,6 +12,7 @@ mod imports;
 mod planning;
 mod sample_data;
 mod simulate;
+mod team;
 mod web;
 mod web_imports;
 mod worker_model;

@@ -41,6 +41,8 @@ pub struct Plan {
     /// Each runner's transport tasks as (picker, fill), in schedule order (modes W and P; empty
     /// in mode E, where runners are given tasks during execution).
     pub runner_tasks: Vec<Vec<(usize, u32)>>,
+    /// Beside `runner_tasks`: when the runner is planned to reach the picker, seconds.
+    pub runner_arrivals_s: Vec<Vec<f64>>,
     /// When the last picker is planned to finish, by the bids' estimates, seconds.
     pub planned_end_s: f64,
 }
@@ -412,8 +414,9 @@ impl<'a> Planner<'a> {
 
     fn finish(self) -> Plan {
         let planned_end_s = self.states.iter().map(|s| s.end_s).fold(0.0, f64::max);
-        let runner_tasks = if self.mode == RunnerMode::E {
-            vec![Vec::new(); self.input.runners.len()]
+        let (runner_tasks, runner_arrivals_s) = if self.mode == RunnerMode::E {
+            let none = self.input.runners.len();
+            (vec![Vec::new(); none], vec![Vec::new(); none])
         } else {
             self.book.into_tasks()
         };
@@ -422,6 +425,7 @@ impl<'a> Planner<'a> {
             picker_task_times_s: self.task_times,
             fills: self.fills,
             runner_tasks,
+            runner_arrivals_s,
             planned_end_s,
         }
     }
@@ -602,7 +606,7 @@ mod tests {
     }
 
     #[test]
-    fn each_planned_task_starts_after_the_previous_one_finishes_and_the_last_ends_the_day() {
+    fn planned_tasks_run_forward_in_time_and_the_last_picking_task_ends_the_day() {
         let sim = Simulator::new(Scenario::small_field()).unwrap();
         let strategy = Strategy::new(PickerMechanism::Ssi, RunnerMode::W, RunnerMechanism::Osi);
         let day = sim.day(2, 7).unwrap();
@@ -622,5 +626,22 @@ mod tests {
             latest = latest.max(previous_end);
         }
         assert_eq!(latest, plan.planned_end_s);
+        for (tasks, arrivals) in plan.runner_tasks.iter().zip(&plan.runner_arrivals_s) {
+            assert_eq!(tasks.len(), arrivals.len());
+            for (&(picker, fill), &arrive_s) in tasks.iter().zip(arrivals) {
+                let planned = plan
+                    .fills
+                    .iter()
+                    .find(|f| f.picker == picker && f.fill == fill);
+                // A runner may arrive early and wait, but the tray exists.
+                assert!(planned.is_some() && arrive_s >= 0.0);
+            }
+            for pair in arrivals.windows(2) {
+                assert!(
+                    pair[0] <= pair[1],
+                    "a runner's schedule runs forward: {pair:?}"
+                );
+            }
+        }
     }
 }

@@ -217,15 +217,23 @@ impl<'a> RunnerBook<'a> {
         self.version += 1;
     }
 
-    /// Each runner's tasks in schedule order, as (picker, fill).
-    pub fn into_tasks(self) -> Vec<Vec<(usize, u32)>> {
-        self.slots
-            .into_iter()
+    /// Each runner's tasks in schedule order, as (picker, fill), and beside them when the
+    /// runner is planned to reach the picker.
+    pub fn into_tasks(self) -> (Vec<Vec<(usize, u32)>>, Vec<Vec<f64>>) {
+        let tasks = self
+            .slots
+            .iter()
             .map(|s| {
-                s.into_iter()
+                s.iter()
                     .map(|slot| (slot.request.picker, slot.request.fill))
                     .collect()
             })
-            .collect()
+            .collect();
+        let arrivals = self
+            .slots
+            .iter()
+            .map(|s| s.iter().map(|slot| slot.arrive_s).collect())
+            .collect();
+        (tasks, arrivals)
     }
 }

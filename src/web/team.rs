@@ -52,9 +52,11 @@ fn job_key(plan_id: i64, position: i32) -> String {
 /// Starts the split job of a team unless it is already queued or running.
 fn start_job(state: &AppState, plan_id: i64, position: i32) {
     let db = state.db.clone();
-    state.jobs.start(job_key(plan_id, position), move |progress| {
-        compute_split(db, plan_id, position, progress)
-    });
+    state
+        .jobs
+        .start(job_key(plan_id, position), move |progress| {
+            compute_split(db, plan_id, position, progress)
+        });
 }
 
 /// The job: load the team, sweep on a blocking thread, store the result.
@@ -120,8 +122,8 @@ fn simulate_team(
     let strategies = [runner_split::default_strategy()];
     let report = sim::sweep_with_progress(&sim, &counts, &strategies, &seeds, &|| progress.step())
         .map_err(|e| e.to_string())?;
-    let sweep_svg = charts::sweep_svg(&report.points, &report.recommendation)
-        .map_err(|e| e.to_string())?;
+    let sweep_svg =
+        charts::sweep_svg(&report.points, &report.recommendation).map_err(|e| e.to_string())?;
     let plan = runner_split::recommended_field_plan(
         &sim,
         &planned.field_id,
@@ -205,10 +207,7 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
             pickers: plan.pickers.len(),
             share_percent: format!("{:.0}", s.runner_share * 100.0),
             strategy: s.strategy,
-            seeds: format!(
-                "{} seeds from {}",
-                s.seed_count, s.first_seed
-            ),
+            seeds: format!("{} seeds from {}", s.seed_count, s.first_seed),
             computed_at: s.computed_at,
             sweep_svg: s.sweep_svg,
             plan,
@@ -309,10 +308,7 @@ async fn team_plan_page(
     let stored = runner_splits::find(&state.db, team.plan_id, team.position).await?;
     let status = state.jobs.status(&job_key(team.plan_id, team.position));
     let manager = user.role == Role::Manager;
-    if !manager
-        && stored.is_none()
-        && !matches!(status, Some(Status::Failed { .. }))
-    {
+    if !manager && stored.is_none() && !matches!(status, Some(Status::Failed { .. })) {
         // A team leader's first look at a plan whose split nobody ran: prepare it now.
         start_job(state, team.plan_id, team.position);
     }
@@ -354,6 +350,7 @@ async fn start_all_splits(
 #[template(path = "team_home.html")]
 struct TeamHomePage {
     signed_in: Option<User>,
+    heading: String,
     message: String,
     /// For a manager: (date, link, team leader) of published teams.
     chooser: Vec<(String, String, String)>,
@@ -426,7 +423,13 @@ fn home(
     message: String,
     chooser: Vec<(String, String, String)>,
 ) -> Result<Response, WebError> {
+    let heading = match (&user.role, &user.team_leader) {
+        (Role::Manager, _) => "Team pages".to_owned(),
+        (Role::TeamLeader, Some(name)) => format!("Team of {name}"),
+        (Role::TeamLeader, None) => "My team".to_owned(),
+    };
     Ok(render(&TeamHomePage {
+        heading,
         signed_in: Some(user),
         message,
         chooser,

@@ -1,0 +1,303 @@
+//! The team pages over real HTTP: the runner split computed in the background (progress, then
+//! the chart and the field plan), a split gone stale after a move, the team leader's page,
+//! the printable plan, the CSV/XLSX exports and `harvest export`, on both backends.
+
+use std::io::Cursor;
+use std::time::Duration;
+
+use calamine::{Data, Reader, Xlsx};
+use harvest::db::users::Role;
+use harvest::on_pool;
+use reqwest::{Client, StatusCode};
+
+use crate::db_test;
+use crate::util::{TestDb, harvest};
+use crate::web::TestApp;
+
+const DATE: &str = "2026-06-06";
+
+/// The sample season imported and the draft plan of 2026-06-06 stored (by `harvest plan`,
+/// which stores `planning::plan` through `db::plans::store_draft`). Returns the plan's id.
+async fn season_with_a_draft(test: &TestDb) -> i64 {
+    let season = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
+    assert_eq!(
+        harvest(&test.url, &["import", season]).status.code(),
+        Some(0)
+    );
+    let plan = harvest(&test.url, &["plan", "--date", DATE]);
+    assert_eq!(
+        plan.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&plan.stderr)
+    );
+    on_pool!(&test.db, pool => sqlx::query_scalar("SELECT id FROM plans WHERE status = 'draft'")
+        .fetch_one(pool).await.expect("the draft"))
+}
+
+/// Until helper A's `db::plans::publish` is merged, publishing is this update.
+async fn publish(test: &TestDb, plan_id: i64) {
+    on_pool!(&test.db, pool => {
+        sqlx::query("UPDATE plans SET status = 'published' WHERE id = $1")
+            .bind(plan_id).execute(pool).await.expect("publish");
+    });
+}
+
+/// The position of `leader`'s team in the plan.
+async fn position_of(test: &TestDb, plan_id: i64, leader: &str) -> i32 {
+    on_pool!(&test.db, pool => sqlx::query_scalar(
+        "SELECT position FROM plan_teams WHERE plan_id = $1 AND team_leader = $2")
+        .bind(plan_id).bind(leader).fetch_one(pool).await.expect("the team"))
+}
+
+/// The smallest team of the sample day (5 workers: a split takes well under a second).
+const SMALL_TEAM: &str = "Piotr Ivanova";
+/// The largest team (27 workers).
+const LARGE_TEAM: &str = "Ivana Toth";
+
+/// Polls the team's JSON until its job is no longer queued or running; returns the JSON.
+async fn wait_for_split(
+    app: &TestApp,
+    token: &str,
+    plan_id: i64,
+    position: i32,
+) -> serde_json::Value {
+    let url = app.url(&format!("/api/v1/plans/{plan_id}/teams/{position}"));
+    for _ in 0..1200 {
+        let json: serde_json::Value = Client::new()
+            .get(&url)
+            .bearer_auth(token)
+            .send()
+            .await
+            .expect("GET team JSON")
+            .json()
+            .await
+            .expect("JSON");
+        match json["job"]["state"].as_str() {
+            Some("queued" | "running") => tokio::time::sleep(Duration::from_millis(100)).await,
+            _ => return json,
+        }
+    }
+    panic!("the split of team {position} did not finish in 2 minutes");
+}
+
+db_test! {
+    async fn a_split_runs_in_the_background_showing_progress_then_the_chart_and_the_field_plan(test: TestDb) {
+        let plan_id = season_with_a_draft(&test).await;
+        let small = position_of(&test, plan_id, SMALL_TEAM).await;
+        let large = position_of(&test, plan_id, LARGE_TEAM).await;
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let token = app.api_token(Role::Manager).await;
+        let page_url = app.url(&format!("/plans/{plan_id}/teams/{small}"));
+
+        let before = manager.get(&page_url).send().await.expect("GET").text().await.expect("body");
+        assert!(before.contains("id=\"simulate-runners\""), "{before}");
+        assert!(before.contains("Not simulated yet"), "{before}");
+        // Jobs run one at a time: the small team's split waits behind the large team's.
+        for position in [large, small] {
+            let started = manager.post(app.url(&format!("/plans/{plan_id}/teams/{position}/split")))
+                .send().await.expect("POST split");
+            assert_eq!(started.status(), StatusCode::SEE_OTHER);
+        }
+        let waiting = manager.get(&page_url).send().await.expect("GET").text().await.expect("body");
+        let json = wait_for_split(&app, &token, plan_id, small).await;
+
+        assert!(waiting.contains("id=\"split-progress\""), "{waiting}");
+        assert!(waiting.contains("<meta http-equiv=\"refresh\" content=\"2\">"), "{waiting}");
+        assert!(!waiting.contains("id=\"simulate-runners\""), "no second start while running: {waiting}");
+        assert_eq!(json["job"]["state"], "finished", "{json}");
+        let split = &json["split"];
+        assert_eq!(split["stale"], false);
+        assert_eq!(split["seed_count"], 5);
+        let runners = split["runners"].as_i64().expect("runners");
+        assert!((1..5).contains(&runners), "{split}");
+        assert_eq!(split["report"]["recommendation"]["runners"], runners);
+        assert_eq!(split["field_plan"]["runners"].as_array().expect("runners").len() as i64, runners);
+        let page = manager.get(&page_url).send().await.expect("GET").text().await.expect("body");
+        assert!(!page.contains("id=\"split-progress\""), "{page}");
+        assert!(page.contains("id=\"sweep-chart\""), "{page}");
+        assert!(page.contains("<svg"), "{page}");
+        assert!(page.contains("id=\"team-plan\""), "{page}");
+        assert!(page.contains("id=\"finish-time\""), "{page}");
+        assert_eq!(page.matches("<li class=\"picker\">").count() as i64, 5 - runners, "{page}");
+        assert_eq!(page.matches("<li class=\"runner\">").count() as i64, runners, "{page}");
+        assert!(page.contains(&format!("<strong>{runners} runners and {} pickers</strong>", 5 - runners)), "{page}");
+        // The draft now says who runs, so that publishing carries it.
+        let marked: i64 = on_pool!(&test.db, pool => sqlx::query_scalar(
+            "SELECT COUNT(*) FROM plan_members WHERE plan_id = $1 AND team_position = $2 AND role = 'runner'")
+            .bind(plan_id).bind(small).fetch_one(pool).await.expect("count"));
+        assert_eq!(marked, runners);
+    }
+}
+
+db_test! {
+    async fn a_split_is_shown_as_stale_with_a_button_to_rerun_after_a_member_moves(test: TestDb) {
+        let plan_id = season_with_a_draft(&test).await;
+        let small = position_of(&test, plan_id, SMALL_TEAM).await;
+        let large = position_of(&test, plan_id, LARGE_TEAM).await;
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let token = app.api_token(Role::Manager).await;
+        let started = manager.post(app.url(&format!("/plans/{plan_id}/teams/{small}/split"))).send().await.expect("POST");
+        assert_eq!(started.status(), StatusCode::SEE_OTHER);
+        assert_eq!(wait_for_split(&app, &token, plan_id, small).await["split"]["stale"], false);
+
+        on_pool!(&test.db, pool => { sqlx::query(
+            "UPDATE plan_members SET team_position = $3 WHERE plan_id = $1 AND worker_id =
+               (SELECT MIN(worker_id) FROM plan_members WHERE plan_id = $1 AND team_position = $2)")
+            .bind(plan_id).bind(large).bind(small).execute(pool).await.expect("move a worker"); });
+        let json: serde_json::Value = Client::new()
+            .get(app.url(&format!("/api/v1/plans/{plan_id}/teams/{small}")))
+            .bearer_auth(&token).send().await.expect("GET").json().await.expect("JSON");
+        let page = manager.get(app.url(&format!("/plans/{plan_id}/teams/{small}"))).send().await
+            .expect("GET").text().await.expect("body");
+
+        assert_eq!(json["split"]["stale"], true, "{json}");
+        assert_eq!(json["members"].as_array().expect("members").len(), 6);
+        assert!(page.contains("out of date"), "{page}");
+        assert!(page.contains("id=\"simulate-runners\""), "{page}");
+        assert!(page.contains("Simulate runner split again"), "{page}");
+    }
+}
+
+db_test! {
+    async fn a_team_leader_sees_only_their_own_published_team_and_gets_403_on_others_and_drafts(test: TestDb) {
+        let plan_id = season_with_a_draft(&test).await;
+        let own = position_of(&test, plan_id, SMALL_TEAM).await;
+        let other = position_of(&test, plan_id, LARGE_TEAM).await;
+        let app = TestApp::spawn(&test).await;
+        let leader = app.team_leader(SMALL_TEAM).await;
+
+        let draft_home = leader.get(app.url("/team")).send().await.expect("GET").text().await.expect("body");
+        let draft_page = leader.get(app.url(&format!("/plans/{plan_id}/teams/{own}"))).send().await.expect("GET");
+        assert!(draft_home.contains("No plan has been published for your team"), "{draft_home}");
+        assert_eq!(draft_page.status(), StatusCode::FORBIDDEN);
+
+        publish(&test, plan_id).await;
+        let mut page = String::new();
+        // The first look starts the field plan's preparation; the page says so and refreshes.
+        for _ in 0..1200 {
+            page = leader.get(app.url("/team")).send().await.expect("GET").text().await.expect("body");
+            if page.contains("id=\"finish-time\"") {
+                break;
+            }
+            assert!(page.contains("is being prepared"), "{page}");
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        }
+        let by_date = leader.get(app.url(&format!("/team/{DATE}"))).send().await.expect("GET").text().await.expect("body");
+        let other_day = leader.get(app.url("/team/2026-06-07")).send().await.expect("GET").text().await.expect("body");
+        let others = leader.get(app.url(&format!("/plans/{plan_id}/teams/{other}"))).send().await.expect("GET");
+        let own_page = leader.get(app.url(&format!("/plans/{plan_id}/teams/{own}"))).send().await.expect("GET");
+
+        assert!(page.contains(&format!("{SMALL_TEAM}'s team")), "{page}");
+        assert!(page.contains("id=\"team-plan\""), "{page}");
+        assert!(page.contains("<li class=\"picker\">"), "{page}");
+        assert!(page.contains("<li class=\"runner\">"), "{page}");
+        assert!(!page.contains(LARGE_TEAM), "another team shows: {page}");
+        assert!(!page.contains("id=\"simulate-runners\""), "a team leader may not start simulations: {page}");
+        assert!(by_date.contains("id=\"finish-time\""), "{by_date}");
+        assert!(other_day.contains("No plan for your team has been published for 2026-06-07"), "{other_day}");
+        assert_eq!(others.status(), StatusCode::FORBIDDEN);
+        assert_eq!(own_page.status(), StatusCode::OK);
+        let start = leader.post(app.url(&format!("/plans/{plan_id}/teams/{own}/split"))).send().await.expect("POST");
+        assert_eq!(start.status(), StatusCode::FORBIDDEN);
+    }
+}
+
+db_test! {
+    async fn a_manager_on_the_team_page_chooses_among_the_published_teams(test: TestDb) {
+        let plan_id = season_with_a_draft(&test).await;
+        let own = position_of(&test, plan_id, SMALL_TEAM).await;
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let none = manager.get(app.url("/team")).send().await.expect("GET").text().await.expect("body");
+        publish(&test, plan_id).await;
+
+        let chooser = manager.get(app.url("/team")).send().await.expect("GET").text().await.expect("body");
+
+        assert!(none.contains("No plan has been published yet."), "{none}");
+        assert!(chooser.contains(&format!("href=\"/plans/{plan_id}/teams/{own}\"")), "{chooser}");
+        assert!(chooser.contains(&format!("{DATE} · {SMALL_TEAM}")), "{chooser}");
+    }
+}
+
+fn cell(row: &[Data], col: usize) -> String {
+    row[col].to_string()
+}
+
+db_test! {
+    async fn the_plan_exports_one_row_per_member_as_csv_and_xlsx_and_prints_every_team(test: TestDb) {
+        let plan_id = season_with_a_draft(&test).await;
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let members = app.count("SELECT COUNT(*) FROM plan_members").await as usize;
+        let teams = app.count("SELECT COUNT(*) FROM plan_teams").await as usize;
+        let piotr: Vec<String> = on_pool!(&test.db, pool => sqlx::query_scalar(
+            "SELECT m.worker_id FROM plan_members m JOIN plan_teams t
+               ON t.plan_id = m.plan_id AND t.position = m.team_position
+             WHERE t.team_leader = $1 ORDER BY m.worker_id")
+            .bind(SMALL_TEAM).fetch_all(pool).await.expect("members"));
+
+        let csv = manager.get(app.url(&format!("/plans/{plan_id}/export.csv"))).send().await.expect("GET csv");
+        let xlsx = manager.get(app.url(&format!("/plans/{plan_id}/export.xlsx"))).send().await.expect("GET xlsx");
+        let print = manager.get(app.url(&format!("/plans/{plan_id}/print"))).send().await.expect("GET print");
+        let missing = manager.get(app.url("/plans/999/export.csv")).send().await.expect("GET");
+
+        assert_eq!(csv.status(), StatusCode::OK);
+        assert!(csv.headers()["content-disposition"].to_str().unwrap().contains("plan-2026-06-06.csv"));
+        let csv = csv.text().await.expect("body");
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines[0], "date,team_leader,fields,worker,role,level,speed_g_per_s");
+        assert_eq!(lines.len(), members + 1);
+        for worker in &piotr {
+            let prefix = format!("{DATE},{SMALL_TEAM},F13,{worker},picker,");
+            assert!(lines.iter().any(|line| line.starts_with(&prefix)), "{prefix} in {csv}");
+        }
+        assert_eq!(xlsx.status(), StatusCode::OK);
+        let bytes = xlsx.bytes().await.expect("body").to_vec();
+        let mut workbook = Xlsx::new(Cursor::new(bytes)).expect("an XLSX workbook");
+        let range = workbook.worksheet_range("plan").expect("the plan sheet");
+        let rows: Vec<&[Data]> = range.rows().collect();
+        assert_eq!(rows.len(), members + 1);
+        assert_eq!(cell(rows[0], 3), "worker");
+        assert_eq!(rows.iter().filter(|row| cell(row, 1) == SMALL_TEAM).count(), piotr.len());
+        assert!(matches!(rows[1][6], Data::Float(speed) if speed > 0.0), "{:?}", rows[1]);
+        assert_eq!(csv.lines().nth(1).map(|l| l.split(',').nth(3).unwrap().to_owned()), Some(cell(rows[1], 3)));
+        assert_eq!(print.status(), StatusCode::OK);
+        let print = print.text().await.expect("body");
+        assert_eq!(print.matches("<div class=\"print-team\">").count(), teams);
+        assert!(print.contains("id=\"team-plan-0\""), "{print}");
+        assert_eq!(missing.status(), StatusCode::NOT_FOUND);
+    }
+}
+
+db_test! {
+    async fn harvest_export_writes_the_published_plan_of_a_date_and_refuses_an_unpublished_one(test: TestDb) {
+        let plan_id = season_with_a_draft(&test).await;
+        let members = on_pool!(&test.db, pool => sqlx::query_scalar::<_, i64>("SELECT COUNT(*) FROM plan_members")
+            .fetch_one(pool).await.expect("count")) as usize;
+        let draft = harvest(&test.url, &["export", "--date", DATE]);
+        publish(&test, plan_id).await;
+        let dir = tempfile::tempdir().expect("temporary folder");
+        let file = dir.path().join("plan.xlsx");
+
+        let csv = harvest(&test.url, &["export", "--date", DATE]);
+        let xlsx = harvest(&test.url, &["export", "--date", DATE, "--format", "xlsx", "--out", file.to_str().unwrap()]);
+        let no_file = harvest(&test.url, &["export", "--date", DATE, "--format", "xlsx"]);
+        let help = harvest(&test.url, &["export", "--help"]);
+
+        assert_eq!(draft.status.code(), Some(1));
+        assert!(String::from_utf8_lossy(&draft.stderr).contains("no plan for 2026-06-06 has been published"));
+        assert_eq!(csv.status.code(), Some(0), "{}", String::from_utf8_lossy(&csv.stderr));
+        let text = String::from_utf8(csv.stdout).expect("UTF-8");
+        assert_eq!(text.lines().count(), members + 1);
+        assert!(text.starts_with("date,team_leader,fields,worker,role,level,speed_g_per_s\n"));
+        assert_eq!(xlsx.status.code(), Some(0), "{}", String::from_utf8_lossy(&xlsx.stderr));
+        let mut workbook: Xlsx<_> = calamine::open_workbook(&file).expect("the XLSX file");
+        assert_eq!(workbook.worksheet_range("plan").expect("sheet").rows().count(), members + 1);
+        assert_eq!(no_file.status.code(), Some(1));
+        assert!(String::from_utf8_lossy(&no_file.stderr).contains("--out"));
+        assert!(String::from_utf8_lossy(&help.stdout).contains("--format"));
+    }
+}
