@@ -16,6 +16,9 @@ pub(crate) struct Request {
     pub required_s: f64,
 }
 
+/// A transport task as (picker, fill).
+pub(crate) type RunnerTask = (usize, u32);
+
 /// A transport task placed in a runner's schedule.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Slot {
@@ -219,7 +222,7 @@ impl<'a> RunnerBook<'a> {
 
     /// Each runner's tasks in schedule order, as (picker, fill), and beside them when the
     /// runner is planned to reach the picker.
-    pub fn into_tasks(self) -> (Vec<Vec<(usize, u32)>>, Vec<Vec<f64>>) {
+    pub fn into_tasks(self) -> (Vec<Vec<RunnerTask>>, Vec<Vec<f64>>) {
         let tasks = self
             .slots
             .iter()
