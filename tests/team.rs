@@ -55,6 +55,22 @@ const SMALL_TEAM: &str = "Piotr Ivanova";
 /// The largest team (27 workers).
 const LARGE_TEAM: &str = "Ivana Toth";
 
+/// The draft of the sample day with the positions of its smallest and largest teams.
+struct Day {
+    plan_id: i64,
+    small: i32,
+    large: i32,
+}
+
+async fn arrange(test: &TestDb) -> Day {
+    let plan_id = season_with_a_draft(test).await;
+    Day {
+        plan_id,
+        small: position_of(test, plan_id, SMALL_TEAM).await,
+        large: position_of(test, plan_id, LARGE_TEAM).await,
+    }
+}
+
 /// Polls the team's JSON until its job is no longer queued or running; returns the JSON.
 async fn wait_for_split(
     app: &TestApp,
@@ -83,9 +99,7 @@ async fn wait_for_split(
 
 db_test! {
     async fn a_split_runs_in_the_background_showing_progress_then_the_chart_and_the_field_plan(test: TestDb) {
-        let plan_id = season_with_a_draft(&test).await;
-        let small = position_of(&test, plan_id, SMALL_TEAM).await;
-        let large = position_of(&test, plan_id, LARGE_TEAM).await;
+        let Day { plan_id, small, large } = arrange(&test).await;
         let app = TestApp::spawn(&test).await;
         let manager = app.manager().await;
         let token = app.api_token(Role::Manager).await;
@@ -133,9 +147,7 @@ db_test! {
 
 db_test! {
     async fn a_split_is_shown_as_stale_with_a_button_to_rerun_after_a_member_moves(test: TestDb) {
-        let plan_id = season_with_a_draft(&test).await;
-        let small = position_of(&test, plan_id, SMALL_TEAM).await;
-        let large = position_of(&test, plan_id, LARGE_TEAM).await;
+        let Day { plan_id, small, large } = arrange(&test).await;
         let app = TestApp::spawn(&test).await;
         let manager = app.manager().await;
         let token = app.api_token(Role::Manager).await;
@@ -163,9 +175,7 @@ db_test! {
 
 db_test! {
     async fn a_team_leader_sees_only_their_own_published_team_and_gets_403_on_others_and_drafts(test: TestDb) {
-        let plan_id = season_with_a_draft(&test).await;
-        let own = position_of(&test, plan_id, SMALL_TEAM).await;
-        let other = position_of(&test, plan_id, LARGE_TEAM).await;
+        let Day { plan_id, small: own, large: other } = arrange(&test).await;
         let app = TestApp::spawn(&test).await;
         let leader = app.team_leader(SMALL_TEAM).await;
 

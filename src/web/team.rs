@@ -468,17 +468,25 @@ async fn print_page(
     .into_response())
 }
 
-async fn export_rows(
-    state: &AppState,
-    plan_id: i64,
-) -> Result<Vec<runner_splits::ExportRow>, WebError> {
-    runner_splits::export_rows(&state.db, plan_id)
+/// A plan's export file, as a download named by the plan's date.
+async fn export_file(state: &AppState, plan_id: i64, xlsx: bool) -> Result<Response, WebError> {
+    let rows = runner_splits::export_rows(&state.db, plan_id)
         .await?
-        .ok_or(WebError::NotFound)
-}
-
-fn attachment(bytes: Vec<u8>, content_type: &'static str, name: String) -> Response {
-    (
+        .ok_or(WebError::NotFound)?;
+    let (bytes, content_type, extension) = if xlsx {
+        (
+            export::to_xlsx(&rows)?,
+            "application/vnd.openxmlformats-officedocument.spreadsheetml.sheet",
+            "xlsx",
+        )
+    } else {
+        (export::to_csv(&rows)?, "text/csv; charset=utf-8", "csv")
+    };
+    let name = match rows.first() {
+        Some(row) => format!("plan-{}.{extension}", row.date),
+        None => format!("plan-{plan_id}.{extension}"),
+    };
+    Ok((
         [
             (header::CONTENT_TYPE, content_type.to_owned()),
             (
@@ -488,14 +496,7 @@ fn attachment(bytes: Vec<u8>, content_type: &'static str, name: String) -> Respo
         ],
         bytes,
     )
-        .into_response()
-}
-
-fn export_name(plan_id: i64, rows: &[runner_splits::ExportRow], extension: &str) -> String {
-    match rows.first() {
-        Some(row) => format!("plan-{}.{extension}", row.date),
-        None => format!("plan-{plan_id}.{extension}"),
-    }
+        .into_response())
 }
 
 async fn export_csv(
@@ -503,13 +504,7 @@ async fn export_csv(
     Manager(_): Manager,
     Path(plan_id): Path<i64>,
 ) -> Result<Response, WebError> {
-    let rows = export_rows(&state, plan_id).await?;
-    let name = export_name(plan_id, &rows, "csv");
-    Ok(attachment(
-        export::to_csv(&rows)?,
-        "text/csv; charset=utf-8",
-        name,
-    ))
+    export_file(&state, plan_id, false).await
 }
 
 async fn export_xlsx(
@@ -517,13 +512,7 @@ async fn export_xlsx(
     Manager(_): Manager,
     Path(plan_id): Path<i64>,
 ) -> Result<Response, WebError> {
-    let rows = export_rows(&state, plan_id).await?;
-    let name = export_name(plan_id, &rows, "xlsx");
-    Ok(attachment(
-        export::to_xlsx(&rows)?,
-        "application/vnd.openxmlformats-officedocument.spreadsheetml.sheet",
-        name,
-    ))
+    export_file(&state, plan_id, true).await
 }
 
 /// `GET /api/v1/plans/{id}/teams/{position}`.
