@@ -303,6 +303,58 @@ pub fn recommended_field_plan(
     field_plan(sim, field_id, worker_ids, r.runners, strategy, seed)
 }
 
+/// A finished sweep of a team with its chart and field plan: what is stored per team.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SplitResult {
+    /// The members it was computed for, sorted worker ids.
+    pub members: Vec<String>,
+    /// First seed and number of seeds per split.
+    pub seeds: (u64, u64),
+    /// Recommended runners.
+    pub runners: usize,
+    /// Their share of the team.
+    pub runner_share: f64,
+    /// The sweep's points and recommendation, as JSON.
+    pub report_json: String,
+    /// The sweep chart, SVG.
+    pub sweep_svg: String,
+    /// The field plan at the recommendation, for the first seed.
+    pub plan: FieldPlan,
+}
+
+/// Draws and plans what a finished sweep of `planned` recommends.
+pub fn summarise(
+    sim: &Simulator,
+    planned: &PlannedTeamField,
+    report: &SweepReport,
+    seeds: &[u64],
+) -> Result<SplitResult, String> {
+    let first_seed = *seeds.first().ok_or("no seeds")?;
+    let sweep_svg = crate::charts::sweep_svg(&report.points, &report.recommendation)
+        .map_err(|e| e.to_string())?;
+    let plan = recommended_field_plan(
+        sim,
+        &planned.field_id,
+        &planned.worker_ids,
+        report,
+        first_seed,
+    )?;
+    let report_json = serde_json::json!({
+        "points": report.points,
+        "recommendation": report.recommendation,
+    })
+    .to_string();
+    Ok(SplitResult {
+        members: planned.worker_ids.clone(),
+        seeds: (first_seed, seeds.len() as u64),
+        runners: report.recommendation.runners,
+        runner_share: report.recommendation.runner_share,
+        report_json,
+        sweep_svg,
+        plan,
+    })
+}
+
 /// Seconds after the start as `h:mm` (rounded to the minute), for people.
 pub fn clock(seconds: f64) -> String {
     let minutes = (seconds.max(0.0) / 60.0).round() as u64;

@@ -311,3 +311,27 @@ db_test! {
         assert!(String::from_utf8_lossy(&help.stdout).contains("--format"));
     }
 }
+
+db_test! {
+    async fn harvest_simulate_store_keeps_a_planned_teams_split_as_the_web_does(test: TestDb) {
+        let Day { plan_id, small, .. } = arrange(&test).await;
+
+        let stored = harvest(&test.url, &[
+            "simulate", "--plan-date", DATE, "--team", SMALL_TEAM, "--seeds", "2", "--store",
+        ]);
+        let refused = harvest(&test.url, &["simulate", "--scenario", "small-field", "--store"]);
+
+        assert_eq!(stored.status.code(), Some(0), "{}", String::from_utf8_lossy(&stored.stderr));
+        assert!(String::from_utf8_lossy(&stored.stdout).contains(&format!("Stored with plan #{plan_id} (team {small})")));
+        let (runners, seeds): (i32, i32) = on_pool!(&test.db, pool => sqlx::query_as(
+            "SELECT runners, seed_count FROM runner_splits WHERE plan_id = $1 AND team_position = $2")
+            .bind(plan_id).bind(small).fetch_one(pool).await.expect("the stored split"));
+        assert_eq!(seeds, 2);
+        let marked: i64 = on_pool!(&test.db, pool => sqlx::query_scalar(
+            "SELECT COUNT(*) FROM plan_members WHERE plan_id = $1 AND team_position = $2 AND role = 'runner'")
+            .bind(plan_id).bind(small).fetch_one(pool).await.expect("count"));
+        assert_eq!(marked, i64::from(runners));
+        assert_eq!(refused.status.code(), Some(1));
+        assert!(String::from_utf8_lossy(&refused.stderr).contains("--store keeps a planned team's split"));
+    }
+}

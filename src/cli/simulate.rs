@@ -20,6 +20,7 @@ use sim::{
 };
 
 use crate::charts;
+use crate::db::plans::PlannedTeamField;
 use crate::error::{Error, Result};
 
 /// Options of `simulate`.
@@ -73,6 +74,10 @@ pub struct SimulateArgs {
     /// Draw execution time against runner share with its 95 % band (SVG).
     #[arg(long, value_name = "FILE")]
     pub sweep_svg: Option<PathBuf>,
+    /// With --plan-date: store the recommendation, its chart and the team's field plan with
+    /// the plan, as the web's "Simulate runner split" does (a draft's members get their roles).
+    #[arg(long)]
+    pub store: bool,
 }
 
 /// The scenario of a planned team on its largest field of the day.
@@ -81,7 +86,7 @@ async fn planned_team(
     date: NaiveDate,
     team: &str,
     args: &SimulateArgs,
-) -> Result<Scenario> {
+) -> Result<(Scenario, PlannedTeamField)> {
     let db = super::connect(database_url).await?;
     let planned = crate::db::plans::planned_team_field(&db, date, team).await?;
     db.close().await;
@@ -101,7 +106,8 @@ async fn planned_team(
             planned.fields.join(", ")
         );
     }
-    crate::runner_split::scenario(&planned, args.fruit_weight_g).map_err(invalid)
+    let scenario = crate::runner_split::scenario(&planned, args.fruit_weight_g).map_err(invalid)?;
+    Ok((scenario, planned))
 }
 
 /// The `--json` document.
@@ -113,19 +119,22 @@ struct Report<'a> {
 
 /// Runs the sweep and prints and draws what was asked for.
 pub(super) async fn run(database_url: &str, args: &SimulateArgs) -> Result<ExitCode> {
-    let scenario = match (
+    let (scenario, planned) = match (
         args.scenario.as_deref(),
         args.plan_date,
         args.team.as_deref(),
     ) {
-        (Some("small-field"), None, None) => Scenario::small_field(),
-        (Some("large-field"), None, None) => Scenario::large_field(),
+        (Some("small-field"), None, None) => (Scenario::small_field(), None),
+        (Some("large-field"), None, None) => (Scenario::large_field(), None),
         (Some(other), None, None) => {
             return Err(invalid(format!(
                 "unknown scenario {other:?}: small-field or large-field"
             )));
         }
-        (None, Some(date), Some(team)) => planned_team(database_url, date, team, args).await?,
+        (None, Some(date), Some(team)) => {
+            let (scenario, planned) = planned_team(database_url, date, team, args).await?;
+            (scenario, Some(planned))
+        }
         _ => {
             return Err(invalid(
                 "say what to simulate: --scenario small-field|large-field, or --plan-date D --team LEADER"
@@ -133,6 +142,11 @@ pub(super) async fn run(database_url: &str, args: &SimulateArgs) -> Result<ExitC
             ));
         }
     };
+    if args.store && planned.is_none() {
+        return Err(invalid(
+            "--store keeps a planned team's split: give --plan-date D --team LEADER".into(),
+        ));
+    }
     let strategies = strategies(args)?;
     if args.seeds == 0 {
         return Err(invalid("--seeds must be at least 1".into()));
@@ -148,6 +162,22 @@ pub(super) async fn run(database_url: &str, args: &SimulateArgs) -> Result<ExitC
     let report = sweep_with_progress(&sim, &counts, &strategies, &seeds, &|| bar.inc(1))
         .map_err(|e| invalid(e.to_string()))?;
     bar.finish_and_clear();
+    if let Some(planned) = planned.as_ref().filter(|_| args.store) {
+        let split =
+            crate::runner_split::summarise(&sim, planned, &report, &seeds).map_err(invalid)?;
+        let db = super::connect(database_url).await?;
+        crate::db::runner_splits::store(&db, planned.plan_id, planned.position, &split).await?;
+        db.close().await;
+        if !args.json {
+            outln!(
+                "Stored with plan #{} (team {}): {} runners ({}).",
+                planned.plan_id,
+                planned.position,
+                split.runners,
+                split.plan.runner_ids().join(", ")
+            );
+        }
+    }
     if let Some(path) = &args.svg {
         write(path, &field_chart(&sim, &report, seeds[0])?)?;
     }

@@ -70,6 +70,8 @@ pub async fn store_draft(db: &Db, plan: &Plan) -> Result<i64> {
 pub struct PlannedTeamField {
     /// The plan it comes from.
     pub plan_id: i64,
+    /// The team's position in the plan.
+    pub position: i32,
     /// `draft` or `published`.
     pub status: String,
     /// Every field of the team, in picking order.
@@ -179,6 +181,7 @@ pub async fn planned_team_at(
     let (worker_ids, speeds_g_per_s) = members.into_iter().unzip();
     Ok(Some(PlannedTeamField {
         plan_id,
+        position,
         status,
         fields: fields.split(';').map(str::to_owned).collect(),
         field_id,

@@ -4,35 +4,9 @@
 use chrono::{NaiveDate, SecondsFormat, Utc};
 
 use crate::db::Db;
-use crate::error::Result;
+use crate::error::{Error, Result};
+use crate::runner_split::SplitResult;
 use crate::{on_pool, on_tx};
-
-/// A split to store for a plan's team.
-#[derive(Clone, Debug)]
-pub struct NewSplit<'a> {
-    /// The plan.
-    pub plan_id: i64,
-    /// The team's position in the plan.
-    pub position: i32,
-    /// The members it was computed for, sorted.
-    pub members: &'a [String],
-    /// The recommended strategy, e.g. `SSI_W-OSI`.
-    pub strategy: &'a str,
-    /// First seed and number of seeds.
-    pub seeds: (u64, u64),
-    /// The recommended number of runners and their share of the team.
-    pub runners: usize,
-    /// Runners ÷ team size.
-    pub runner_share: f64,
-    /// The sweep's points and recommendation, JSON.
-    pub report: &'a str,
-    /// The sweep chart, SVG.
-    pub sweep_svg: &'a str,
-    /// The field plan at the recommendation, JSON.
-    pub field_plan: &'a str,
-    /// Who runs: these members get the role `runner`, the others `picker`.
-    pub runner_ids: &'a [&'a str],
-}
 
 /// A stored split.
 #[derive(Clone, Debug, PartialEq, sqlx::FromRow)]
@@ -61,14 +35,16 @@ pub struct StoredSplit {
 
 /// Stores (or replaces) the split of a plan's team and, when the plan is still a draft, sets
 /// its members' roles so that publishing carries who runs.
-#[tracing::instrument(skip(db, split), fields(plan_id = split.plan_id, position = split.position))]
-pub async fn store(db: &Db, split: &NewSplit<'_>) -> Result<()> {
+#[tracing::instrument(skip(db, split))]
+pub async fn store(db: &Db, plan_id: i64, position: i32, split: &SplitResult) -> Result<()> {
+    let field_plan =
+        serde_json::to_string(&split.plan).map_err(|e| Error::Invalid(e.to_string()))?;
     let computed_at = Utc::now().to_rfc3339_opts(SecondsFormat::Secs, true);
     let mut tx = db.begin().await?;
     on_tx!(&mut tx, conn => {
         sqlx::query("DELETE FROM runner_splits WHERE plan_id = $1 AND team_position = $2")
-            .bind(split.plan_id)
-            .bind(split.position)
+            .bind(plan_id)
+            .bind(position)
             .execute(&mut *conn)
             .await?;
         sqlx::query(
@@ -76,39 +52,39 @@ pub async fn store(db: &Db, split: &NewSplit<'_>) -> Result<()> {
                  seed_count, runners, runner_share, report, sweep_svg, field_plan, computed_at)
              VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12)",
         )
-        .bind(split.plan_id)
-        .bind(split.position)
+        .bind(plan_id)
+        .bind(position)
         .bind(split.members.join(";"))
-        .bind(split.strategy)
+        .bind(&split.plan.strategy)
         .bind(split.seeds.0 as i64)
         .bind(split.seeds.1 as i32)
         .bind(split.runners as i32)
         .bind(split.runner_share)
-        .bind(split.report)
-        .bind(split.sweep_svg)
-        .bind(split.field_plan)
+        .bind(&split.report_json)
+        .bind(&split.sweep_svg)
+        .bind(&field_plan)
         .bind(&computed_at)
         .execute(&mut *conn)
         .await?;
         let status: String = sqlx::query_scalar("SELECT status FROM plans WHERE id = $1")
-            .bind(split.plan_id)
+            .bind(plan_id)
             .fetch_one(&mut *conn)
             .await?;
         if status == "draft" {
             sqlx::query(
                 "UPDATE plan_members SET role = 'picker' WHERE plan_id = $1 AND team_position = $2",
             )
-            .bind(split.plan_id)
-            .bind(split.position)
+            .bind(plan_id)
+            .bind(position)
             .execute(&mut *conn)
             .await?;
-            for runner in split.runner_ids {
+            for runner in split.plan.runner_ids() {
                 sqlx::query(
                     "UPDATE plan_members SET role = 'runner'
                      WHERE plan_id = $1 AND team_position = $2 AND worker_id = $3",
                 )
-                .bind(split.plan_id)
-                .bind(split.position)
+                .bind(plan_id)
+                .bind(position)
                 .bind(runner)
                 .execute(&mut *conn)
                 .await?;

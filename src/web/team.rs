@@ -21,13 +21,12 @@ use serde::Serialize;
 use super::auth::{ApiManager, Manager, SignedIn};
 use super::error::{ApiError, WebError};
 use super::{AppState, render};
-use crate::charts;
-use crate::db::runner_splits::{self, NewSplit, PlanTeam, StoredSplit};
+use crate::db::runner_splits::{self, PlanTeam, StoredSplit};
 use crate::db::users::{Role, User};
 use crate::db::{Db, plans};
 use crate::export;
 use crate::jobs::{Progress, Status};
-use crate::runner_split::{self, FieldPlan};
+use crate::runner_split::{self, FieldPlan, SplitResult};
 
 /// Published teams listed in a manager's chooser on `/team`.
 const CHOOSER_LENGTH: i64 = 50;
@@ -77,43 +76,15 @@ async fn compute_split(
     let computed = tokio::task::spawn_blocking(move || simulate_team(&planned, &progress))
         .await
         .map_err(|e| format!("the simulation stopped: {e}"))??;
-    let runner_ids: Vec<&str> = computed.plan.runner_ids();
-    let field_plan = serde_json::to_string(&computed.plan).map_err(|e| e.to_string())?;
-    let seeds = runner_split::web_seeds();
-    runner_splits::store(
-        &db,
-        &NewSplit {
-            plan_id,
-            position,
-            members: &computed.members,
-            strategy: &computed.plan.strategy,
-            seeds: (seeds[0], seeds.len() as u64),
-            runners: computed.runners,
-            runner_share: computed.runner_share,
-            report: &computed.report,
-            sweep_svg: &computed.sweep_svg,
-            field_plan: &field_plan,
-            runner_ids: &runner_ids,
-        },
-    )
-    .await
-    .map_err(failed)
-}
-
-/// A finished sweep, ready to store.
-struct Computed {
-    members: Vec<String>,
-    runners: usize,
-    runner_share: f64,
-    report: String,
-    sweep_svg: String,
-    plan: FieldPlan,
+    runner_splits::store(&db, plan_id, position, &computed)
+        .await
+        .map_err(failed)
 }
 
 fn simulate_team(
     planned: &plans::PlannedTeamField,
     progress: &Progress,
-) -> Result<Computed, String> {
+) -> Result<SplitResult, String> {
     let scenario = runner_split::scenario(planned, None)?;
     let sim = sim::Simulator::new(scenario).map_err(|e| e.to_string())?;
     let counts = sim::default_runner_counts(sim.team_size());
@@ -122,27 +93,7 @@ fn simulate_team(
     let strategies = [runner_split::default_strategy()];
     let report = sim::sweep_with_progress(&sim, &counts, &strategies, &seeds, &|| progress.step())
         .map_err(|e| e.to_string())?;
-    let sweep_svg =
-        charts::sweep_svg(&report.points, &report.recommendation).map_err(|e| e.to_string())?;
-    let plan = runner_split::recommended_field_plan(
-        &sim,
-        &planned.field_id,
-        &planned.worker_ids,
-        &report,
-        seeds[0],
-    )?;
-    let json = serde_json::json!({
-        "points": report.points,
-        "recommendation": report.recommendation,
-    });
-    Ok(Computed {
-        members: planned.worker_ids.clone(),
-        runners: report.recommendation.runners,
-        runner_share: report.recommendation.runner_share,
-        report: json.to_string(),
-        sweep_svg,
-        plan,
-    })
+    runner_split::summarise(&sim, planned, &report, &seeds)
 }
 
 /// May `user` see this team? Managers always; a team leader only their own team's
