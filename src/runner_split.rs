@@ -113,7 +113,39 @@ pub struct PatchTask {
     pub finish_s: f64,
 }
 
-impl PatchTask {
+/// A picker's patches in order.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PickerPlan {
+    /// The worker.
+    pub worker_id: String,
+    /// Patches in picking order.
+    pub patches: Vec<PatchTask>,
+}
+
+/// A picker's consecutive patches in one row or two neighbouring rows (both sides of an
+/// aisle, or an aisle's two neighbours), read as one instruction: "rows 9–10, 0:38 to 1:49".
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stint {
+    /// The lower row, counted from 1.
+    pub first_row: usize,
+    /// The upper row (equal to `first_row` for one row).
+    pub last_row: usize,
+    /// When the first patch starts, seconds after the start of the day.
+    pub start_s: f64,
+    /// When the last patch finishes.
+    pub finish_s: f64,
+}
+
+impl Stint {
+    /// `row 9` or `rows 9–10`.
+    pub fn rows(&self) -> String {
+        if self.first_row == self.last_row {
+            format!("row {}", self.first_row)
+        } else {
+            format!("rows {}–{}", self.first_row, self.last_row)
+        }
+    }
+
     /// The start as `h:mm` after the start of the day.
     pub fn start_clock(&self) -> String {
         clock(self.start_s)
@@ -125,24 +157,24 @@ impl PatchTask {
     }
 }
 
-/// A picker's patches in order.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct PickerPlan {
-    /// The worker.
-    pub worker_id: String,
-    /// Patches in picking order.
-    pub patches: Vec<PatchTask>,
-}
-
 impl PickerPlan {
-    /// The patches with consecutive ones in the same row merged (from the first's start to
-    /// the last's finish): what a person reads.
-    pub fn stints(&self) -> Vec<PatchTask> {
-        let mut stints: Vec<PatchTask> = Vec::new();
+    /// The patches as stints: consecutive patches merged while they stay within two
+    /// neighbouring rows. What a person reads; the patches themselves stay in the JSON.
+    pub fn stints(&self) -> Vec<Stint> {
+        let mut stints: Vec<Stint> = Vec::new();
         for patch in &self.patches {
             match stints.last_mut() {
-                Some(last) if last.row == patch.row => last.finish_s = patch.finish_s,
-                _ => stints.push(patch.clone()),
+                Some(last) if last.last_row.max(patch.row) - last.first_row.min(patch.row) <= 1 => {
+                    last.first_row = last.first_row.min(patch.row);
+                    last.last_row = last.last_row.max(patch.row);
+                    last.finish_s = patch.finish_s;
+                }
+                _ => stints.push(Stint {
+                    first_row: patch.row,
+                    last_row: patch.row,
+                    start_s: patch.start_s,
+                    finish_s: patch.finish_s,
+                }),
             }
         }
         stints
@@ -212,7 +244,8 @@ impl FieldPlan {
 }
 
 /// The field plan of `runners` runners under `strategy` for `seed`. `worker_ids` names the
-/// scenario's workers in order.
+/// scenario's workers in order. Times are rounded to whole seconds and positions to 10 cm:
+/// the plan is stored and read on every view of the team leader's page.
 pub fn field_plan(
     sim: &Simulator,
     field_id: &str,
@@ -247,9 +280,9 @@ pub fn field_plan(
                 .zip(times)
                 .map(|(&k, &(start_s, finish_s))| PatchTask {
                     row: day.patches[k].row + 1,
-                    along_m: day.patches[k].position.x_m,
-                    start_s,
-                    finish_s,
+                    along_m: (day.patches[k].position.x_m * 10.0).round() / 10.0,
+                    start_s: start_s.round(),
+                    finish_s: finish_s.round(),
                 })
                 .collect(),
         })
@@ -273,7 +306,7 @@ pub fn field_plan(
                         picker_id: picker_id(p),
                         tray: fill,
                         row: day.patches[planned.patch].row + 1,
-                        at_s,
+                        at_s: at_s.round(),
                     })
                 })
                 .collect(),
@@ -404,30 +437,41 @@ mod tests {
     }
 
     #[test]
-    fn consecutive_patches_in_one_row_read_as_one_stint() {
+    fn consecutive_patches_within_two_neighbouring_rows_read_as_one_stint() {
         let task = |row, start_s, finish_s| PatchTask {
             row,
             along_m: 0.0,
             start_s,
             finish_s,
         };
+        let stint = |first_row, last_row, start_s, finish_s| Stint {
+            first_row,
+            last_row,
+            start_s,
+            finish_s,
+        };
         let picker = PickerPlan {
             worker_id: "W1".into(),
             patches: vec![
-                task(2, 0.0, 60.0),
-                task(2, 70.0, 120.0),
-                task(3, 130.0, 200.0),
-                task(2, 210.0, 300.0),
+                task(10, 0.0, 60.0),
+                task(9, 70.0, 120.0),
+                task(10, 130.0, 200.0),
+                task(11, 210.0, 300.0),
+                task(11, 310.0, 400.0),
+                task(4, 500.0, 600.0),
             ],
         };
+        let stints = picker.stints();
         assert_eq!(
-            picker.stints(),
+            stints,
             vec![
-                task(2, 0.0, 120.0),
-                task(3, 130.0, 200.0),
-                task(2, 210.0, 300.0)
+                stint(9, 10, 0.0, 200.0),
+                stint(11, 11, 210.0, 400.0),
+                stint(4, 4, 500.0, 600.0)
             ]
         );
+        assert_eq!(stints[0].rows(), "rows 9–10");
+        assert_eq!(stints[1].rows(), "row 11");
     }
 
     #[test]

@@ -95,19 +95,41 @@ pub async fn store(db: &Db, plan_id: i64, position: i32, split: &SplitResult) ->
     Ok(())
 }
 
+/// What of a stored split to read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Detail {
+    /// Everything.
+    Full,
+    /// Without the sweep's report and chart (left empty): the team leader's page, read often.
+    FieldPlan,
+}
+
 /// The stored split of a plan's team.
 #[tracing::instrument(skip(db))]
-pub async fn find(db: &Db, plan_id: i64, position: i32) -> Result<Option<StoredSplit>> {
-    Ok(on_pool!(db, pool => {
-        sqlx::query_as(
+pub async fn find(
+    db: &Db,
+    plan_id: i64,
+    position: i32,
+    detail: Detail,
+) -> Result<Option<StoredSplit>> {
+    let sql = match detail {
+        Detail::Full => {
             "SELECT members, strategy, first_seed, seed_count, runners, runner_share, report,
                     sweep_svg, field_plan, computed_at
-             FROM runner_splits WHERE plan_id = $1 AND team_position = $2",
-        )
-        .bind(plan_id)
-        .bind(position)
-        .fetch_optional(pool)
-        .await?
+             FROM runner_splits WHERE plan_id = $1 AND team_position = $2"
+        }
+        Detail::FieldPlan => {
+            "SELECT members, strategy, first_seed, seed_count, runners, runner_share,
+                    '' AS report, '' AS sweep_svg, field_plan, computed_at
+             FROM runner_splits WHERE plan_id = $1 AND team_position = $2"
+        }
+    };
+    Ok(on_pool!(db, pool => {
+        sqlx::query_as(sql)
+            .bind(plan_id)
+            .bind(position)
+            .fetch_optional(pool)
+            .await?
     }))
 }
 

@@ -21,7 +21,7 @@ use serde::Serialize;
 use super::auth::{ApiManager, Manager, SignedIn};
 use super::error::{ApiError, WebError};
 use super::{AppState, render};
-use crate::db::runner_splits::{self, PlanTeam, StoredSplit};
+use crate::db::runner_splits::{self, Detail, PlanTeam, StoredSplit};
 use crate::db::users::{Role, User};
 use crate::db::{Db, plans};
 use crate::export;
@@ -256,9 +256,14 @@ async fn team_plan_page(
     user: User,
     team: PlanTeam,
 ) -> Result<TeamPlanPage, WebError> {
-    let stored = runner_splits::find(&state.db, team.plan_id, team.position).await?;
-    let status = state.jobs.status(&job_key(team.plan_id, team.position));
     let manager = user.role == Role::Manager;
+    let detail = if manager {
+        Detail::Full
+    } else {
+        Detail::FieldPlan
+    };
+    let stored = runner_splits::find(&state.db, team.plan_id, team.position, detail).await?;
+    let status = state.jobs.status(&job_key(team.plan_id, team.position));
     if !manager && stored.is_none() && !matches!(status, Some(Status::Failed { .. })) {
         // A team leader's first look at a plan whose split nobody ran: prepare it now.
         start_job(state, team.plan_id, team.position);
@@ -408,7 +413,7 @@ async fn print_page(
     let mut teams = Vec::with_capacity(positions.len());
     for position in positions {
         let team = load_team(&state, plan_id, position).await?;
-        let stored = runner_splits::find(&state.db, plan_id, position).await?;
+        let stored = runner_splits::find(&state.db, plan_id, position, Detail::FieldPlan).await?;
         teams.push(team_view(&team, stored, format!("-{position}")));
     }
     Ok(render(&PrintPage {
@@ -494,7 +499,7 @@ async fn api_team(
     Path((plan_id, position)): Path<(i64, i32)>,
 ) -> Result<Json<TeamJson>, ApiError> {
     let team = load_team(&state, plan_id, position).await?;
-    let stored = runner_splits::find(&state.db, plan_id, position).await?;
+    let stored = runner_splits::find(&state.db, plan_id, position, Detail::Full).await?;
     let split = stored.map(|s| SplitJson {
         stale: s.members != team.member_ids().join(";"),
         strategy: s.strategy,
