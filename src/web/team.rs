@@ -262,13 +262,18 @@ async fn team_plan_page(
     } else {
         Detail::FieldPlan
     };
-    let stored = runner_splits::find(&state.db, team.plan_id, team.position, detail).await?;
-    let status = state.jobs.status(&job_key(team.plan_id, team.position));
+    let key = job_key(team.plan_id, team.position);
+    let mut stored = runner_splits::find(&state.db, team.plan_id, team.position, detail).await?;
+    let mut status = state.jobs.status(&key);
+    if stored.is_none() && status == Some(Status::Finished) {
+        // The job stored its split between the two reads (it stores before it finishes).
+        stored = runner_splits::find(&state.db, team.plan_id, team.position, detail).await?;
+    }
     if !manager && stored.is_none() && !matches!(status, Some(Status::Failed { .. })) {
         // A team leader's first look at a plan whose split nobody ran: prepare it now.
         start_job(state, team.plan_id, team.position);
+        status = state.jobs.status(&key);
     }
-    let status = state.jobs.status(&job_key(team.plan_id, team.position));
     Ok(TeamPlanPage {
         team: team_view(&team, stored, String::new()),
         job: job_view(status),
