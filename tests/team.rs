@@ -335,3 +335,30 @@ db_test! {
         assert!(String::from_utf8_lossy(&refused.stderr).contains("--store keeps a planned team's split"));
     }
 }
+
+db_test! {
+    async fn simulating_every_team_at_once_queues_one_job_per_team_and_stores_each_split(test: TestDb) {
+        let Day { plan_id, .. } = arrange(&test).await;
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let token = app.api_token(Role::Manager).await;
+        let teams = app.count("SELECT COUNT(*) FROM plan_teams").await as i32;
+
+        let started = manager.post(app.url(&format!("/plans/{plan_id}/runners"))).send().await.expect("POST");
+        let unknown = manager.post(app.url("/plans/999/runners")).send().await.expect("POST");
+
+        assert_eq!(started.status(), StatusCode::SEE_OTHER);
+        assert_eq!(started.headers()["location"], format!("/plans/{plan_id}").as_str());
+        assert_eq!(unknown.status(), StatusCode::NOT_FOUND);
+        for position in 0..teams {
+            let json: serde_json::Value = Client::new()
+                .get(app.url(&format!("/api/v1/plans/{plan_id}/teams/{position}")))
+                .bearer_auth(&token).send().await.expect("GET").json().await.expect("JSON");
+            assert!(json["job"]["state"].is_string(), "team {position} has no job: {json}");
+        }
+        for position in 0..teams {
+            assert_eq!(wait_for_split(&app, &token, plan_id, position).await["job"]["state"], "finished");
+        }
+        assert_eq!(app.count("SELECT COUNT(*) FROM runner_splits").await, i64::from(teams));
+    }
+}
