@@ -12,34 +12,40 @@ use crate::util::harvest;
 use crate::web::TestApp;
 
 /// Every page only a manager may open (GET).
-const MANAGER_PAGES: [&str; 9] = [
+const MANAGER_PAGES: [&str; 12] = [
     "/",
     "/imports",
     "/imports/1",
     "/plan",
     "/plan/2026-06-06",
     "/plans/1",
+    "/plans/1/print",
+    "/plans/1/export.csv",
+    "/plans/1/export.xlsx",
     "/workers",
     "/workers/W001",
     "/review",
 ];
 
 /// Every manager form other than the upload (POST, with a form body).
-const MANAGER_FORMS: [&str; 6] = [
+const MANAGER_FORMS: [&str; 8] = [
     "/imports/tokens",
     "/imports/tokens/1/revoke",
     "/plan/2026-06-06",
     "/plans/1/move",
     "/plans/1/publish",
+    "/plans/1/runners",
+    "/plans/1/teams/0/split",
     "/workers/W001/levels",
 ];
 
 /// Every API route (GET); `POST /api/v1/imports` is tested on its own.
-const API_READS: [&str; 5] = [
+const API_READS: [&str; 6] = [
     "/api/v1/stats",
     "/api/v1/imports",
     "/api/v1/plans",
     "/api/v1/plans/1",
+    "/api/v1/plans/1/teams/0",
     "/api/v1/workers",
 ];
 
@@ -73,7 +79,7 @@ db_test! {
         let app = TestApp::spawn(&test).await;
         let browser = app.browser();
 
-        for path in MANAGER_PAGES.into_iter().chain(["/team", "/imports?x=1"]) {
+        for path in MANAGER_PAGES.into_iter().chain(["/team", "/team/2026-06-06", "/plans/1/teams/0", "/imports?x=1"]) {
             let response = browser.get(app.url(path)).send().await.expect("GET");
             assert_eq!(response.status(), StatusCode::SEE_OTHER, "{path}");
             let expected = format!("/login?next={}", path.replace('?', "%3F").replace('=', "%3D"));
@@ -346,6 +352,7 @@ db_test! {
             assert_eq!(response.status(), StatusCode::FORBIDDEN, "{path}");
         }
         assert_eq!(app.count("SELECT COUNT(*) FROM imports").await, 0);
+        assert_eq!(app.count("SELECT COUNT(*) FROM api_tokens").await, 0);
         assert_eq!(app.count("SELECT COUNT(*) FROM sessions").await, 1);
         let still_in = manager.get(app.url("/")).send().await.expect("GET /");
         assert_eq!(still_in.status(), StatusCode::OK);

@@ -13,6 +13,7 @@ mod plan_pages;
 mod planning;
 mod sample_data;
 mod simulate;
+mod team;
 mod web;
 mod web_imports;
 mod web_pages;

@@ -32,11 +32,17 @@ pub struct PlannedFill {
 pub struct Plan {
     /// Each picker's patches in the order it will pick them.
     pub picker_tasks: Vec<Vec<usize>>,
+    /// Beside `picker_tasks`: when each task is planned to start (the picker reaches the patch)
+    /// and finish, seconds from the start, by the bids' estimates. In mode P the runners' delays
+    /// are added after allocation and show only in `planned_end_s`.
+    pub picker_task_times_s: Vec<Vec<(f64, f64)>>,
     /// Every planned transport task.
     pub fills: Vec<PlannedFill>,
     /// Each runner's transport tasks as (picker, fill), in schedule order (modes W and P; empty
     /// in mode E, where runners are given tasks during execution).
     pub runner_tasks: Vec<Vec<(usize, u32)>>,
+    /// Beside `runner_tasks`: when the runner is planned to reach the picker, seconds.
+    pub runner_arrivals_s: Vec<Vec<f64>>,
     /// When the last picker is planned to finish, by the bids' estimates, seconds.
     pub planned_end_s: f64,
 }
@@ -119,6 +125,7 @@ struct Planner<'a> {
     book: RunnerBook<'a>,
     states: Vec<PickerState>,
     tasks: Vec<Vec<usize>>,
+    task_times: Vec<Vec<(f64, f64)>>,
     fills: Vec<PlannedFill>,
     provisional: Vec<Award>,
 }
@@ -146,6 +153,7 @@ impl<'a> Planner<'a> {
             ),
             states,
             tasks: vec![Vec::new(); input.pickers.len()],
+            task_times: vec![Vec::new(); input.pickers.len()],
             fills: Vec::new(),
             provisional: Vec::new(),
         }
@@ -215,6 +223,7 @@ impl<'a> Planner<'a> {
                 fills: st.fills + fills,
             };
             self.tasks[p].push(k);
+            self.task_times[p].push((start, t));
         }
         Bid { end_s: t, fills }
     }
@@ -405,15 +414,18 @@ impl<'a> Planner<'a> {
 
     fn finish(self) -> Plan {
         let planned_end_s = self.states.iter().map(|s| s.end_s).fold(0.0, f64::max);
-        let runner_tasks = if self.mode == RunnerMode::E {
-            vec![Vec::new(); self.input.runners.len()]
+        let (runner_tasks, runner_arrivals_s) = if self.mode == RunnerMode::E {
+            let none = self.input.runners.len();
+            (vec![Vec::new(); none], vec![Vec::new(); none])
         } else {
             self.book.into_tasks()
         };
         Plan {
             picker_tasks: self.tasks,
+            picker_task_times_s: self.task_times,
             fills: self.fills,
             runner_tasks,
+            runner_arrivals_s,
             planned_end_s,
         }
     }
@@ -588,6 +600,46 @@ mod tests {
                     plan(input, strategy).picker_tasks,
                     exhaustive_ssi(input, strategy),
                     "{runners} runners, seed {seed}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn planned_tasks_run_forward_in_time_and_the_last_picking_task_ends_the_day() {
+        let sim = Simulator::new(Scenario::small_field()).unwrap();
+        let strategy = Strategy::new(PickerMechanism::Ssi, RunnerMode::W, RunnerMechanism::Osi);
+        let day = sim.day(2, 7).unwrap();
+        let plan = sim.plan(&day, strategy);
+        assert_eq!(plan.picker_task_times_s.len(), plan.picker_tasks.len());
+        let mut latest: f64 = 0.0;
+        for (tasks, times) in plan.picker_tasks.iter().zip(&plan.picker_task_times_s) {
+            assert_eq!(tasks.len(), times.len());
+            let mut previous_end = 0.0;
+            for &(start, end) in times {
+                assert!(
+                    start >= previous_end && end > start,
+                    "{start}..{end} after {previous_end}"
+                );
+                previous_end = end;
+            }
+            latest = latest.max(previous_end);
+        }
+        assert_eq!(latest, plan.planned_end_s);
+        for (tasks, arrivals) in plan.runner_tasks.iter().zip(&plan.runner_arrivals_s) {
+            assert_eq!(tasks.len(), arrivals.len());
+            for (&(picker, fill), &arrive_s) in tasks.iter().zip(arrivals) {
+                let planned = plan
+                    .fills
+                    .iter()
+                    .find(|f| f.picker == picker && f.fill == fill);
+                // A runner may arrive early and wait, but the tray exists.
+                assert!(planned.is_some() && arrive_s >= 0.0);
+            }
+            for pair in arrivals.windows(2) {
+                assert!(
+                    pair[0] <= pair[1],
+                    "a runner's schedule runs forward: {pair:?}"
                 );
             }
         }

@@ -23,6 +23,7 @@ macro_rules! outln {
 
 mod demo;
 mod evaluate;
+mod export;
 mod import;
 mod model;
 mod plan;
@@ -66,6 +67,8 @@ pub enum Command {
     Simulate(simulate::SimulateArgs),
     /// The season at a glance: the last import, what is stored, the plans, the warnings.
     Status(status::StatusArgs),
+    /// Write a date's published plan as CSV or XLSX, one row per member.
+    Export(export::ExportArgs),
     /// Compare human runners with crop-transport robots under predictive scheduling.
     Robots(NotBuilt),
     /// Write a synthetic, realistic season of farm files (deterministic for a seed).
@@ -180,6 +183,7 @@ async fn run(cli: Cli) -> Result<ExitCode> {
         Command::User(args) => user::run(&cli.database_url, args).await,
         Command::Simulate(args) => simulate::run(&cli.database_url, &args).await,
         Command::Status(args) => status::run(&cli.database_url, args).await,
+        Command::Export(args) => export::run(&cli.database_url, &args).await,
         Command::Robots(_) | Command::Backup(_) => {
             eprintln!("harvest {name}: not built yet; see the open issues for its plan");
             Ok(ExitCode::from(EXIT_NOT_BUILT))
@@ -197,6 +201,7 @@ fn command_name(command: &Command) -> &'static str {
         Command::Evaluate(_) => "evaluate",
         Command::Simulate(_) => "simulate",
         Command::Status(_) => "status",
+        Command::Export(_) => "export",
         Command::Robots(_) => "robots",
         Command::SampleData(_) => "sample-data",
         Command::User(_) => "user",

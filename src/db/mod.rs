@@ -19,6 +19,7 @@ pub mod imports;
 pub mod overview;
 pub mod picking_days;
 pub mod plans;
+pub mod runner_splits;
 pub mod stats;
 pub mod users;
 pub mod worker_model;

@@ -32,6 +32,7 @@ mod login;
 mod overview;
 mod plan;
 mod review;
+mod team;
 mod workers;
 
 pub use error::{ApiError, WebError};
@@ -109,6 +110,7 @@ pub fn app(state: AppState) -> Router {
         .merge(review::router())
         .merge(imports::router())
         .merge(plan::router())
+        .merge(team::router())
         .route("/healthz", get(|| async { "ok" }))
         .route("/static/app.css", get(stylesheet))
         .fallback(|| async { WebError::NotFound })
