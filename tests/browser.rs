@@ -5,6 +5,7 @@ use harvest::db::users::Role;
 
 use crate::db_test;
 use crate::util::browser::Browser;
+use crate::util::{TestDb, harvest};
 use crate::web::TestApp;
 
 /// Logs in through the login form as it is on the page.
@@ -35,5 +36,120 @@ db_test! {
         assert!(error.contains("password"), "{error}");
         assert_eq!(browser.text("header .who").await, "ana");
         browser.screenshot(&format!("overview-{}", test.backend())).await;
+    }
+}
+
+db_test! {
+    async fn the_login_page_prints_on_one_a4_page(test: TestDb) {
+        let app = TestApp::spawn(&test).await;
+        let browser = Browser::start(1280, 900).await;
+
+        browser.goto(&app.url("/login")).await;
+        let pdf = browser.print_a4().await;
+
+        assert!(pdf.starts_with(b"%PDF"), "not a PDF");
+        assert_eq!(crate::util::browser::pdf_page_count(&pdf), 1);
+    }
+}
+
+/// The committed sample season, whose last day (2026-06-06) has yields but no check-ins.
+const SEASON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
+const TOMORROW: &str = "2026-06-06";
+const LEADER: &str = "Gabriela Wisniewska";
+
+/// Imports the sample season as `harvest demo` does: all of it but tomorrow's yields.
+fn import_the_season_but_tomorrows_yields(test: &TestDb) -> tempfile::TempDir {
+    let dir = tempfile::tempdir().expect("temporary folder");
+    for entry in std::fs::read_dir(SEASON).expect("season") {
+        let path = entry.expect("entry").path();
+        if path.is_file() && !path.ends_with(format!("yields_{TOMORROW}.csv")) {
+            std::fs::copy(&path, dir.path().join(path.file_name().expect("name"))).expect("copy");
+        }
+    }
+    let output = harvest(&test.url, &["import", dir.path().to_str().expect("path")]);
+    assert_eq!(
+        output.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    dir
+}
+
+db_test! {
+    async fn a_manager_imports_plans_adjusts_and_publishes_and_the_team_leader_sees_only_their_team(test: TestDb) {
+        let _season = import_the_season_but_tomorrows_yields(&test);
+        let app = TestApp::spawn(&test).await;
+        let manager_password = app.add_user("mira", Role::Manager, None).await;
+        let leader_password = app.add_user("gabi", Role::TeamLeader, Some(LEADER)).await;
+        let shot = |name: &str| format!("flow-{name}-{}", test.backend());
+        let files = tempfile::tempdir().expect("upload folder");
+        let bad_day = files.path().join("checkins_2026-06-05-late.csv");
+        std::fs::write(&bad_day, "WorkerID,FieldID,Weight,Date,Time\n\
+            W001,F03,4100,2026-06-05,15:10:00\n\
+            W002,F03,-300,2026-06-05,15:11:00\n\
+            ,F03,4000,2026-06-05,15:12:00\n").expect("write the day's file");
+        let yields = std::path::Path::new(SEASON).join(format!("yields_{TOMORROW}.csv"));
+        let browser = Browser::start(1280, 1000).await;
+
+        // Log in and upload tomorrow's yields with a late check-in file that has two bad rows.
+        log_in(&browser, &app, "mira", &manager_password).await;
+        browser.goto(&app.url("/imports")).await;
+        browser.fill("#files", &format!("{}\n{}", yields.display(), bad_day.display())).await;
+        browser.click("form.upload button[type=submit]").await;
+        let rejects = browser.text("table.rejects").await;
+        browser.screenshot(&shot("1-import-rejects")).await;
+        assert!(rejects.contains("weight"), "{rejects}");
+        assert_eq!(browser.find_all("table.rejects tbody tr").await.len(), 2);
+
+        // Generate tomorrow's plan with one worker absent.
+        browser.goto(&app.url(&format!("/plan/{TOMORROW}"))).await;
+        let absent = browser.find("#plan-form input[type=checkbox][name=absent]").await;
+        let absent_worker = browser.attribute(&absent, "value").await;
+        browser.click_element(&absent).await;
+        browser.click("#generate").await;
+        browser.wait_for("document.querySelector('#metrics') !== null", 30).await;
+        let plan_url = browser.url().await;
+        let before = browser.text("#metrics").await;
+        browser.screenshot(&shot("2-plan")).await;
+        assert!(plan_url.contains("/plans/"), "{plan_url}");
+        assert!(browser.find_all(&format!("#worker-{absent_worker}")).await.is_empty(), "the absent worker was planned");
+
+        // Move a worker to another team: the metrics change.
+        let form = format!("{} form", "[id^=worker-]");
+        let options = browser.find_all(&format!("{form} select[name=to] option")).await;
+        assert!(options.len() >= 2, "a move needs another team to go to");
+        browser.click_element(&options[1]).await;
+        browser.click(&format!("{form} button")).await;
+        browser.wait_for(&format!("document.querySelector('#metrics') && document.querySelector('#metrics').innerText !== {}", serde_json::Value::String(before.clone())), 30).await;
+        let after = browser.text("#metrics").await;
+        browser.screenshot(&shot("3-moved")).await;
+        assert_ne!(before, after);
+
+        // Publish.
+        browser.click("#publish").await;
+        browser.wait_for("document.body.innerText.toLowerCase().includes('published')", 30).await;
+        browser.screenshot(&shot("4-published")).await;
+
+        // The team leader, on a phone, sees their team only.
+        browser.click("form.logout button").await;
+        browser.set_window(360, 800).await;
+        log_in(&browser, &app, "gabi", &leader_password).await;
+        browser.goto(&app.url("/team")).await;
+        // The field plan is prepared in the background on the first look; the page refreshes
+        // itself until it is there.
+        browser.wait_for("document.querySelector('#finish-time') !== null", 180).await;
+        let heading = browser.text("h1").await;
+        let page = browser.text("main").await;
+        browser.screenshot(&shot("5-team-leader-phone")).await;
+        assert!(heading.contains(LEADER), "{heading}");
+        for other in ["Ivana Toth", "Tomasz Moreno", "Andrei Brown"] {
+            assert!(!page.contains(other), "{other} is on {LEADER}'s page: {page}");
+        }
+        assert!(!browser.find_all(".picker").await.is_empty(), "no pickers on the team page");
+        let overflow = browser.script("return document.documentElement.scrollWidth - window.innerWidth;").await;
+        assert!(overflow.as_i64().is_some_and(|px| px <= 0), "the page scrolls sideways by {overflow} px at 360 px");
+        browser.goto(&app.url("/plan")).await;
+        assert!(browser.text("body").await.contains("403") || browser.text("h1").await.to_lowercase().contains("forbidden"));
     }
 }

@@ -104,9 +104,11 @@ async fn load_sample_season(db: &Db) -> Result<()> {
     let options = ImportOptions::default();
     let all = data_files_in(&dir, &options.read)?;
     let tomorrow = last_yield_date(&all);
-    let (files, held_back): (Vec<PathBuf>, Vec<PathBuf>) = all
-        .into_iter()
-        .partition(|path| tomorrow.as_deref().is_none_or(|date| !is_file_of(path, date)));
+    let (files, held_back): (Vec<PathBuf>, Vec<PathBuf>) = all.into_iter().partition(|path| {
+        tomorrow
+            .as_deref()
+            .is_none_or(|date| !is_file_of(path, date))
+    });
     outln!(
         "Loading the sample season from {} ({} files)…",
         dir.display(),
@@ -154,6 +156,9 @@ fn last_yield_date(files: &[PathBuf]) -> Option<String> {
 
 /// Whether `path` is that date's evening sheet or check-ins.
 fn is_file_of(path: &std::path::Path, date: &str) -> bool {
-    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default();
+    let name = path
+        .file_name()
+        .and_then(|n| n.to_str())
+        .unwrap_or_default();
     name == format!("yields_{date}.csv") || name == format!("checkins_{date}.csv")
 }

@@ -219,8 +219,36 @@ impl Browser {
     /// Clicks the first element matching `selector`.
     pub async fn click(&self, selector: &str) {
         let element = self.find(selector).await;
+        self.click_element(&element).await;
+    }
+
+    /// Clicks `element`.
+    pub async fn click_element(&self, element: &Element) {
         self.call("POST", &format!("/element/{}/click", element.0), json!({}))
             .await;
+    }
+
+    /// The value of `element`'s attribute `name` ("" when it has none).
+    pub async fn attribute(&self, element: &Element, name: &str) -> String {
+        self.call(
+            "GET",
+            &format!("/element/{}/attribute/{name}", element.0),
+            Value::Null,
+        )
+        .await
+        .as_str()
+        .unwrap_or_default()
+        .to_owned()
+    }
+
+    /// Resizes the window to `width`×`height` px (a phone, say).
+    pub async fn set_window(&self, width: u32, height: u32) {
+        self.call(
+            "POST",
+            "/window/rect",
+            json!({"width": width, "height": height}),
+        )
+        .await;
     }
 
     /// Clears the field matching `selector` and types `text` into it.
@@ -259,6 +287,22 @@ impl Browser {
         }
     }
 
+    /// Prints the page as Chromium would on A4 paper (with the page's print CSS) and returns
+    /// the PDF's bytes; [`pdf_page_count`] counts its pages.
+    pub async fn print_a4(&self) -> Vec<u8> {
+        use base64::Engine;
+        let pdf = self
+            .call(
+                "POST",
+                "/print",
+                json!({ "page": { "width": 21.0, "height": 29.7 }, "background": true }),
+            )
+            .await;
+        base64::engine::general_purpose::STANDARD
+            .decode(pdf.as_str().expect("PDF data"))
+            .expect("PDF base64")
+    }
+
     /// Saves a PNG of the window as `target/browser-screenshots/NAME.png` and returns its path.
     pub async fn screenshot(&self, name: &str) -> PathBuf {
         use base64::Engine;
@@ -278,4 +322,12 @@ impl Drop for Browser {
         let _ = self.driver.kill();
         let _ = self.driver.wait();
     }
+}
+
+/// The number of pages of a PDF Chromium printed (its `/Type /Page` objects).
+pub fn pdf_page_count(pdf: &[u8]) -> usize {
+    let needle = b"/Type /Page";
+    pdf.windows(needle.len() + 1)
+        .filter(|w| &w[..needle.len()] == needle && w[needle.len()] != b's')
+        .count()
 }
