@@ -142,7 +142,37 @@ impl Stint {
         if self.first_row == self.last_row {
             format!("row {}", self.first_row)
         } else {
-            format!("rows {}–{}", self.first_row, self.last_row)
+            format!("rows {}", self.row_span())
+        }
+    }
+
+    /// `9` or `9–10`: the rows without the word, for compact (printed) lists.
+    pub fn row_span(&self) -> String {
+        if self.first_row == self.last_row {
+            self.first_row.to_string()
+        } else {
+            format!("{}–{}", self.first_row, self.last_row)
+        }
+    }
+
+    /// Whether `row` is within two neighbouring rows together with the stint's rows.
+    fn takes(&self, row: usize) -> bool {
+        self.last_row.max(row) - self.first_row.min(row) <= 1
+    }
+
+    /// The stint widened to `row`, ending at `finish_s`.
+    fn extend(&mut self, row: usize, finish_s: f64) {
+        self.first_row = self.first_row.min(row);
+        self.last_row = self.last_row.max(row);
+        self.finish_s = finish_s;
+    }
+
+    fn at(row: usize, start_s: f64, finish_s: f64) -> Stint {
+        Stint {
+            first_row: row,
+            last_row: row,
+            start_s,
+            finish_s,
         }
     }
 
@@ -164,20 +194,16 @@ impl PickerPlan {
         let mut stints: Vec<Stint> = Vec::new();
         for patch in &self.patches {
             match stints.last_mut() {
-                Some(last) if last.last_row.max(patch.row) - last.first_row.min(patch.row) <= 1 => {
-                    last.first_row = last.first_row.min(patch.row);
-                    last.last_row = last.last_row.max(patch.row);
-                    last.finish_s = patch.finish_s;
-                }
-                _ => stints.push(Stint {
-                    first_row: patch.row,
-                    last_row: patch.row,
-                    start_s: patch.start_s,
-                    finish_s: patch.finish_s,
-                }),
+                Some(last) if last.takes(patch.row) => last.extend(patch.row, patch.finish_s),
+                _ => stints.push(Stint::at(patch.row, patch.start_s, patch.finish_s)),
             }
         }
         stints
+    }
+
+    /// When the picker is expected to finish the last patch, as `h:mm`.
+    pub fn finish_clock(&self) -> String {
+        clock(self.patches.last().map_or(0.0, |p| p.finish_s))
     }
 }
 
@@ -229,6 +255,83 @@ pub struct FieldPlan {
     pub pickers: Vec<PickerPlan>,
     /// Runners, fastest walker first.
     pub runners: Vec<RunnerPlan>,
+}
+
+/// A runner's consecutive pickups from one picker within two neighbouring rows: "W012,
+/// rows 9–10, 3 trays, 0:40–1:15". `span` runs from the first pickup to the last.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PickupStint {
+    /// Whose trays.
+    pub picker_id: String,
+    /// How many trays.
+    pub trays: usize,
+    /// The rows and the times of the first and the last pickup.
+    pub span: Stint,
+}
+
+impl PickupStint {
+    /// `0:40` for one pickup, `0:40–1:15` for several.
+    pub fn times(&self) -> String {
+        if self.trays == 1 {
+            self.span.start_clock()
+        } else {
+            format!("{}–{}", self.span.start_clock(), self.span.finish_clock())
+        }
+    }
+}
+
+impl RunnerPlan {
+    /// The pickups condensed: consecutive pickups from the same picker within two
+    /// neighbouring rows merged into one stint.
+    pub fn stints(&self) -> Vec<PickupStint> {
+        let mut stints: Vec<PickupStint> = Vec::new();
+        for pickup in &self.pickups {
+            match stints.last_mut() {
+                Some(last) if last.picker_id == pickup.picker_id && last.span.takes(pickup.row) => {
+                    last.trays += 1;
+                    last.span.extend(pickup.row, pickup.at_s);
+                }
+                _ => stints.push(PickupStint {
+                    picker_id: pickup.picker_id.clone(),
+                    trays: 1,
+                    span: Stint::at(pickup.row, pickup.at_s, pickup.at_s),
+                }),
+            }
+        }
+        stints
+    }
+
+    /// The first and the last pickup as `0:13–6:30` (empty without pickups).
+    pub fn times(&self) -> String {
+        match (self.pickups.first(), self.pickups.last()) {
+            (Some(first), Some(last)) => format!("{}–{}", first.at_clock(), last.at_clock()),
+            _ => String::new(),
+        }
+    }
+
+    /// The rows served as ranges, e.g. `1–12, 14, 16–44`.
+    pub fn rows_served(&self) -> String {
+        let rows: std::collections::BTreeSet<usize> = self.pickups.iter().map(|p| p.row).collect();
+        let mut ranges: Vec<Stint> = Vec::new();
+        for row in rows {
+            match ranges.last_mut() {
+                Some(last) if last.last_row + 1 == row => last.last_row = row,
+                _ => ranges.push(Stint::at(row, 0.0, 0.0)),
+            }
+        }
+        ranges
+            .iter()
+            .map(Stint::row_span)
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// How many different pickers the runner serves.
+    pub fn pickers_served(&self) -> usize {
+        let pickers: std::collections::BTreeSet<&str> =
+            self.pickups.iter().map(|p| p.picker_id.as_str()).collect();
+        pickers.len()
+    }
 }
 
 impl FieldPlan {
@@ -472,6 +575,52 @@ mod tests {
         );
         assert_eq!(stints[0].rows(), "rows 9–10");
         assert_eq!(stints[1].rows(), "row 11");
+    }
+
+    #[test]
+    fn a_runners_consecutive_pickups_from_one_picker_in_neighbouring_rows_read_as_one_stint() {
+        let pickup = |picker: &str, row, at_s| Pickup {
+            picker_id: picker.into(),
+            tray: 1,
+            row,
+            at_s,
+        };
+        let runner = RunnerPlan {
+            worker_id: "W9".into(),
+            pickups: vec![
+                pickup("W1", 3, 60.0),
+                pickup("W1", 4, 600.0),
+                pickup("W2", 4, 700.0),
+                pickup("W1", 4, 900.0),
+                pickup("W1", 7, 1_500.0),
+                pickup("W3", 12, 2_400.0),
+            ],
+        };
+
+        let stints = runner.stints();
+
+        let summary: Vec<(&str, usize, String, String)> = stints
+            .iter()
+            .map(|s| (s.picker_id.as_str(), s.trays, s.span.row_span(), s.times()))
+            .collect();
+        assert_eq!(
+            summary,
+            [
+                ("W1", 2, "3–4".to_owned(), "0:01–0:10".to_owned()),
+                ("W2", 1, "4".into(), "0:12".into()),
+                ("W1", 1, "4".into(), "0:15".into()),
+                ("W1", 1, "7".into(), "0:25".into()),
+                ("W3", 1, "12".into(), "0:40".into()),
+            ]
+        );
+        assert_eq!(runner.times(), "0:01–0:40");
+        assert_eq!(runner.rows_served(), "3–4, 7, 12");
+        assert_eq!(runner.pickers_served(), 3);
+        let idle = RunnerPlan {
+            worker_id: "W8".into(),
+            pickups: Vec::new(),
+        };
+        assert_eq!((idle.times(), idle.rows_served()), (String::new(), String::new()));
     }
 
     #[test]

@@ -9,7 +9,7 @@ use crate::util::{TestDb, harvest};
 use crate::web::TestApp;
 
 /// Logs in through the login form as it is on the page.
-async fn log_in(browser: &Browser, app: &TestApp, login: &str, password: &str) {
+pub(crate) async fn log_in(browser: &Browser, app: &TestApp, login: &str, password: &str) {
     browser.goto(&app.url("/login")).await;
     browser.fill("#login", login).await;
     browser.fill("#password", password).await;
@@ -53,12 +53,12 @@ db_test! {
 }
 
 /// The committed sample season, whose last day (2026-06-06) has yields but no check-ins.
-const SEASON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
-const TOMORROW: &str = "2026-06-06";
+pub(crate) const SEASON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
+pub(crate) const TOMORROW: &str = "2026-06-06";
 const LEADER: &str = "Gabriela Wisniewska";
 
 /// Imports the sample season as `harvest demo` does: all of it but tomorrow's yields.
-fn import_the_season_but_tomorrows_yields(test: &TestDb) -> tempfile::TempDir {
+pub(crate) fn import_the_season_but_tomorrows_yields(test: &TestDb) -> tempfile::TempDir {
     let dir = tempfile::tempdir().expect("temporary folder");
     for entry in std::fs::read_dir(SEASON).expect("season") {
         let path = entry.expect("entry").path();

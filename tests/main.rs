@@ -5,6 +5,7 @@ mod util;
 
 mod auth;
 mod browser;
+mod browser_print;
 mod cli;
 mod db;
 mod import_command;

@@ -31,6 +31,12 @@ use crate::runner_split::{self, FieldPlan, SplitResult};
 /// Published teams listed in a manager's chooser on `/team`.
 const CHOOSER_LENGTH: i64 = 50;
 
+/// Most runner pickup stints (all runners together) printed in full: beyond that the A4 page
+/// of a team of ~30 gives each runner's summary and points to the phone page for the order.
+/// A large team's runners take ~120 trays each from every picker in turn, so their stints
+/// hardly condense (~100 per runner).
+const PRINTED_PICKUP_STINTS: usize = 48;
+
 pub(super) fn router() -> Router<AppState> {
     Router::new()
         .route("/team", get(my_team))
@@ -132,6 +138,8 @@ struct SplitView {
     computed_at: String,
     sweep_svg: String,
     plan: FieldPlan,
+    /// Whether the printed page lists the runners' condensed pickup sequences.
+    print_sequence: bool,
 }
 
 /// A team with what is known of its split, for the templates.
@@ -152,7 +160,9 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
     let split = stored.and_then(|s| {
         let plan: FieldPlan = serde_json::from_str(&s.field_plan).ok()?;
         let stale = s.members != team.member_ids().join(";");
+        let pickup_stints: usize = plan.runners.iter().map(|r| r.stints().len()).sum();
         Some(SplitView {
+            print_sequence: pickup_stints <= PRINTED_PICKUP_STINTS,
             stale,
             runners: s.runners,
             pickers: plan.pickers.len(),
