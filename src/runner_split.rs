@@ -155,6 +155,11 @@ impl Stint {
         }
     }
 
+    /// `9–10 0:38`: the rows and when the picker moves to them, for compact (printed) lists.
+    pub fn label(&self) -> String {
+        format!("{} {}", self.row_span(), self.start_clock())
+    }
+
     /// Whether `row` is within two neighbouring rows together with the stint's rows.
     fn takes(&self, row: usize) -> bool {
         self.last_row.max(row) - self.first_row.min(row) <= 1
@@ -277,6 +282,21 @@ impl PickupStint {
         } else {
             format!("{}–{}", self.span.start_clock(), self.span.finish_clock())
         }
+    }
+
+    /// `0:40–1:15 W012 ×3 r9–10` (`×` only for several trays), for compact (printed) lists.
+    pub fn label(&self) -> String {
+        let trays = if self.trays > 1 {
+            format!(" ×{}", self.trays)
+        } else {
+            String::new()
+        };
+        format!(
+            "{} {}{trays} r{}",
+            self.times(),
+            self.picker_id,
+            self.span.row_span()
+        )
     }
 }
 
@@ -575,6 +595,9 @@ mod tests {
         );
         assert_eq!(stints[0].rows(), "rows 9–10");
         assert_eq!(stints[1].rows(), "row 11");
+        assert_eq!(stints[0].label(), "9–10 0:00");
+        assert_eq!(stints[2].label(), "4 0:08");
+        assert_eq!(picker.finish_clock(), "0:10");
     }
 
     #[test]
@@ -599,20 +622,18 @@ mod tests {
 
         let stints = runner.stints();
 
-        let summary: Vec<(&str, usize, String, String)> = stints
-            .iter()
-            .map(|s| (s.picker_id.as_str(), s.trays, s.span.row_span(), s.times()))
-            .collect();
+        let labels: Vec<String> = stints.iter().map(PickupStint::label).collect();
         assert_eq!(
-            summary,
+            labels,
             [
-                ("W1", 2, "3–4".to_owned(), "0:01–0:10".to_owned()),
-                ("W2", 1, "4".into(), "0:12".into()),
-                ("W1", 1, "4".into(), "0:15".into()),
-                ("W1", 1, "7".into(), "0:25".into()),
-                ("W3", 1, "12".into(), "0:40".into()),
+                "0:01–0:10 W1 ×2 r3–4",
+                "0:12 W2 r4",
+                "0:15 W1 r4",
+                "0:25 W1 r7",
+                "0:40 W3 r12"
             ]
         );
+        assert_eq!(stints[0].trays, 2);
         assert_eq!(runner.times(), "0:01–0:40");
         assert_eq!(runner.rows_served(), "3–4, 7, 12");
         assert_eq!(runner.pickers_served(), 3);
@@ -620,7 +641,10 @@ mod tests {
             worker_id: "W8".into(),
             pickups: Vec::new(),
         };
-        assert_eq!((idle.times(), idle.rows_served()), (String::new(), String::new()));
+        assert_eq!(
+            (idle.times(), idle.rows_served()),
+            (String::new(), String::new())
+        );
     }
 
     #[test]

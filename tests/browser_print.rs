@@ -60,9 +60,19 @@ async fn published_plan_with_splits(test: &TestDb) -> Published {
         "SELECT position, team_leader FROM plan_teams WHERE plan_id = $1 ORDER BY position")
         .bind(plan_id).fetch_all(pool).await.expect("the teams"));
     for (_, leader) in &teams {
-        succeeds(test, &[
-            "simulate", "--plan-date", TOMORROW, "--team", leader, "--seeds", "5", "--store",
-        ]);
+        succeeds(
+            test,
+            &[
+                "simulate",
+                "--plan-date",
+                TOMORROW,
+                "--team",
+                leader,
+                "--seeds",
+                "5",
+                "--store",
+            ],
+        );
     }
     Published { plan_id, teams }
 }
@@ -100,6 +110,7 @@ db_test! {
         let pdf = browser.print_a4().await;
         let pickers_on_paper = browser.find_all(".print-pickers tbody tr").await.len();
         let pointers = browser.find_all(".where-else").await.len();
+        let sequences = browser.find_all(".print-runners tr.sequence").await.len();
         browser.screenshot(&shot("plan")).await;
 
         assert!(pdf.starts_with(b"%PDF"), "not a PDF");
@@ -113,6 +124,9 @@ db_test! {
         assert_eq!(pickers_on_paper as i64, pickers - runners, "every picker has a printed line");
         // The largest team's runners' pickup order does not fit on paper: the page says where it is.
         assert!(pointers >= 1, "no printed team points to the phone page for the pickup order");
+        // Smaller teams' runners get their condensed pickup order on paper.
+        assert!(sequences >= 1, "no runner's pickup order is printed");
+        assert!(pointers < plan.teams.len(), "every team's pickup order was left off paper");
 
         // The manager's team page and the header at 360 px.
         browser.set_window(360, 800).await;

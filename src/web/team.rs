@@ -31,11 +31,37 @@ use crate::runner_split::{self, FieldPlan, SplitResult};
 /// Published teams listed in a manager's chooser on `/team`.
 const CHOOSER_LENGTH: i64 = 50;
 
-/// Most runner pickup stints (all runners together) printed in full: beyond that the A4 page
-/// of a team of ~30 gives each runner's summary and points to the phone page for the order.
-/// A large team's runners take ~120 trays each from every picker in turn, so their stints
-/// hardly condense (~100 per runner).
-const PRINTED_PICKUP_STINTS: usize = 48;
+/// What one printed A4 page of a team holds at 8 pt, in table lines of about
+/// [`PRINT_LINE_CHARS`] characters, leaving room for the headings (measured in Chromium with
+/// the sample day's teams, and kept on the safe side).
+const PRINT_PAGE_LINES: usize = 76;
+/// Characters per printed table line (a line of a picker's rows holds ~110).
+const PRINT_LINE_CHARS: usize = 100;
+/// Lines of a printed team's headings, hints and table heads.
+const PRINT_FIXED_LINES: usize = 9;
+
+/// Printed lines of a wrapped list of `labels` joined by ` · `.
+fn printed_lines(labels: impl Iterator<Item = String>) -> usize {
+    let chars: usize = labels.map(|label| label.chars().count() + 3).sum();
+    chars.div_ceil(PRINT_LINE_CHARS).max(1)
+}
+
+/// Does the printed page have room for each runner's pickups in order (condensed into
+/// stints)? A team of ~30 has runners taking ~120 trays each from every picker in turn,
+/// which hardly condense: their page gives each runner's summary and says where the order is.
+fn room_for_pickup_sequences(plan: &FieldPlan) -> bool {
+    let pickers: usize = plan
+        .pickers
+        .iter()
+        .map(|p| printed_lines(p.stints().iter().map(runner_split::Stint::label)))
+        .sum();
+    let runners: usize = plan
+        .runners
+        .iter()
+        .map(|r| 1 + printed_lines(r.stints().iter().map(runner_split::PickupStint::label)))
+        .sum();
+    PRINT_FIXED_LINES + pickers + runners <= PRINT_PAGE_LINES
+}
 
 pub(super) fn router() -> Router<AppState> {
     Router::new()
@@ -160,9 +186,8 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
     let split = stored.and_then(|s| {
         let plan: FieldPlan = serde_json::from_str(&s.field_plan).ok()?;
         let stale = s.members != team.member_ids().join(";");
-        let pickup_stints: usize = plan.runners.iter().map(|r| r.stints().len()).sum();
         Some(SplitView {
-            print_sequence: pickup_stints <= PRINTED_PICKUP_STINTS,
+            print_sequence: room_for_pickup_sequences(&plan),
             stale,
             runners: s.runners,
             pickers: plan.pickers.len(),
