@@ -27,6 +27,10 @@ pub enum Error {
     /// Bad input from the user, with a message meant for them.
     #[error("{0}")]
     Invalid(String),
+    /// The request is sound but the stored state forbids it (a published or superseded plan
+    /// cannot be edited), with a message meant for the user.
+    #[error("{0}")]
+    Conflict(String),
 }
 
 /// Shorthand for results carrying [`Error`].

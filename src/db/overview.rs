@@ -39,6 +39,8 @@ pub struct PlanStatus {
     /// `published` when a plan of the date is published, else `draft` when there is a
     /// draft, else `none`.
     pub status: &'static str,
+    /// The plan the status is of: the published one, else the latest draft.
+    pub plan_id: Option<i64>,
 }
 
 /// An import with rejected rows.
@@ -121,8 +123,9 @@ pub async fn overview(db: &Db, today: NaiveDate) -> Result<Overview> {
         )
         .fetch_one(pool)
         .await?;
-        let latest_plan: Option<(NaiveDate, String)> = sqlx::query_as(
-            "SELECT date, status FROM plans ORDER BY date DESC, status DESC LIMIT 1",
+        let latest_plan: Option<(NaiveDate, String, i64)> = sqlx::query_as(
+            "SELECT date, status, id FROM plans WHERE status <> 'superseded'
+             ORDER BY date DESC, CASE status WHEN 'published' THEN 0 ELSE 1 END, id DESC LIMIT 1",
         )
         .fetch_optional(pool)
         .await?;
@@ -166,9 +169,10 @@ pub async fn overview(db: &Db, today: NaiveDate) -> Result<Overview> {
         last_date: span.2,
         today: plan_status(db, today).await?,
         tomorrow: plan_status(db, tomorrow).await?,
-        latest_plan: latest_plan.map(|(date, status)| PlanStatus {
+        latest_plan: latest_plan.map(|(date, status, id)| PlanStatus {
             date,
             status: status_name(Some(&status)),
+            plan_id: Some(id),
         }),
         fields_to_review: fields_to_review
             .into_iter()
@@ -198,19 +202,23 @@ fn status_name(status: Option<&str>) -> &'static str {
     }
 }
 
-/// Whether `date` has a published plan, a draft, or none.
+/// Whether `date` has a published plan, a draft, or none, and which plan.
 #[tracing::instrument(skip(db))]
 pub async fn plan_status(db: &Db, date: NaiveDate) -> Result<PlanStatus> {
-    // 'published' sorts after 'draft': the highest status of the date wins.
-    let status: Option<String> = on_pool!(db, pool => {
-        sqlx::query_scalar("SELECT MAX(status) FROM plans WHERE date = $1")
-            .bind(date)
-            .fetch_one(pool)
-            .await?
+    // A superseded plan never counts: its date has a published plan.
+    let shown: Option<(String, i64)> = on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT status, id FROM plans WHERE date = $1 AND status <> 'superseded'
+             ORDER BY CASE status WHEN 'published' THEN 0 ELSE 1 END, id DESC LIMIT 1",
+        )
+        .bind(date)
+        .fetch_optional(pool)
+        .await?
     });
     Ok(PlanStatus {
         date,
-        status: status_name(status.as_deref()),
+        status: status_name(shown.as_ref().map(|(status, _)| status.as_str())),
+        plan_id: shown.map(|(_, id)| id),
     })
 }
 

@@ -297,7 +297,7 @@ pub async fn publish(db: &Db, plan_id: i64) -> Result<Option<Publication>> {
             Some((date, status)) => match PlanStatus::parse(&status)? {
                 PlanStatus::Published => Some(Publication { plan_id, superseded: None, already: true }),
                 PlanStatus::Superseded => {
-                    return Err(Error::Invalid(format!(
+                    return Err(Error::Conflict(format!(
                         "plan #{plan_id} was superseded by a later plan of {date} and stays read-only; \
                          generate a new draft to change the day"
                     )));

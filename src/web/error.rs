@@ -49,9 +49,21 @@ pub enum WebError {
     /// A handler panicked (a bug); the panic message went to the log.
     #[error("a request handler panicked")]
     Panicked,
+    /// The stored state forbids the request (a read-only plan), with a message for the user.
+    #[error("{0}")]
+    Conflict(String),
     /// Everything else, from the layers below.
     #[error(transparent)]
-    App(#[from] Error),
+    App(Error),
+}
+
+impl From<Error> for WebError {
+    fn from(error: Error) -> Self {
+        match error {
+            Error::Conflict(message) => WebError::Conflict(message),
+            other => WebError::App(other),
+        }
+    }
 }
 
 /// The same errors answered as JSON, for `/api/v1`.
@@ -72,6 +84,7 @@ impl WebError {
             WebError::Unauthorized => StatusCode::UNAUTHORIZED,
             WebError::Forbidden(_) | WebError::CrossSite => StatusCode::FORBIDDEN,
             WebError::NotFound => StatusCode::NOT_FOUND,
+            WebError::Conflict(_) | WebError::App(Error::Conflict(_)) => StatusCode::CONFLICT,
             WebError::TooManyAttempts { .. } => StatusCode::TOO_MANY_REQUESTS,
             WebError::TooLarge { .. } => StatusCode::PAYLOAD_TOO_LARGE,
             WebError::App(Error::Invalid(_)) => StatusCode::BAD_REQUEST,

@@ -19,8 +19,11 @@ use super::error::{ApiError, WebError, capitalise};
 use super::{AppState, render};
 use crate::db::days;
 use crate::db::plans::{self, PlanListing, PlanStatus, Publication, StoredPlan};
+use crate::db::runner_splits::{self, SplitSummary};
 use crate::db::users::User;
 use crate::error::Error;
+use crate::jobs::Status;
+use crate::runner_split::clock;
 use crate::planner::{
     self, DayBasis, Edits, METHODS, MoveError, ProblemAt, hours, hours_change, kilograms_to_grams,
 };
@@ -376,7 +379,68 @@ struct MemberView {
     id: String,
     level: i8,
     speed: String,
+    /// Runs trays, by the team's current split.
+    runner: bool,
 }
+
+/// A team's runner split in one line: its job's status if it has one, else what is stored.
+struct SplitLine {
+    /// `not-run`, `queued`, `running`, `failed`, `done` or `stale` (a CSS class suffix).
+    state: &'static str,
+    text: String,
+}
+
+impl SplitLine {
+    fn new(status: Option<&Status>, stored: Option<&SplitSummary>, members: &str) -> SplitLine {
+        let line = |state, text: String| SplitLine { state, text };
+        match (status, stored) {
+            (Some(Status::Queued), _) => line("queued", "Runner split: queued.".into()),
+            (Some(Status::Running { done, total }), _) if *total > 0 => line(
+                "running",
+                format!("Runner split: running, {done} of {total} runs."),
+            ),
+            (Some(Status::Running { .. }), _) => line("running", "Runner split: running.".into()),
+            (Some(Status::Failed { message }), _) => {
+                line("failed", format!("Runner split failed: {message}"))
+            }
+            (_, None) => line("not-run", "Runner split: not run yet.".into()),
+            (_, Some(split)) => {
+                let size = split.members.split(';').filter(|m| !m.is_empty()).count();
+                let pickers = size.saturating_sub(usize::try_from(split.runners).unwrap_or(0));
+                let ratio = format!(
+                    "{} runners : {pickers} pickers ({:.0} %)",
+                    split.runners,
+                    split.runner_share * 100.0
+                );
+                if split.members == members {
+                    let finish = split.finish_s.map_or_else(|| "?".to_owned(), clock);
+                    line(
+                        "done",
+                        format!("Recommended {ratio}, expected finish {finish}."),
+                    )
+                } else {
+                    line(
+                        "stale",
+                        format!("Runner split out of date since a move (it was {ratio})."),
+                    )
+                }
+            }
+        }
+    }
+
+    fn active(&self) -> bool {
+        matches!(self.state, "queued" | "running")
+    }
+
+    /// Whether the line offers to run the team's split again.
+    fn rerun(&self) -> bool {
+        matches!(self.state, "stale" | "failed")
+    }
+}
+
+/// What is known of each team's split, by position: its job's status (from memory) and its
+/// stored summary.
+type Splits = Vec<(Option<Status>, Option<SplitSummary>)>;
 
 /// One team of the plan.
 struct TeamView {
@@ -386,6 +450,7 @@ struct TeamView {
     ept: String,
     unskilled: usize,
     members: Vec<MemberView>,
+    split: SplitLine,
     /// The `<option>`s of the other teams, rendered once for all members' move menus.
     move_options: String,
 }
@@ -495,10 +560,12 @@ struct PlanPage {
     absent: Vec<String>,
     workers: usize,
     error: Option<String>,
+    /// A team's split job is queued or running: the page refreshes itself.
+    refreshing: bool,
 }
 
 impl PlanPage {
-    fn new(user: User, stored: StoredPlan) -> Result<PlanPage, askama::Error> {
+    fn new(user: User, stored: StoredPlan, splits: Splits) -> Result<PlanPage, askama::Error> {
         let plan = &stored.plan;
         let compared: Vec<&Metrics> = METHODS
             .iter()
@@ -543,6 +610,17 @@ impl PlanPage {
                     .filter(|(other, _)| *other != position)
                     .map(|(other, t)| (other, t.team_leader.as_str()))
                     .collect();
+                let (status, stored) = splits.get(position).map_or((None, None), |(s, d)| {
+                    (s.as_ref(), d.as_ref())
+                });
+                let mut ids: Vec<&str> = team.workers.iter().map(|w| w.worker.as_str()).collect();
+                ids.sort_unstable();
+                let split = SplitLine::new(status, stored, &ids.join(";"));
+                // Who runs is shown only from a split of the team as it is now.
+                let runners: Vec<&str> = match stored {
+                    Some(stored) if split.state == "done" => stored.runner_ids(),
+                    _ => Vec::new(),
+                };
                 Ok(TeamView {
                     position,
                     team_leader: team.team_leader.clone(),
@@ -567,13 +645,16 @@ impl PlanPage {
                             id: w.worker.clone(),
                             level: w.fruit_level,
                             speed: format!("{:.2}", w.speed_g_per_s),
+                            runner: runners.contains(&w.worker.as_str()),
                         })
                         .collect(),
+                    split,
                     move_options: MoveOptions { choices }.render()?,
                 })
             })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(PlanPage {
+            refreshing: teams.iter().any(|t| t.split.active()),
             signed_in: Some(user),
             id: stored.id,
             date: plan.date,
@@ -612,7 +693,25 @@ async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, We
     let stored = plans::load(&state.db, id)
         .await?
         .ok_or(WebError::NotFound)?;
-    Ok(PlanPage::new(user, stored).map_err(Error::from)?)
+    // Statuses before the stored splits: a job stores its split before it finishes, so a
+    // split missed here is one whose job is still shown as running (and refreshing).
+    let statuses: Vec<Option<Status>> = (0..stored.plan.teams.len())
+        .map(|position| {
+            let position = i32::try_from(position).unwrap_or(i32::MAX);
+            state.jobs.status(&super::team::job_key(id, position))
+        })
+        .collect();
+    let mut summaries = runner_splits::summaries(&state.db, id).await?.into_iter().peekable();
+    let splits = statuses
+        .into_iter()
+        .enumerate()
+        .map(|(position, status)| {
+            let stored = summaries
+                .next_if(|s| usize::try_from(s.position).ok() == Some(position));
+            (status, stored)
+        })
+        .collect();
+    Ok(PlanPage::new(user, stored, splits).map_err(Error::from)?)
 }
 
 async fn plan_page(
@@ -630,43 +729,47 @@ struct MoveForm {
     to: String,
 }
 
-/// Moves one worker to another team of a draft, rescored, then back to the plan (303).
+/// Moves one worker to another team of a draft, rescored, then back to the plan (303). A
+/// refused move shows the plan again with the reason: 400, or 409 for a read-only plan.
 async fn move_worker(
     State(state): State<AppState>,
     Manager(user): Manager,
     Path(id): Path<i64>,
     Form(form): Form<MoveForm>,
 ) -> Result<Response, WebError> {
-    let refused = |status: StatusCode, message: String| (status, message);
-    let outcome = match form.to.trim().parse::<usize>() {
-        Err(_) => Err(refused(
-            StatusCode::BAD_REQUEST,
-            "Choose the team to move to.".to_owned(),
-        )),
+    let invalid = |message: &str| WebError::App(Error::Invalid(capitalise(message)));
+    let refusal = match form.to.trim().parse::<usize>() {
+        Err(_) => invalid("Choose the team to move to."),
         Ok(to) => match planner::move_worker(&state.db, id, form.worker.trim(), to).await {
-            Ok(_) => Ok(()),
+            Ok(_) => return Ok(Redirect::to(&format!("/plans/{id}#metrics")).into_response()),
             Err(MoveError::NoPlan(_)) => return Err(WebError::NotFound),
-            Err(error @ MoveError::ReadOnly(..)) => Err(refused(
-                StatusCode::CONFLICT,
-                capitalise(&error.to_string()),
-            )),
-            Err(MoveError::Refused(message)) => {
-                Err(refused(StatusCode::BAD_REQUEST, capitalise(&message)))
+            Err(error @ MoveError::ReadOnly(..)) => {
+                WebError::Conflict(capitalise(&error.to_string()))
             }
-            Err(MoveError::App(Error::Invalid(message))) => {
-                Err(refused(StatusCode::BAD_REQUEST, capitalise(&message)))
+            Err(MoveError::Refused(message) | MoveError::App(Error::Invalid(message))) => {
+                invalid(&message)
             }
             Err(MoveError::App(other)) => return Err(other.into()),
         },
     };
-    match outcome {
-        Ok(()) => Ok(Redirect::to(&format!("/plans/{id}#metrics")).into_response()),
-        Err((status, message)) => {
-            let mut page = load_page(&state, user, id).await?;
-            page.error = Some(message);
-            Ok((status, render(&page)?).into_response())
-        }
+    refused(&state, user, id, refusal).await
+}
+
+/// The plan page again with why a request on it was refused, under the refusal's status; an
+/// error that is not the user's (a 5xx) is answered as such.
+async fn refused(
+    state: &AppState,
+    user: User,
+    id: i64,
+    refusal: WebError,
+) -> Result<Response, WebError> {
+    let status = refusal.status();
+    if status.is_server_error() {
+        return Err(refusal);
     }
+    let mut page = load_page(state, user, id).await?;
+    page.error = Some(capitalise(&refusal.to_string()));
+    Ok((status, render(&page)?).into_response())
 }
 
 async fn publish(
@@ -680,10 +783,8 @@ async fn publish(
             Ok(Redirect::to(&format!("/plans/{id}")).into_response())
         }
         Ok(None) => Err(WebError::NotFound),
-        Err(Error::Invalid(message)) => {
-            let mut page = load_page(&state, user, id).await?;
-            page.error = Some(capitalise(&message));
-            Ok((StatusCode::CONFLICT, render(&page)?).into_response())
+        Err(error @ (Error::Conflict(_) | Error::Invalid(_))) => {
+            refused(&state, user, id, error.into()).await
         }
         Err(other) => Err(other.into()),
     }

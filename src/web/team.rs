@@ -44,7 +44,8 @@ pub(super) fn router() -> Router<AppState> {
         .route("/api/v1/plans/{id}/teams/{position}", get(api_team))
 }
 
-fn job_key(plan_id: i64, position: i32) -> String {
+/// The key of a team's split job on [`AppState::jobs`].
+pub(super) fn job_key(plan_id: i64, position: i32) -> String {
     format!("runners/{plan_id}/{position}")
 }
 
