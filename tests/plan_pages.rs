@@ -255,6 +255,7 @@ db_test! {
         assert_eq!(moved.status(), StatusCode::CONFLICT);
         let refusal = moved.text().await.expect("body");
         assert!(refusal.contains("is published: only a draft can be changed"), "{refusal}");
+        assert!(refusal.contains("id=\"plan-error\""), "the refusal is not shown on the plan: {refusal}");
         let after = plan_json(&app, &manager, id).await;
         assert_eq!(after["status"], "published");
         assert_eq!(after["teams"], before["teams"]);
@@ -275,11 +276,19 @@ db_test! {
 
         let response = manager.post(app.url(&format!("/plans/{second}/publish"))).send().await.expect("publish");
         let again = manager.post(app.url(&format!("/plans/{first}/publish"))).send().await.expect("publish");
+        let token = app.api_token(Role::Manager).await;
+        let api_again = Client::new().post(app.url(&format!("/api/v1/plans/{first}/publish")))
+            .bearer_auth(&token).send().await.expect("POST");
 
         assert_eq!(response.status(), StatusCode::SEE_OTHER);
         assert_eq!(plan_json(&app, &manager, first).await["status"], "superseded");
         assert_eq!(plan_json(&app, &manager, second).await["status"], "published");
         assert_eq!(again.status(), StatusCode::CONFLICT, "a superseded plan was published again");
+        let refusal = again.text().await.expect("body");
+        assert!(refusal.contains("id=\"plan-error\"") && refusal.contains("was superseded by a later plan"), "{refusal}");
+        assert_eq!(api_again.status(), StatusCode::CONFLICT);
+        let error: Value = api_again.json().await.expect("JSON");
+        assert!(error["error"].as_str().is_some_and(|e| e.contains("stays read-only")), "{error}");
         assert_eq!(app.count("SELECT COUNT(*) FROM plans WHERE status = 'published'").await, 1);
         let date = DATE.parse().expect("date");
         let planned = plans::planned_team_field(&test.db, date, "Ivana Toth").await.expect("read").expect("a team");
@@ -441,5 +450,29 @@ db_test! {
         let with_override = worker_model::for_plan_date(&test.db, tomorrow).await.expect("serve");
         assert_eq!(with_override, worker_model::build(&test.db, &params, Some(tomorrow)).await.expect("build"));
         assert_ne!(with_override, stored);
+    }
+}
+
+db_test! {
+    async fn the_overview_links_the_latest_plan_and_offers_to_plan_a_day_without_one(test: TestDb) {
+        import_season_before_tomorrow(&test);
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let empty = page(&app, &manager, "/").await;
+        let first = generate(&app, &manager, &[("method", "rr3")]).await;
+        manager.post(app.url(&format!("/plans/{first}/publish"))).send().await.expect("publish");
+        let draft = generate(&app, &manager, &[("method", "rr1")]).await;
+
+        let overview = page(&app, &manager, "/").await;
+        let stats: Value = manager.get(app.url("/api/v1/stats")).send().await.expect("GET").json().await.expect("JSON");
+
+        let tomorrow = chrono::Local::now().date_naive().succ_opt().expect("a tomorrow");
+        assert!(empty.contains("no plans yet"), "{empty}");
+        assert!(overview.contains(&format!("<a href=\"/plans/{first}\" id=\"latest-plan\">published</a>")), "{overview}");
+        assert!(!overview.contains(&format!("href=\"/plans/{draft}\"")), "the date's draft is shown over its published plan");
+        assert!(overview.contains(&format!("<a href=\"/plan/{tomorrow}\" id=\"tomorrow-plan\">plan it</a>")), "{overview}");
+        assert_eq!(stats["latest_plan"]["plan_id"], first);
+        assert_eq!(stats["latest_plan"]["status"], "published");
+        assert_eq!(stats["tomorrow"]["plan_id"], Value::Null);
     }
 }

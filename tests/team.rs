@@ -6,6 +6,7 @@ use std::io::Cursor;
 use std::time::Duration;
 
 use calamine::{Data, Reader, Xlsx};
+use harvest::db::plans;
 use harvest::db::users::Role;
 use harvest::on_pool;
 use reqwest::{Client, StatusCode};
@@ -35,12 +36,10 @@ async fn season_with_a_draft(test: &TestDb) -> i64 {
         .fetch_one(pool).await.expect("the draft"))
 }
 
-/// Until helper A's `db::plans::publish` is merged, publishing is this update.
+/// Publishes the plan as the manager's button does.
 async fn publish(test: &TestDb, plan_id: i64) {
-    on_pool!(&test.db, pool => {
-        sqlx::query("UPDATE plans SET status = 'published' WHERE id = $1")
-            .bind(plan_id).execute(pool).await.expect("publish");
-    });
+    let publication = plans::publish(&test.db, plan_id).await.expect("publish");
+    assert!(publication.is_some(), "no plan #{plan_id} to publish");
 }
 
 /// The position of `leader`'s team in the plan.
@@ -170,6 +169,10 @@ db_test! {
         assert!(page.contains("out of date"), "{page}");
         assert!(page.contains("id=\"simulate-runners\""), "{page}");
         assert!(page.contains("Simulate runner split again"), "{page}");
+        let plan = plan_page(&app, &manager, plan_id).await;
+        assert!(split_line(&plan, small).starts_with("Runner split out of date since a move (it was "), "{plan}");
+        assert!(plan.contains(&format!("action=\"/plans/{plan_id}/teams/{small}/split\"")), "no re-run button: {plan}");
+        assert!(!plan.contains("class=\"role-runner\""), "runners of a stale split are marked");
     }
 }
 
@@ -336,6 +339,29 @@ db_test! {
     }
 }
 
+/// The plan page as the manager sees it.
+async fn plan_page(app: &TestApp, manager: &Client, plan_id: i64) -> String {
+    let response = manager
+        .get(app.url(&format!("/plans/{plan_id}")))
+        .send()
+        .await
+        .expect("GET plan");
+    assert_eq!(response.status(), StatusCode::OK);
+    response.text().await.expect("body")
+}
+
+/// The one line the plan page shows of a team's runner split.
+fn split_line(page: &str, position: i32) -> String {
+    let start = format!("id=\"split-{position}\">");
+    page.split(&start)
+        .nth(1)
+        .and_then(|rest| rest.split(" <a ").next())
+        .unwrap_or_else(|| panic!("no split line of team {position} in {page}"))
+        .to_owned()
+}
+
+const REFRESH: &str = "<meta http-equiv=\"refresh\" content=\"3\">";
+
 db_test! {
     async fn simulating_every_team_at_once_queues_one_job_per_team_and_stores_each_split(test: TestDb) {
         let Day { plan_id, .. } = arrange(&test).await;
@@ -343,22 +369,63 @@ db_test! {
         let manager = app.manager().await;
         let token = app.api_token(Role::Manager).await;
         let teams = app.count("SELECT COUNT(*) FROM plan_teams").await as i32;
+        let before = plan_page(&app, &manager, plan_id).await;
 
         let started = manager.post(app.url(&format!("/plans/{plan_id}/runners"))).send().await.expect("POST");
+        let running = plan_page(&app, &manager, plan_id).await;
         let unknown = manager.post(app.url("/plans/999/runners")).send().await.expect("POST");
 
+        assert!(before.contains("id=\"simulate-runners\""), "{before}");
+        assert!(before.contains(&format!("action=\"/plans/{plan_id}/runners\"")), "{before}");
+        assert!(!before.contains(REFRESH), "the page refreshes with no job running");
+        for position in 0..teams {
+            assert_eq!(split_line(&before, position), "Runner split: not run yet.");
+        }
+        assert!(!before.contains("class=\"role-runner\""), "runners marked before any split");
+        for link in ["print", "export.csv", "export.xlsx"] {
+            assert!(before.contains(&format!("href=\"/plans/{plan_id}/{link}\"")), "{link} missing");
+        }
         assert_eq!(started.status(), StatusCode::SEE_OTHER);
         assert_eq!(started.headers()["location"], format!("/plans/{plan_id}").as_str());
         assert_eq!(unknown.status(), StatusCode::NOT_FOUND);
+        // Jobs run one at a time and the large team takes seconds: the rest are still queued.
+        assert!(running.contains(REFRESH), "{running}");
+        assert!(!running.contains("id=\"simulate-runners\""), "a second start offered while running");
+        assert!(running.contains("Runner split: queued."), "{running}");
         for position in 0..teams {
             let json: serde_json::Value = Client::new()
                 .get(app.url(&format!("/api/v1/plans/{plan_id}/teams/{position}")))
                 .bearer_auth(&token).send().await.expect("GET").json().await.expect("JSON");
             assert!(json["job"]["state"].is_string(), "team {position} has no job: {json}");
         }
+        let mut runners = 0;
+        let mut splits = Vec::new();
         for position in 0..teams {
-            assert_eq!(wait_for_split(&app, &token, plan_id, position).await["job"]["state"], "finished");
+            let json = wait_for_split(&app, &token, plan_id, position).await;
+            assert_eq!(json["job"]["state"], "finished");
+            runners += json["split"]["runners"].as_i64().expect("runners");
+            splits.push(json);
         }
         assert_eq!(app.count("SELECT COUNT(*) FROM runner_splits").await, i64::from(teams));
+        let done = plan_page(&app, &manager, plan_id).await;
+        assert!(!done.contains(REFRESH), "the page still refreshes when every job has finished");
+        assert!(done.contains("id=\"simulate-runners\""));
+        for (position, json) in (0..teams).zip(&splits) {
+            let split = &json["split"];
+            let team_runners = split["runners"].as_i64().expect("runners");
+            let size = json["members"].as_array().expect("members").len() as i64;
+            let finish = harvest::runner_split::clock(split["field_plan"]["finish_s"].as_f64().expect("finish"));
+            let expected = format!(
+                "Recommended {team_runners} runners : {} pickers ({:.0} %), expected finish {finish}.",
+                size - team_runners,
+                split["runner_share"].as_f64().expect("share") * 100.0
+            );
+            assert_eq!(split_line(&done, position), expected);
+            for runner in split["field_plan"]["runners"].as_array().expect("runners") {
+                let id = runner["worker_id"].as_str().expect("id");
+                assert!(done.contains(&format!("<td>{id} <span class=\"role-runner\">runner</span>")), "{id} not marked");
+            }
+        }
+        assert_eq!(done.matches("class=\"role-runner\"").count() as i64, runners);
     }
 }

@@ -23,11 +23,11 @@ use crate::db::runner_splits::{self, SplitSummary};
 use crate::db::users::User;
 use crate::error::Error;
 use crate::jobs::Status;
-use crate::runner_split::clock;
 use crate::planner::{
     self, DayBasis, Edits, METHODS, MoveError, ProblemAt, hours, hours_change, kilograms_to_grams,
 };
 use crate::planning::{Method, Metrics};
+use crate::runner_split::clock;
 
 /// Plans listed on the date picker.
 const RECENT_PLANS: i64 = 20;
@@ -610,9 +610,9 @@ impl PlanPage {
                     .filter(|(other, _)| *other != position)
                     .map(|(other, t)| (other, t.team_leader.as_str()))
                     .collect();
-                let (status, stored) = splits.get(position).map_or((None, None), |(s, d)| {
-                    (s.as_ref(), d.as_ref())
-                });
+                let (status, stored) = splits
+                    .get(position)
+                    .map_or((None, None), |(s, d)| (s.as_ref(), d.as_ref()));
                 let mut ids: Vec<&str> = team.workers.iter().map(|w| w.worker.as_str()).collect();
                 ids.sort_unstable();
                 let split = SplitLine::new(status, stored, &ids.join(";"));
@@ -701,13 +701,15 @@ async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, We
             state.jobs.status(&super::team::job_key(id, position))
         })
         .collect();
-    let mut summaries = runner_splits::summaries(&state.db, id).await?.into_iter().peekable();
+    let mut summaries = runner_splits::summaries(&state.db, id)
+        .await?
+        .into_iter()
+        .peekable();
     let splits = statuses
         .into_iter()
         .enumerate()
         .map(|(position, status)| {
-            let stored = summaries
-                .next_if(|s| usize::try_from(s.position).ok() == Some(position));
+            let stored = summaries.next_if(|s| usize::try_from(s.position).ok() == Some(position));
             (status, stored)
         })
         .collect();
