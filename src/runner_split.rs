@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use sim::{Scenario, Simulator, Strategy, SweepReport};
 
 use crate::db::plans::PlannedTeamField;
+use crate::db::runner_splits::SplitSummary;
 
 /// Mean weight of one fruit, in grams, by fruit (strawberry, raspberry, blackberry, cherry):
 /// the simulator counts fruit. Typical UK picking weights; `--fruit-weight-g` overrides them.
@@ -386,6 +387,32 @@ pub fn summarise(
         sweep_svg,
         plan,
     })
+}
+
+/// A stored split as people read it (the plan page, `harvest plan --show`), for a team whose
+/// sorted worker ids are `members`: whether the split is still the team's, and the sentence —
+/// "Recommended 3 runners : 24 pickers (11 %), expected finish 7:50." or, after a move,
+/// "Runner split out of date since a move (it was …)."
+pub fn describe(split: &SplitSummary, members: &[&str]) -> (bool, String) {
+    let size = split.members.split(';').filter(|m| !m.is_empty()).count();
+    let pickers = size.saturating_sub(usize::try_from(split.runners).unwrap_or(0));
+    let ratio = format!(
+        "{} runners : {pickers} pickers ({:.0} %)",
+        split.runners,
+        split.runner_share * 100.0
+    );
+    if split.members == members.join(";") {
+        let finish = split.finish_s.map_or_else(|| "?".to_owned(), clock);
+        (
+            true,
+            format!("Recommended {ratio}, expected finish {finish}."),
+        )
+    } else {
+        (
+            false,
+            format!("Runner split out of date since a move (it was {ratio})."),
+        )
+    }
 }
 
 /// Seconds after the start as `h:mm` (rounded to the minute), for people.

@@ -334,6 +334,10 @@ db_test! {
             "SELECT COUNT(*) FROM plan_members WHERE plan_id = $1 AND team_position = $2 AND role = 'runner'")
             .bind(plan_id).bind(small).fetch_one(pool).await.expect("count"));
         assert_eq!(marked, i64::from(runners));
+        let shown = harvest(&test.url, &["plan", "--show", &plan_id.to_string()]);
+        let shown = String::from_utf8_lossy(&shown.stdout);
+        assert!(shown.contains(&format!("Recommended {runners} runners : ")), "{shown}");
+        assert!(shown.contains("Runner split: not run yet (harvest simulate --plan-date 2026-06-06 --team"), "{shown}");
         assert_eq!(refused.status.code(), Some(1));
         assert!(String::from_utf8_lossy(&refused.stderr).contains("--store keeps a planned team's split"));
     }

@@ -9,9 +9,11 @@ use clap::Args;
 
 use crate::db::Db;
 use crate::db::plans::{self, PlanListing, StoredPlan};
+use crate::db::runner_splits;
 use crate::error::{Error, Result};
 use crate::planner::{self, Edits, MoveError, hours, hours_change, kilograms_to_grams};
 use crate::planning::{Method, Metrics};
+use crate::runner_split;
 
 /// Options of `plan`.
 ///
@@ -96,7 +98,7 @@ async fn dispatch(db: &Db, args: &PlanArgs) -> Result<()> {
         let stored = plans::load(db, id)
             .await?
             .ok_or_else(|| Error::Invalid(format!("there is no plan #{id}")))?;
-        return print_plan(&stored, args.json);
+        return print_plan(db, &stored, args.json).await;
     }
     let date = args
         .date
@@ -145,7 +147,7 @@ async fn dispatch(db: &Db, args: &PlanArgs) -> Result<()> {
             .await?
             .ok_or_else(|| Error::Invalid(format!("there is no plan #{id}")))?;
     }
-    print_plan(&stored, args.json)
+    print_plan(db, &stored, args.json).await
 }
 
 async fn generate(db: &Db, date: NaiveDate, args: &PlanArgs) -> Result<()> {
@@ -160,7 +162,7 @@ async fn generate(db: &Db, date: NaiveDate, args: &PlanArgs) -> Result<()> {
     let stored = plans::load(db, generated.plan_id)
         .await?
         .ok_or_else(|| Error::Invalid(format!("plan #{} vanished", generated.plan_id)))?;
-    print_plan(&stored, args.json)
+    print_plan(db, &stored, args.json).await
 }
 
 fn json_line<T: serde::Serialize>(value: &T) -> Result<()> {
@@ -190,10 +192,12 @@ fn print_listing(listing: &[PlanListing], json: bool) -> Result<()> {
     Ok(())
 }
 
-fn print_plan(stored: &StoredPlan, json: bool) -> Result<()> {
+/// Prints the plan; as text, with each team's stored runner split as the plan page shows it.
+async fn print_plan(db: &Db, stored: &StoredPlan, json: bool) -> Result<()> {
     if json {
         return json_line(stored);
     }
+    let splits = runner_splits::summaries(db, stored.id).await?;
     let plan = &stored.plan;
     let status = match stored.status {
         plans::PlanStatus::Draft => "Draft",
@@ -208,7 +212,7 @@ fn print_plan(stored: &StoredPlan, json: bool) -> Result<()> {
         plan.teams.iter().map(|t| t.workers.len()).sum::<usize>(),
         plan.teams.len()
     );
-    for team in &plan.teams {
+    for (position, team) in plan.teams.iter().enumerate() {
         let fields: Vec<String> = team
             .fields
             .iter()
@@ -229,6 +233,20 @@ fn print_plan(stored: &StoredPlan, json: bool) -> Result<()> {
             hours(team.ept_s),
             fields.join(", ")
         );
+        let mut ids: Vec<&str> = team.workers.iter().map(|w| w.worker.as_str()).collect();
+        ids.sort_unstable();
+        match splits
+            .iter()
+            .find(|s| usize::try_from(s.position).ok() == Some(position))
+        {
+            Some(split) => outln!("  {:<24} {}", "", runner_split::describe(split, &ids).1),
+            None => outln!(
+                "  {:<24} Runner split: not run yet (harvest simulate --plan-date {} --team {:?} --store).",
+                "",
+                plan.date,
+                team.team_leader
+            ),
+        }
     }
     outln!(
         "{}",

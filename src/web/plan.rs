@@ -27,7 +27,7 @@ use crate::planner::{
     self, DayBasis, Edits, METHODS, MoveError, ProblemAt, hours, hours_change, kilograms_to_grams,
 };
 use crate::planning::{Method, Metrics};
-use crate::runner_split::clock;
+use crate::runner_split;
 
 /// Plans listed on the date picker.
 const RECENT_PLANS: i64 = 20;
@@ -391,7 +391,7 @@ struct SplitLine {
 }
 
 impl SplitLine {
-    fn new(status: Option<&Status>, stored: Option<&SplitSummary>, members: &str) -> SplitLine {
+    fn new(status: Option<&Status>, stored: Option<&SplitSummary>, members: &[&str]) -> SplitLine {
         let line = |state, text: String| SplitLine { state, text };
         match (status, stored) {
             (Some(Status::Queued), _) => line("queued", "Runner split: queued.".into()),
@@ -404,27 +404,10 @@ impl SplitLine {
                 line("failed", format!("Runner split failed: {message}"))
             }
             (_, None) => line("not-run", "Runner split: not run yet.".into()),
-            (_, Some(split)) => {
-                let size = split.members.split(';').filter(|m| !m.is_empty()).count();
-                let pickers = size.saturating_sub(usize::try_from(split.runners).unwrap_or(0));
-                let ratio = format!(
-                    "{} runners : {pickers} pickers ({:.0} %)",
-                    split.runners,
-                    split.runner_share * 100.0
-                );
-                if split.members == members {
-                    let finish = split.finish_s.map_or_else(|| "?".to_owned(), clock);
-                    line(
-                        "done",
-                        format!("Recommended {ratio}, expected finish {finish}."),
-                    )
-                } else {
-                    line(
-                        "stale",
-                        format!("Runner split out of date since a move (it was {ratio})."),
-                    )
-                }
-            }
+            (_, Some(split)) => match runner_split::describe(split, members) {
+                (true, text) => line("done", text),
+                (false, text) => line("stale", text),
+            },
         }
     }
 
@@ -615,7 +598,7 @@ impl PlanPage {
                     .map_or((None, None), |(s, d)| (s.as_ref(), d.as_ref()));
                 let mut ids: Vec<&str> = team.workers.iter().map(|w| w.worker.as_str()).collect();
                 ids.sort_unstable();
-                let split = SplitLine::new(status, stored, &ids.join(";"));
+                let split = SplitLine::new(status, stored, &ids);
                 // Who runs is shown only from a split of the team as it is now.
                 let runners: Vec<&str> = match stored {
                     Some(stored) if split.state == "done" => stored.runner_ids(),
