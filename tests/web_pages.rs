@@ -75,7 +75,8 @@ db_test! {
         assert!(page.contains("<a href=\"/workers/W900\">W900</a> is on the list of the week of 2026-06-08"), "{page}");
         assert!(!page.contains("<a href=\"/workers/W001\">W001</a> is on the list"), "W001 has data: {page}");
         assert!(page.contains("<svg") && page.contains("Fruit picked per day"), "the daily chart");
-        assert!(page.contains("<dd class=\"plan-none\">none</dd>"), "no plans: {page}");
+        assert!(page.contains("<dd class=\"plan-none\">none — <a href=\"/plan/"), "no plans: {page}");
+        assert!(page.contains("id=\"tomorrow-plan\">plan it</a></dd>"), "no link to plan tomorrow: {page}");
 
         let stats: serde_json::Value = manager.get(app.url("/api/v1/stats")).send().await.expect("GET").json().await.expect("JSON");
         assert_eq!(stats["fields"], 17);
