@@ -390,10 +390,10 @@ pub fn summarise(
 }
 
 /// A stored split as people read it (the plan page, `harvest plan --show`), for a team whose
-/// sorted worker ids are `members`: whether the split is still the team's, and the sentence —
-/// "Recommended 3 runners : 24 pickers (11 %), expected finish 7:50." or, after a move,
-/// "Runner split out of date since a move (it was …)."
-pub fn describe(split: &SplitSummary, members: &[&str]) -> (bool, String) {
+/// sorted worker ids are `members`, with its field plan's finish: whether the split is still
+/// the team's, and the sentence — "Recommended 3 runners : 24 pickers (11 %), expected finish
+/// 7:50." or, after a move, "Runner split out of date since a move (it was …)."
+pub fn describe(split: &SplitSummary, finish_s: Option<f64>, members: &[&str]) -> (bool, String) {
     let size = split.members.split(';').filter(|m| !m.is_empty()).count();
     let pickers = size.saturating_sub(usize::try_from(split.runners).unwrap_or(0));
     let ratio = format!(
@@ -402,7 +402,7 @@ pub fn describe(split: &SplitSummary, members: &[&str]) -> (bool, String) {
         split.runner_share * 100.0
     );
     if split.members == members.join(";") {
-        let finish = split.finish_s.map_or_else(|| "?".to_owned(), clock);
+        let finish = finish_s.map_or_else(|| "?".to_owned(), clock);
         (
             true,
             format!("Recommended {ratio}, expected finish {finish}."),

@@ -431,5 +431,7 @@ db_test! {
             }
         }
         assert_eq!(done.matches("class=\"role-runner\"").count() as i64, runners);
+        // The second view answers from the kept field plan facts: the same page.
+        assert_eq!(plan_page(&app, &manager, plan_id).await, done);
     }
 }

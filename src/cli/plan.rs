@@ -9,11 +9,11 @@ use clap::Args;
 
 use crate::db::Db;
 use crate::db::plans::{self, PlanListing, StoredPlan};
-use crate::db::runner_splits;
+use crate::db::runner_splits::{self, Detail};
 use crate::error::{Error, Result};
 use crate::planner::{self, Edits, MoveError, hours, hours_change, kilograms_to_grams};
 use crate::planning::{Method, Metrics};
-use crate::runner_split;
+use crate::runner_split::{self, FieldPlan};
 
 /// Options of `plan`.
 ///
@@ -235,18 +235,33 @@ async fn print_plan(db: &Db, stored: &StoredPlan, json: bool) -> Result<()> {
         );
         let mut ids: Vec<&str> = team.workers.iter().map(|w| w.worker.as_str()).collect();
         ids.sort_unstable();
-        match splits
+        let split = splits
             .iter()
-            .find(|s| usize::try_from(s.position).ok() == Some(position))
-        {
-            Some(split) => outln!("  {:<24} {}", "", runner_split::describe(split, &ids).1),
-            None => outln!(
+            .find(|s| usize::try_from(s.position).ok() == Some(position));
+        match split {
+            Some(split) => {
+                let field_plan =
+                    runner_splits::find(db, stored.id, split.position, Detail::FieldPlan)
+                        .await?
+                        .and_then(|s| serde_json::from_str::<FieldPlan>(&s.field_plan).ok());
+                let (_, line) = runner_split::describe(split, field_plan.map(|p| p.finish_s), &ids);
+                outln!("  {:<24} {line}", "");
+            }
+            // A fresh plan has no split at all: said once below rather than for every team.
+            None if !splits.is_empty() => outln!(
                 "  {:<24} Runner split: not run yet (harvest simulate --plan-date {} --team {:?} --store).",
                 "",
                 plan.date,
                 team.team_leader
             ),
+            None => {}
         }
+    }
+    if splits.is_empty() {
+        outln!(
+            "No runner split run yet: harvest simulate --plan-date {} --team LEADER --store, or the plan page.",
+            plan.date
+        );
     }
     outln!(
         "{}",

@@ -133,8 +133,9 @@ pub async fn find(
     }))
 }
 
-/// What the plan page shows of a team's stored split: no chart, no report, and of the field
-/// plan only the finish and who runs (picked out of its JSON by the database).
+/// What the plan page reads of a team's stored split on every view: no chart, no report, no
+/// field plan (what it needs of that, the finish and who runs, it keeps per `members` and
+/// `computed_at`).
 #[derive(Clone, Debug, PartialEq, sqlx::FromRow)]
 pub struct SplitSummary {
     /// The team's position in the plan.
@@ -145,47 +146,21 @@ pub struct SplitSummary {
     pub runners: i32,
     /// Their share of the team.
     pub runner_share: f64,
-    /// The field plan's expected finish, seconds after the start of the day.
-    pub finish_s: Option<f64>,
-    /// The field plan's runners, `;`-separated.
-    pub runner_ids: Option<String>,
+    /// When, RFC 3339.
+    pub computed_at: String,
 }
 
-impl SplitSummary {
-    /// The worker ids of the runners.
-    pub fn runner_ids(&self) -> Vec<&str> {
-        self.runner_ids
-            .as_deref()
-            .unwrap_or_default()
-            .split(';')
-            .filter(|id| !id.is_empty())
-            .collect()
-    }
-}
-
-/// The stored split summaries of every team of a plan, by position, in one query: the plan
-/// page reads them on every view.
+/// The stored split summaries of every team of a plan, by position, in one query.
 #[tracing::instrument(skip(db))]
 pub async fn summaries(db: &Db, plan_id: i64) -> Result<Vec<SplitSummary>> {
-    // The JSON functions differ; the rest is the same SQL.
-    let sql = match db.backend() {
-        crate::db::Backend::Sqlite => {
-            "SELECT team_position AS position, members, runners, runner_share,
-                    CAST(json_extract(field_plan, '$.finish_s') AS REAL) AS finish_s,
-                    (SELECT group_concat(json_extract(r.value, '$.worker_id'), ';')
-                     FROM json_each(field_plan, '$.runners') r) AS runner_ids
-             FROM runner_splits WHERE plan_id = $1 ORDER BY team_position"
-        }
-        crate::db::Backend::Postgres => {
-            "SELECT team_position AS position, members, runners, runner_share,
-                    CAST(CAST(field_plan AS json) ->> 'finish_s' AS DOUBLE PRECISION) AS finish_s,
-                    (SELECT string_agg(r ->> 'worker_id', ';')
-                     FROM json_array_elements(CAST(field_plan AS json) -> 'runners') r) AS runner_ids
-             FROM runner_splits WHERE plan_id = $1 ORDER BY team_position"
-        }
-    };
     Ok(on_pool!(db, pool => {
-        sqlx::query_as(sql).bind(plan_id).fetch_all(pool).await?
+        sqlx::query_as(
+            "SELECT team_position AS position, members, runners, runner_share, computed_at
+             FROM runner_splits WHERE plan_id = $1 ORDER BY team_position",
+        )
+        .bind(plan_id)
+        .fetch_all(pool)
+        .await?
     }))
 }
 

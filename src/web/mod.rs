@@ -80,6 +80,8 @@ pub struct AppState {
     pub jobs: Jobs,
     /// Finished season reviews, by the data they were computed from.
     reviews: review::Reviews,
+    /// What the plan page shows of stored field plans (finish, runners), read once each.
+    split_facts: plan::SplitFacts,
 }
 
 impl AppState {
@@ -96,6 +98,7 @@ impl AppState {
             import_slot: Arc::new(tokio::sync::Semaphore::new(1)),
             jobs: Jobs::new(1),
             reviews: review::Reviews::default(),
+            split_facts: plan::SplitFacts::default(),
         }
     }
 }

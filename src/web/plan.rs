@@ -3,7 +3,8 @@
 //! date's draft), move workers between teams and see the metrics change, publish. Plus the
 //! plans API. Showing a stored plan reads what is stored: no model build, no LP.
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::sync::{Arc, Mutex, PoisonError};
 
 use askama::Template;
 use axum::extract::{Form, Path, Query, State};
@@ -19,7 +20,7 @@ use super::error::{ApiError, WebError, capitalise};
 use super::{AppState, render};
 use crate::db::days;
 use crate::db::plans::{self, PlanListing, PlanStatus, Publication, StoredPlan};
-use crate::db::runner_splits::{self, SplitSummary};
+use crate::db::runner_splits::{self, Detail, SplitSummary};
 use crate::db::users::User;
 use crate::error::Error;
 use crate::jobs::Status;
@@ -27,7 +28,7 @@ use crate::planner::{
     self, DayBasis, Edits, METHODS, MoveError, ProblemAt, hours, hours_change, kilograms_to_grams,
 };
 use crate::planning::{Method, Metrics};
-use crate::runner_split;
+use crate::runner_split::{self, FieldPlan};
 
 /// Plans listed on the date picker.
 const RECENT_PLANS: i64 = 20;
@@ -391,7 +392,11 @@ struct SplitLine {
 }
 
 impl SplitLine {
-    fn new(status: Option<&Status>, stored: Option<&SplitSummary>, members: &[&str]) -> SplitLine {
+    fn new(
+        status: Option<&Status>,
+        stored: Option<&(SplitSummary, Option<PlanFacts>)>,
+        members: &[&str],
+    ) -> SplitLine {
         let line = |state, text: String| SplitLine { state, text };
         match (status, stored) {
             (Some(Status::Queued), _) => line("queued", "Runner split: queued.".into()),
@@ -404,10 +409,12 @@ impl SplitLine {
                 line("failed", format!("Runner split failed: {message}"))
             }
             (_, None) => line("not-run", "Runner split: not run yet.".into()),
-            (_, Some(split)) => match runner_split::describe(split, members) {
-                (true, text) => line("done", text),
-                (false, text) => line("stale", text),
-            },
+            (_, Some((split, facts))) => {
+                match runner_split::describe(split, facts.as_ref().map(|f| f.finish_s), members) {
+                    (true, text) => line("done", text),
+                    (false, text) => line("stale", text),
+                }
+            }
         }
     }
 
@@ -422,8 +429,77 @@ impl SplitLine {
 }
 
 /// What is known of each team's split, by position: its job's status (from memory) and its
-/// stored summary.
-type Splits = Vec<(Option<Status>, Option<SplitSummary>)>;
+/// stored summary with what its field plan says.
+type Splits = Vec<(Option<Status>, Option<(SplitSummary, Option<PlanFacts>)>)>;
+
+/// What the plan page shows of a stored field plan: its finish and who runs.
+#[derive(Clone, Debug)]
+struct PlanFacts {
+    finish_s: f64,
+    runners: Vec<String>,
+}
+
+/// Field plans' facts kept at most; then they are read again as the page needs them.
+const KEPT_FACTS: usize = 10_000;
+
+/// The key of a stored split: plan, position, members, when computed.
+type SplitKey = (i64, i32, String, String);
+
+/// The [`PlanFacts`] of the stored splits the plan page has shown: a split is stored once and
+/// viewed often, and its field plan is tens of kilobytes of JSON per team, too much to read
+/// and parse on every view.
+#[derive(Clone, Debug, Default)]
+pub(super) struct SplitFacts(Arc<Mutex<HashMap<SplitKey, PlanFacts>>>);
+
+impl SplitFacts {
+    /// The facts of `split` of plan `plan_id`, reading its field plan when they are not kept.
+    async fn of(
+        &self,
+        db: &crate::db::Db,
+        plan_id: i64,
+        split: &SplitSummary,
+    ) -> Result<Option<PlanFacts>, Error> {
+        let key = (
+            plan_id,
+            split.position,
+            split.members.clone(),
+            split.computed_at.clone(),
+        );
+        if let Some(facts) = self.lock().get(&key) {
+            return Ok(Some(facts.clone()));
+        }
+        let stored = runner_splits::find(db, plan_id, split.position, Detail::FieldPlan).await?;
+        // Stored again since the summary was read: its job was shown as running just before,
+        // so the page refreshes and the next view reads the new one.
+        let Some(stored) =
+            stored.filter(|s| s.members == split.members && s.computed_at == split.computed_at)
+        else {
+            return Ok(None);
+        };
+        let Ok(plan) = serde_json::from_str::<FieldPlan>(&stored.field_plan) else {
+            tracing::warn!(
+                plan_id,
+                position = split.position,
+                "a stored field plan is unreadable"
+            );
+            return Ok(None);
+        };
+        let facts = PlanFacts {
+            finish_s: plan.finish_s,
+            runners: plan.runner_ids().into_iter().map(str::to_owned).collect(),
+        };
+        let mut kept = self.lock();
+        if kept.len() >= KEPT_FACTS {
+            kept.clear();
+        }
+        kept.insert(key, facts.clone());
+        Ok(Some(facts))
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, HashMap<SplitKey, PlanFacts>> {
+        self.0.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+}
 
 /// One team of the plan.
 struct TeamView {
@@ -601,7 +677,9 @@ impl PlanPage {
                 let split = SplitLine::new(status, stored, &ids);
                 // Who runs is shown only from a split of the team as it is now.
                 let runners: Vec<&str> = match stored {
-                    Some(stored) if split.state == "done" => stored.runner_ids(),
+                    Some((_, Some(facts))) if split.state == "done" => {
+                        facts.runners.iter().map(String::as_str).collect()
+                    }
                     _ => Vec::new(),
                 };
                 Ok(TeamView {
@@ -688,14 +766,18 @@ async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, We
         .await?
         .into_iter()
         .peekable();
-    let splits = statuses
-        .into_iter()
-        .enumerate()
-        .map(|(position, status)| {
-            let stored = summaries.next_if(|s| usize::try_from(s.position).ok() == Some(position));
-            (status, stored)
-        })
-        .collect();
+    let mut splits = Vec::with_capacity(statuses.len());
+    for (position, status) in statuses.into_iter().enumerate() {
+        let summary = summaries.next_if(|s| usize::try_from(s.position).ok() == Some(position));
+        let stored = match summary {
+            Some(summary) => {
+                let facts = state.split_facts.of(&state.db, id, &summary).await?;
+                Some((summary, facts))
+            }
+            None => None,
+        };
+        splits.push((status, stored));
+    }
     Ok(PlanPage::new(user, stored, splits).map_err(Error::from)?)
 }
 
