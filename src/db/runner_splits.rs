@@ -133,6 +133,37 @@ pub async fn find(
     }))
 }
 
+/// What the plan page reads of a team's stored split on every view: no chart, no report, no
+/// field plan (what it needs of that, the finish and who runs, it keeps per `members` and
+/// `computed_at`).
+#[derive(Clone, Debug, PartialEq, sqlx::FromRow)]
+pub struct SplitSummary {
+    /// The team's position in the plan.
+    pub position: i32,
+    /// The members it was computed for, sorted, `;`-separated.
+    pub members: String,
+    /// Recommended runners.
+    pub runners: i32,
+    /// Their share of the team.
+    pub runner_share: f64,
+    /// When, RFC 3339.
+    pub computed_at: String,
+}
+
+/// The stored split summaries of every team of a plan, by position, in one query.
+#[tracing::instrument(skip(db))]
+pub async fn summaries(db: &Db, plan_id: i64) -> Result<Vec<SplitSummary>> {
+    Ok(on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT team_position AS position, members, runners, runner_share, computed_at
+             FROM runner_splits WHERE plan_id = $1 ORDER BY team_position",
+        )
+        .bind(plan_id)
+        .fetch_all(pool)
+        .await?
+    }))
+}
+
 /// One member of a planned team.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, sqlx::FromRow)]
 pub struct Member {

@@ -3,7 +3,8 @@
 //! date's draft), move workers between teams and see the metrics change, publish. Plus the
 //! plans API. Showing a stored plan reads what is stored: no model build, no LP.
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::sync::{Arc, Mutex, PoisonError};
 
 use askama::Template;
 use axum::extract::{Form, Path, Query, State};
@@ -19,12 +20,15 @@ use super::error::{ApiError, WebError, capitalise};
 use super::{AppState, render};
 use crate::db::days;
 use crate::db::plans::{self, PlanListing, PlanStatus, Publication, StoredPlan};
+use crate::db::runner_splits::{self, Detail, SplitSummary};
 use crate::db::users::User;
 use crate::error::Error;
+use crate::jobs::Status;
 use crate::planner::{
     self, DayBasis, Edits, METHODS, MoveError, ProblemAt, hours, hours_change, kilograms_to_grams,
 };
 use crate::planning::{Method, Metrics};
+use crate::runner_split::{self, FieldPlan};
 
 /// Plans listed on the date picker.
 const RECENT_PLANS: i64 = 20;
@@ -376,6 +380,125 @@ struct MemberView {
     id: String,
     level: i8,
     speed: String,
+    /// Runs trays, by the team's current split.
+    runner: bool,
+}
+
+/// A team's runner split in one line: its job's status if it has one, else what is stored.
+struct SplitLine {
+    /// `not-run`, `queued`, `running`, `failed`, `done` or `stale` (a CSS class suffix).
+    state: &'static str,
+    text: String,
+}
+
+impl SplitLine {
+    fn new(
+        status: Option<&Status>,
+        stored: Option<&(SplitSummary, Option<PlanFacts>)>,
+        members: &[&str],
+    ) -> SplitLine {
+        let line = |state, text: String| SplitLine { state, text };
+        match (status, stored) {
+            (Some(Status::Queued), _) => line("queued", "Runner split: queued.".into()),
+            (Some(Status::Running { done, total }), _) if *total > 0 => line(
+                "running",
+                format!("Runner split: running, {done} of {total} runs."),
+            ),
+            (Some(Status::Running { .. }), _) => line("running", "Runner split: running.".into()),
+            (Some(Status::Failed { message }), _) => {
+                line("failed", format!("Runner split failed: {message}"))
+            }
+            (_, None) => line("not-run", "Runner split: not run yet.".into()),
+            (_, Some((split, facts))) => {
+                match runner_split::describe(split, facts.as_ref().map(|f| f.finish_s), members) {
+                    (true, text) => line("done", text),
+                    (false, text) => line("stale", text),
+                }
+            }
+        }
+    }
+
+    fn active(&self) -> bool {
+        matches!(self.state, "queued" | "running")
+    }
+
+    /// Whether the line offers to run the team's split again.
+    fn rerun(&self) -> bool {
+        matches!(self.state, "stale" | "failed")
+    }
+}
+
+/// What is known of each team's split, by position: its job's status (from memory) and its
+/// stored summary with what its field plan says.
+type Splits = Vec<(Option<Status>, Option<(SplitSummary, Option<PlanFacts>)>)>;
+
+/// What the plan page shows of a stored field plan: its finish and who runs.
+#[derive(Clone, Debug)]
+struct PlanFacts {
+    finish_s: f64,
+    runners: Vec<String>,
+}
+
+/// Field plans' facts kept at most; then they are read again as the page needs them.
+const KEPT_FACTS: usize = 10_000;
+
+/// The key of a stored split: plan, position, members, when computed.
+type SplitKey = (i64, i32, String, String);
+
+/// The [`PlanFacts`] of the stored splits the plan page has shown: a split is stored once and
+/// viewed often, and its field plan is tens of kilobytes of JSON per team, too much to read
+/// and parse on every view.
+#[derive(Clone, Debug, Default)]
+pub(super) struct SplitFacts(Arc<Mutex<HashMap<SplitKey, PlanFacts>>>);
+
+impl SplitFacts {
+    /// The facts of `split` of plan `plan_id`, reading its field plan when they are not kept.
+    async fn of(
+        &self,
+        db: &crate::db::Db,
+        plan_id: i64,
+        split: &SplitSummary,
+    ) -> Result<Option<PlanFacts>, Error> {
+        let key = (
+            plan_id,
+            split.position,
+            split.members.clone(),
+            split.computed_at.clone(),
+        );
+        if let Some(facts) = self.lock().get(&key) {
+            return Ok(Some(facts.clone()));
+        }
+        let stored = runner_splits::find(db, plan_id, split.position, Detail::FieldPlan).await?;
+        // Stored again since the summary was read: its job was shown as running just before,
+        // so the page refreshes and the next view reads the new one.
+        let Some(stored) =
+            stored.filter(|s| s.members == split.members && s.computed_at == split.computed_at)
+        else {
+            return Ok(None);
+        };
+        let Ok(plan) = serde_json::from_str::<FieldPlan>(&stored.field_plan) else {
+            tracing::warn!(
+                plan_id,
+                position = split.position,
+                "a stored field plan is unreadable"
+            );
+            return Ok(None);
+        };
+        let facts = PlanFacts {
+            finish_s: plan.finish_s,
+            runners: plan.runner_ids().into_iter().map(str::to_owned).collect(),
+        };
+        let mut kept = self.lock();
+        if kept.len() >= KEPT_FACTS {
+            kept.clear();
+        }
+        kept.insert(key, facts.clone());
+        Ok(Some(facts))
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, HashMap<SplitKey, PlanFacts>> {
+        self.0.lock().unwrap_or_else(PoisonError::into_inner)
+    }
 }
 
 /// One team of the plan.
@@ -386,6 +509,7 @@ struct TeamView {
     ept: String,
     unskilled: usize,
     members: Vec<MemberView>,
+    split: SplitLine,
     /// The `<option>`s of the other teams, rendered once for all members' move menus.
     move_options: String,
 }
@@ -495,10 +619,12 @@ struct PlanPage {
     absent: Vec<String>,
     workers: usize,
     error: Option<String>,
+    /// A team's split job is queued or running: the page refreshes itself.
+    refreshing: bool,
 }
 
 impl PlanPage {
-    fn new(user: User, stored: StoredPlan) -> Result<PlanPage, askama::Error> {
+    fn new(user: User, stored: StoredPlan, splits: Splits) -> Result<PlanPage, askama::Error> {
         let plan = &stored.plan;
         let compared: Vec<&Metrics> = METHODS
             .iter()
@@ -543,6 +669,19 @@ impl PlanPage {
                     .filter(|(other, _)| *other != position)
                     .map(|(other, t)| (other, t.team_leader.as_str()))
                     .collect();
+                let (status, stored) = splits
+                    .get(position)
+                    .map_or((None, None), |(s, d)| (s.as_ref(), d.as_ref()));
+                let mut ids: Vec<&str> = team.workers.iter().map(|w| w.worker.as_str()).collect();
+                ids.sort_unstable();
+                let split = SplitLine::new(status, stored, &ids);
+                // Who runs is shown only from a split of the team as it is now.
+                let runners: Vec<&str> = match stored {
+                    Some((_, Some(facts))) if split.state == "done" => {
+                        facts.runners.iter().map(String::as_str).collect()
+                    }
+                    _ => Vec::new(),
+                };
                 Ok(TeamView {
                     position,
                     team_leader: team.team_leader.clone(),
@@ -567,13 +706,16 @@ impl PlanPage {
                             id: w.worker.clone(),
                             level: w.fruit_level,
                             speed: format!("{:.2}", w.speed_g_per_s),
+                            runner: runners.contains(&w.worker.as_str()),
                         })
                         .collect(),
+                    split,
                     move_options: MoveOptions { choices }.render()?,
                 })
             })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(PlanPage {
+            refreshing: teams.iter().any(|t| t.split.active()),
             signed_in: Some(user),
             id: stored.id,
             date: plan.date,
@@ -612,7 +754,31 @@ async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, We
     let stored = plans::load(&state.db, id)
         .await?
         .ok_or(WebError::NotFound)?;
-    Ok(PlanPage::new(user, stored).map_err(Error::from)?)
+    // Statuses before the stored splits: a job stores its split before it finishes, so a
+    // split missed here is one whose job is still shown as running (and refreshing).
+    let statuses: Vec<Option<Status>> = (0..stored.plan.teams.len())
+        .map(|position| {
+            let position = i32::try_from(position).unwrap_or(i32::MAX);
+            state.jobs.status(&super::team::job_key(id, position))
+        })
+        .collect();
+    let mut summaries = runner_splits::summaries(&state.db, id)
+        .await?
+        .into_iter()
+        .peekable();
+    let mut splits = Vec::with_capacity(statuses.len());
+    for (position, status) in statuses.into_iter().enumerate() {
+        let summary = summaries.next_if(|s| usize::try_from(s.position).ok() == Some(position));
+        let stored = match summary {
+            Some(summary) => {
+                let facts = state.split_facts.of(&state.db, id, &summary).await?;
+                Some((summary, facts))
+            }
+            None => None,
+        };
+        splits.push((status, stored));
+    }
+    Ok(PlanPage::new(user, stored, splits).map_err(Error::from)?)
 }
 
 async fn plan_page(
@@ -630,43 +796,47 @@ struct MoveForm {
     to: String,
 }
 
-/// Moves one worker to another team of a draft, rescored, then back to the plan (303).
+/// Moves one worker to another team of a draft, rescored, then back to the plan (303). A
+/// refused move shows the plan again with the reason: 400, or 409 for a read-only plan.
 async fn move_worker(
     State(state): State<AppState>,
     Manager(user): Manager,
     Path(id): Path<i64>,
     Form(form): Form<MoveForm>,
 ) -> Result<Response, WebError> {
-    let refused = |status: StatusCode, message: String| (status, message);
-    let outcome = match form.to.trim().parse::<usize>() {
-        Err(_) => Err(refused(
-            StatusCode::BAD_REQUEST,
-            "Choose the team to move to.".to_owned(),
-        )),
+    let invalid = |message: &str| WebError::App(Error::Invalid(capitalise(message)));
+    let refusal = match form.to.trim().parse::<usize>() {
+        Err(_) => invalid("Choose the team to move to."),
         Ok(to) => match planner::move_worker(&state.db, id, form.worker.trim(), to).await {
-            Ok(_) => Ok(()),
+            Ok(_) => return Ok(Redirect::to(&format!("/plans/{id}#metrics")).into_response()),
             Err(MoveError::NoPlan(_)) => return Err(WebError::NotFound),
-            Err(error @ MoveError::ReadOnly(..)) => Err(refused(
-                StatusCode::CONFLICT,
-                capitalise(&error.to_string()),
-            )),
-            Err(MoveError::Refused(message)) => {
-                Err(refused(StatusCode::BAD_REQUEST, capitalise(&message)))
+            Err(error @ MoveError::ReadOnly(..)) => {
+                WebError::Conflict(capitalise(&error.to_string()))
             }
-            Err(MoveError::App(Error::Invalid(message))) => {
-                Err(refused(StatusCode::BAD_REQUEST, capitalise(&message)))
+            Err(MoveError::Refused(message) | MoveError::App(Error::Invalid(message))) => {
+                invalid(&message)
             }
             Err(MoveError::App(other)) => return Err(other.into()),
         },
     };
-    match outcome {
-        Ok(()) => Ok(Redirect::to(&format!("/plans/{id}#metrics")).into_response()),
-        Err((status, message)) => {
-            let mut page = load_page(&state, user, id).await?;
-            page.error = Some(message);
-            Ok((status, render(&page)?).into_response())
-        }
+    refused(&state, user, id, refusal).await
+}
+
+/// The plan page again with why a request on it was refused, under the refusal's status; an
+/// error that is not the user's (a 5xx) is answered as such.
+async fn refused(
+    state: &AppState,
+    user: User,
+    id: i64,
+    refusal: WebError,
+) -> Result<Response, WebError> {
+    let status = refusal.status();
+    if status.is_server_error() {
+        return Err(refusal);
     }
+    let mut page = load_page(state, user, id).await?;
+    page.error = Some(capitalise(&refusal.to_string()));
+    Ok((status, render(&page)?).into_response())
 }
 
 async fn publish(
@@ -680,10 +850,8 @@ async fn publish(
             Ok(Redirect::to(&format!("/plans/{id}")).into_response())
         }
         Ok(None) => Err(WebError::NotFound),
-        Err(Error::Invalid(message)) => {
-            let mut page = load_page(&state, user, id).await?;
-            page.error = Some(capitalise(&message));
-            Ok((StatusCode::CONFLICT, render(&page)?).into_response())
+        Err(error @ (Error::Conflict(_) | Error::Invalid(_))) => {
+            refused(&state, user, id, error.into()).await
         }
         Err(other) => Err(other.into()),
     }
