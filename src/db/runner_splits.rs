@@ -33,8 +33,9 @@ pub struct StoredSplit {
     pub computed_at: String,
 }
 
-/// Stores (or replaces) the split of a plan's team and, when the plan is still a draft, sets
-/// its members' roles so that publishing carries who runs.
+/// Stores (or replaces) the split of a plan's team and sets its members' roles to the split's
+/// (unless the plan is superseded): a draft's publish carries who runs, and a split computed
+/// after publishing (a team leader's first look, say) reaches the exports too.
 #[tracing::instrument(skip(db, split))]
 pub async fn store(db: &Db, plan_id: i64, position: i32, split: &SplitResult) -> Result<()> {
     let field_plan =
@@ -70,7 +71,7 @@ pub async fn store(db: &Db, plan_id: i64, position: i32, split: &SplitResult) ->
             .bind(plan_id)
             .fetch_one(&mut *conn)
             .await?;
-        if status == "draft" {
+        if status != "superseded" {
             sqlx::query(
                 "UPDATE plan_members SET role = 'picker' WHERE plan_id = $1 AND team_position = $2",
             )
