@@ -435,3 +435,23 @@ db_test! {
         assert_eq!(plan_page(&app, &manager, plan_id).await, done);
     }
 }
+
+db_test! {
+    async fn a_split_computed_after_publishing_reaches_the_export(test: TestDb) {
+        let Day { plan_id, .. } = arrange(&test).await;
+        publish(&test, plan_id).await;
+
+        let stored = harvest(&test.url, &[
+            "simulate", "--plan-date", DATE, "--team", SMALL_TEAM, "--seeds", "2", "--store",
+        ]);
+        let csv = harvest(&test.url, &["export", "--date", DATE]);
+
+        assert_eq!(stored.status.code(), Some(0), "{}", String::from_utf8_lossy(&stored.stderr));
+        let text = String::from_utf8(csv.stdout).expect("UTF-8");
+        let runners = text.lines().filter(|line| line.contains(SMALL_TEAM) && line.contains(",runner,")).count();
+        let split: i32 = on_pool!(&test.db, pool => sqlx::query_scalar(
+            "SELECT runners FROM runner_splits WHERE plan_id = $1").bind(plan_id).fetch_one(pool).await.expect("split"));
+        assert!(runners > 0, "{text}");
+        assert_eq!(runners as i32, split, "{text}");
+    }
+}
