@@ -9,6 +9,7 @@ mod cli;
 mod db;
 mod import_command;
 mod imports;
+mod page_cache;
 mod plan_pages;
 mod planning;
 mod sample_data;

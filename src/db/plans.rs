@@ -392,6 +392,24 @@ type StoredParts = (
     Vec<String>,
 );
 
+/// The version of plan `plan_id`, which every change of the plan or of its teams, members,
+/// fields, absences and runner splits bumps (triggers of migration 0007); `None` when there
+/// is no such plan, or when the plan is older than its stored fields (it shows the date's
+/// yield estimates, which change without a bump) and must not be cached.
+#[tracing::instrument(skip(db))]
+pub async fn version(db: &Db, plan_id: i64) -> Result<Option<i64>> {
+    let row: Option<(i64, bool)> = on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT version, EXISTS (SELECT 1 FROM plan_fields WHERE plan_id = $1)
+             FROM plans WHERE id = $1",
+        )
+        .bind(plan_id)
+        .fetch_optional(pool)
+        .await?
+    });
+    Ok(row.and_then(|(version, has_fields)| has_fields.then_some(version)))
+}
+
 /// The stored plan `plan_id` with its teams, members, fields and absences, as stored.
 #[tracing::instrument(skip(db))]
 pub async fn load(db: &Db, plan_id: i64) -> Result<Option<StoredPlan>> {

@@ -30,6 +30,7 @@ pub mod error;
 mod imports;
 mod login;
 mod overview;
+mod page_cache;
 mod plan;
 mod review;
 mod team;
@@ -80,6 +81,8 @@ pub struct AppState {
     pub jobs: Jobs,
     /// Finished season reviews, by the data they were computed from.
     reviews: review::Reviews,
+    /// Rendered plan and team pages by the plan version they show.
+    pages: page_cache::PageCache,
 }
 
 impl AppState {
@@ -96,6 +99,7 @@ impl AppState {
             import_slot: Arc::new(tokio::sync::Semaphore::new(1)),
             jobs: Jobs::new(1),
             reviews: review::Reviews::default(),
+            pages: page_cache::PageCache::default(),
         }
     }
 }

@@ -6,9 +6,10 @@
 use std::collections::{BTreeMap, BTreeSet};
 
 use askama::Template;
+use axum::body::Bytes;
 use axum::extract::{Form, Path, Query, State};
 use axum::http::StatusCode;
-use axum::response::{IntoResponse, Redirect, Response};
+use axum::response::{Html, IntoResponse, Redirect, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
 use chrono::{Duration, NaiveDate, Utc};
@@ -620,7 +621,17 @@ async fn plan_page(
     Manager(user): Manager,
     Path(id): Path<i64>,
 ) -> Result<Response, WebError> {
-    Ok(render(&load_page(&state, user, id).await?)?.into_response())
+    // The version is read before the plan (see `page_cache`).
+    let version = plans::version(&state.db, id).await?;
+    let key = ("plan", id, 0);
+    if let Some(html) = version.and_then(|v| state.pages.get(key, &user, v)) {
+        return Ok(Html(html).into_response());
+    }
+    let html = Bytes::from(render(&load_page(&state, user.clone(), id).await?)?.0);
+    if let Some(version) = version {
+        state.pages.insert(key, &user, version, html.clone());
+    }
+    Ok(Html(html).into_response())
 }
 
 #[derive(Debug, Default, Deserialize)]

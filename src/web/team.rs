@@ -10,9 +10,10 @@
 use std::sync::Arc;
 
 use askama::Template;
+use axum::body::Bytes;
 use axum::extract::{Path, State};
 use axum::http::header;
-use axum::response::{IntoResponse, Redirect, Response};
+use axum::response::{Html, IntoResponse, Redirect, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
 use chrono::NaiveDate;
@@ -245,10 +246,45 @@ async fn team_page(
     SignedIn(user): SignedIn,
     Path((plan_id, position)): Path<(i64, i32)>,
 ) -> Result<Response, WebError> {
-    let team = load_team(&state, plan_id, position).await?;
+    team_response(&state, user, plan_id, position).await
+}
+
+/// A team's page for `user`, from memory when neither its plan nor its split job changed
+/// since it was rendered for them (see `page_cache`).
+async fn team_response(
+    state: &AppState,
+    user: User,
+    plan_id: i64,
+    position: i32,
+) -> Result<Response, WebError> {
+    // The version is read before the team, and a page is kept only while no split job of
+    // the team is queued, running or failed: the job's progress is not in the version.
+    let version = plans::version(&state.db, plan_id).await?;
+    let key = ("team", plan_id, i64::from(position));
+    let job_idle = || {
+        matches!(
+            state.jobs.status(&job_key(plan_id, position)),
+            None | Some(Status::Finished)
+        )
+    };
+    if let Some(html) = version
+        .filter(|_| job_idle())
+        .and_then(|v| state.pages.get(key, &user, v))
+    {
+        return Ok(Html(html).into_response());
+    }
+    let team = load_team(state, plan_id, position).await?;
     may_see(&user, &team)?;
-    let page = team_plan_page(&state, user, team).await?;
-    Ok(render(&page)?.into_response())
+    let page = team_plan_page(state, user.clone(), team).await?;
+    let html = Bytes::from(render(&page)?.0);
+    if let Some(version) = version
+        && page.job.running.is_none()
+        && page.job.failed.is_none()
+        && job_idle()
+    {
+        state.pages.insert(key, &user, version, html.clone());
+    }
+    Ok(Html(html).into_response())
 }
 
 async fn team_plan_page(
@@ -374,9 +410,7 @@ async fn leader_page(
         };
         return home(user, message, Vec::new());
     };
-    let team = load_team(state, plan_id, position).await?;
-    let page = team_plan_page(state, user, team).await?;
-    Ok(render(&page)?.into_response())
+    team_response(state, user, plan_id, position).await
 }
 
 fn home(
