@@ -407,7 +407,13 @@ pub async fn version(db: &Db, plan_id: i64) -> Result<Option<i64>> {
         .fetch_optional(pool)
         .await?
     });
-    Ok(row.and_then(|(version, has_fields)| has_fields.then_some(version)))
+    Ok(row.and_then(|(version, has_fields)| cacheable_version(version, has_fields)))
+}
+
+/// A plan's version when pages of it may be kept by it: a plan stored before its fields were
+/// kept shows the date's yield estimates, which change without a bump.
+pub(crate) fn cacheable_version(version: i64, has_fields: bool) -> Option<i64> {
+    has_fields.then_some(version)
 }
 
 /// The stored plan `plan_id` with its teams, members, fields and absences, as stored.

@@ -3,7 +3,7 @@
 
 use chrono::{NaiveDate, SecondsFormat, Utc};
 
-use crate::db::Db;
+use crate::db::{Db, plans};
 use crate::error::{Error, Result};
 use crate::runner_split::SplitResult;
 use crate::{on_pool, on_tx};
@@ -227,18 +227,20 @@ pub async fn team_positions(db: &Db, plan_id: i64) -> Result<Vec<i32>> {
 }
 
 /// The published plan of `team_leader` to show: on `date` when given; otherwise `today`'s,
-/// else the next upcoming one, else the latest. Returns (plan id, team position).
+/// else the next upcoming one, else the latest. Returns (plan id, team position, the plan's
+/// version as [`plans::version`] reads it), in one query: it runs on every look at the page.
 #[tracing::instrument(skip(db))]
 pub async fn leader_plan(
     db: &Db,
     team_leader: &str,
     date: Option<NaiveDate>,
     today: NaiveDate,
-) -> Result<Option<(i64, i32)>> {
-    Ok(on_pool!(db, pool => {
+) -> Result<Option<(i64, i32, Option<i64>)>> {
+    let row: Option<(i64, i32, i64, bool)> = on_pool!(db, pool => {
         match date {
             Some(date) => sqlx::query_as(
-                "SELECT p.id, t.position FROM plans p
+                "SELECT p.id, t.position, p.version, EXISTS (SELECT 1 FROM plan_fields f WHERE f.plan_id = p.id)
+                 FROM plans p
                  JOIN plan_teams t ON t.plan_id = p.id AND t.team_leader = $1
                  WHERE p.status = 'published' AND p.date = $2 ORDER BY p.id DESC LIMIT 1",
             )
@@ -247,7 +249,8 @@ pub async fn leader_plan(
             .fetch_optional(pool)
             .await?,
             None => sqlx::query_as(
-                "SELECT p.id, t.position FROM plans p
+                "SELECT p.id, t.position, p.version, EXISTS (SELECT 1 FROM plan_fields f WHERE f.plan_id = p.id)
+                 FROM plans p
                  JOIN plan_teams t ON t.plan_id = p.id AND t.team_leader = $1
                  WHERE p.status = 'published'
                  ORDER BY CASE WHEN p.date >= $2 THEN 0 ELSE 1 END,
@@ -260,6 +263,9 @@ pub async fn leader_plan(
             .fetch_optional(pool)
             .await?,
         }
+    });
+    Ok(row.map(|(plan_id, position, version, has_fields)| {
+        (plan_id, position, plans::cacheable_version(version, has_fields))
     }))
 }
 

@@ -246,20 +246,22 @@ async fn team_page(
     SignedIn(user): SignedIn,
     Path((plan_id, position)): Path<(i64, i32)>,
 ) -> Result<Response, WebError> {
-    team_response(&state, user, plan_id, position).await
+    let version = plans::version(&state.db, plan_id).await?;
+    team_response(&state, user, plan_id, position, version).await
 }
 
-/// A team's page for `user`, from memory when neither its plan nor its split job changed
-/// since it was rendered for them (see `page_cache`).
+/// A team's page for `user`, from memory when neither its plan (at `version`, read before
+/// anything else of the plan) nor its split job changed since it was rendered for them (see
+/// `page_cache`).
 async fn team_response(
     state: &AppState,
     user: User,
     plan_id: i64,
     position: i32,
+    version: Option<i64>,
 ) -> Result<Response, WebError> {
-    // The version is read before the team, and a page is kept only while no split job of
-    // the team is queued, running or failed: the job's progress is not in the version.
-    let version = plans::version(&state.db, plan_id).await?;
+    // A page is kept only while no split job of the team is queued, running or failed: the
+    // job's progress is not in the version.
     let key = ("team", plan_id, i64::from(position));
     let job_idle = || {
         matches!(
@@ -401,7 +403,7 @@ async fn leader_page(
         (Role::TeamLeader, Some(name)) => name,
     };
     let today = chrono::Local::now().date_naive();
-    let Some((plan_id, position)) =
+    let Some((plan_id, position, version)) =
         runner_splits::leader_plan(&state.db, &name, date, today).await?
     else {
         let message = match date {
@@ -410,7 +412,7 @@ async fn leader_page(
         };
         return home(user, message, Vec::new());
     };
-    team_response(state, user, plan_id, position).await
+    team_response(state, user, plan_id, position, version).await
 }
 
 fn home(
