@@ -9,7 +9,7 @@ use reqwest::{Client, StatusCode};
 use serde_json::Value;
 
 use crate::db_test;
-use crate::util::{TestDb, harvest};
+use crate::util::{TestDb, run_ok};
 use crate::web::TestApp;
 
 const DATE: &str = "2026-06-06";
@@ -19,21 +19,10 @@ const SMALL_TEAM: &str = "Piotr Ivanova";
 /// The sample season imported and the draft of 2026-06-06 stored by `harvest plan`.
 async fn season_with_a_draft(test: &TestDb) -> i64 {
     let season = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
-    run(test, &["import", season]);
-    run(test, &["plan", "--date", DATE]);
+    run_ok(test, &["import", season]);
+    run_ok(test, &["plan", "--date", DATE]);
     on_pool!(&test.db, pool => sqlx::query_scalar("SELECT id FROM plans WHERE status = 'draft'")
         .fetch_one(pool).await.expect("the draft"))
-}
-
-/// Runs `harvest` on the test database and asserts it succeeded.
-fn run(test: &TestDb, args: &[&str]) {
-    let output = harvest(&test.url, args);
-    assert_eq!(
-        output.status.code(),
-        Some(0),
-        "harvest {args:?}: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
 }
 
 async fn page(app: &TestApp, client: &Client, path: &str) -> String {
@@ -63,11 +52,11 @@ db_test! {
         let leader = stored.plan.teams[1].team_leader.clone();
         let created = version(&test, plan_id).await;
 
-        run(&test, &["plan", "--date", DATE, "--move", &format!("{worker}={leader}")]);
+        run_ok(&test, &["plan", "--date", DATE, "--move", &format!("{worker}={leader}")]);
         let moved = version(&test, plan_id).await;
-        run(&test, &["simulate", "--plan-date", DATE, "--team", SMALL_TEAM, "--seeds", "1", "--store"]);
+        run_ok(&test, &["simulate", "--plan-date", DATE, "--team", SMALL_TEAM, "--seeds", "1", "--store"]);
         let simulated = version(&test, plan_id).await;
-        run(&test, &["plan", "--date", DATE, "--publish"]);
+        run_ok(&test, &["plan", "--date", DATE, "--publish"]);
         let published = version(&test, plan_id).await;
         sql(&test, "UPDATE plan_members SET role = 'picker' WHERE plan_id = $1", plan_id).await;
         let roles_changed = version(&test, plan_id).await;
@@ -100,7 +89,7 @@ db_test! {
         let fresh = page(&app, &manager, &path).await;
         let again = page(&app, &manager, &path).await;
         // A change the server does not see coming: the CLI writes to the database directly.
-        run(&test, &["plan", "--date", DATE, "--move", &format!("{worker}={second}")]);
+        run_ok(&test, &["plan", "--date", DATE, "--move", &format!("{worker}={second}")]);
         let after_cli_move = page(&app, &manager, &path).await;
         let moved_back = manager.post(app.url(&format!("{path}/move")))
             .form(&[("worker", worker.as_str()), ("to", "0")]).send().await.expect("POST move");
@@ -122,7 +111,7 @@ db_test! {
 db_test! {
     async fn team_pages_kept_in_memory_show_a_split_stored_or_deleted_since(test: TestDb) {
         let plan_id = season_with_a_draft(&test).await;
-        run(&test, &["plan", "--date", DATE, "--publish"]);
+        run_ok(&test, &["plan", "--date", DATE, "--publish"]);
         let position: i32 = on_pool!(&test.db, pool => sqlx::query_scalar(
             "SELECT position FROM plan_teams WHERE plan_id = $1 AND team_leader = $2")
             .bind(plan_id).bind(SMALL_TEAM).fetch_one(pool).await.expect("the team"));
@@ -134,7 +123,7 @@ db_test! {
 
         let not_simulated = page(&app, &manager, &team_path).await;
         let still_not = page(&app, &manager, &team_path).await;
-        run(&test, &["simulate", "--plan-date", DATE, "--team", SMALL_TEAM, "--seeds", "2", "--store"]);
+        run_ok(&test, &["simulate", "--plan-date", DATE, "--team", SMALL_TEAM, "--seeds", "2", "--store"]);
         let simulated = page(&app, &manager, &team_path).await;
         let leaders = page(&app, &leader, &leader_path).await;
         let leaders_again = page(&app, &leader, &leader_path).await;

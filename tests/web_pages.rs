@@ -7,21 +7,10 @@ use reqwest::StatusCode;
 use reqwest::header::LOCATION;
 
 use crate::db_test;
-use crate::util::{TestDb, harvest};
+use crate::util::{TestDb, harvest, run_ok};
 use crate::web::TestApp;
 
 const SEASON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
-
-fn run_ok(test: &TestDb, args: &[&str]) -> String {
-    let output = harvest(&test.url, args);
-    assert_eq!(
-        output.status.code(),
-        Some(0),
-        "harvest {args:?}: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    String::from_utf8_lossy(&output.stdout).into_owned()
-}
 
 async fn import_season(test: &TestDb) {
     run_ok(test, &["import", SEASON]);

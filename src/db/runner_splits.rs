@@ -265,7 +265,11 @@ pub async fn leader_plan(
         }
     });
     Ok(row.map(|(plan_id, position, version, has_fields)| {
-        (plan_id, position, plans::cacheable_version(version, has_fields))
+        (
+            plan_id,
+            position,
+            plans::cacheable_version(version, has_fields),
+        )
     }))
 }
 

@@ -162,6 +162,18 @@ pub fn harvest(database_url: &str, args: &[&str]) -> Output {
         .expect("run harvest")
 }
 
+/// Runs `harvest` on the test database, asserts that it succeeded and returns its stdout.
+pub fn run_ok(test: &TestDb, args: &[&str]) -> String {
+    let output = harvest(&test.url, args);
+    assert_eq!(
+        output.status.code(),
+        Some(0),
+        "harvest {args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
 /// Runs the built `harvest` binary with `args` in the folder `dir`.
 pub fn harvest_in(dir: &Path, args: &[&str]) -> Output {
     std::process::Command::new(harvest_bin())
