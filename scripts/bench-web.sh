@@ -58,8 +58,9 @@ echo "bench-leader-password" | h user add --login bench-leader --role team_leade
     --team-leader "$leader" --password-stdin > /dev/null
 token="$(h user token --login bench-manager --name nightly 2> /dev/null)"
 
-# Port 0: the server says where it listens on its first line.
-h serve --bind 127.0.0.1:0 > "$work/serve.log" 2> "$work/serve.err" &
+# Port 0: the server says where it listens on its first line. Started without the `h`
+# function, so that $! is the server itself (a subshell's pid would leave it running).
+"$harvest" --database-url "$db" serve --bind 127.0.0.1:0 > "$work/serve.log" 2> "$work/serve.err" &
 server_pid=$!
 base=""
 for _ in $(seq 1 100); do
