@@ -174,6 +174,14 @@ impl Jobs {
         })
     }
 
+    /// Whether a job whose key starts with `prefix` is queued, running or has failed: a page
+    /// that shows those jobs cannot be kept, for their state lives here, not in the database.
+    pub fn any_unfinished(&self, prefix: &str) -> bool {
+        self.lock()
+            .iter()
+            .any(|(key, entry)| key.starts_with(prefix) && !matches!(entry, Entry::Finished))
+    }
+
     /// Waits until every job started so far has finished (for a graceful shutdown).
     pub async fn wait_idle(&self) {
         loop {
@@ -227,9 +235,11 @@ mod tests {
         }
         assert_eq!(status, Some(Status::Running { done: 1, total: 4 }));
         assert_eq!(status.unwrap().percent(), 25);
+        assert!(jobs.any_unfinished("a") && !jobs.any_unfinished("b"));
         go.send(()).unwrap();
         jobs.wait_idle().await;
         assert_eq!(jobs.status("a"), Some(Status::Finished));
+        assert!(!jobs.any_unfinished("a"));
     }
 
     #[tokio::test]
@@ -252,6 +262,7 @@ mod tests {
                 message: "bad seed".into()
             })
         );
+        assert!(jobs.any_unfinished("sa"), "a failed job is shown, not kept");
     }
 
     #[tokio::test]

@@ -30,6 +30,7 @@ pub mod error;
 mod imports;
 mod login;
 mod overview;
+mod page_cache;
 mod plan;
 mod review;
 mod team;
@@ -82,6 +83,8 @@ pub struct AppState {
     reviews: review::Reviews,
     /// What the plan page shows of stored field plans (finish, runners), read once each.
     split_facts: plan::SplitFacts,
+    /// Rendered plan and team pages by the plan version they show.
+    pages: page_cache::PageCache,
 }
 
 impl AppState {
@@ -99,6 +102,7 @@ impl AppState {
             jobs: Jobs::new(1),
             reviews: review::Reviews::default(),
             split_facts: plan::SplitFacts::default(),
+            pages: page_cache::PageCache::default(),
         }
     }
 }
