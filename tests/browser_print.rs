@@ -12,21 +12,11 @@ use harvest::on_pool;
 use crate::browser::{SEASON, TOMORROW, import_the_season_but_tomorrows_yields, log_in};
 use crate::db_test;
 use crate::util::browser::{Browser, pdf_page_count};
-use crate::util::{TestDb, harvest};
+use crate::util::{TestDb, run_ok};
 use crate::web::TestApp;
 
 /// The sample day's largest team (27 workers, ~115 pickups per runner).
 const LARGEST_TEAM: &str = "Ivana Toth";
-
-fn succeeds(test: &TestDb, args: &[&str]) {
-    let output = harvest(&test.url, args);
-    assert_eq!(
-        output.status.code(),
-        Some(0),
-        "harvest {args:?}: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-}
 
 /// A published plan for tomorrow.
 struct Published {
@@ -50,9 +40,9 @@ impl Published {
 async fn published_plan_with_splits(test: &TestDb) -> Published {
     let _season = import_the_season_but_tomorrows_yields(test);
     let yields = Path::new(SEASON).join(format!("yields_{TOMORROW}.csv"));
-    succeeds(test, &["import", yields.to_str().expect("path")]);
-    succeeds(test, &["plan", "--date", TOMORROW]);
-    succeeds(test, &["plan", "--date", TOMORROW, "--publish"]);
+    run_ok(test, &["import", yields.to_str().expect("path")]);
+    run_ok(test, &["plan", "--date", TOMORROW]);
+    run_ok(test, &["plan", "--date", TOMORROW, "--publish"]);
     let plan_id: i64 = on_pool!(&test.db, pool => sqlx::query_scalar(
         "SELECT id FROM plans WHERE status = 'published'")
         .fetch_one(pool).await.expect("the published plan"));
@@ -60,7 +50,7 @@ async fn published_plan_with_splits(test: &TestDb) -> Published {
         "SELECT position, team_leader FROM plan_teams WHERE plan_id = $1 ORDER BY position")
         .bind(plan_id).fetch_all(pool).await.expect("the teams"));
     for (_, leader) in &teams {
-        succeeds(
+        run_ok(
             test,
             &[
                 "simulate",

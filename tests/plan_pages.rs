@@ -10,7 +10,7 @@ use reqwest::{Client, StatusCode};
 use serde_json::Value;
 
 use crate::db_test;
-use crate::util::{TestDb, harvest};
+use crate::util::{TestDb, harvest, run_ok};
 use crate::web::TestApp;
 
 const SEASON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
@@ -376,14 +376,7 @@ db_test! {
 }
 
 fn cli_json(test: &TestDb, args: &[&str]) -> Value {
-    let output = harvest(&test.url, args);
-    assert_eq!(
-        output.status.code(),
-        Some(0),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    serde_json::from_slice(&output.stdout).expect("JSON")
+    serde_json::from_str(&run_ok(test, args)).expect("JSON")
 }
 
 db_test! {
