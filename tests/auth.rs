@@ -298,9 +298,12 @@ db_test! {
         let browser = app.browser();
         let login = app.log_in(&browser, "anna", &password).await;
         let session = cookie(&login).split(';').next().expect("cookie").to_owned();
+        // A page seen first, so that the server has the session in memory too.
+        let seen = browser.get(app.url("/")).send().await.expect("GET /");
 
         let logout = browser.post(app.url("/logout")).send().await.expect("POST /logout");
 
+        assert_eq!(seen.status(), StatusCode::OK);
         assert_eq!(logout.status(), StatusCode::SEE_OTHER);
         assert_eq!(location(&logout), "/login");
         assert!(cookie(&logout).contains("Max-Age=0"), "{}", cookie(&logout));

@@ -314,12 +314,13 @@ pub async fn create_session(db: &Db, user_id: i64, now: i64) -> Result<String> {
     Ok(token)
 }
 
-/// The user a session token belongs to, if the session exists and has not expired.
+/// The user a session token belongs to and when the session expires (Unix seconds), if the
+/// session exists and has not expired.
 #[tracing::instrument(skip_all)]
-pub async fn session_user(db: &Db, token: &str, now: i64) -> Result<Option<User>> {
-    let row: Option<UserRow> = on_pool!(db, pool => {
+pub async fn session_user(db: &Db, token: &str, now: i64) -> Result<Option<(User, i64)>> {
+    let row: Option<(i64, String, String, Option<String>, i64)> = on_pool!(db, pool => {
         sqlx::query_as(
-            "SELECT u.id, u.login, u.role, u.team_leader
+            "SELECT u.id, u.login, u.role, u.team_leader, s.expires_at
              FROM sessions s JOIN users u ON u.id = s.user_id
              WHERE s.token_sha256 = $1 AND s.expires_at > $2",
         )
@@ -328,7 +329,16 @@ pub async fn session_user(db: &Db, token: &str, now: i64) -> Result<Option<User>
         .fetch_optional(pool)
         .await?
     });
-    Ok(row.map(UserRow::into_user))
+    Ok(row.map(|(id, login, role, team_leader, expires_at)| {
+        let user = UserRow {
+            id,
+            login,
+            role,
+            team_leader,
+        }
+        .into_user();
+        (user, expires_at)
+    }))
 }
 
 /// Ends a session (logging out). Unknown tokens are ignored.

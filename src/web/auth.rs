@@ -85,11 +85,66 @@ fn require_manager(user: User) -> Result<User, WebError> {
     }
 }
 
-/// The user of the session the request's cookie names, if it is valid.
+/// The user of the session the request's cookie names, if it is valid: from the
+/// [`SessionCache`] when it holds the session, else from the database.
 pub async fn session_user(headers: &HeaderMap, state: &AppState) -> Result<Option<User>, WebError> {
-    match session_token(headers) {
-        Some(token) => Ok(users::session_user(&state.db, token, users::unix_now()).await?),
-        None => Ok(None),
+    let Some(token) = session_token(headers) else {
+        return Ok(None);
+    };
+    let now = users::unix_now();
+    if let Some(user) = state.sessions.get(token, now) {
+        return Ok(Some(user));
+    }
+    let found = users::session_user(&state.db, token, now).await?;
+    Ok(found.map(|(user, expires_at)| {
+        state.sessions.insert(token, user.clone(), expires_at);
+        user
+    }))
+}
+
+/// Sessions seen recently, so that a page view costs no session query: a session ends only
+/// by logging out (which [`SessionCache::forget`]s it in the same process) or by expiring
+/// (checked here against its stored expiry), and users and roles are never changed in place,
+/// so a kept session is the database's answer. Kept entries are capped; when full the cache
+/// starts afresh.
+#[derive(Clone, Debug, Default)]
+pub struct SessionCache {
+    entries: std::sync::Arc<std::sync::Mutex<std::collections::HashMap<String, (User, i64)>>>,
+}
+
+/// Sessions kept at most.
+const SESSIONS_KEPT: usize = 10_000;
+
+impl SessionCache {
+    fn lock(&self) -> std::sync::MutexGuard<'_, std::collections::HashMap<String, (User, i64)>> {
+        self.entries
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    fn get(&self, token: &str, now: i64) -> Option<User> {
+        let mut entries = self.lock();
+        match entries.get(token) {
+            Some((user, expires_at)) if *expires_at > now => Some(user.clone()),
+            Some(_) => {
+                entries.remove(token);
+                None
+            }
+            None => None,
+        }
+    }
+
+    fn insert(&self, token: &str, user: User, expires_at: i64) {
+        let mut entries = self.lock();
+        if entries.len() >= SESSIONS_KEPT {
+            entries.clear();
+        }
+        entries.insert(token.to_owned(), (user, expires_at));
+    }
+
+    /// Drops a session (on logging out).
+    pub fn forget(&self, token: &str) {
+        self.lock().remove(token);
     }
 }
 

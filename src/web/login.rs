@@ -143,6 +143,7 @@ async fn log_in(
 async fn log_out(State(state): State<AppState>, headers: HeaderMap) -> Result<Response, WebError> {
     if let Some(token) = session_token(&headers) {
         users::delete_session(&state.db, token).await?;
+        state.sessions.forget(token);
     }
     let cookie = cleared_session_cookie(state.config.secure_cookies);
     Ok(([(SET_COOKIE, cookie)], Redirect::to("/login")).into_response())

@@ -85,6 +85,8 @@ pub struct AppState {
     split_facts: plan::SplitFacts,
     /// Rendered plan and team pages by the plan version they show.
     pages: page_cache::PageCache,
+    /// Sessions seen recently (see [`auth::SessionCache`]).
+    sessions: auth::SessionCache,
 }
 
 impl AppState {
@@ -103,6 +105,7 @@ impl AppState {
             reviews: review::Reviews::default(),
             split_facts: plan::SplitFacts::default(),
             pages: page_cache::PageCache::default(),
+            sessions: auth::SessionCache::default(),
         }
     }
 }
