@@ -6,10 +6,14 @@
 pub enum Error {
     /// The database refused or failed a query.
     #[error("database error: {0}")]
-    Database(#[from] sqlx::Error),
+    Database(#[from] crate::db::SqlError),
     /// A migration could not be applied.
     #[error("database migration failed: {0}")]
-    Migrate(#[from] sqlx::migrate::MigrateError),
+    Migrate(#[from] crate::db::MigrateError),
+    /// Stored data the application cannot read (an unknown status, method or fruit, JSON that
+    /// does not parse): a fault of the store, not of the request — a server error, logged.
+    #[error("stored data is unreadable: {0}")]
+    Corrupt(String),
     /// The database URL names a backend we do not speak.
     #[error("unsupported database URL {0:?}: use sqlite://FILE or postgres://…")]
     UnsupportedDatabase(String),

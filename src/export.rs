@@ -3,7 +3,7 @@
 
 use rust_xlsxwriter::{Format, Workbook};
 
-use crate::db::runner_splits::ExportRow;
+use crate::db::teams::ExportRow;
 use crate::error::{Error, Result};
 
 /// The header row of both formats.
@@ -17,6 +17,9 @@ pub const HEADER: [&str; 7] = [
     "speed_g_per_s",
 ];
 
+/// Between a team's fields in the `fields` column.
+const FIELD_SEPARATOR: &str = ";";
+
 /// The rows as CSV (comma-separated, a header row, speeds to 0.01 g/s).
 pub fn to_csv(rows: &[ExportRow]) -> Result<Vec<u8>> {
     let mut writer = csv::Writer::from_writer(Vec::new());
@@ -27,9 +30,9 @@ pub fn to_csv(rows: &[ExportRow]) -> Result<Vec<u8>> {
             .write_record([
                 row.date.to_string(),
                 row.team_leader.clone(),
-                row.fields.clone(),
+                row.fields.join(FIELD_SEPARATOR),
                 row.worker_id.clone(),
-                row.role.clone(),
+                row.role.to_string(),
                 row.level.to_string(),
                 format!("{:.2}", row.speed_g_per_s),
             ])
@@ -59,9 +62,11 @@ pub fn to_xlsx(rows: &[ExportRow]) -> Result<Vec<u8>> {
             .write_string(r, 0, row.date.to_string())
             .map_err(failed)?;
         sheet.write_string(r, 1, &row.team_leader).map_err(failed)?;
-        sheet.write_string(r, 2, &row.fields).map_err(failed)?;
+        sheet
+            .write_string(r, 2, row.fields.join(FIELD_SEPARATOR))
+            .map_err(failed)?;
         sheet.write_string(r, 3, &row.worker_id).map_err(failed)?;
-        sheet.write_string(r, 4, &row.role).map_err(failed)?;
+        sheet.write_string(r, 4, row.role.as_str()).map_err(failed)?;
         sheet
             .write_number(r, 5, f64::from(row.level))
             .map_err(failed)?;

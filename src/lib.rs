@@ -17,5 +17,6 @@ pub mod planning;
 pub mod runner_split;
 pub mod sample_data;
 pub mod season;
+pub mod split_job;
 pub mod web;
 pub mod workforce;

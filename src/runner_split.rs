@@ -8,8 +8,69 @@
 use serde::{Deserialize, Serialize};
 use sim::{Scenario, Simulator, Strategy, SweepReport};
 
-use crate::db::plans::PlannedTeamField;
-use crate::db::runner_splits::SplitSummary;
+use importers::Fruit;
+
+/// A field's map as the farm's field map gives it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FieldMap {
+    /// Number of rows (beds).
+    pub rows: usize,
+    /// Length of every row, metres.
+    pub row_length_m: f64,
+    /// Distance between neighbouring aisles' centre lines, metres.
+    pub row_spacing_m: f64,
+    /// The packing stations as the field map writes them: `x` across the rows, `y` along them
+    /// (negative before the rows start).
+    pub stations: Vec<Station>,
+}
+
+/// A packing station in the field map's axes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Station {
+    /// Metres across the rows.
+    pub across_m: f64,
+    /// Metres along the rows.
+    pub along_m: f64,
+}
+
+/// A planned team with the field it is simulated on: its field with the largest estimated
+/// yield of the day.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlannedTeamField {
+    /// The plan it comes from.
+    pub plan_id: i64,
+    /// The team's position in the plan.
+    pub position: i32,
+    /// Every field of the team, in picking order.
+    pub fields: Vec<String>,
+    /// The field simulated.
+    pub field_id: String,
+    /// Its fruit, when the field map names one.
+    pub fruit: Option<Fruit>,
+    /// Its map, when the field map gave one.
+    pub map: Option<FieldMap>,
+    /// Its estimated yield for the date as planned (the manager's edit, else the sheet's), in grams.
+    pub estimated_yield_g: i64,
+    /// The members' worker ids, sorted.
+    pub worker_ids: Vec<String>,
+    /// The members' modelled speeds at the team's fruit, in g/s, beside `worker_ids`.
+    pub speeds_g_per_s: Vec<f64>,
+}
+
+/// What the plan page needs of a team's stored split on every view.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SplitSummary {
+    /// The team's position in the plan.
+    pub position: i32,
+    /// The members it was computed for, sorted.
+    pub members: Vec<String>,
+    /// Recommended runners.
+    pub runners: i32,
+    /// Their share of the team.
+    pub runner_share: f64,
+    /// When, RFC 3339.
+    pub computed_at: String,
+}
 
 /// Mean weight of one fruit, in grams, by fruit (strawberry, raspberry, blackberry, cherry):
 /// the simulator counts fruit. Typical UK picking weights; `--fruit-weight-g` overrides them.
@@ -47,15 +108,13 @@ pub fn scenario(
     planned: &PlannedTeamField,
     fruit_weight_g: Option<f64>,
 ) -> Result<Scenario, String> {
-    let (rows, row_length_m, row_spacing_m, stations) =
-        planned.geometry.as_ref().ok_or_else(|| {
-            format!(
-                "field {} has no geometry (rows, row length, spacing, stations): import a field map",
-                planned.field_id
-            )
-        })?;
-    let fruit = planned.fruit.as_deref().and_then(importers::Fruit::parse);
-    let fruit_weight_g = match (fruit_weight_g, fruit) {
+    let map = planned.map.as_ref().ok_or_else(|| {
+        format!(
+            "field {} has no geometry (rows, row length, spacing, stations): import a field map",
+            planned.field_id
+        )
+    })?;
+    let fruit_weight_g = match (fruit_weight_g, planned.fruit) {
         (Some(weight), _) => weight,
         (None, Some(fruit)) => FRUIT_WEIGHT_G[fruit.index()],
         (None, None) => {
@@ -65,32 +124,21 @@ pub fn scenario(
             ));
         }
     };
-    // The field map writes a station as `x:y` with x across the rows and y along them (y < 0
-    // before the rows start); the simulator's x runs along the rows and y across.
-    let stations = stations
-        .split(';')
-        .filter(|s| !s.trim().is_empty())
-        .map(|pair| {
-            let (across, along) = pair
-                .split_once(':')
-                .and_then(|(x, y)| {
-                    Some((x.trim().parse::<f64>().ok()?, y.trim().parse::<f64>().ok()?))
-                })
-                .ok_or_else(|| {
-                    format!("field {}: station {pair:?} is not x:y", planned.field_id)
-                })?;
-            Ok(sim::Point {
-                x_m: along,
-                y_m: across,
-            })
-        })
-        .collect::<Result<Vec<_>, String>>()?;
+    // The field map's x runs across the rows and y along them; the simulator's x runs along
+    // the rows and y across.
     let geometry = sim::FieldGeometry {
-        rows: *rows as usize,
-        row_length_m: *row_length_m,
-        row_spacing_m: *row_spacing_m,
+        rows: map.rows,
+        row_length_m: map.row_length_m,
+        row_spacing_m: map.row_spacing_m,
         headland_m: HEADLAND_M,
-        stations,
+        stations: map
+            .stations
+            .iter()
+            .map(|s| sim::Point {
+                x_m: s.along_m,
+                y_m: s.across_m,
+            })
+            .collect(),
     };
     Scenario::custom(
         geometry,
@@ -517,14 +565,14 @@ pub fn summarise(
 /// the team's, and the sentence — "Recommended 3 runners : 24 pickers (11 %), expected finish
 /// 7:50." or, after a move, "Runner split out of date since a move (it was …)."
 pub fn describe(split: &SplitSummary, finish_s: Option<f64>, members: &[&str]) -> (bool, String) {
-    let size = split.members.split(';').filter(|m| !m.is_empty()).count();
+    let size = split.members.len();
     let pickers = size.saturating_sub(usize::try_from(split.runners).unwrap_or(0));
     let ratio = format!(
         "{} runners : {pickers} pickers ({:.0} %)",
         split.runners,
         split.runner_share * 100.0
     );
-    if split.members == members.join(";") {
+    if split.members == members {
         let finish = finish_s.map_or_else(|| "?".to_owned(), clock);
         (
             true,

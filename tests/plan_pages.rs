@@ -157,7 +157,7 @@ db_test! {
         assert!((after - 2.0 * before).abs() < 1e-6 * after, "{before} -> {after}");
         assert_eq!(team(&edited, "Ivana Toth")["fields"][0]["estimated_yield_g"], 3_780_000);
         let date = DATE.parse().expect("date");
-        let planned = plans::planned_team_field(&test.db, date, "Ivana Toth").await.expect("read").expect("a team");
+        let (_, planned) = plans::planned_team_field(&test.db, date, "Ivana Toth").await.expect("read").expect("a team");
         assert_eq!(planned.plan_id, edited_id);
         assert_eq!(planned.estimated_yield_g, 3_780_000);
         assert_eq!(app.count("SELECT COUNT(*) FROM plans").await, 1, "the new draft replaces the old one");
@@ -291,7 +291,7 @@ db_test! {
         assert!(error["error"].as_str().is_some_and(|e| e.contains("stays read-only")), "{error}");
         assert_eq!(app.count("SELECT COUNT(*) FROM plans WHERE status = 'published'").await, 1);
         let date = DATE.parse().expect("date");
-        let planned = plans::planned_team_field(&test.db, date, "Ivana Toth").await.expect("read").expect("a team");
+        let (_, planned) = plans::planned_team_field(&test.db, date, "Ivana Toth").await.expect("read").expect("a team");
         assert_eq!(planned.plan_id, second);
         let picker = page(&app, &manager, "/plan").await;
         assert!(picker.contains("Superseded") && picker.contains("Published"), "{picker}");

@@ -4,11 +4,10 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use super::ServeArgs;
-use crate::db::Db;
+use crate::db::{Db, stats};
 use crate::db::users::{Login, Role};
 use crate::error::{Error, Result};
 use crate::import::{ImportOptions, data_files_in, import_file};
-use crate::on_pool;
 use crate::web::{self, AppState};
 
 /// Serves the web app on the database as it is.
@@ -21,7 +20,7 @@ pub(super) async fn serve(database_url: &str, args: &ServeArgs) -> Result<ExitCo
 /// demo users once, then serves.
 pub(super) async fn demo(database_url: &str, args: &ServeArgs) -> Result<ExitCode> {
     let db = super::connect(database_url).await?;
-    let imports: i64 = on_pool!(&db, pool => sqlx::query_scalar("SELECT COUNT(*) FROM imports").fetch_one(pool).await?);
+    let imports = stats::count(&db, "imports").await?;
     if imports == 0 {
         load_sample_season(&db).await?;
     } else {
@@ -40,7 +39,7 @@ const DEMO_TEAM_LEADER: &str = "demo-leader";
 /// Creates a demo manager and a demo team leader (bound to the first field's team leader)
 /// when the database has no users, and prints their passwords; they are shown only then.
 async fn create_demo_users(db: &Db) -> Result<()> {
-    let users: i64 = on_pool!(db, pool => sqlx::query_scalar("SELECT COUNT(*) FROM users").fetch_one(pool).await?);
+    let users = stats::count(db, "users").await?;
     if users > 0 {
         outln!(
             "Log in as {DEMO_MANAGER} or {DEMO_TEAM_LEADER} with the passwords printed on the first run (or add a user with `harvest user add`)."
@@ -50,13 +49,7 @@ async fn create_demo_users(db: &Db) -> Result<()> {
     let manager = Login::parse(DEMO_MANAGER)?;
     let (user, password) = super::user::add(db, &manager, Role::Manager, None, None).await?;
     super::user::print_created(&user, password.as_deref());
-    let team_leader: Option<String> = on_pool!(db, pool => {
-        sqlx::query_scalar(
-            "SELECT team_leader FROM fields WHERE team_leader IS NOT NULL ORDER BY id LIMIT 1",
-        )
-        .fetch_optional(pool)
-        .await?
-    });
+    let team_leader = stats::first_team_leader(db).await?;
     match team_leader {
         Some(name) => {
             let login = Login::parse(DEMO_TEAM_LEADER)?;

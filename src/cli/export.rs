@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use chrono::NaiveDate;
 use clap::Args;
 
-use crate::db::runner_splits;
+use crate::db::teams;
 use crate::error::{Error, Result};
 use crate::export;
 
@@ -37,7 +37,7 @@ pub(super) async fn run(database_url: &str, args: &ExportArgs) -> Result<ExitCod
         return Err(invalid("an XLSX export needs --out FILE".into()));
     }
     let db = super::connect(database_url).await?;
-    let plan_id = runner_splits::published_plan_on(&db, args.date).await?;
+    let plan_id = teams::published_plan_on(&db, args.date).await?;
     let Some(plan_id) = plan_id else {
         db.close().await;
         return Err(invalid(format!(
@@ -45,7 +45,7 @@ pub(super) async fn run(database_url: &str, args: &ExportArgs) -> Result<ExitCod
             args.date
         )));
     };
-    let rows = runner_splits::export_rows(&db, plan_id)
+    let rows = teams::export_rows(&db, plan_id)
         .await?
         .unwrap_or_default();
     db.close().await;

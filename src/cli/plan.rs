@@ -13,7 +13,7 @@ use crate::db::runner_splits::{self, Detail};
 use crate::error::{Error, Result};
 use crate::planner::{self, Edits, MoveError, hours, hours_change, kilograms_to_grams};
 use crate::planning::{Method, Metrics};
-use crate::runner_split::{self, FieldPlan};
+use crate::runner_split;
 
 /// Options of `plan`.
 ///
@@ -243,7 +243,7 @@ async fn print_plan(db: &Db, stored: &StoredPlan, json: bool) -> Result<()> {
                 let field_plan =
                     runner_splits::find(db, stored.id, split.position, Detail::FieldPlan)
                         .await?
-                        .and_then(|s| serde_json::from_str::<FieldPlan>(&s.field_plan).ok());
+                        .map(|s| s.field_plan);
                 let (_, line) = runner_split::describe(split, field_plan.map(|p| p.finish_s), &ids);
                 outln!("  {:<24} {line}", "");
             }

@@ -20,7 +20,7 @@ use sim::{
 };
 
 use crate::charts;
-use crate::db::plans::PlannedTeamField;
+use crate::runner_split::PlannedTeamField;
 use crate::error::{Error, Result};
 
 /// Options of `simulate`.
@@ -90,7 +90,7 @@ async fn planned_team(
     let db = super::connect(database_url).await?;
     let planned = crate::db::plans::planned_team_field(&db, date, team).await?;
     db.close().await;
-    let planned = planned.ok_or_else(|| {
+    let (status, planned) = planned.ok_or_else(|| {
         invalid(format!(
             "no plan for {date} has a team led by {team:?}: run `harvest plan --date {date}` first"
         ))
@@ -99,7 +99,7 @@ async fn planned_team(
         outln!(
             "Plan #{} ({}) for {date}: {team}'s {} workers on field {} ({} kg estimated; the team picks {})",
             planned.plan_id,
-            planned.status,
+            status,
             planned.speeds_g_per_s.len(),
             planned.field_id,
             planned.estimated_yield_g / 1000,
@@ -163,10 +163,8 @@ pub(super) async fn run(database_url: &str, args: &SimulateArgs) -> Result<ExitC
         .map_err(|e| invalid(e.to_string()))?;
     bar.finish_and_clear();
     if let Some(planned) = planned.as_ref().filter(|_| args.store) {
-        let split =
-            crate::runner_split::summarise(&sim, planned, &report, &seeds).map_err(invalid)?;
         let db = super::connect(database_url).await?;
-        crate::db::runner_splits::store(&db, planned.plan_id, planned.position, &split).await?;
+        let split = crate::split_job::store(&db, planned, &sim, &report, &seeds).await?;
         db.close().await;
         if !args.json {
             outln!(

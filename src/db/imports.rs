@@ -396,12 +396,7 @@ impl ImportWriter {
     pub async fn field(&mut self, field: FieldRecord) -> Result<()> {
         self.summary.rows_read += 1;
         self.known_fields.insert(field.id.clone());
-        let stations = field
-            .stations
-            .iter()
-            .map(|(x, y)| format!("{x}:{y}"))
-            .collect::<Vec<_>>()
-            .join(";");
+        let stations = super::join_stations(&field.stations);
         type Stored = (
             Option<String>,
             Option<String>,

@@ -21,8 +21,78 @@ pub mod picking_days;
 pub mod plans;
 pub mod runner_splits;
 pub mod stats;
+pub mod teams;
 pub mod users;
 pub mod worker_model;
+
+/// The database driver's error, named here so that only `db` speaks sqlx.
+pub use sqlx::Error as SqlError;
+/// The migrator's error.
+pub use sqlx::migrate::MigrateError;
+
+/// The result of a write, with a unique-key violation turned into [`Error::Invalid`] with
+/// `message` (the key decides, so two writers at once cannot both pass a look-first check).
+fn unique_or<T>(
+    result: std::result::Result<T, SqlError>,
+    message: impl FnOnce() -> String,
+) -> Result<T> {
+    match result {
+        Err(SqlError::Database(e)) if e.is_unique_violation() => Err(Error::Invalid(message())),
+        other => Ok(other?),
+    }
+}
+
+/// The separator of the lists stored in one text column (a team's fields, a split's members,
+/// a field's stations).
+const LIST_SEPARATOR: char = ';';
+
+/// A stored list as its items (empty items, from an empty column, dropped).
+fn split_list(text: &str) -> Vec<String> {
+    text.split(LIST_SEPARATOR)
+        .filter(|item| !item.is_empty())
+        .map(str::to_owned)
+        .collect()
+}
+
+/// Items as a stored list.
+fn join_list<S: AsRef<str>>(items: &[S]) -> String {
+    let mut text = String::new();
+    for (i, item) in items.iter().enumerate() {
+        if i > 0 {
+            text.push(LIST_SEPARATOR);
+        }
+        text.push_str(item.as_ref());
+    }
+    text
+}
+
+/// A field's stored stations, `x:y;x:y` as the field map writes them (x across the rows,
+/// y along them).
+fn parse_stations(text: &str) -> std::result::Result<Vec<crate::runner_split::Station>, String> {
+    split_list(text)
+        .iter()
+        .map(|pair| {
+            pair.split_once(':')
+                .and_then(|(x, y)| {
+                    Some(crate::runner_split::Station {
+                        across_m: x.trim().parse().ok()?,
+                        along_m: y.trim().parse().ok()?,
+                    })
+                })
+                .ok_or_else(|| format!("station {pair:?} is not x:y"))
+        })
+        .collect()
+}
+
+/// Stations as stored.
+fn join_stations(stations: &[(f64, f64)]) -> String {
+    join_list(
+        &stations
+            .iter()
+            .map(|(x, y)| format!("{x}:{y}"))
+            .collect::<Vec<_>>(),
+    )
+}
 
 /// A connection pool to one of the two supported backends.
 #[derive(Clone, Debug)]

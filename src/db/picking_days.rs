@@ -71,7 +71,7 @@ fn into_days(rows: Vec<Row>) -> Result<Vec<PickingDay>> {
         .into_iter()
         .map(|row| {
             let fruit = Fruit::parse(&row.fruit)
-                .ok_or_else(|| Error::Invalid(format!("unknown fruit {:?} stored", row.fruit)))?;
+                .ok_or_else(|| Error::Corrupt(format!("unknown fruit {:?}", row.fruit)))?;
             Ok(PickingDay {
                 worker_id: row.worker_id,
                 fruit,

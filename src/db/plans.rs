@@ -10,9 +10,10 @@ use importers::Fruit;
 use serde::{Deserialize, Serialize};
 use sqlx::QueryBuilder;
 
-use crate::db::Db;
+use crate::db::{Db, join_list, parse_stations, split_list};
 use crate::error::{Error, Result};
 use crate::planning::{FieldWork, Method, Metrics, Plan, PlannedTeam, PlannedWorker};
+use crate::runner_split::{FieldMap, PlannedTeamField};
 use crate::{on_pool, on_tx};
 
 /// Where a stored plan stands.
@@ -37,14 +38,13 @@ impl PlanStatus {
         }
     }
 
-    fn parse(text: &str) -> Result<PlanStatus> {
+    /// The status stored as `text`; an unknown one is [`Error::Corrupt`].
+    pub(crate) fn parse(text: &str) -> Result<PlanStatus> {
         match text {
             "draft" => Ok(PlanStatus::Draft),
             "published" => Ok(PlanStatus::Published),
             "superseded" => Ok(PlanStatus::Superseded),
-            other => Err(Error::Invalid(format!(
-                "unknown plan status {other:?} stored"
-            ))),
+            other => Err(Error::Corrupt(format!("unknown plan status {other:?}"))),
         }
     }
 }
@@ -133,12 +133,12 @@ pub struct Publication {
 }
 
 fn json_text<T: Serialize + ?Sized>(value: &T) -> Result<String> {
-    serde_json::to_string(value).map_err(|e| Error::Invalid(e.to_string()))
+    serde_json::to_string(value).map_err(|e| Error::Corrupt(e.to_string()))
 }
 
 fn from_json<T: for<'de> Deserialize<'de>>(text: &str) -> Result<T> {
     serde_json::from_str(text)
-        .map_err(|e| Error::Invalid(format!("a stored plan is unreadable: {e}")))
+        .map_err(|e| Error::Corrupt(format!("a stored plan's JSON: {e}")))
 }
 
 fn now() -> String {
@@ -157,7 +157,7 @@ macro_rules! insert_teams {
             .bind($plan_id)
             .bind(position as i32)
             .bind(&team.team_leader)
-            .bind(field_ids.join(";"))
+            .bind(join_list(&field_ids))
             .bind(team.ept_s)
             .execute(&mut *$conn)
             .await?;
@@ -367,7 +367,7 @@ pub async fn list(db: &Db, date: Option<NaiveDate>, limit: i64) -> Result<Vec<Pl
 }
 
 fn parse_method(text: &str) -> Result<Method> {
-    Method::parse(text).ok_or_else(|| Error::Invalid(format!("unknown method {text:?} stored")))
+    Method::parse(text).ok_or_else(|| Error::Corrupt(format!("unknown method {text:?}")))
 }
 
 #[derive(sqlx::FromRow)]
@@ -478,9 +478,8 @@ pub async fn load(db: &Db, plan_id: i64) -> Result<Option<StoredPlan>> {
     let mut planned: Vec<PlannedTeam> = teams
         .into_iter()
         .map(|(_, team_leader, field_ids, ept_s)| {
-            let fields = field_ids
-                .split(';')
-                .filter(|id| !id.is_empty())
+            let fields = split_list(&field_ids)
+                .iter()
                 .map(|id| field_work(id, fields.get(id)))
                 .collect::<Result<Vec<_>>>()?;
             Ok(PlannedTeam {
@@ -496,7 +495,7 @@ pub async fn load(db: &Db, plan_id: i64) -> Result<Option<StoredPlan>> {
             .ok()
             .and_then(|p| planned.get_mut(p))
             .ok_or_else(|| {
-                Error::Invalid(format!("plan #{plan_id}: member {worker} of no team"))
+                Error::Corrupt(format!("plan #{plan_id}: member {worker} of no team"))
             })?;
         team.workers.push(PlannedWorker {
             worker,
@@ -529,47 +528,23 @@ fn field_work(id: &str, stored: Option<&(Option<String>, Option<i64>)>) -> Resul
         fruit: fruit
             .as_deref()
             .and_then(Fruit::parse)
-            .ok_or_else(|| Error::Invalid(format!("field {id} of a stored plan has no fruit")))?,
+            .ok_or_else(|| Error::Corrupt(format!("field {id} of a stored plan has no fruit")))?,
         estimated_yield_g: yield_g.unwrap_or(0).max(0) as u64,
     })
 }
 
-/// A planned team as the simulator needs it: its field to simulate and its workers' speeds.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PlannedTeamField {
-    /// The plan it comes from.
-    pub plan_id: i64,
-    /// The team's position in the plan.
-    pub position: i32,
-    /// `draft`, `published` or `superseded` (which [`planned_team_field`] never chooses).
-    pub status: String,
-    /// Every field of the team, in picking order.
-    pub fields: Vec<String>,
-    /// The field simulated: the team's field with the largest estimated yield.
-    pub field_id: String,
-    /// Its fruit, as stored.
-    pub fruit: Option<String>,
-    /// Its geometry, when the field map gave it: rows, row length m, row spacing m, stations.
-    pub geometry: Option<(i32, f64, f64, String)>,
-    /// Its estimated yield for the date as planned (the manager's edit, else the sheet's), in grams.
-    pub estimated_yield_g: i64,
-    /// The members' worker ids, sorted.
-    pub worker_ids: Vec<String>,
-    /// The members' modelled speeds at the team's fruit, in g/s, beside `worker_ids`.
-    pub speeds_g_per_s: Vec<f64>,
-}
-
 /// The team of `team_leader` in the date's plan (the published one, else the latest draft),
-/// with its largest field by the yields the plan was made from: what `harvest simulate --plan-date D --team LEADER` simulates.
+/// with its largest field by the yields the plan was made from, and the plan's status: what
+/// `harvest simulate --plan-date D --team LEADER` simulates.
 #[tracing::instrument(skip(db))]
 pub async fn planned_team_field(
     db: &Db,
     date: NaiveDate,
     team_leader: &str,
-) -> Result<Option<PlannedTeamField>> {
-    let team: Option<(i64, i32)> = on_pool!(db, pool => {
+) -> Result<Option<(PlanStatus, PlannedTeamField)>> {
+    let team: Option<(i64, i32, String)> = on_pool!(db, pool => {
         sqlx::query_as(
-            "SELECT p.id, t.position FROM plans p
+            "SELECT p.id, t.position, p.status FROM plans p
              JOIN plan_teams t ON t.plan_id = p.id AND t.team_leader = $2
              WHERE p.date = $1 AND p.status <> 'superseded'
              ORDER BY CASE p.status WHEN 'published' THEN 0 ELSE 1 END, p.id DESC LIMIT 1",
@@ -579,9 +554,44 @@ pub async fn planned_team_field(
         .fetch_optional(pool)
         .await?
     });
-    match team {
-        Some((plan_id, position)) => planned_team_at(db, plan_id, position).await,
-        None => Ok(None),
+    let Some((plan_id, position, status)) = team else {
+        return Ok(None);
+    };
+    let status = PlanStatus::parse(&status)?;
+    Ok(planned_team_at(db, plan_id, position)
+        .await?
+        .map(|planned| (status, planned)))
+}
+
+/// A field of a planned team as the simulator reads it.
+#[derive(sqlx::FromRow)]
+struct SimulatedFieldRow {
+    fruit: Option<String>,
+    rows: Option<i32>,
+    row_length_m: Option<f64>,
+    row_spacing_m: Option<f64>,
+    stations: Option<String>,
+    estimated_yield_g: i64,
+}
+
+impl SimulatedFieldRow {
+    fn map(&self, field_id: &str) -> Result<Option<FieldMap>> {
+        let (Some(rows), Some(row_length_m), Some(row_spacing_m), Some(stations)) = (
+            self.rows,
+            self.row_length_m,
+            self.row_spacing_m,
+            self.stations.as_deref(),
+        ) else {
+            return Ok(None);
+        };
+        Ok(Some(FieldMap {
+            rows: usize::try_from(rows)
+                .map_err(|_| Error::Corrupt(format!("field {field_id}: {rows} rows stored")))?,
+            row_length_m,
+            row_spacing_m,
+            stations: parse_stations(stations)
+                .map_err(|e| Error::Corrupt(format!("field {field_id}: {e}")))?,
+        }))
     }
 }
 
@@ -592,17 +602,9 @@ pub async fn planned_team_at(
     plan_id: i64,
     position: i32,
 ) -> Result<Option<PlannedTeamField>> {
-    type FieldRow = (
-        Option<String>,
-        Option<i32>,
-        Option<f64>,
-        Option<f64>,
-        Option<String>,
-        i64,
-    );
     let found = on_pool!(db, pool => {
-        let team: Option<(String, NaiveDate, String)> = sqlx::query_as(
-            "SELECT p.status, p.date, t.fields FROM plans p
+        let team: Option<(NaiveDate, String)> = sqlx::query_as(
+            "SELECT p.date, t.fields FROM plans p
              JOIN plan_teams t ON t.plan_id = p.id AND t.position = $2
              WHERE p.id = $1",
         )
@@ -610,7 +612,8 @@ pub async fn planned_team_at(
         .bind(position)
         .fetch_optional(pool)
         .await?;
-        let Some((status, date, fields)) = team else { return Ok(None) };
+        let Some((date, fields)) = team else { return Ok(None) };
+        let fields = split_list(&fields);
         let members: Vec<(String, f64)> = sqlx::query_as(
             "SELECT worker_id, speed_g_per_s FROM plan_members
              WHERE plan_id = $1 AND team_position = $2 ORDER BY worker_id",
@@ -619,11 +622,11 @@ pub async fn planned_team_at(
         .bind(position)
         .fetch_all(pool)
         .await?;
-        let mut largest: Option<(String, FieldRow)> = None;
-        for field_id in fields.split(';').filter(|f| !f.is_empty()) {
-            let row: FieldRow = sqlx::query_as(
+        let mut largest: Option<(&String, SimulatedFieldRow)> = None;
+        for field_id in &fields {
+            let row: SimulatedFieldRow = sqlx::query_as(
                 "SELECT f.fruit, f.rows, f.row_length_m, f.row_spacing_m, f.stations,
-                        COALESCE(pf.estimated_yield_g, y.estimated_yield_g, 0)
+                        COALESCE(pf.estimated_yield_g, y.estimated_yield_g, 0) AS estimated_yield_g
                  FROM fields f
                  LEFT JOIN plan_fields pf ON pf.field_id = f.id AND pf.plan_id = $3
                  LEFT JOIN yield_estimates y ON y.field_id = f.id AND y.date = $2
@@ -634,33 +637,29 @@ pub async fn planned_team_at(
             .bind(plan_id)
             .fetch_one(pool)
             .await?;
-            if largest.as_ref().is_none_or(|(_, best)| row.5 > best.5) {
-                largest = Some((field_id.to_owned(), row));
+            if largest
+                .as_ref()
+                .is_none_or(|(_, best)| row.estimated_yield_g > best.estimated_yield_g)
+            {
+                largest = Some((field_id, row));
             }
         }
-        (status, fields, members, largest)
+        let largest = largest.map(|(id, row)| (id.clone(), row));
+        (fields, members, largest)
     });
-    let (status, fields, members, largest) = found;
-    let Some((field_id, (fruit, rows, length, spacing, stations, estimated_yield_g))) = largest
-    else {
+    let (fields, members, largest) = found;
+    let Some((field_id, row)) = largest else {
         return Ok(None);
-    };
-    let geometry = match (rows, length, spacing, stations) {
-        (Some(rows), Some(length), Some(spacing), Some(stations)) => {
-            Some((rows, length, spacing, stations))
-        }
-        _ => None,
     };
     let (worker_ids, speeds_g_per_s) = members.into_iter().unzip();
     Ok(Some(PlannedTeamField {
         plan_id,
         position,
-        status,
-        fields: fields.split(';').map(str::to_owned).collect(),
+        map: row.map(&field_id)?,
+        fruit: row.fruit.as_deref().and_then(Fruit::parse),
+        fields,
         field_id,
-        fruit,
-        geometry,
-        estimated_yield_g,
+        estimated_yield_g: row.estimated_yield_g,
         worker_ids,
         speeds_g_per_s,
     }))

@@ -13,7 +13,7 @@ use rand::{Rng, RngCore};
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 
-use crate::db::Db;
+use crate::db::{Db, SqlError, unique_or};
 use crate::error::{Error, Result};
 use crate::on_pool;
 
@@ -120,14 +120,15 @@ struct UserRow {
 }
 
 impl UserRow {
-    fn into_user(self) -> User {
-        User {
+    fn into_user(self) -> Result<User> {
+        Ok(User {
             id: self.id,
+            role: Role::parse(&self.role).ok_or_else(|| {
+                Error::Corrupt(format!("user {}: unknown role {:?}", self.login, self.role))
+            })?,
             login: self.login,
-            // The CHECK constraint allows only the two names.
-            role: Role::parse(&self.role).unwrap_or(Role::TeamLeader),
             team_leader: self.team_leader,
-        }
+        })
     }
 }
 
@@ -216,13 +217,9 @@ pub async fn create_user(
         }
         _ => {}
     }
-    if find_user(db, login).await?.is_some() {
-        return Err(Error::Invalid(format!(
-            "there is already a user {}",
-            login.as_str()
-        )));
-    }
-    let id: i64 = on_pool!(db, pool => {
+    // The unique key on login decides, not a look first: two adding the same login at once
+    // cannot both succeed.
+    let inserted: std::result::Result<i64, SqlError> = on_pool!(db, pool => {
         sqlx::query_scalar(
             "INSERT INTO users (login, password_hash, role, team_leader, created_at)
              VALUES ($1, $2, $3, $4, $5) RETURNING id",
@@ -233,8 +230,11 @@ pub async fn create_user(
         .bind(team_leader)
         .bind(now)
         .fetch_one(pool)
-        .await?
+        .await
     });
+    let id = unique_or(inserted, || {
+        format!("there is already a user {}", login.as_str())
+    })?;
     Ok(User {
         id,
         login: login.as_str().to_owned(),
@@ -260,7 +260,8 @@ pub async fn find_user(db: &Db, login: &Login) -> Result<Option<(User, String)>>
         .fetch_optional(pool)
         .await?
     });
-    Ok(row.map(|row| (row.user.into_user(), row.password_hash)))
+    row.map(|row| Ok((row.user.into_user()?, row.password_hash)))
+        .transpose()
 }
 
 /// Every user, by login, with how many API tokens each holds.
@@ -281,13 +282,14 @@ pub async fn list_users(db: &Db) -> Result<Vec<UserListing>> {
         .fetch_all(pool)
         .await?
     });
-    Ok(rows
-        .into_iter()
-        .map(|row| UserListing {
-            user: row.user.into_user(),
-            api_tokens: row.api_tokens,
+    rows.into_iter()
+        .map(|row| {
+            Ok(UserListing {
+                user: row.user.into_user()?,
+                api_tokens: row.api_tokens,
+            })
         })
-        .collect())
+        .collect()
 }
 
 /// Starts a session for `user_id` and returns its token (the only copy: only its hash is
@@ -318,7 +320,13 @@ pub async fn create_session(db: &Db, user_id: i64, now: i64) -> Result<String> {
 /// session exists and has not expired.
 #[tracing::instrument(skip_all)]
 pub async fn session_user(db: &Db, token: &str, now: i64) -> Result<Option<(User, i64)>> {
-    let row: Option<(i64, String, String, Option<String>, i64)> = on_pool!(db, pool => {
+    #[derive(sqlx::FromRow)]
+    struct Row {
+        #[sqlx(flatten)]
+        user: UserRow,
+        expires_at: i64,
+    }
+    let row: Option<Row> = on_pool!(db, pool => {
         sqlx::query_as(
             "SELECT u.id, u.login, u.role, u.team_leader, s.expires_at
              FROM sessions s JOIN users u ON u.id = s.user_id
@@ -329,16 +337,8 @@ pub async fn session_user(db: &Db, token: &str, now: i64) -> Result<Option<(User
         .fetch_optional(pool)
         .await?
     });
-    Ok(row.map(|(id, login, role, team_leader, expires_at)| {
-        let user = UserRow {
-            id,
-            login,
-            role,
-            team_leader,
-        }
-        .into_user();
-        (user, expires_at)
-    }))
+    row.map(|row| Ok((row.user.into_user()?, row.expires_at)))
+        .transpose()
 }
 
 /// Ends a session (logging out). Unknown tokens are ignored.
@@ -361,21 +361,9 @@ pub async fn create_api_token(db: &Db, user_id: i64, name: &str, now: i64) -> Re
     if name.is_empty() {
         return Err(Error::Invalid("give the token a name".into()));
     }
-    let taken: i64 = on_pool!(db, pool => {
-        sqlx::query_scalar("SELECT COUNT(*) FROM api_tokens WHERE user_id = $1 AND name = $2")
-            .bind(user_id)
-            .bind(name)
-            .fetch_one(pool)
-            .await?
-    });
-    if taken > 0 {
-        return Err(Error::Invalid(format!(
-            "this user already has a token named {name:?}"
-        )));
-    }
     // The prefix makes a leaked token recognisable in logs and secret scanners.
     let token = format!("hvt_{}", new_token());
-    on_pool!(db, pool => {
+    let inserted = on_pool!(db, pool => {
         sqlx::query(
             "INSERT INTO api_tokens (token_sha256, name, user_id, created_at)
              VALUES ($1, $2, $3, $4)",
@@ -385,8 +373,12 @@ pub async fn create_api_token(db: &Db, user_id: i64, name: &str, now: i64) -> Re
         .bind(user_id)
         .bind(now)
         .execute(pool)
-        .await?;
+        .await
+        .map(|_| ())
     });
+    unique_or(inserted, || {
+        format!("this user already has a token named {name:?}")
+    })?;
     Ok(token)
 }
 
@@ -413,7 +405,7 @@ pub async fn api_token_user(db: &Db, token: &str, now: i64) -> Result<Option<Use
                 .await?;
         });
     }
-    Ok(row.map(UserRow::into_user))
+    row.map(UserRow::into_user).transpose()
 }
 
 /// An API token as a manager's page lists it (never the token itself).

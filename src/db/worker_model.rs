@@ -361,5 +361,5 @@ pub async fn store(db: &Db, model: &WorkerModel) -> Result<()> {
 }
 
 fn parse_fruit(text: &str) -> Result<Fruit> {
-    Fruit::parse(text).ok_or_else(|| Error::Invalid(format!("unknown fruit {text:?} stored")))
+    Fruit::parse(text).ok_or_else(|| Error::Corrupt(format!("unknown fruit {text:?}")))
 }

@@ -21,7 +21,7 @@ use super::error::{ApiError, WebError, capitalise};
 use super::{AppState, render};
 use crate::db::days;
 use crate::db::plans::{self, PlanListing, PlanStatus, Publication, StoredPlan};
-use crate::db::runner_splits::{self, Detail, SplitSummary};
+use crate::db::runner_splits::{self, Detail};
 use crate::db::users::User;
 use crate::error::Error;
 use crate::jobs::Status;
@@ -29,7 +29,8 @@ use crate::planner::{
     self, DayBasis, Edits, METHODS, MoveError, ProblemAt, hours, hours_change, kilograms_to_grams,
 };
 use crate::planning::{Method, Metrics};
-use crate::runner_split::{self, FieldPlan};
+use crate::runner_split::{self, SplitSummary};
+use crate::split_job;
 
 /// Plans listed on the date picker.
 const RECENT_PLANS: i64 = 20;
@@ -444,7 +445,7 @@ struct PlanFacts {
 const KEPT_FACTS: usize = 10_000;
 
 /// The key of a stored split: plan, position, members, when computed.
-type SplitKey = (i64, i32, String, String);
+type SplitKey = (i64, i32, Vec<String>, String);
 
 /// The [`PlanFacts`] of the stored splits the plan page has shown: a split is stored once and
 /// viewed often, and its field plan is tens of kilobytes of JSON per team, too much to read
@@ -477,14 +478,7 @@ impl SplitFacts {
         else {
             return Ok(None);
         };
-        let Ok(plan) = serde_json::from_str::<FieldPlan>(&stored.field_plan) else {
-            tracing::warn!(
-                plan_id,
-                position = split.position,
-                "a stored field plan is unreadable"
-            );
-            return Ok(None);
-        };
+        let plan = stored.field_plan;
         let facts = PlanFacts {
             finish_s: plan.finish_s,
             runners: plan.runner_ids().into_iter().map(str::to_owned).collect(),
@@ -760,7 +754,7 @@ async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, We
     let statuses: Vec<Option<Status>> = (0..stored.plan.teams.len())
         .map(|position| {
             let position = i32::try_from(position).unwrap_or(i32::MAX);
-            state.jobs.status(&super::team::job_key(id, position))
+            state.jobs.status(&split_job::key(id, position))
         })
         .collect();
     let mut summaries = runner_splits::summaries(&state.db, id)
@@ -789,7 +783,7 @@ async fn plan_page(
 ) -> Result<Response, WebError> {
     // The version is read before the plan (see `page_cache`). While a split job of the plan
     // is queued, running or failed the page shows its state from memory: not kept then.
-    let showing_jobs = state.jobs.any_unfinished(&format!("runners/{id}/"));
+    let showing_jobs = state.jobs.any_unfinished(&split_job::plan_prefix(id));
     let version = plans::version(&state.db, id)
         .await?
         .filter(|_| !showing_jobs);

@@ -7,8 +7,6 @@
 //! work on a blocking thread; when it finishes for a draft, the team's members get their
 //! roles, so that publishing carries who runs.
 
-use std::sync::Arc;
-
 use askama::Template;
 use axum::body::Bytes;
 use axum::extract::{Path, State};
@@ -22,12 +20,15 @@ use serde::Serialize;
 use super::auth::{ApiManager, Manager, SignedIn};
 use super::error::{ApiError, WebError};
 use super::{AppState, render};
-use crate::db::runner_splits::{self, Detail, PlanTeam, StoredSplit};
+use crate::db::runner_splits::{self, Detail, StoredSplit};
+use crate::db::teams::{self, MemberRole, PlanTeam};
+use crate::db::plans::{self, PlanStatus};
 use crate::db::users::{Role, User};
-use crate::db::{Db, plans};
+use crate::error::Error;
 use crate::export;
-use crate::jobs::{Progress, Status};
-use crate::runner_split::{self, FieldPlan, SplitResult};
+use crate::jobs::Status;
+use crate::runner_split::{self, FieldPlan};
+use crate::split_job;
 
 /// Published teams listed in a manager's chooser on `/team`.
 const CHOOSER_LENGTH: i64 = 50;
@@ -77,57 +78,14 @@ pub(super) fn router() -> Router<AppState> {
         .route("/api/v1/plans/{id}/teams/{position}", get(api_team))
 }
 
-/// The key of a team's split job on [`AppState::jobs`].
-pub(super) fn job_key(plan_id: i64, position: i32) -> String {
-    format!("runners/{plan_id}/{position}")
-}
-
 /// Starts the split job of a team unless it is already queued or running.
 fn start_job(state: &AppState, plan_id: i64, position: i32) {
     let db = state.db.clone();
     state
         .jobs
-        .start(job_key(plan_id, position), move |progress| {
-            compute_split(db, plan_id, position, progress)
+        .start(split_job::key(plan_id, position), move |progress| {
+            split_job::run(db, plan_id, position, progress)
         });
-}
-
-/// The job: load the team, sweep on a blocking thread, store the result.
-async fn compute_split(
-    db: Db,
-    plan_id: i64,
-    position: i32,
-    progress: Arc<Progress>,
-) -> Result<(), String> {
-    let failed = |e: crate::error::Error| {
-        tracing::error!(plan_id, position, error = %e, "runner split failed");
-        "the split could not be computed; it has been logged".to_owned()
-    };
-    let planned = plans::planned_team_at(&db, plan_id, position)
-        .await
-        .map_err(failed)?
-        .ok_or("the team has no field with an estimated yield for the day")?;
-    let computed = tokio::task::spawn_blocking(move || simulate_team(&planned, &progress))
-        .await
-        .map_err(|e| format!("the simulation stopped: {e}"))??;
-    runner_splits::store(&db, plan_id, position, &computed)
-        .await
-        .map_err(failed)
-}
-
-fn simulate_team(
-    planned: &plans::PlannedTeamField,
-    progress: &Progress,
-) -> Result<SplitResult, String> {
-    let scenario = runner_split::scenario(planned, None)?;
-    let sim = sim::Simulator::new(scenario).map_err(|e| e.to_string())?;
-    let counts = sim::default_runner_counts(sim.team_size());
-    let seeds = runner_split::web_seeds();
-    progress.set_total((counts.len() * seeds.len()) as u64);
-    let strategies = [runner_split::default_strategy()];
-    let report = sim::sweep_with_progress(&sim, &counts, &strategies, &seeds, &|| progress.step())
-        .map_err(|e| e.to_string())?;
-    runner_split::summarise(&sim, planned, &report, &seeds)
 }
 
 /// May `user` see this team? Managers always; a team leader only their own team's
@@ -136,7 +94,7 @@ fn may_see(user: &User, team: &PlanTeam) -> Result<(), WebError> {
     match user.role {
         Role::Manager => Ok(()),
         Role::TeamLeader
-            if team.status == "published"
+            if team.status == PlanStatus::Published
                 && user.team_leader.as_deref() == Some(team.team_leader.as_str()) =>
         {
             Ok(())
@@ -150,7 +108,7 @@ fn may_see(user: &User, team: &PlanTeam) -> Result<(), WebError> {
 /// One member as shown.
 struct MemberView {
     worker_id: String,
-    role: String,
+    role: MemberRole,
     level: String,
     speed: String,
 }
@@ -175,7 +133,7 @@ struct TeamView {
     plan_id: i64,
     position: i32,
     date: String,
-    status: String,
+    status: PlanStatus,
     team_leader: String,
     fields: String,
     members: Vec<MemberView>,
@@ -185,10 +143,10 @@ struct TeamView {
 }
 
 fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> TeamView {
-    let split = stored.and_then(|s| {
-        let plan: FieldPlan = serde_json::from_str(&s.field_plan).ok()?;
-        let stale = s.members != team.member_ids().join(";");
-        Some(SplitView {
+    let split = stored.map(|s| {
+        let plan = s.field_plan;
+        let stale = s.members != team.member_ids();
+        SplitView {
             print_sequence: room_for_pickup_sequences(&plan),
             stale,
             runners: s.runners,
@@ -199,7 +157,7 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
             computed_at: s.computed_at,
             sweep_svg: s.sweep_svg,
             plan,
-        })
+        }
     });
     // A fresh split says who runs even when the plan was published before it was computed.
     let runners: Option<Vec<&str>> = split
@@ -212,9 +170,9 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
         .map(|m| MemberView {
             worker_id: m.worker_id.clone(),
             role: match &runners {
-                Some(ids) if ids.contains(&m.worker_id.as_str()) => "runner".into(),
-                Some(_) => "picker".into(),
-                None => m.role.clone(),
+                Some(ids) if ids.contains(&m.worker_id.as_str()) => MemberRole::Runner,
+                Some(_) => MemberRole::Picker,
+                None => m.role,
             },
             level: m.fruit_level.to_string(),
             speed: format!("{:.2}", m.speed_g_per_s),
@@ -224,7 +182,7 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
         plan_id: team.plan_id,
         position: team.position,
         date: team.date.to_string(),
-        status: team.status.clone(),
+        status: team.status,
         team_leader: team.team_leader.clone(),
         fields: team.fields.join(", "),
         members,
@@ -272,7 +230,7 @@ struct TeamPlanPage {
 }
 
 async fn load_team(state: &AppState, plan_id: i64, position: i32) -> Result<PlanTeam, WebError> {
-    runner_splits::plan_team(&state.db, plan_id, position)
+    teams::plan_team(&state.db, plan_id, position)
         .await?
         .ok_or(WebError::NotFound)
 }
@@ -301,7 +259,7 @@ async fn team_response(
     let key = ("team", plan_id, i64::from(position));
     let job_idle = || {
         matches!(
-            state.jobs.status(&job_key(plan_id, position)),
+            state.jobs.status(&split_job::key(plan_id, position)),
             None | Some(Status::Finished)
         )
     };
@@ -336,7 +294,7 @@ async fn team_plan_page(
     } else {
         Detail::FieldPlan
     };
-    let key = job_key(team.plan_id, team.position);
+    let key = split_job::key(team.plan_id, team.position);
     let mut stored = runner_splits::find(&state.db, team.plan_id, team.position, detail).await?;
     let mut status = state.jobs.status(&key);
     if stored.is_none() && status == Some(Status::Finished) {
@@ -371,7 +329,7 @@ async fn start_all_splits(
     Manager(_): Manager,
     Path(plan_id): Path<i64>,
 ) -> Result<Response, WebError> {
-    let positions = runner_splits::team_positions(&state.db, plan_id).await?;
+    let positions = teams::team_positions(&state.db, plan_id).await?;
     if positions.is_empty() {
         return Err(WebError::NotFound);
     }
@@ -414,14 +372,14 @@ async fn leader_page(
 ) -> Result<Response, WebError> {
     let name = match (user.role, user.team_leader.clone()) {
         (Role::Manager, _) => {
-            let chooser = runner_splits::published_teams(&state.db, CHOOSER_LENGTH)
+            let chooser = teams::published_teams(&state.db, CHOOSER_LENGTH)
                 .await?
                 .into_iter()
-                .map(|(date, plan_id, position, leader)| {
+                .map(|team| {
                     (
-                        date.to_string(),
-                        format!("/plans/{plan_id}/teams/{position}"),
-                        leader,
+                        team.date.to_string(),
+                        format!("/plans/{}/teams/{}", team.plan_id, team.position),
+                        team.team_leader,
                     )
                 })
                 .collect::<Vec<_>>();
@@ -439,16 +397,14 @@ async fn leader_page(
         (Role::TeamLeader, Some(name)) => name,
     };
     let today = chrono::Local::now().date_naive();
-    let Some((plan_id, position, version)) =
-        runner_splits::leader_plan(&state.db, &name, date, today).await?
-    else {
+    let Some(shown) = teams::leader_plan(&state.db, &name, date, today).await? else {
         let message = match date {
             Some(date) => format!("No plan for your team has been published for {date}."),
             None => "No plan has been published for your team yet. Check again later.".into(),
         };
         return home(user, message, Vec::new());
     };
-    team_response(state, user, plan_id, position, version).await
+    team_response(state, user, shown.plan_id, shown.position, shown.version).await
 }
 
 fn home(
@@ -483,7 +439,7 @@ async fn print_page(
     Manager(user): Manager,
     Path(plan_id): Path<i64>,
 ) -> Result<Response, WebError> {
-    let positions = runner_splits::team_positions(&state.db, plan_id).await?;
+    let positions = teams::team_positions(&state.db, plan_id).await?;
     if positions.is_empty() {
         return Err(WebError::NotFound);
     }
@@ -503,7 +459,7 @@ async fn print_page(
 
 /// A plan's export file, as a download named by the plan's date.
 async fn export_file(state: &AppState, plan_id: i64, xlsx: bool) -> Result<Response, WebError> {
-    let rows = runner_splits::export_rows(&state.db, plan_id)
+    let rows = teams::export_rows(&state.db, plan_id)
         .await?
         .ok_or(WebError::NotFound)?;
     let (bytes, content_type, extension) = if xlsx {
@@ -567,7 +523,7 @@ struct SplitJson {
     runner_share: f64,
     computed_at: String,
     report: serde_json::Value,
-    field_plan: serde_json::Value,
+    field_plan: FieldPlan,
 }
 
 async fn api_team(
@@ -577,19 +533,23 @@ async fn api_team(
 ) -> Result<Json<TeamJson>, ApiError> {
     let team = load_team(&state, plan_id, position).await?;
     let stored = runner_splits::find(&state.db, plan_id, position, Detail::Full).await?;
-    let split = stored.map(|s| SplitJson {
-        stale: s.members != team.member_ids().join(";"),
-        strategy: s.strategy,
-        first_seed: s.first_seed,
-        seed_count: s.seed_count,
-        runners: s.runners,
-        runner_share: s.runner_share,
-        computed_at: s.computed_at,
-        report: serde_json::from_str(&s.report).unwrap_or_default(),
-        field_plan: serde_json::from_str(&s.field_plan).unwrap_or_default(),
-    });
+    let split = match stored {
+        Some(s) => Some(SplitJson {
+            stale: s.members != team.member_ids(),
+            report: serde_json::from_str(&s.report)
+                .map_err(|e| Error::Corrupt(format!("a stored sweep report: {e}")))?,
+            strategy: s.strategy,
+            first_seed: s.first_seed,
+            seed_count: s.seed_count,
+            runners: s.runners,
+            runner_share: s.runner_share,
+            computed_at: s.computed_at,
+            field_plan: s.field_plan,
+        }),
+        None => None,
+    };
     Ok(Json(TeamJson {
-        job: state.jobs.status(&job_key(plan_id, position)),
+        job: state.jobs.status(&split_job::key(plan_id, position)),
         team,
         split,
     }))

@@ -1,0 +1,348 @@
+//! A plan's teams as the team pages, the team leader's page and the exports read them: a team
+//! with its members, the team leaders' published plans, one row per member.
+
+use chrono::NaiveDate;
+use serde::Serialize;
+
+use crate::db::plans::{self, PlanStatus};
+use crate::db::{Db, split_list};
+use crate::error::{Error, Result};
+use crate::on_pool;
+
+/// What a member does in the field.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MemberRole {
+    /// Picks fruit (and carries their own trays when the team has no runners).
+    Picker,
+    /// Carries the pickers' trays to the packing station.
+    Runner,
+}
+
+impl MemberRole {
+    /// The name stored and shown.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            MemberRole::Picker => "picker",
+            MemberRole::Runner => "runner",
+        }
+    }
+
+    /// The role stored as `text`; an unknown one is [`Error::Corrupt`].
+    pub(crate) fn parse(text: &str) -> Result<MemberRole> {
+        match text {
+            "picker" => Ok(MemberRole::Picker),
+            "runner" => Ok(MemberRole::Runner),
+            other => Err(Error::Corrupt(format!("unknown member role {other:?}"))),
+        }
+    }
+}
+
+impl std::fmt::Display for MemberRole {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// One member of a planned team.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Member {
+    /// The worker's id.
+    pub worker_id: String,
+    /// Picker or runner.
+    pub role: MemberRole,
+    /// Expertise level at the team's fruit (−1 unknown, 0–5).
+    pub fruit_level: i32,
+    /// Modelled picking speed at the team's fruit, g/s.
+    pub speed_g_per_s: f64,
+}
+
+#[derive(sqlx::FromRow)]
+struct MemberRow {
+    worker_id: String,
+    role: String,
+    fruit_level: i32,
+    speed_g_per_s: f64,
+}
+
+impl MemberRow {
+    fn member(self) -> Result<Member> {
+        Ok(Member {
+            role: MemberRole::parse(&self.role)?,
+            worker_id: self.worker_id,
+            fruit_level: self.fruit_level,
+            speed_g_per_s: self.speed_g_per_s,
+        })
+    }
+}
+
+/// A plan's team as the team pages show it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PlanTeam {
+    /// The plan.
+    pub plan_id: i64,
+    /// The plan's date.
+    pub date: NaiveDate,
+    /// Draft, published or superseded.
+    pub status: PlanStatus,
+    /// The team's position in the plan.
+    pub position: i32,
+    /// Its team leader.
+    pub team_leader: String,
+    /// Its fields in picking order.
+    pub fields: Vec<String>,
+    /// Its members, runners first, then by worker id.
+    pub members: Vec<Member>,
+}
+
+impl PlanTeam {
+    /// The members' worker ids, sorted (what a stored split is compared with).
+    pub fn member_ids(&self) -> Vec<String> {
+        let mut ids: Vec<String> = self.members.iter().map(|m| m.worker_id.clone()).collect();
+        ids.sort_unstable();
+        ids
+    }
+}
+
+#[derive(sqlx::FromRow)]
+struct TeamRow {
+    date: NaiveDate,
+    status: String,
+    team_leader: String,
+    fields: String,
+}
+
+/// The team at `position` of plan `plan_id`, with its members.
+#[tracing::instrument(skip(db))]
+pub async fn plan_team(db: &Db, plan_id: i64, position: i32) -> Result<Option<PlanTeam>> {
+    let found = on_pool!(db, pool => {
+        let team: Option<TeamRow> = sqlx::query_as(
+            "SELECT p.date, p.status, t.team_leader, t.fields FROM plans p
+             JOIN plan_teams t ON t.plan_id = p.id AND t.position = $2 WHERE p.id = $1",
+        )
+        .bind(plan_id)
+        .bind(position)
+        .fetch_optional(pool)
+        .await?;
+        match team {
+            Some(team) => {
+                let members: Vec<MemberRow> = sqlx::query_as(
+                    "SELECT worker_id, role, fruit_level, speed_g_per_s FROM plan_members
+                     WHERE plan_id = $1 AND team_position = $2
+                     ORDER BY CASE role WHEN 'runner' THEN 0 ELSE 1 END, worker_id",
+                )
+                .bind(plan_id)
+                .bind(position)
+                .fetch_all(pool)
+                .await?;
+                Some((team, members))
+            }
+            None => None,
+        }
+    });
+    let Some((team, members)) = found else {
+        return Ok(None);
+    };
+    Ok(Some(PlanTeam {
+        plan_id,
+        date: team.date,
+        status: PlanStatus::parse(&team.status)?,
+        position,
+        team_leader: team.team_leader,
+        fields: split_list(&team.fields),
+        members: members
+            .into_iter()
+            .map(MemberRow::member)
+            .collect::<Result<_>>()?,
+    }))
+}
+
+/// The positions of a plan's teams, in order (empty for an unknown plan).
+#[tracing::instrument(skip(db))]
+pub async fn team_positions(db: &Db, plan_id: i64) -> Result<Vec<i32>> {
+    Ok(on_pool!(db, pool => {
+        sqlx::query_scalar("SELECT position FROM plan_teams WHERE plan_id = $1 ORDER BY position")
+            .bind(plan_id)
+            .fetch_all(pool)
+            .await?
+    }))
+}
+
+/// The published team a team leader's page shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LeaderPlan {
+    /// The plan.
+    pub plan_id: i64,
+    /// The leader's team in it.
+    pub position: i32,
+    /// The plan's version as [`plans::version`] reads it (`None`: not to be kept).
+    pub version: Option<i64>,
+}
+
+#[derive(sqlx::FromRow)]
+struct LeaderPlanRow {
+    plan_id: i64,
+    position: i32,
+    version: i64,
+    has_fields: bool,
+}
+
+/// The published plan of `team_leader` to show: on `date` when given; otherwise `today`'s,
+/// else the next upcoming one, else the latest — in one query: it runs on every look at the
+/// page.
+#[tracing::instrument(skip(db))]
+pub async fn leader_plan(
+    db: &Db,
+    team_leader: &str,
+    date: Option<NaiveDate>,
+    today: NaiveDate,
+) -> Result<Option<LeaderPlan>> {
+    let row: Option<LeaderPlanRow> = on_pool!(db, pool => {
+        match date {
+            Some(date) => sqlx::query_as(
+                "SELECT p.id AS plan_id, t.position, p.version,
+                        EXISTS (SELECT 1 FROM plan_fields f WHERE f.plan_id = p.id) AS has_fields
+                 FROM plans p
+                 JOIN plan_teams t ON t.plan_id = p.id AND t.team_leader = $1
+                 WHERE p.status = 'published' AND p.date = $2 ORDER BY p.id DESC LIMIT 1",
+            )
+            .bind(team_leader)
+            .bind(date)
+            .fetch_optional(pool)
+            .await?,
+            None => sqlx::query_as(
+                "SELECT p.id AS plan_id, t.position, p.version,
+                        EXISTS (SELECT 1 FROM plan_fields f WHERE f.plan_id = p.id) AS has_fields
+                 FROM plans p
+                 JOIN plan_teams t ON t.plan_id = p.id AND t.team_leader = $1
+                 WHERE p.status = 'published'
+                 ORDER BY CASE WHEN p.date >= $2 THEN 0 ELSE 1 END,
+                          CASE WHEN p.date >= $2 THEN p.date END ASC,
+                          p.date DESC, p.id DESC
+                 LIMIT 1",
+            )
+            .bind(team_leader)
+            .bind(today)
+            .fetch_optional(pool)
+            .await?,
+        }
+    });
+    Ok(row.map(|row| LeaderPlan {
+        plan_id: row.plan_id,
+        position: row.position,
+        version: plans::cacheable_version(row.version, row.has_fields),
+    }))
+}
+
+/// A team of a published plan, for a manager's chooser.
+#[derive(Clone, Debug, PartialEq, sqlx::FromRow)]
+pub struct PublishedTeam {
+    /// The plan's date.
+    pub date: NaiveDate,
+    /// The plan.
+    pub plan_id: i64,
+    /// The team's position in it.
+    pub position: i32,
+    /// Its team leader.
+    pub team_leader: String,
+}
+
+/// The teams of published plans, latest date first.
+#[tracing::instrument(skip(db))]
+pub async fn published_teams(db: &Db, limit: i64) -> Result<Vec<PublishedTeam>> {
+    Ok(on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT p.date, p.id AS plan_id, t.position, t.team_leader FROM plans p
+             JOIN plan_teams t ON t.plan_id = p.id
+             WHERE p.status = 'published'
+             ORDER BY p.date DESC, t.position LIMIT $1",
+        )
+        .bind(limit)
+        .fetch_all(pool)
+        .await?
+    }))
+}
+
+/// The published plan of a date.
+#[tracing::instrument(skip(db))]
+pub async fn published_plan_on(db: &Db, date: NaiveDate) -> Result<Option<i64>> {
+    Ok(on_pool!(db, pool => {
+        sqlx::query_scalar(
+            "SELECT id FROM plans WHERE date = $1 AND status = 'published' ORDER BY id DESC LIMIT 1",
+        )
+        .bind(date)
+        .fetch_optional(pool)
+        .await?
+    }))
+}
+
+/// One row of a plan's export: a member of a team.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ExportRow {
+    /// The plan's date.
+    pub date: NaiveDate,
+    /// The team leader.
+    pub team_leader: String,
+    /// The team's fields in picking order.
+    pub fields: Vec<String>,
+    /// The worker's id.
+    pub worker_id: String,
+    /// Picker or runner.
+    pub role: MemberRole,
+    /// Expertise level at the team's fruit.
+    pub level: i32,
+    /// Modelled picking speed, g/s.
+    pub speed_g_per_s: f64,
+}
+
+#[derive(sqlx::FromRow)]
+struct ExportDbRow {
+    date: NaiveDate,
+    team_leader: String,
+    fields: String,
+    #[sqlx(flatten)]
+    member: MemberRow,
+}
+
+/// Every member of every team of a plan, by team then runners first then worker id; `None`
+/// for an unknown plan.
+#[tracing::instrument(skip(db))]
+pub async fn export_rows(db: &Db, plan_id: i64) -> Result<Option<Vec<ExportRow>>> {
+    let (exists, rows): (Option<i64>, Vec<ExportDbRow>) = on_pool!(db, pool => {
+        let exists = sqlx::query_scalar("SELECT id FROM plans WHERE id = $1")
+            .bind(plan_id)
+            .fetch_optional(pool)
+            .await?;
+        let rows = sqlx::query_as(
+            "SELECT p.date, t.team_leader, t.fields, m.worker_id, m.role, m.fruit_level,
+                    m.speed_g_per_s
+             FROM plans p
+             JOIN plan_teams t ON t.plan_id = p.id
+             JOIN plan_members m ON m.plan_id = p.id AND m.team_position = t.position
+             WHERE p.id = $1
+             ORDER BY t.position, CASE m.role WHEN 'runner' THEN 0 ELSE 1 END, m.worker_id",
+        )
+        .bind(plan_id)
+        .fetch_all(pool)
+        .await?;
+        (exists, rows)
+    });
+    if exists.is_none() {
+        return Ok(None);
+    }
+    rows.into_iter()
+        .map(|row| {
+            let member = row.member.member()?;
+            Ok(ExportRow {
+                date: row.date,
+                team_leader: row.team_leader,
+                fields: split_list(&row.fields),
+                worker_id: member.worker_id,
+                role: member.role,
+                level: member.fruit_level,
+                speed_g_per_s: member.speed_g_per_s,
+            })
+        })
+        .collect::<Result<Vec<_>>>()
+        .map(Some)
+}
