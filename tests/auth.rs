@@ -265,7 +265,7 @@ db_test! {
         assert!(page.contains("Too many failed attempts"), "{page}");
         let failures = users::login_failures(&test.db, "anna").await.expect("read").expect("recorded");
         assert_eq!(failures.failures, users::FREE_FAILURES, "a locked attempt counted as a guess");
-        assert!(failures.locked_until > users::unix_now());
+        assert!(failures.locked_until > harvest::db::now().unix_s());
 
         // The lockout passing is simulated by moving its end into the past.
         on_pool!(&test.db, pool => {

@@ -68,7 +68,7 @@ impl TestApp {
             role,
             team_leader,
             &hash,
-            users::unix_now(),
+            harvest::db::now().unix_s(),
         )
         .await
         .expect("create user");
@@ -118,7 +118,7 @@ impl TestApp {
             .await
             .expect("find user")
             .expect("the user exists");
-        users::create_api_token(&self.db, user.id, "tests", users::unix_now())
+        users::create_api_token(&self.db, user.id, "tests", harvest::db::now().unix_s())
             .await
             .expect("token")
     }

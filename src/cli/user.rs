@@ -148,7 +148,7 @@ pub(super) async fn add(
         None => (users::generate_password(), true),
     };
     let hash = users::hash_password(&password)?;
-    let user = users::create_user(db, login, role, team_leader, &hash, users::unix_now()).await?;
+    let user = users::create_user(db, login, role, team_leader, &hash, crate::db::now().unix_s()).await?;
     Ok((user, generated.then_some(password)))
 }
 
@@ -169,7 +169,7 @@ async fn token(db: &Db, login: &Login, name: &str) -> Result<String> {
     let (user, _) = users::find_user(db, login)
         .await?
         .ok_or_else(|| Error::Invalid(format!("there is no user {}", login.as_str())))?;
-    users::create_api_token(db, user.id, name, users::unix_now()).await
+    users::create_api_token(db, user.id, name, crate::db::now().unix_s()).await
 }
 
 fn read_password_line() -> Result<String> {

@@ -8,7 +8,7 @@
 
 use std::collections::{BTreeMap, HashSet};
 
-use chrono::{NaiveDate, SecondsFormat, Utc};
+use chrono::NaiveDate;
 use importers::{CheckIn, FieldRecord, WorkerListEntry, YieldEstimate};
 use serde::Serialize;
 use sqlx::QueryBuilder;
@@ -128,7 +128,7 @@ impl ImportWriter {
     #[tracing::instrument(skip(db))]
     pub async fn begin(db: &Db, new: NewImport) -> Result<ImportWriter> {
         let mut tx = db.begin().await?;
-        let started_at = now();
+        let started_at = super::now().text_ms();
         let import_id: i64 = on_tx!(&mut tx, conn => {
             sqlx::query_scalar(
                 "INSERT INTO imports (file_name, sha256, kind, replace, started_at)
@@ -480,7 +480,7 @@ impl ImportWriter {
             .bind(summary.duplicates as i64)
             .bind(summary.rejected as i64)
             .bind(summary.replaced as i64)
-            .bind(now())
+            .bind(super::now().text_ms())
             .bind(import_id)
             .execute(conn)
             .await?;
@@ -542,6 +542,3 @@ fn unseen<'a>(
     new
 }
 
-fn now() -> String {
-    Utc::now().to_rfc3339_opts(SecondsFormat::Millis, true)
-}

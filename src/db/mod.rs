@@ -30,6 +30,36 @@ pub use sqlx::Error as SqlError;
 /// The migrator's error.
 pub use sqlx::migrate::MigrateError;
 
+/// The one clock of the store. Instants are stored two ways, each for a reason (ARCHITECTURE.md,
+/// "Two databases"): RFC 3339 UTC text where people read them (imports, plans, splits, level
+/// overrides), whole seconds since the Unix epoch where SQL compares them with a moment
+/// (sessions, API tokens, login lockouts).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Now(chrono::DateTime<chrono::Utc>);
+
+impl Now {
+    /// RFC 3339 UTC to the second, e.g. `2026-06-05T18:04:11Z`.
+    pub fn text(self) -> String {
+        self.0.to_rfc3339_opts(chrono::SecondsFormat::Secs, true)
+    }
+
+    /// RFC 3339 UTC to the millisecond, for rows ordered by it that may come within a second
+    /// of each other (imports).
+    pub fn text_ms(self) -> String {
+        self.0.to_rfc3339_opts(chrono::SecondsFormat::Millis, true)
+    }
+
+    /// Whole seconds since the Unix epoch.
+    pub fn unix_s(self) -> i64 {
+        self.0.timestamp()
+    }
+}
+
+/// The time now.
+pub fn now() -> Now {
+    Now(chrono::Utc::now())
+}
+
 /// The result of a write, with a unique-key violation turned into [`Error::Invalid`] with
 /// `message` (the key decides, so two writers at once cannot both pass a look-first check).
 fn unique_or<T>(

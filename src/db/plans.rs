@@ -5,7 +5,7 @@
 
 use std::collections::BTreeMap;
 
-use chrono::{NaiveDate, SecondsFormat, Utc};
+use chrono::NaiveDate;
 use importers::Fruit;
 use serde::{Deserialize, Serialize};
 use sqlx::QueryBuilder;
@@ -141,9 +141,6 @@ fn from_json<T: for<'de> Deserialize<'de>>(text: &str) -> Result<T> {
         .map_err(|e| Error::Corrupt(format!("a stored plan's JSON: {e}")))
 }
 
-fn now() -> String {
-    Utc::now().to_rfc3339_opts(SecondsFormat::Secs, true)
-}
 
 /// Inserts a plan's teams and members (and, with `fields`, its fields) on `$conn`.
 macro_rules! insert_teams {
@@ -200,7 +197,7 @@ macro_rules! insert_teams {
 pub async fn store_draft(db: &Db, plan: &Plan, basis: PlanBasis<'_>) -> Result<i64> {
     let metrics = json_text(&plan.metrics)?;
     let comparison = json_text(basis.comparison)?;
-    let created_at = now();
+    let created_at = super::now().text();
     let mut tx = db.begin().await?;
     let plan_id: i64 = on_tx!(&mut tx, conn => {
         sqlx::query("DELETE FROM plans WHERE date = $1 AND status = 'draft'")
@@ -284,7 +281,7 @@ pub async fn replace_draft_teams(
 /// (generate a new draft instead). `None` when there is no such plan.
 #[tracing::instrument(skip(db))]
 pub async fn publish(db: &Db, plan_id: i64) -> Result<Option<Publication>> {
-    let published_at = now();
+    let published_at = super::now().text();
     let mut tx = db.begin().await?;
     let outcome = on_tx!(&mut tx, conn => {
         let found: Option<(NaiveDate, String)> =

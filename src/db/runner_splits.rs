@@ -1,7 +1,6 @@
 //! Stored runner splits (migration 0006): a planned team's sweep, its chart and its field plan
 //! at the recommended split.
 
-use chrono::{SecondsFormat, Utc};
 
 use crate::db::plans::PlanStatus;
 use crate::db::{Db, join_list, split_list};
@@ -77,7 +76,7 @@ impl TryFrom<SplitRow> for StoredSplit {
 pub async fn store(db: &Db, plan_id: i64, position: i32, split: &SplitResult) -> Result<()> {
     let field_plan =
         serde_json::to_string(&split.plan).map_err(|e| Error::Corrupt(e.to_string()))?;
-    let computed_at = Utc::now().to_rfc3339_opts(SecondsFormat::Secs, true);
+    let computed_at = super::now().text();
     let mut tx = db.begin().await?;
     on_tx!(&mut tx, conn => {
         sqlx::query("DELETE FROM runner_splits WHERE plan_id = $1 AND team_position = $2")

@@ -132,10 +132,6 @@ impl UserRow {
     }
 }
 
-/// The time now, in whole seconds since the Unix epoch.
-pub fn unix_now() -> i64 {
-    chrono::Utc::now().timestamp()
-}
 
 /// Hashes a password with argon2id and a fresh random salt (PHC string format). Slow on
 /// purpose (tens of milliseconds): call it off the async worker threads.

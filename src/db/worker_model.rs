@@ -1,7 +1,7 @@
 //! The stored worker model: rebuilt from the check-ins after every import, with the
 //! manager's level overrides, which are kept.
 
-use chrono::{NaiveDate, SecondsFormat, Utc};
+use chrono::NaiveDate;
 use importers::Fruit;
 use linfa::ParamGuard as _;
 use sqlx::QueryBuilder;
@@ -176,7 +176,7 @@ pub async fn overrides(db: &Db) -> Result<Vec<LevelOverride>> {
 /// Sets (or replaces) a manager's override of one worker's level at one fruit.
 #[tracing::instrument(skip(db))]
 pub async fn set_override(db: &Db, worker_id: &str, fruit: Fruit, level: i8) -> Result<()> {
-    let set_at = Utc::now().to_rfc3339_opts(SecondsFormat::Secs, true);
+    let set_at = super::now().text();
     on_pool!(db, pool => {
         sqlx::query(
             "INSERT INTO expertise_overrides (worker_id, fruit, level, set_at) VALUES ($1, $2, $3, $4)

@@ -68,7 +68,7 @@ impl FromRequestParts<AppState> for ApiManager {
 
     async fn from_request_parts(parts: &mut Parts, state: &AppState) -> Result<Self, ApiError> {
         let user = match bearer_token(&parts.headers) {
-            Some(token) => users::api_token_user(&state.db, token, users::unix_now()).await?,
+            Some(token) => users::api_token_user(&state.db, token, crate::db::now().unix_s()).await?,
             None => session_user(&parts.headers, state).await?,
         };
         let user = user.ok_or(WebError::Unauthorized)?;
@@ -91,7 +91,7 @@ pub async fn session_user(headers: &HeaderMap, state: &AppState) -> Result<Optio
     let Some(token) = session_token(headers) else {
         return Ok(None);
     };
-    let now = users::unix_now();
+    let now = crate::db::now().unix_s();
     if let Some(user) = state.sessions.get(token, now) {
         return Ok(Some(user));
     }

@@ -92,7 +92,7 @@ async fn log_in(
         page.password_error = Some("Enter your password.".into());
         return page.answer(StatusCode::BAD_REQUEST);
     }
-    let now = users::unix_now();
+    let now = crate::db::now().unix_s();
     if let Some(failures) = users::login_failures(&state.db, login.as_str()).await? {
         let locked_s = failures.seconds_locked(now);
         if locked_s > 0 {
