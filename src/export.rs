@@ -66,7 +66,9 @@ pub fn to_xlsx(rows: &[ExportRow]) -> Result<Vec<u8>> {
             .write_string(r, 2, row.fields.join(FIELD_SEPARATOR))
             .map_err(failed)?;
         sheet.write_string(r, 3, &row.worker_id).map_err(failed)?;
-        sheet.write_string(r, 4, row.role.as_str()).map_err(failed)?;
+        sheet
+            .write_string(r, 4, row.role.as_str())
+            .map_err(failed)?;
         sheet
             .write_number(r, 5, f64::from(row.level))
             .map_err(failed)?;

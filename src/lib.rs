@@ -10,6 +10,7 @@ pub mod cli;
 pub mod db;
 pub mod error;
 pub mod export;
+pub mod format;
 pub mod import;
 pub mod jobs;
 pub mod planner;

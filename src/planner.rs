@@ -390,30 +390,6 @@ pub async fn move_worker(
         .ok_or(MoveError::NoPlan(plan_id))
 }
 
-/// Seconds as `H:MM` (`never` when infinite).
-pub fn hours(seconds: f64) -> String {
-    if !seconds.is_finite() {
-        return "never".into();
-    }
-    let minutes = (seconds / 60.0).round() as i64;
-    format!("{}:{:02}", minutes / 60, minutes % 60)
-}
-
-/// A change of seconds as a signed `H:MM`: `+0:08`, `−0:08` (a minus sign), `±0:00`.
-pub fn hours_change(delta_s: f64) -> String {
-    if !delta_s.is_finite() {
-        return String::new();
-    }
-    let minutes = (delta_s / 60.0).round() as i64;
-    let sign = match minutes.signum() {
-        1 => "+",
-        -1 => "−",
-        _ => "±",
-    };
-    let minutes = minutes.abs();
-    format!("{sign}{}:{:02}", minutes / 60, minutes % 60)
-}
-
 /// Kilograms as typed (`2100`, `2100.5`, `2 100`, `2100,5`) in whole grams; `None` for
 /// anything that is not a finite number ≥ 0.
 pub fn kilograms_to_grams(text: &str) -> Option<u64> {

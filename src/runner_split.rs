@@ -10,6 +10,8 @@ use sim::{Scenario, Simulator, Strategy, SweepReport};
 
 use importers::Fruit;
 
+use crate::format::hours;
+
 /// A field's map as the farm's field map gives it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FieldMap {
@@ -232,12 +234,12 @@ impl Stint {
 
     /// The start as `h:mm` after the start of the day.
     pub fn start_clock(&self) -> String {
-        clock(self.start_s)
+        hours(self.start_s)
     }
 
     /// The finish as `h:mm` after the start of the day.
     pub fn finish_clock(&self) -> String {
-        clock(self.finish_s)
+        hours(self.finish_s)
     }
 }
 
@@ -257,7 +259,7 @@ impl PickerPlan {
 
     /// When the picker is expected to finish the last patch, as `h:mm`.
     pub fn finish_clock(&self) -> String {
-        clock(self.patches.last().map_or(0.0, |p| p.finish_s))
+        hours(self.patches.last().map_or(0.0, |p| p.finish_s))
     }
 }
 
@@ -277,7 +279,7 @@ pub struct Pickup {
 impl Pickup {
     /// When, as `h:mm` after the start of the day.
     pub fn at_clock(&self) -> String {
-        clock(self.at_s)
+        hours(self.at_s)
     }
 }
 
@@ -411,7 +413,7 @@ impl FieldPlan {
 
     /// The expected finish as `h:mm` after the start of the day.
     pub fn finish_clock(&self) -> String {
-        clock(self.finish_s)
+        hours(self.finish_s)
     }
 }
 
@@ -573,7 +575,7 @@ pub fn describe(split: &SplitSummary, finish_s: Option<f64>, members: &[&str]) -
         split.runner_share * 100.0
     );
     if split.members == members {
-        let finish = finish_s.map_or_else(|| "?".to_owned(), clock);
+        let finish = finish_s.map_or_else(|| "?".to_owned(), hours);
         (
             true,
             format!("Recommended {ratio}, expected finish {finish}."),
@@ -584,12 +586,6 @@ pub fn describe(split: &SplitSummary, finish_s: Option<f64>, members: &[&str]) -
             format!("Runner split out of date since a move (it was {ratio})."),
         )
     }
-}
-
-/// Seconds after the start as `h:mm` (rounded to the minute), for people.
-pub fn clock(seconds: f64) -> String {
-    let minutes = (seconds.max(0.0) / 60.0).round() as u64;
-    format!("{}:{:02}", minutes / 60, minutes % 60)
 }
 
 #[cfg(test)]
@@ -727,12 +723,5 @@ mod tests {
         let sim = Simulator::new(Scenario::small_field()).unwrap();
         let strategy = Strategy::new(PickerMechanism::Rr, RunnerMode::W, RunnerMechanism::Rr);
         assert!(field_plan(&sim, "F1", &ids(3), 2, strategy, 1).is_err());
-    }
-
-    #[test]
-    fn clock_shows_hours_and_minutes_after_the_start() {
-        assert_eq!(clock(0.0), "0:00");
-        assert_eq!(clock(3_930.0), "1:06");
-        assert_eq!(clock(28_192.0), "7:50");
     }
 }

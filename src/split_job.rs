@@ -43,7 +43,12 @@ pub async fn store(
 
 /// The web's job for the team at `position` of plan `plan_id`: the web's seeds and strategy,
 /// progress counted per run. The error is a sentence for the page; a store failure is logged.
-pub async fn run(db: Db, plan_id: i64, position: i32, progress: Arc<Progress>) -> Result<(), String> {
+pub async fn run(
+    db: Db,
+    plan_id: i64,
+    position: i32,
+    progress: Arc<Progress>,
+) -> Result<(), String> {
     let failed = |e: crate::error::Error| {
         tracing::error!(plan_id, position, error = %e, "runner split failed");
         "the split could not be computed; it has been logged".to_owned()

@@ -418,7 +418,7 @@ db_test! {
             let split = &json["split"];
             let team_runners = split["runners"].as_i64().expect("runners");
             let size = json["members"].as_array().expect("members").len() as i64;
-            let finish = harvest::runner_split::clock(split["field_plan"]["finish_s"].as_f64().expect("finish"));
+            let finish = harvest::format::hours(split["field_plan"]["finish_s"].as_f64().expect("finish"));
             let expected = format!(
                 "Recommended {team_runners} runners : {} pickers ({:.0} %), expected finish {finish}.",
                 size - team_runners,

@@ -4,8 +4,8 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use super::ServeArgs;
-use crate::db::{Db, stats};
 use crate::db::users::{Login, Role};
+use crate::db::{Db, stats};
 use crate::error::{Error, Result};
 use crate::import::{ImportOptions, data_files_in, import_file};
 use crate::web::{self, AppState};

@@ -45,9 +45,7 @@ pub(super) async fn run(database_url: &str, args: &ExportArgs) -> Result<ExitCod
             args.date
         )));
     };
-    let rows = teams::export_rows(&db, plan_id)
-        .await?
-        .unwrap_or_default();
+    let rows = teams::export_rows(&db, plan_id).await?.unwrap_or_default();
     db.close().await;
     let bytes = if xlsx {
         export::to_xlsx(&rows)?

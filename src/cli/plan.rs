@@ -11,7 +11,8 @@ use crate::db::Db;
 use crate::db::plans::{self, PlanListing, StoredPlan};
 use crate::db::runner_splits::{self, Detail};
 use crate::error::{Error, Result};
-use crate::planner::{self, Edits, MoveError, hours, hours_change, kilograms_to_grams};
+use crate::format::{hours, hours_change};
+use crate::planner::{self, Edits, MoveError, kilograms_to_grams};
 use crate::planning::{Method, Metrics};
 use crate::runner_split;
 

@@ -20,8 +20,8 @@ use sim::{
 };
 
 use crate::charts;
-use crate::runner_split::PlannedTeamField;
 use crate::error::{Error, Result};
+use crate::runner_split::PlannedTeamField;
 
 /// Options of `simulate`.
 #[derive(Debug, Args)]

@@ -148,7 +148,15 @@ pub(super) async fn add(
         None => (users::generate_password(), true),
     };
     let hash = users::hash_password(&password)?;
-    let user = users::create_user(db, login, role, team_leader, &hash, crate::db::now().unix_s()).await?;
+    let user = users::create_user(
+        db,
+        login,
+        role,
+        team_leader,
+        &hash,
+        crate::db::now().unix_s(),
+    )
+    .await?;
     Ok((user, generated.then_some(password)))
 }
 

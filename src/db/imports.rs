@@ -541,4 +541,3 @@ fn unseen<'a>(
     }
     new
 }
-

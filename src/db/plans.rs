@@ -137,10 +137,8 @@ fn json_text<T: Serialize + ?Sized>(value: &T) -> Result<String> {
 }
 
 fn from_json<T: for<'de> Deserialize<'de>>(text: &str) -> Result<T> {
-    serde_json::from_str(text)
-        .map_err(|e| Error::Corrupt(format!("a stored plan's JSON: {e}")))
+    serde_json::from_str(text).map_err(|e| Error::Corrupt(format!("a stored plan's JSON: {e}")))
 }
-
 
 /// Inserts a plan's teams and members (and, with `fields`, its fields) on `$conn`.
 macro_rules! insert_teams {

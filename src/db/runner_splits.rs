@@ -1,7 +1,6 @@
 //! Stored runner splits (migration 0006): a planned team's sweep, its chart and its field plan
 //! at the recommended split.
 
-
 use crate::db::plans::PlanStatus;
 use crate::db::{Db, join_list, split_list};
 use crate::error::{Error, Result};
@@ -204,4 +203,3 @@ pub async fn summaries(db: &Db, plan_id: i64) -> Result<Vec<SplitSummary>> {
         })
         .collect())
 }
-

@@ -132,7 +132,6 @@ impl UserRow {
     }
 }
 
-
 /// Hashes a password with argon2id and a fresh random salt (PHC string format). Slow on
 /// purpose (tens of milliseconds): call it off the async worker threads.
 pub fn hash_password(password: &str) -> Result<String> {

@@ -68,7 +68,9 @@ impl FromRequestParts<AppState> for ApiManager {
 
     async fn from_request_parts(parts: &mut Parts, state: &AppState) -> Result<Self, ApiError> {
         let user = match bearer_token(&parts.headers) {
-            Some(token) => users::api_token_user(&state.db, token, crate::db::now().unix_s()).await?,
+            Some(token) => {
+                users::api_token_user(&state.db, token, crate::db::now().unix_s()).await?
+            }
             None => session_user(&parts.headers, state).await?,
         };
         let user = user.ok_or(WebError::Unauthorized)?;

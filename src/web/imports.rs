@@ -441,7 +441,8 @@ async fn create_token(
     Manager(user): Manager,
     Form(form): Form<TokenForm>,
 ) -> Result<Response, WebError> {
-    let created = users::create_api_token(&state.db, user.id, &form.name, crate::db::now().unix_s()).await;
+    let created =
+        users::create_api_token(&state.db, user.id, &form.name, crate::db::now().unix_s()).await;
     // The page is read after the token is made, so that its list holds it.
     let mut page = ImportsPage::new(&state, user).await?;
     match created {

@@ -33,6 +33,7 @@ mod overview;
 mod page_cache;
 mod plan;
 mod review;
+mod split_facts;
 mod team;
 mod workers;
 
@@ -82,7 +83,7 @@ pub struct AppState {
     /// Finished season reviews, by the data they were computed from.
     reviews: review::Reviews,
     /// What the plan page shows of stored field plans (finish, runners), read once each.
-    split_facts: plan::SplitFacts,
+    split_facts: split_facts::SplitFacts,
     /// Rendered plan and team pages by the plan version they show.
     pages: page_cache::PageCache,
     /// Sessions seen recently (see [`auth::SessionCache`]).
@@ -103,7 +104,7 @@ impl AppState {
             import_slot: Arc::new(tokio::sync::Semaphore::new(1)),
             jobs: Jobs::new(1),
             reviews: review::Reviews::default(),
-            split_facts: plan::SplitFacts::default(),
+            split_facts: split_facts::SplitFacts::default(),
             pages: page_cache::PageCache::default(),
             sessions: auth::SessionCache::default(),
         }

@@ -64,11 +64,7 @@ impl OverviewPage {
         self.overview
             .last_import
             .as_ref()
-            .map_or_else(String::new, |i| {
-                let text = i.started_at.replace('T', " ");
-                text.get(..19)
-                    .map_or(text.clone(), |seconds| format!("{seconds} UTC"))
-            })
+            .map_or_else(String::new, |i| crate::format::instant_s(&i.started_at))
     }
 }
 

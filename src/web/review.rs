@@ -221,9 +221,9 @@ fn parse_date(text: &str, which: &str) -> Result<Option<NaiveDate>, String> {
     if text.is_empty() {
         return Ok(None);
     }
-    NaiveDate::parse_from_str(text, "%Y-%m-%d")
+    crate::format::parse_date(text)
         .map(Some)
-        .map_err(|_| format!("the {which} date must look like 2026-05-04, not '{text}'"))
+        .ok_or_else(|| format!("the {which} date must look like 2026-05-04, not '{text}'"))
 }
 
 async fn page(
