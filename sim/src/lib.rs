@@ -16,6 +16,7 @@ mod jps;
 mod metrics;
 mod patches;
 mod planning;
+pub mod robots;
 mod scenario;
 mod simulate;
 pub mod stats;
