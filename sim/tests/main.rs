@@ -5,5 +5,6 @@ mod field;
 mod invariants;
 mod jps;
 mod mechanisms;
+mod robots_schedule;
 mod shapes;
 mod util;
