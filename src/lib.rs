@@ -19,5 +19,6 @@ pub mod runner_split;
 pub mod sample_data;
 pub mod season;
 pub mod split_job;
+pub mod transport;
 pub mod web;
 pub mod workforce;

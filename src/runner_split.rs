@@ -110,12 +110,7 @@ pub fn scenario(
     planned: &PlannedTeamField,
     fruit_weight_g: Option<f64>,
 ) -> Result<Scenario, String> {
-    let map = planned.map.as_ref().ok_or_else(|| {
-        format!(
-            "field {} has no geometry (rows, row length, spacing, stations): import a field map",
-            planned.field_id
-        )
-    })?;
+    let geometry = geometry(planned)?;
     let fruit_weight_g = match (fruit_weight_g, planned.fruit) {
         (Some(weight), _) => weight,
         (None, Some(fruit)) => FRUIT_WEIGHT_G[fruit.index()],
@@ -126,9 +121,27 @@ pub fn scenario(
             ));
         }
     };
+    Scenario::custom(
+        geometry,
+        planned.estimated_yield_g as f64,
+        fruit_weight_g,
+        &planned.speeds_g_per_s,
+    )
+    .map_err(|e| format!("field {}: {e}", planned.field_id))
+}
+
+/// The simulated field's geometry of a planned team (the runner split's grid and the robots'
+/// block both start from it). The error is one sentence for a person.
+pub fn geometry(planned: &PlannedTeamField) -> Result<sim::FieldGeometry, String> {
+    let map = planned.map.as_ref().ok_or_else(|| {
+        format!(
+            "field {} has no geometry (rows, row length, spacing, stations): import a field map",
+            planned.field_id
+        )
+    })?;
     // The field map's x runs across the rows and y along them; the simulator's x runs along
     // the rows and y across.
-    let geometry = sim::FieldGeometry {
+    Ok(sim::FieldGeometry {
         rows: map.rows,
         row_length_m: map.row_length_m,
         row_spacing_m: map.row_spacing_m,
@@ -141,14 +154,7 @@ pub fn scenario(
                 y_m: s.across_m,
             })
             .collect(),
-    };
-    Scenario::custom(
-        geometry,
-        planned.estimated_yield_g as f64,
-        fruit_weight_g,
-        &planned.speeds_g_per_s,
-    )
-    .map_err(|e| format!("field {}: {e}", planned.field_id))
+    })
 }
 
 /// One patch in a picker's day.

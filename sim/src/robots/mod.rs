@@ -18,6 +18,7 @@
 mod block;
 mod crew;
 mod metrics;
+mod planned;
 mod policy;
 mod run;
 mod scenario;
@@ -27,6 +28,7 @@ pub mod solve;
 pub use block::{Block, Place, Route, Section};
 pub use crew::{CrewDistributions, Distribution, Harvest, TrayDraw};
 pub use metrics::{RobotsReport, RunMetrics, monte_carlo, summarise, trays_per_picker};
+pub use planned::{PlannedCrew, monte_carlo_planned};
 pub use policy::{Carriers, MsaSettings, Policy, RunSetup, Solver};
 pub use run::{CarriedBy, RunOutcome, TrayRecord, run};
 pub use scenario::{PENG_2021_PICKERS, peng_2021_crew};
