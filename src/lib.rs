@@ -20,5 +20,6 @@ pub mod sample_data;
 pub mod season;
 pub mod split_job;
 pub mod transport;
+pub mod transport_job;
 pub mod web;
 pub mod workforce;

@@ -28,7 +28,7 @@ const MANAGER_PAGES: [&str; 12] = [
 ];
 
 /// Every manager form other than the upload (POST, with a form body).
-const MANAGER_FORMS: [&str; 8] = [
+const MANAGER_FORMS: [&str; 9] = [
     "/imports/tokens",
     "/imports/tokens/1/revoke",
     "/plan/2026-06-06",
@@ -36,6 +36,7 @@ const MANAGER_FORMS: [&str; 8] = [
     "/plans/1/publish",
     "/plans/1/runners",
     "/plans/1/teams/0/split",
+    "/plans/1/teams/0/transport",
     "/workers/W001/levels",
 ];
 

@@ -16,6 +16,7 @@ mod planning;
 mod sample_data;
 mod simulate;
 mod team;
+mod transport;
 mod web;
 mod web_imports;
 mod web_pages;

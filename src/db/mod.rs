@@ -22,6 +22,7 @@ pub mod plans;
 pub mod runner_splits;
 pub mod stats;
 pub mod teams;
+pub mod transport;
 pub mod users;
 pub mod worker_model;
 

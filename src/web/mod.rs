@@ -35,6 +35,7 @@ mod plan;
 mod review;
 mod split_facts;
 mod team;
+mod transport;
 mod workers;
 
 pub use error::{ApiError, WebError};
@@ -122,6 +123,7 @@ pub fn app(state: AppState) -> Router {
         .merge(imports::router())
         .merge(plan::router())
         .merge(team::router())
+        .merge(transport::router())
         .route("/healthz", get(|| async { "ok" }))
         .route("/static/app.css", get(stylesheet))
         .fallback(|| async { WebError::NotFound })

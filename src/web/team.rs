@@ -227,6 +227,7 @@ struct TeamPlanPage {
     team: TeamView,
     job: JobView,
     manager: bool,
+    transport: super::transport::TransportView,
 }
 
 async fn load_team(state: &AppState, plan_id: i64, position: i32) -> Result<PlanTeam, WebError> {
@@ -261,7 +262,7 @@ async fn team_response(
         matches!(
             state.jobs.status(&split_job::key(plan_id, position)),
             None | Some(Status::Finished)
-        )
+        ) && super::transport::job_idle(state, plan_id, position)
     };
     if let Some(html) = version
         .filter(|_| job_idle())
@@ -307,6 +308,7 @@ async fn team_plan_page(
         status = state.jobs.status(&key);
     }
     Ok(TeamPlanPage {
+        transport: super::transport::view(state, &team, manager).await?,
         team: team_view(&team, stored, String::new()),
         job: job_view(status),
         manager,

@@ -1,0 +1,145 @@
+//! A planned team's transport comparison on its page over real HTTP, on both backends: the
+//! manager's "Compare transport" runs in the background and stores the table and chart, which
+//! a restarted server still shows; a member's move makes it out of date; the team leader's
+//! page shows the chosen transport.
+
+use std::time::Duration;
+
+use harvest::on_pool;
+use reqwest::{Client, StatusCode};
+
+use crate::db_test;
+use crate::util::{TestDb, harvest};
+use crate::web::TestApp;
+
+const DATE: &str = "2026-06-06";
+/// The smallest team of the sample day (5 workers).
+const SMALL_TEAM: &str = "Piotr Ivanova";
+/// Another team, to move a worker from.
+const LARGE_TEAM: &str = "Ivana Toth";
+
+/// The sample season, the day's draft, and the positions of the two teams.
+async fn arrange(test: &TestDb) -> (i64, i32, i32) {
+    let season = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
+    assert_eq!(
+        harvest(&test.url, &["import", season]).status.code(),
+        Some(0)
+    );
+    let plan = harvest(&test.url, &["plan", "--date", DATE]);
+    assert_eq!(
+        plan.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&plan.stderr)
+    );
+    let plan_id: i64 = on_pool!(&test.db, pool => sqlx::query_scalar(
+        "SELECT id FROM plans WHERE status = 'draft'").fetch_one(pool).await.expect("the draft"));
+    let position = |leader: &'static str| async move {
+        let position: i32 = on_pool!(&test.db, pool => sqlx::query_scalar(
+            "SELECT position FROM plan_teams WHERE plan_id = $1 AND team_leader = $2")
+            .bind(plan_id).bind(leader).fetch_one(pool).await.expect("the team"));
+        position
+    };
+    (
+        plan_id,
+        position(SMALL_TEAM).await,
+        position(LARGE_TEAM).await,
+    )
+}
+
+/// Reloads the team page until no comparison is running; returns it.
+async fn wait_for_comparison(app: &TestApp, client: &Client, url: &str) -> String {
+    for _ in 0..1200 {
+        let page = client
+            .get(app.url(url))
+            .send()
+            .await
+            .expect("GET")
+            .text()
+            .await
+            .expect("body");
+        if !page.contains("id=\"transport-progress\"") {
+            return page;
+        }
+        tokio::time::sleep(Duration::from_millis(200)).await;
+    }
+    panic!("the comparison of {url} did not finish in 4 minutes");
+}
+
+/// The text of the `<tbody>` of the transport table: one `<tr>` per option.
+fn table_rows(page: &str) -> Vec<&str> {
+    let start = page.find("id=\"transport-table\"").expect("the table");
+    let body = &page[start..];
+    let body = &body[body.find("<tbody>").expect("tbody")..body.find("</tbody>").expect("end")];
+    body.split("<tr").skip(1).collect()
+}
+
+db_test! {
+    async fn compare_transport_stores_a_table_a_restart_still_shows_and_a_move_puts_out_of_date(test: TestDb) {
+        let (plan_id, small, large) = arrange(&test).await;
+        let url = format!("/plans/{plan_id}/teams/{small}");
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let before = manager.get(app.url(&url)).send().await.expect("GET").text().await.expect("body");
+        assert!(before.contains("id=\"compare-transport\""), "{before}");
+        assert!(before.contains("Not compared yet"), "{before}");
+
+        let started = manager.post(app.url(&format!("{url}/transport"))).send().await.expect("POST");
+        assert_eq!(started.status(), StatusCode::SEE_OTHER);
+        let page = wait_for_comparison(&app, &manager, &url).await;
+
+        let rows = table_rows(&page);
+        // Self-transport, the best of 1–3 runners (no split was stored), 2 and 4 robots (the
+        // team has 5, so 6 and 8 are left out).
+        assert_eq!(rows.len(), 4, "{page}");
+        assert!(rows[0].contains("self-transport"), "{}", rows[0]);
+        assert!(rows[1].contains(" runner"), "{}", rows[1]);
+        assert!(rows[2].contains("2 robots") && rows[3].contains("4 robots"), "{page}");
+        assert_eq!(rows.iter().filter(|r| r.starts_with(" class=\"best\"")).count(), 1);
+        assert!(page.contains("id=\"transport-chart\" class=\"chart\"><svg"), "{page}");
+        assert!(!page.contains("id=\"transport-stale\""), "{page}");
+        let stored: i64 = on_pool!(&test.db, pool => sqlx::query_scalar(
+            "SELECT COUNT(*) FROM transport_comparisons WHERE plan_id = $1 AND team_position = $2")
+            .bind(plan_id).bind(small).fetch_one(pool).await.expect("count"));
+        assert_eq!(stored, 1);
+
+        // A new server (no jobs in memory) reads the stored comparison.
+        let restarted = TestApp::spawn(&test).await;
+        let manager = restarted.manager().await;
+        let again = manager.get(restarted.url(&url)).send().await.expect("GET").text().await.expect("body");
+        assert_eq!(table_rows(&again), rows);
+        assert!(again.contains("Compare transport again"), "{again}");
+
+        on_pool!(&test.db, pool => { sqlx::query(
+            "UPDATE plan_members SET team_position = $3 WHERE plan_id = $1 AND worker_id =
+               (SELECT MIN(worker_id) FROM plan_members WHERE plan_id = $1 AND team_position = $2)")
+            .bind(plan_id).bind(large).bind(small).execute(pool).await.expect("move a worker"); });
+        let moved = manager.get(restarted.url(&url)).send().await.expect("GET").text().await.expect("body");
+        assert!(moved.contains("id=\"transport-stale\""), "{moved}");
+        assert!(moved.contains("out of date"), "{moved}");
+    }
+}
+
+db_test! {
+    async fn the_team_leader_sees_the_chosen_transport_or_self_transport_when_none_was_run(test: TestDb) {
+        let (plan_id, small, _) = arrange(&test).await;
+        harvest::db::plans::publish(&test.db, plan_id).await.expect("publish");
+        let app = TestApp::spawn(&test).await;
+        let leader = app.team_leader(SMALL_TEAM).await;
+        let url = format!("/plans/{plan_id}/teams/{small}");
+
+        let before = leader.get(app.url(&url)).send().await.expect("GET").text().await.expect("body");
+        let refused = leader.post(app.url(&format!("{url}/transport"))).send().await.expect("POST");
+        let manager = app.manager().await;
+        manager.post(app.url(&format!("{url}/transport"))).send().await.expect("POST");
+        let managers = wait_for_comparison(&app, &manager, &url).await;
+        let after = leader.get(app.url(&url)).send().await.expect("GET").text().await.expect("body");
+
+        assert!(before.contains("Tray transport: <strong>self-transport</strong>."), "{before}");
+        assert_eq!(refused.status(), StatusCode::FORBIDDEN);
+        assert!(!after.contains("id=\"transport-table\""), "{after}");
+        let best = managers.split("id=\"transport-best\">").nth(1)
+            .and_then(|s| s.split("</strong>").next()).expect("the manager's best");
+        assert!(after.contains(&format!("Tray transport: <strong>{best}</strong>.")), "{best}: {after}");
+    }
+}
