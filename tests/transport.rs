@@ -103,9 +103,9 @@ db_test! {
             .bind(plan_id).bind(small).fetch_one(pool).await.expect("count"));
         assert_eq!(stored, 1);
 
-        // A new server (no jobs in memory) reads the stored comparison.
+        // A new server (no jobs or pages in memory) reads the stored comparison; the signed-in
+        // session is in the database too.
         let restarted = TestApp::spawn(&test).await;
-        let manager = restarted.manager().await;
         let again = manager.get(restarted.url(&url)).send().await.expect("GET").text().await.expect("body");
         assert_eq!(table_rows(&again), rows);
         assert!(again.contains("Compare transport again"), "{again}");
