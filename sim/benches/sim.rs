@@ -54,5 +54,55 @@ fn sweeps(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, day, sweeps);
+/// One MSA decision of Peng Ch. 3: 50 scenarios of 25 open requests (sampling included), 8
+/// robots, 0.4 / 1.2 m/s; and branch and bound on 8 requests.
+fn robot_decisions(c: &mut Criterion) {
+    use rand::SeedableRng;
+    use sim::robots::schedule::{Job, branch_and_bound, srpt_convert};
+    use sim::robots::{Block, MsaContext, MsaSettings, OpenRequest, Section, msa_decision};
+    let block = Block::peng_2021();
+    let ctx = MsaContext {
+        block: &block,
+        stations: [
+            block.active_station(Section::Lower, 20.0),
+            block.active_station(Section::Upper, 20.0),
+        ],
+        headland_speed_m_per_s: 0.4,
+        furrow_speed_m_per_s: 1.2,
+        self_speed_m_per_s: 1.06,
+        load_s: 5.0,
+        unload_s: 8.0,
+    };
+    let requests: Vec<OpenRequest> = (0..25)
+        .map(|i| OpenRequest {
+            id: i,
+            mean_fill_s: 10.0 + 8.0 * i as f64,
+            picker_at: block.place(Section::Lower, i, 50.0 - (i % 5) as f64 * 8.0),
+            pick_speed_m_per_s: 0.095,
+        })
+        .collect();
+    let available = [0.0, 0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0];
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    let mut group = c.benchmark_group("robots");
+    group.bench_function("msa_decision_50_scenarios_25_requests", |b| {
+        b.iter(|| msa_decision(&ctx, &requests, &available, &MsaSettings::PAPER, &mut rng))
+    });
+    let jobs: Vec<Job> = (0..8)
+        .map(|i| Job {
+            id: i,
+            release_s: 15.0 * i as f64,
+            processing_s: 60.0 + 7.0 * ((i * 5) % 8) as f64,
+        })
+        .collect();
+    let machines = [0.0, 20.0, 45.0, 80.0, 0.0, 10.0, 70.0, 100.0];
+    group.bench_function("branch_and_bound_8_requests_8_robots", |b| {
+        b.iter(|| branch_and_bound(&jobs, &machines))
+    });
+    group.bench_function("srpt_convert_8_requests_8_robots", |b| {
+        b.iter(|| srpt_convert(&jobs, &machines))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, day, sweeps, robot_decisions);
 criterion_main!(benches);

@@ -6,6 +6,9 @@
 //! [`Plan`] by auctions (pickers RR / OSI / SSI; runners W / P / E with RR / OSI), and executes
 //! it step by step on the field grid with jump point search, measuring [`Metrics`]. A [`sweep`]
 //! over runner shares and seeds recommends the split.
+//!
+//! [`robots`] is the other model: Seyyedhasani's and Peng's furrow block with pickers and
+//! crop-transport robots (or runners) under reactive, predictive and stochastic scheduling.
 
 mod agents;
 mod error;

@@ -5,6 +5,8 @@ mod field;
 mod invariants;
 mod jps;
 mod mechanisms;
+mod robots;
+mod robots_reproduce;
 mod robots_schedule;
 mod shapes;
 mod util;

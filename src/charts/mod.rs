@@ -1,17 +1,20 @@
 //! Charts as SVG text, drawn with plotters: the simulated field (like the paper's Fig. 2),
 //! execution time against runner share (Fig. 8), box plots of a season replay (Figs. 3–7), a
-//! worker's speed per day and the kilograms picked per day. Pure functions of the simulator's plain data;
+//! worker's speed per day, the kilograms picked per day, and non-productive time against robots
+//! (Peng 2021 Fig. 14). Pure functions of the simulator's plain data;
 //! the command line writes them to files and the web app can embed them as they are.
 
 mod boxplot;
 mod days;
 mod field;
 mod sweep;
+mod transport;
 
 pub use boxplot::{BoxGroup, box_plot_svg};
 pub use days::{SpeedSeries, daily_kg_svg, speed_days_svg};
 pub use field::field_svg;
 pub use sweep::sweep_svg;
+pub use transport::{TransportLine, transport_svg};
 
 /// Why a chart could not be drawn.
 #[derive(Debug, thiserror::Error)]

@@ -27,6 +27,7 @@ mod export;
 mod import;
 mod model;
 mod plan;
+mod robots;
 mod sample_data;
 mod simulate;
 mod status;
@@ -70,7 +71,7 @@ pub enum Command {
     /// Write a date's published plan as CSV or XLSX, one row per member.
     Export(export::ExportArgs),
     /// Compare human runners with crop-transport robots under predictive scheduling.
-    Robots(NotBuilt),
+    Robots(robots::RobotsArgs),
     /// Write a synthetic, realistic season of farm files (deterministic for a seed).
     SampleData(SampleDataArgs),
     /// Manage the people who log in to the web app, and their API tokens.
@@ -184,7 +185,8 @@ async fn run(cli: Cli) -> Result<ExitCode> {
         Command::Simulate(args) => simulate::run(&cli.database_url, &args).await,
         Command::Status(args) => status::run(&cli.database_url, args).await,
         Command::Export(args) => export::run(&cli.database_url, &args).await,
-        Command::Robots(_) | Command::Backup(_) => {
+        Command::Robots(args) => robots::run(&args),
+        Command::Backup(_) => {
             eprintln!("harvest {name}: not built yet; see the open issues for its plan");
             Ok(ExitCode::from(EXIT_NOT_BUILT))
         }

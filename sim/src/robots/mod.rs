@@ -18,15 +18,16 @@
 mod block;
 mod crew;
 mod metrics;
+mod msa;
 mod policy;
 mod run;
 mod scenario;
 pub mod schedule;
-pub mod solve;
 
 pub use block::{Block, Place, Route, Section};
 pub use crew::{CrewDistributions, Distribution, Harvest, TrayDraw};
 pub use metrics::{RobotsReport, RunMetrics, monte_carlo, summarise, trays_per_picker};
+pub use msa::{MsaContext, OpenRequest, msa_decision};
 pub use policy::{Carriers, MsaSettings, Policy, RunSetup, Solver};
 pub use run::{CarriedBy, RunOutcome, TrayRecord, run};
 pub use scenario::{PENG_2021_PICKERS, peng_2021_crew};

@@ -34,16 +34,21 @@
 //!   returns after the last run would stand idle beside open requests). A due dispatch goes to
 //!   any available robot: robots are identical.
 
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
 use super::block::{Block, Place, Route, Section};
-use super::crew::{Harvest, TrayDraw, standard_normal};
+use super::crew::{Harvest, TrayDraw};
+use super::msa::{MsaContext, OpenRequest, msa_decision};
 use super::policy::{Carriers, MsaSettings, Policy, RunSetup, Solver};
-use super::schedule::Job;
-use super::solve::{self, ScenarioJob};
+use super::schedule::{self, Job};
 use crate::error::SimError;
+
+/// Nodes the branch-and-bound solver may visit per decision before it settles for the best
+/// schedule found (it starts from SRPT-CONVERT's): with many open requests at a low fill ratio
+/// the exact search would not end in a simulation's lifetime.
+const BAB_NODE_LIMIT: u64 = 200_000;
 
 /// The simulated time after which a run is declared stalled (a guard; a block takes hours).
 const TIME_LIMIT_S: f64 = 7.0 * 24.0 * 3600.0;
@@ -352,6 +357,10 @@ impl World<'_> {
             }
             for p in 0..self.pickers.len() {
                 self.step_picker(p)?;
+            }
+            // A tray that filled this step meets a robot already waiting for it this step.
+            for r in 0..self.robots.len() {
+                self.meet(r);
             }
             self.schedule()?;
             self.dispatch();
@@ -835,8 +844,10 @@ impl World<'_> {
             })
             .collect();
         let schedule = match solver {
-            Solver::SrptConvert => solve::srpt_convert(&jobs, available),
-            Solver::BranchAndBound => solve::branch_and_bound(&jobs, available),
+            Solver::SrptConvert => schedule::srpt_convert(&jobs, available),
+            Solver::BranchAndBound => {
+                schedule::branch_and_bound_limited(&jobs, available, BAB_NODE_LIMIT).schedule
+            }
         };
         self.table = schedule
             .assignments
@@ -850,44 +861,29 @@ impl World<'_> {
     /// by consensus; the first requests of the consensus go to the free robots at their
     /// expected release instants.
     fn schedule_msa(&mut self, open: &[usize], available: &[f64], m: MsaSettings) {
-        let (l, ul) = (self.setup.load_s, self.setup.unload_s);
-        let mut plans = Vec::with_capacity(m.scenarios);
-        let mut jobs = Vec::with_capacity(open.len());
-        for _ in 0..m.scenarios {
-            jobs.clear();
-            for &id in open {
+        let requests: Vec<OpenRequest> = open
+            .iter()
+            .map(|&id| {
                 let req = self.requests[id];
                 let picker = self.pickers[req.picker];
-                let speed = self.draws[req.picker][picker.tray].pick_speed_m_per_s;
-                let mean_s = (req.fill_at_s - self.t).max(0.0);
-                let fill_s = (mean_s + m.sigma_s * standard_normal(&mut self.rng)).max(0.0);
-                let noise = if m.location_noise_m > 0.0 {
-                    self.rng.gen_range(-m.location_noise_m..=m.location_noise_m)
-                } else {
-                    0.0
-                };
-                let depth = picker.spot.depth_m - speed * fill_s + noise;
-                let mut fill_place = req.place;
-                fill_place.depth_m = depth.max(0.0);
-                let station = self.station(fill_place.section);
-                let mut wait_place = fill_place;
-                wait_place.depth_m = (depth - m.safety_m).max(0.0);
-                let u = self.carrier_time_s(station, wait_place)
-                    + (fill_place.depth_m - wait_place.depth_m) / self.furrow_speed;
-                let walk = self.block.route(fill_place, station).length_m();
-                jobs.push(ScenarioJob {
+                OpenRequest {
                     id,
-                    fill_s,
-                    travel_s: u,
-                    processing_s: 2.0 * u + l + ul,
-                    load_s: l,
-                    self_transport_s: 2.0 * walk / self.mean_walk_speed + ul,
-                    near_end: depth < m.safety_m,
-                });
-            }
-            plans.push(solve::srlpt_with_rejection(&jobs, available));
-        }
-        let order = solve::consensus(&plans);
+                    mean_fill_s: (req.fill_at_s - self.t).max(0.0),
+                    picker_at: picker.spot,
+                    pick_speed_m_per_s: self.draws[req.picker][picker.tray].pick_speed_m_per_s,
+                }
+            })
+            .collect();
+        let ctx = MsaContext {
+            block: self.block,
+            stations: [self.station(Section::Lower), self.station(Section::Upper)],
+            headland_speed_m_per_s: self.headland_speed,
+            furrow_speed_m_per_s: self.furrow_speed,
+            self_speed_m_per_s: self.mean_walk_speed,
+            load_s: self.setup.load_s,
+            unload_s: self.setup.unload_s,
+        };
+        let order = msa_decision(&ctx, &requests, available, &m, &mut self.rng);
         let free = self
             .robots
             .iter()

@@ -1,0 +1,255 @@
+//! The picker–robot model (sim::robots): hand-worked runs on tiny blocks, invariants of every
+//! tray, common random numbers, and the peng-2021 calibration.
+
+use sim::robots::{
+    Block, CarriedBy, Carriers, CrewDistributions, Distribution, Harvest, MsaSettings,
+    PENG_2021_PICKERS, Policy, RunMetrics, RunSetup, Solver, monte_carlo, peng_2021_crew, run,
+    trays_per_picker,
+};
+
+/// One furrow 40 m long (the split at 20 m), a station on each headland opposite it.
+fn one_furrow() -> Block {
+    Block {
+        furrows: 1,
+        furrow_spacing_m: 2.0,
+        furrow_length_m: 40.0,
+        lower_stations_y_m: vec![1.0],
+        upper_stations_y_m: vec![1.0],
+        station_setback_m: 0.0,
+    }
+}
+
+fn constant_crew(pick_s: f64, pick_speed: f64, walk_speed: f64, queue_s: f64) -> CrewDistributions {
+    CrewDistributions {
+        pick_s: Distribution::Constant(pick_s),
+        pick_speed_m_per_s: Distribution::Constant(pick_speed),
+        walk_speed_m_per_s: Distribution::Constant(walk_speed),
+        queue_s: Distribution::Constant(queue_s),
+    }
+}
+
+fn robots(count: usize, speed: f64) -> Carriers {
+    Carriers::Robots {
+        count,
+        headland_speed_m_per_s: speed,
+        furrow_speed_m_per_s: speed,
+    }
+}
+
+#[test]
+fn a_lone_manual_picker_walks_each_full_tray_out_and_back_as_worked_by_hand() {
+    // 100 s per tray at 0.1 m/s: a tray every 10 m, so two per 20 m half-furrow, full at depth
+    // 10 m and 0 m. Carrying one out and back at 1 m/s with 6 s at the station: 2 d + 6 s.
+    let block = one_furrow();
+    let crew = constant_crew(100.0, 0.1, 1.0, 6.0);
+    let harvest = Harvest::draw(&crew, 1, 20, 7);
+    let out = run(
+        &block,
+        &harvest,
+        &RunSetup::new(Policy::Manual, Carriers::None),
+        7,
+    )
+    .unwrap();
+    assert_eq!(out.trays.len(), 4, "{:?}", out.trays);
+    let step = 0.5;
+    for (tray, depth) in out.trays.iter().zip([10.0, 0.0, 10.0, 0.0]) {
+        assert!(
+            (tray.distance_m - depth).abs() < 2.0 * 0.1 * step,
+            "{tray:?}"
+        );
+        assert!(
+            (tray.productive_s() - 100.0).abs() <= step + 1e-9,
+            "{tray:?}"
+        );
+        assert_eq!(tray.carried_by, CarriedBy::Picker);
+        assert!(!tray.rejected);
+    }
+    // The first tray: full at 100 s, 10 m out, 6 s queue, 10 m back: 26 s (a step either way
+    // for each of its three transitions).
+    let first = out.trays[0];
+    assert!((first.full_s - 100.0).abs() <= step + 1e-9);
+    assert!(
+        (first.nonproductive_s() - 26.0).abs() <= 3.0 * step + 1e-9,
+        "{first:?}"
+    );
+    // The second fills at the furrow's end, on the headland: 0 m out, the queue, then the walk
+    // to the upper section's split (20 m along the harvested half).
+    let second = out.trays[1];
+    assert!(
+        (second.nonproductive_s() - (6.0 + 20.0)).abs() <= 3.0 * step + 1e-9,
+        "{second:?}"
+    );
+}
+
+#[test]
+fn every_tray_is_accounted_for_and_time_adds_up() {
+    let block = Block {
+        furrows: 8,
+        ..one_furrow()
+    };
+    let crew = peng_2021_crew();
+    let harvest = Harvest::draw(&crew, 3, trays_per_picker(&block, &crew, 3), 11);
+    for setup in [
+        RunSetup::new(Policy::Manual, Carriers::None),
+        RunSetup::new(Policy::REACTIVE, robots(1, 1.5)),
+        RunSetup::new(
+            Policy::Predictive {
+                fill_ratio: 0.5,
+                solver: Solver::SrptConvert,
+            },
+            robots(2, 1.5),
+        ),
+        RunSetup::new(Policy::Msa(MsaSettings::PAPER), robots(1, 0.5)),
+        RunSetup::new(Policy::REACTIVE, Carriers::Runners { count: 1 }),
+    ] {
+        let out = run(&block, &harvest, &setup, 3).unwrap();
+        assert!(!out.trays.is_empty());
+        for t in &out.trays {
+            assert!(t.started_s <= t.full_s && t.full_s <= t.resumed_s, "{t:?}");
+            assert!(t.wait_s <= t.nonproductive_s() + 1e-9, "{t:?}");
+            assert!(t.resumed_s <= out.block_time_s + 1e-9);
+        }
+        // No picker has two trays at once: a picker's trays follow one another.
+        for p in 0..out.pickers {
+            let mut mine: Vec<_> = out.trays.iter().filter(|t| t.picker == p).collect();
+            mine.sort_by(|a, b| a.started_s.total_cmp(&b.started_s));
+            for w in mine.windows(2) {
+                assert!((w[1].started_s - w[0].resumed_s).abs() < 1e-9, "{w:?}");
+            }
+        }
+        let manual = matches!(setup.policy, Policy::Manual);
+        assert!(
+            out.trays
+                .iter()
+                .all(|t| manual == (t.carried_by == CarriedBy::Picker) || t.rejected)
+        );
+        if !matches!(setup.policy, Policy::Msa(_)) {
+            assert!(
+                out.trays.iter().all(|t| !t.rejected),
+                "{}",
+                setup.policy.name()
+            );
+        }
+        assert_eq!(out.pickers, 3 - setup.carriers.runners());
+    }
+}
+
+#[test]
+fn under_reactive_scheduling_no_picker_waits_less_than_the_robots_trip_out() {
+    // A reactive request appears when the tray is full; the robot then leaves the station, so
+    // the wait is at least D_i / v_r (less a step of rounding).
+    let block = Block::peng_2021();
+    let crew = peng_2021_crew();
+    let harvest = Harvest::draw(&crew, 10, trays_per_picker(&block, &crew, 10), 5);
+    let out = run(
+        &block,
+        &harvest,
+        &RunSetup::new(Policy::REACTIVE, robots(4, 1.5)),
+        5,
+    )
+    .unwrap();
+    for t in out
+        .trays
+        .iter()
+        .filter(|t| t.carried_by == CarriedBy::Carrier)
+    {
+        assert!(t.wait_s + 0.5 + 1e-9 >= t.distance_m / 1.5, "{t:?}");
+    }
+}
+
+#[test]
+fn every_policy_and_carrier_count_sees_the_same_harvest() {
+    let crew = peng_2021_crew();
+    let a = Harvest::draw(&crew, 25, 40, 9);
+    let b = Harvest::draw(&crew, 25, 40, 9);
+    assert_eq!(a, b);
+    // A smaller crew (runners taken out) keeps the other pickers' draws.
+    let c = Harvest::draw(&crew, 21, 40, 9);
+    assert_eq!(&a.trays[..21], &c.trays[..]);
+    assert_ne!(a, Harvest::draw(&crew, 25, 40, 10));
+    // The all-manual trays depend on the harvest only: two runs are identical.
+    let block = Block::peng_2021();
+    let manual = RunSetup::new(Policy::Manual, Carriers::None);
+    assert_eq!(
+        run(&block, &a, &manual, 1).unwrap(),
+        run(&block, &a, &manual, 2).unwrap()
+    );
+}
+
+#[test]
+fn bad_setups_are_refused_with_a_reason() {
+    let block = one_furrow();
+    let crew = constant_crew(100.0, 0.1, 1.0, 6.0);
+    let harvest = Harvest::draw(&crew, 2, 10, 1);
+    for setup in [
+        RunSetup::new(Policy::REACTIVE, Carriers::None),
+        RunSetup::new(Policy::Manual, robots(2, 1.5)),
+        RunSetup::new(Policy::REACTIVE, Carriers::Runners { count: 2 }),
+        RunSetup::new(
+            Policy::Predictive {
+                fill_ratio: 1.5,
+                solver: Solver::SrptConvert,
+            },
+            robots(1, 1.5),
+        ),
+        RunSetup::new(Policy::REACTIVE, robots(1, 0.0)),
+    ] {
+        assert!(run(&block, &harvest, &setup, 1).is_err(), "{setup:?}");
+    }
+}
+
+#[test]
+fn the_peng_2021_crew_is_calibrated_to_the_field_measurements() {
+    // Peng Ch. 2: Δt_pick 275.5 s (the distribution's mean), all-manual ΔT_fe 84.5 s and
+    // D̄ 39.74 m. Six runs: across runs the mean non-productive time varies by about 0.8 s
+    // (sd), so its six-run mean is within ±1 s of 84.4 s (our 100-run figure) with room to
+    // spare; ±2 s is asserted.
+    let report = monte_carlo(
+        &Block::peng_2021(),
+        &peng_2021_crew(),
+        PENG_2021_PICKERS,
+        &RunSetup::new(Policy::Manual, Carriers::None),
+        6,
+        1,
+        &|| {},
+    )
+    .unwrap();
+    assert!(
+        (report.nonproductive_s.mean - 84.5).abs() < 2.0,
+        "{report:?}"
+    );
+    assert!((report.distance_m.mean - 39.7).abs() < 1.0, "{report:?}");
+    // Peng: "approximately 360~400 trays" per block.
+    assert!((360.0..=400.0).contains(&report.trays.mean), "{report:?}");
+    assert!((peng_2021_crew().pick_s.mean() - 275.5).abs() < 1e-9);
+}
+
+#[test]
+fn metrics_follow_their_equations() {
+    let block = Block {
+        furrows: 4,
+        ..one_furrow()
+    };
+    let crew = peng_2021_crew();
+    let harvest = Harvest::draw(&crew, 2, 40, 3);
+    let out = run(
+        &block,
+        &harvest,
+        &RunSetup::new(Policy::Manual, Carriers::None),
+        3,
+    )
+    .unwrap();
+    let m = RunMetrics::of(&out).unwrap();
+    let eq20 = out
+        .trays
+        .iter()
+        .map(|t| t.productive_s() / (t.productive_s() + t.nonproductive_s()))
+        .sum::<f64>()
+        / out.trays.len() as f64;
+    let ef: f64 = out.trays.iter().map(|t| t.productive_s()).sum();
+    let fe: f64 = out.trays.iter().map(|t| t.nonproductive_s()).sum();
+    assert!((m.efficiency - eq20).abs() < 1e-12);
+    assert!((m.efficiency_pooled - ef / (ef + fe)).abs() < 1e-12);
+    assert!((m.trays_per_hour - out.trays.len() as f64 * 3600.0 / out.block_time_s).abs() < 1e-9);
+    assert_eq!(m.mean_wait_s, 0.0);
+}

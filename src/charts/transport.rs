@@ -1,0 +1,133 @@
+//! Mean non-productive time per tray against the number of robots (Peng 2021 Ch. 2 Fig. 14):
+//! one line per policy and fill ratio with its 95 % band, all-manual as a level line.
+
+use plotters::prelude::*;
+
+use super::ChartError;
+
+const SIZE_PX: (u32, u32) = (800, 480);
+const MANUAL: RGBColor = RGBColor(40, 40, 40);
+
+/// One line of the chart: its label and (robots, mean s, 95 % interval) points.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TransportLine {
+    /// Legend text, e.g. "srpt FR = 0.8".
+    pub label: String,
+    /// (robots, mean non-productive time s, [lower, upper] of its 95 % interval).
+    pub points: Vec<(usize, f64, [f64; 2])>,
+}
+
+/// Draws `lines` (robots across, seconds up) with their bands, and `manual` (all-manual mean
+/// non-productive time) as a dashed level line, as an SVG document.
+pub fn transport_svg(
+    lines: &[TransportLine],
+    manual: Option<f64>,
+    title: &str,
+) -> Result<String, ChartError> {
+    let points = lines.iter().flat_map(|l| l.points.iter());
+    let (mut x_lo, mut x_hi, mut y_hi) = (usize::MAX, 0usize, manual.unwrap_or(0.0));
+    for &(robots, _, ci) in points {
+        x_lo = x_lo.min(robots);
+        x_hi = x_hi.max(robots);
+        y_hi = y_hi.max(ci[1]);
+    }
+    if x_lo > x_hi {
+        return Err(ChartError::Empty("no rows with robots"));
+    }
+    let x_range = (x_lo as f64 - 0.5)..(x_hi as f64 + 0.5);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE_PX).into_drawing_area();
+        root.fill(&WHITE)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 18))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x_range.clone(), 0.0..(y_hi * 1.08).max(1.0))?;
+        chart
+            .configure_mesh()
+            .x_desc("robots")
+            .y_desc("mean non-productive time per tray (s)")
+            .draw()?;
+        for (i, line) in lines.iter().enumerate() {
+            let colour = Palette99::pick(i).to_rgba();
+            let mut pts = line.points.clone();
+            pts.sort_by_key(|p| p.0);
+            let band: Vec<(f64, f64)> = pts
+                .iter()
+                .map(|p| (p.0 as f64, p.2[1]))
+                .chain(pts.iter().rev().map(|p| (p.0 as f64, p.2[0])))
+                .collect();
+            chart.draw_series(std::iter::once(Polygon::new(
+                band,
+                colour.mix(0.2).filled(),
+            )))?;
+            chart
+                .draw_series(LineSeries::new(
+                    pts.iter().map(|p| (p.0 as f64, p.1)),
+                    colour.stroke_width(2),
+                ))?
+                .label(line.label.clone())
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], colour));
+            chart.draw_series(
+                pts.iter()
+                    .map(|p| Circle::new((p.0 as f64, p.1), 3, colour.filled())),
+            )?;
+        }
+        if let Some(level) = manual {
+            let dashes: Vec<(f64, f64)> = {
+                let (a, b) = (x_range.start, x_range.end);
+                let step = (b - a) / 60.0;
+                (0..60).map(|k| (a + k as f64 * step, level)).collect()
+            };
+            chart
+                .draw_series(
+                    dashes
+                        .chunks(2)
+                        .map(|pair| PathElement::new(pair.to_vec(), MANUAL.stroke_width(2))),
+                )?
+                .label(format!("all-manual ({level:.1} s)"))
+                .legend(|(x, y)| PathElement::new([(x, y), (x + 18, y)], MANUAL));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()?;
+        root.present()?;
+    }
+    Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_transport_chart_draws_one_marker_per_point_and_the_manual_level() {
+        let lines = vec![
+            TransportLine {
+                label: "reactive (FR = 1)".into(),
+                points: vec![(4, 60.0, [58.0, 62.0]), (8, 32.0, [31.0, 33.0])],
+            },
+            TransportLine {
+                label: "srpt FR = 0.8".into(),
+                points: vec![(4, 50.0, [48.0, 52.0]), (8, 9.0, [8.5, 9.5])],
+            },
+        ];
+        let svg = transport_svg(&lines, Some(84.5), "test").unwrap();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        assert_eq!(svg.matches("<circle").count(), 4);
+        assert!(svg.contains("all-manual (84.5 s)"));
+        assert!(svg.contains("srpt FR = 0.8"));
+    }
+
+    #[test]
+    fn a_chart_without_robot_rows_is_refused() {
+        assert!(matches!(
+            transport_svg(&[], Some(84.5), "x"),
+            Err(ChartError::Empty(_))
+        ));
+    }
+}

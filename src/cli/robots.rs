@@ -1,0 +1,438 @@
+//! `harvest robots`: crop-transport robots, human runners and self-transport compared on a
+//! block with the picker–robot model of crate `sim` (`sim::robots`; Seyyedhasani 2020, Peng
+//! 2021). One row per policy × carriers × fill ratio, each the mean of Monte Carlo runs that
+//! all see the same harvests (the same seeds).
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use chrono::NaiveDate;
+use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde::Serialize;
+use sim::robots::{
+    Block, Carriers, CrewDistributions, Distribution, MsaSettings, PENG_2021_PICKERS, Policy,
+    RobotsReport, RunSetup, Solver, monte_carlo, peng_2021_crew,
+};
+
+use crate::charts::{self, TransportLine};
+use crate::error::{Error, Result};
+
+/// Options of `robots`.
+#[derive(Debug, Args)]
+pub struct RobotsArgs {
+    /// Built-in scenario: peng-2021 (Peng 2021's 100-furrow block and 25-picker crew).
+    #[arg(long, value_name = "NAME")]
+    pub scenario: Option<String>,
+    /// The team planned for this date, on its largest field (not built yet).
+    #[arg(long, value_name = "D", requires = "team")]
+    pub plan_date: Option<NaiveDate>,
+    /// The team leader whose planned team to compare (with --plan-date; not built yet).
+    #[arg(long, value_name = "LEADER", requires = "plan_date")]
+    pub team: Option<String>,
+    /// Policies, repeatable or comma-separated: manual, reactive, srpt, bab, msa.
+    #[arg(long, value_delimiter = ',', default_values_t = ["manual".to_string(), "srpt".to_string()])]
+    pub policy: Vec<String>,
+    /// Robot counts to try.
+    #[arg(long, value_delimiter = ',', default_values_t = [4usize, 5, 6, 8, 10, 12, 14])]
+    pub robots: Vec<usize>,
+    /// Runner counts to try, taken from the crew instead of robots (0 = none).
+    #[arg(long, value_delimiter = ',', default_values_t = [0usize])]
+    pub runners: Vec<usize>,
+    /// Fill ratios at which a request enters (srpt, bab, msa; reactive is 1).
+    #[arg(long, value_delimiter = ',', default_values_t = [0.8, 0.9, 0.95, 1.0])]
+    pub fr: Vec<f64>,
+    /// Robot speed on the headland and in the furrows, m/s.
+    #[arg(long, value_name = "M_PER_S", default_value_t = 1.5,
+          conflicts_with_all = ["headland_speed", "furrow_speed"])]
+    pub robot_speed: f64,
+    /// Robot speed on the headland, m/s (with --furrow-speed; Peng Ch. 3: 0.4).
+    #[arg(long, value_name = "M_PER_S", requires = "furrow_speed")]
+    pub headland_speed: Option<f64>,
+    /// Robot speed inside a furrow, m/s (with --headland-speed; Peng Ch. 3: 1.2).
+    #[arg(long, value_name = "M_PER_S", requires = "headland_speed")]
+    pub furrow_speed: Option<f64>,
+    /// Crew size (pickers before any are taken as runners).
+    #[arg(long, value_name = "N")]
+    pub pickers: Option<usize>,
+    /// A file replacing the crew's distributions, one per line:
+    /// `NAME,constant,V`, `NAME,normal,MEAN,SD[,MIN,MAX]` or `NAME,histogram,LOW,HIGH,W1,W2,…`
+    /// (equal-width bins), NAME one of pick_s, pick_speed_m_per_s, walk_speed_m_per_s,
+    /// queue_s; `#` starts a comment.
+    #[arg(long, value_name = "FILE")]
+    pub distributions: Option<PathBuf>,
+    /// MSA: p_e, a tray's prediction bias is U(±p_e · mean fill time).
+    #[arg(long, value_name = "P", default_value_t = MsaSettings::PAPER.bias_fraction)]
+    pub pe: f64,
+    /// MSA: σ_e, the fill-time prediction's standard deviation, s.
+    #[arg(long, value_name = "S", default_value_t = MsaSettings::PAPER.sigma_s)]
+    pub sigma_e: f64,
+    /// MSA: location noise l of the predicted full-tray point, U(±l), m.
+    #[arg(long, value_name = "M", default_value_t = MsaSettings::PAPER.location_noise_m)]
+    pub location_noise: f64,
+    /// MSA: scenarios per decision.
+    #[arg(long, value_name = "M", default_value_t = MsaSettings::PAPER.scenarios)]
+    pub scenarios: usize,
+    /// Monte Carlo runs per row.
+    #[arg(long, default_value_t = 100, value_name = "N")]
+    pub runs: usize,
+    /// First seed; run i of every row uses seed S + i (the same harvests for every row).
+    #[arg(long, default_value_t = 1, value_name = "S")]
+    pub seed: u64,
+    /// Print one JSON document instead of text.
+    #[arg(long)]
+    pub json: bool,
+    /// Draw mean non-productive time against robots, one line per fill ratio, all-manual as
+    /// a level line (Peng Fig. 14), as SVG.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+}
+
+/// One row of the `--json` document.
+#[derive(Debug, Serialize)]
+struct Row {
+    policy: &'static str,
+    robots: usize,
+    runners: usize,
+    pickers: usize,
+    fr: Option<f64>,
+    runs: usize,
+    mean_nonproductive_s: f64,
+    ci95: [f64; 2],
+    mean_wait_s: f64,
+    efficiency: f64,
+    efficiency_pooled: f64,
+    trays: f64,
+    trays_per_hour: f64,
+    block_time_s: f64,
+    rejected_pct: f64,
+    relative_precision: f64,
+}
+
+#[derive(Serialize)]
+struct Document<'a> {
+    results: &'a [Row],
+}
+
+/// Runs the comparison and prints and draws what was asked for.
+pub(super) fn run(args: &RobotsArgs) -> Result<ExitCode> {
+    if args.plan_date.is_some() {
+        eprintln!(
+            "harvest robots: --plan-date/--team (a planned team on its largest field) is not built yet; use --scenario peng-2021"
+        );
+        return Ok(ExitCode::from(super::EXIT_NOT_BUILT));
+    }
+    let (block, mut crew, default_pickers) = match args.scenario.as_deref() {
+        Some("peng-2021") => (Block::peng_2021(), peng_2021_crew(), PENG_2021_PICKERS),
+        Some(other) => return Err(invalid(format!("unknown scenario {other:?}: peng-2021"))),
+        None => {
+            return Err(invalid(
+                "say what to compare: --scenario peng-2021 (or, later, --plan-date D --team LEADER)"
+                    .into(),
+            ));
+        }
+    };
+    if let Some(path) = &args.distributions {
+        read_distributions(path, &mut crew)?;
+    }
+    crew.validate().map_err(|e| invalid(e.to_string()))?;
+    let pickers = args.pickers.unwrap_or(default_pickers);
+    if pickers == 0 || args.runs == 0 {
+        return Err(invalid("--pickers and --runs must be at least 1".into()));
+    }
+    let setups = setups(args, pickers)?;
+    let bar = progress_bar((setups.len() * args.runs) as u64);
+    let mut reports = Vec::with_capacity(setups.len());
+    for setup in &setups {
+        let report = monte_carlo(&block, &crew, pickers, setup, args.runs, args.seed, &|| {
+            bar.inc(1)
+        })
+        .map_err(|e| invalid(e.to_string()))?;
+        reports.push(report);
+    }
+    bar.finish_and_clear();
+    let rows: Vec<Row> = reports.iter().map(|r| row(r, pickers)).collect();
+    if let Some(path) = &args.svg {
+        write(path, &chart(&rows, args)?)?;
+    }
+    if args.json {
+        let json = serde_json::to_string(&Document { results: &rows })
+            .map_err(|e| Error::Invalid(e.to_string()))?;
+        outln!("{json}");
+    } else {
+        print_text(&rows, args, pickers);
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn invalid(message: String) -> Error {
+    Error::Invalid(format!("robots: {message}"))
+}
+
+/// Every setup asked for: all-manual once; each other policy at each fill ratio (reactive at
+/// 1) with each robot count and each non-zero runner count.
+fn setups(args: &RobotsArgs, pickers: usize) -> Result<Vec<RunSetup>> {
+    let (headland, furrow) = match (args.headland_speed, args.furrow_speed) {
+        (Some(h), Some(f)) => (h, f),
+        _ => (args.robot_speed, args.robot_speed),
+    };
+    let mut carriers: Vec<Carriers> = args
+        .robots
+        .iter()
+        .filter(|&&n| n > 0)
+        .map(|&count| Carriers::Robots {
+            count,
+            headland_speed_m_per_s: headland,
+            furrow_speed_m_per_s: furrow,
+        })
+        .collect();
+    carriers.extend(
+        args.runners
+            .iter()
+            .filter(|&&n| n > 0)
+            .map(|&count| Carriers::Runners { count }),
+    );
+    let mut out = Vec::new();
+    for name in &args.policy {
+        let policies: Vec<Policy> = match name.trim().to_ascii_lowercase().as_str() {
+            "manual" => vec![Policy::Manual],
+            "reactive" => vec![Policy::REACTIVE],
+            "srpt" | "bab" => {
+                let solver = if name.trim().eq_ignore_ascii_case("bab") {
+                    Solver::BranchAndBound
+                } else {
+                    Solver::SrptConvert
+                };
+                args.fr
+                    .iter()
+                    .map(|&fill_ratio| Policy::Predictive { fill_ratio, solver })
+                    .collect()
+            }
+            "msa" => args
+                .fr
+                .iter()
+                .map(|&fill_ratio| {
+                    Policy::Msa(MsaSettings {
+                        fill_ratio,
+                        scenarios: args.scenarios,
+                        bias_fraction: args.pe,
+                        sigma_s: args.sigma_e,
+                        location_noise_m: args.location_noise,
+                        ..MsaSettings::PAPER
+                    })
+                })
+                .collect(),
+            other => {
+                return Err(invalid(format!(
+                    "unknown policy {other:?}: manual, reactive, srpt, bab or msa"
+                )));
+            }
+        };
+        for policy in policies {
+            if policy == Policy::Manual {
+                out.push(RunSetup::new(policy, Carriers::None));
+                continue;
+            }
+            if carriers.is_empty() {
+                return Err(invalid(format!(
+                    "policy {name} needs robots or runners (--robots N or --runners K)"
+                )));
+            }
+            for &c in &carriers {
+                out.push(RunSetup::new(policy, c));
+            }
+        }
+    }
+    for setup in &out {
+        setup
+            .validate(pickers)
+            .map_err(|e| invalid(e.to_string()))?;
+    }
+    Ok(out)
+}
+
+fn row(report: &RobotsReport, crew: usize) -> Row {
+    let setup = report.setup;
+    Row {
+        policy: setup.policy.name(),
+        robots: setup.carriers.robots(),
+        runners: setup.carriers.runners(),
+        pickers: crew - setup.carriers.runners(),
+        fr: setup.policy.fill_ratio(),
+        runs: report.runs,
+        mean_nonproductive_s: report.nonproductive_s.mean,
+        ci95: report.nonproductive_s.ci95,
+        mean_wait_s: report.wait_s.mean,
+        efficiency: report.efficiency.mean,
+        efficiency_pooled: report.efficiency_pooled.mean,
+        trays: report.trays.mean,
+        trays_per_hour: report.trays_per_hour.mean,
+        block_time_s: report.block_time_s.mean,
+        rejected_pct: report.rejected_pct.mean,
+        relative_precision: report.relative_precision,
+    }
+}
+
+/// Reads a `--distributions` file into `crew`, naming the file and line of any problem.
+fn read_distributions(path: &Path, crew: &mut CrewDistributions) -> Result<()> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    for (i, raw) in text.lines().enumerate() {
+        let line = raw.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let at = |m: String| invalid(format!("{}, line {}: {m}", path.display(), i + 1));
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        let numbers: Vec<f64> = fields
+            .iter()
+            .skip(2)
+            .map(|f| {
+                f.parse::<f64>()
+                    .map_err(|_| at(format!("{f:?} is not a number")))
+            })
+            .collect::<Result<_>>()?;
+        let kind = fields.get(1).copied().unwrap_or("");
+        let distribution = match (kind, numbers.as_slice()) {
+            ("constant", [v]) => Distribution::Constant(*v),
+            ("normal", [mean, sd]) => Distribution::Normal {
+                mean: *mean,
+                sd: *sd,
+                min: f64::MIN_POSITIVE,
+                max: f64::MAX,
+            },
+            ("normal", [mean, sd, min, max]) => Distribution::Normal {
+                mean: *mean,
+                sd: *sd,
+                min: *min,
+                max: *max,
+            },
+            ("histogram", [low, high, weights @ ..]) if !weights.is_empty() => {
+                Distribution::Histogram {
+                    low: *low,
+                    high: *high,
+                    weights: weights.to_vec(),
+                }
+            }
+            _ => {
+                return Err(at(format!(
+                    "expected NAME,constant,V or NAME,normal,MEAN,SD[,MIN,MAX] or \
+                     NAME,histogram,LOW,HIGH,W1,…; got {line:?}"
+                )));
+            }
+        };
+        distribution
+            .validate(fields[0])
+            .map_err(|e| at(e.to_string()))?;
+        let slot = crew.by_name_mut(fields[0]).ok_or_else(|| {
+            at(format!(
+                "unknown parameter {:?}: pick_s, pick_speed_m_per_s, walk_speed_m_per_s or queue_s",
+                fields[0]
+            ))
+        })?;
+        *slot = distribution;
+    }
+    Ok(())
+}
+
+fn progress_bar(len: u64) -> ProgressBar {
+    let target = if std::io::stderr().is_terminal() {
+        ProgressDrawTarget::stderr()
+    } else {
+        ProgressDrawTarget::hidden()
+    };
+    let bar = ProgressBar::with_draw_target(Some(len), target);
+    if let Ok(style) = ProgressStyle::with_template("harvesting [{bar:40}] {pos}/{len} runs {eta}")
+    {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
+}
+
+/// Peng's Fig. 14 from the robot rows of the deterministic policies (and MSA), one line per
+/// policy and fill ratio, all-manual as the level line.
+fn chart(rows: &[Row], args: &RobotsArgs) -> Result<String> {
+    let mut lines: Vec<TransportLine> = Vec::new();
+    for r in rows.iter().filter(|r| r.robots > 0) {
+        let label = match r.fr {
+            Some(fr) if r.policy == "reactive" => format!("reactive (FR = {fr})"),
+            Some(fr) => format!("{} FR = {fr}", r.policy),
+            None => r.policy.to_string(),
+        };
+        let line = match lines.iter_mut().find(|l| l.label == label) {
+            Some(line) => line,
+            None => {
+                lines.push(TransportLine {
+                    label,
+                    points: Vec::new(),
+                });
+                lines.last_mut().expect("just pushed")
+            }
+        };
+        line.points.push((r.robots, r.mean_nonproductive_s, r.ci95));
+    }
+    let manual = rows
+        .iter()
+        .find(|r| r.policy == "manual")
+        .map(|r| r.mean_nonproductive_s);
+    let speed = match (args.headland_speed, args.furrow_speed) {
+        (Some(h), Some(f)) => format!("{h} m/s headland, {f} m/s furrows"),
+        _ => format!("{} m/s", args.robot_speed),
+    };
+    charts::transport_svg(
+        &lines,
+        manual,
+        &format!("Non-productive time per tray by robots ({speed})"),
+    )
+    .map_err(|e| invalid(e.to_string()))
+}
+
+fn write(path: &Path, svg: &str) -> Result<()> {
+    std::fs::write(path, svg).map_err(|e| Error::io(path, e))
+}
+
+fn print_text(rows: &[Row], args: &RobotsArgs, pickers: usize) {
+    outln!(
+        "{}: {pickers} pickers, {} runs per row (seeds {}…), 95 % intervals of the mean",
+        args.scenario.as_deref().unwrap_or(""),
+        args.runs,
+        args.seed
+    );
+    outln!();
+    outln!(
+        "{:<9} {:>5} {:>6} {:>5} {:>9} {:>15} {:>7} {:>6} {:>6} {:>6} {:>8} {:>8} {:>6} {:>6}",
+        "policy",
+        "FR",
+        "robots",
+        "run",
+        "nonprod s",
+        "95 % interval",
+        "wait s",
+        "E_ff",
+        "E pool",
+        "trays",
+        "trays/h",
+        "block h",
+        "rej %",
+        "prec"
+    );
+    for r in rows {
+        outln!(
+            "{:<9} {:>5} {:>6} {:>5} {:>9.1} {:>15} {:>7.1} {:>6.3} {:>6.3} {:>6.0} {:>8.1} {:>8.2} {:>6.1} {:>5.1}%",
+            r.policy,
+            r.fr.map_or("-".into(), |f| format!("{f}")),
+            r.robots,
+            r.runners,
+            r.mean_nonproductive_s,
+            format!("{:.1}–{:.1}", r.ci95[0], r.ci95[1]),
+            r.mean_wait_s,
+            r.efficiency,
+            r.efficiency_pooled,
+            r.trays,
+            r.trays_per_hour,
+            r.block_time_s / 3600.0,
+            r.rejected_pct,
+            100.0 * r.relative_precision
+        );
+    }
+}
