@@ -1,0 +1,103 @@
+//! A quick probe of `sim::robots` on peng-2021 without the CLI: `cargo run --release -p sim
+//! --example probe -- POLICY ROBOTS FR RUNS [HEADLAND FURROW]` (POLICY manual, srpt, bab, msa,
+//! perfect = MSA without prediction error); env VP, VW, PS override the picking speed, walking
+//! speed and fill-time spread. Prints the Monte Carlo means (seed 1).
+use sim::robots::*;
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let policy = args.get(1).map(|s| s.as_str()).unwrap_or("manual");
+    let robots: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(0);
+    let fr: f64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1.0);
+    let runs: usize = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(20);
+    let hs: f64 = args.get(5).and_then(|s| s.parse().ok()).unwrap_or(1.5);
+    let fs: f64 = args.get(6).and_then(|s| s.parse().ok()).unwrap_or(1.5);
+    let p = match policy {
+        "manual" => Policy::Manual,
+        "srpt" => Policy::Predictive {
+            fill_ratio: fr,
+            solver: Solver::SrptConvert,
+        },
+        "bab" => Policy::Predictive {
+            fill_ratio: fr,
+            solver: Solver::BranchAndBound,
+        },
+        "msa" => Policy::Msa(MsaSettings {
+            fill_ratio: fr,
+            ..MsaSettings::PAPER
+        }),
+        "perfect" => Policy::Msa(MsaSettings {
+            fill_ratio: fr,
+            bias_fraction: 0.0,
+            sigma_s: 0.0,
+            location_noise_m: 0.0,
+            scenarios: 1,
+            ..MsaSettings::PAPER
+        }),
+        _ => panic!(),
+    };
+    let c = if robots == 0 {
+        Carriers::None
+    } else {
+        Carriers::Robots {
+            count: robots,
+            headland_speed_m_per_s: hs,
+            furrow_speed_m_per_s: fs,
+        }
+    };
+    let t = std::time::Instant::now();
+    let mut crew = peng_2021_crew();
+    if let Ok(v) = std::env::var("VP") {
+        let v: f64 = v.parse().unwrap();
+        crew.pick_speed_m_per_s = Distribution::Normal {
+            mean: v,
+            sd: v * 0.2,
+            min: v * 0.4,
+            max: v * 1.6,
+        };
+    }
+    if let Ok(v) = std::env::var("VW") {
+        let v: f64 = v.parse().unwrap();
+        crew.walk_speed_m_per_s = Distribution::Normal {
+            mean: v,
+            sd: 0.12,
+            min: v - 0.4,
+            max: v + 0.4,
+        };
+    }
+    if let Ok(v) = std::env::var("PS") {
+        let v: f64 = v.parse().unwrap();
+        crew.pick_s = Distribution::Normal {
+            mean: 275.5,
+            sd: v,
+            min: 275.5 - 2.5 * v,
+            max: 275.5 + 2.5 * v,
+        };
+    }
+    let r = monte_carlo(
+        &Block::peng_2021(),
+        &crew,
+        25,
+        &RunSetup::new(p, c),
+        runs,
+        1,
+        &|| {},
+    )
+    .unwrap();
+    println!(
+        "{policy} r={robots} fr={fr}: fe {:.1} [{:.1},{:.1}] wait {:.1} eff {:.3} pooled {:.3} trays {:.0} tph {:.1} block {:.0} rej {:.1} D {:.1} ef {:.1} rp {:.4} ({:.2?})",
+        r.nonproductive_s.mean,
+        r.nonproductive_s.ci95[0],
+        r.nonproductive_s.ci95[1],
+        r.wait_s.mean,
+        r.efficiency.mean,
+        r.efficiency_pooled.mean,
+        r.trays.mean,
+        r.trays_per_hour.mean,
+        r.block_time_s.mean,
+        r.rejected_pct.mean,
+        r.distance_m.mean,
+        r.productive_s.mean,
+        r.relative_precision,
+        t.elapsed()
+    );
+}
