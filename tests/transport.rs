@@ -143,3 +143,28 @@ db_test! {
         assert!(after.contains(&format!("Tray transport: <strong>{best}</strong>.")), "{best}: {after}");
     }
 }
+
+db_test! {
+    async fn harvest_robots_compares_a_planned_team_on_its_largest_field(test: TestDb) {
+        arrange(&test).await;
+
+        // Two runs per row: the test checks the rows and the crew, not the figures.
+        let output = harvest(&test.url, &[
+            "robots", "--plan-date", DATE, "--team", SMALL_TEAM, "--policy", "manual,srpt",
+            "--robots", "2", "--runners", "1", "--fr", "0.8", "--runs", "2", "--json",
+        ]);
+
+        assert_eq!(output.status.code(), Some(0), "{}", String::from_utf8_lossy(&output.stderr));
+        let doc: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+        let rows = doc["results"].as_array().expect("results");
+        assert_eq!(rows.len(), 3, "{doc}");
+        for row in rows {
+            let carriers = (row["robots"].as_u64().unwrap(), row["runners"].as_u64().unwrap());
+            assert_eq!(row["pickers"].as_u64().unwrap() + carriers.1, 5, "{row}");
+            assert!(row["trays"].as_f64().unwrap() > 0.0, "{row}");
+        }
+        let unknown = harvest(&test.url, &["robots", "--plan-date", DATE, "--team", "Nobody"]);
+        assert_eq!(unknown.status.code(), Some(1));
+        assert!(String::from_utf8_lossy(&unknown.stderr).contains("has a team led by \"Nobody\""));
+    }
+}

@@ -185,7 +185,7 @@ async fn run(cli: Cli) -> Result<ExitCode> {
         Command::Simulate(args) => simulate::run(&cli.database_url, &args).await,
         Command::Status(args) => status::run(&cli.database_url, args).await,
         Command::Export(args) => export::run(&cli.database_url, &args).await,
-        Command::Robots(args) => robots::run(&args),
+        Command::Robots(args) => robots::run(&cli.database_url, &args).await,
         Command::Backup(_) => {
             eprintln!("harvest {name}: not built yet; see the open issues for its plan");
             Ok(ExitCode::from(EXIT_NOT_BUILT))

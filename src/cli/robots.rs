@@ -12,8 +12,8 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 use sim::robots::{
-    Block, Carriers, CrewDistributions, Distribution, MsaSettings, PENG_2021_PICKERS, Policy,
-    RobotsReport, RunSetup, Solver, monte_carlo, peng_2021_crew,
+    Block, Carriers, CrewDistributions, Distribution, MsaSettings, PENG_2021_PICKERS, PlannedCrew,
+    Policy, RobotsReport, RunSetup, Solver, monte_carlo, monte_carlo_planned, peng_2021_crew,
 };
 
 use crate::charts::{self, TransportLine};
@@ -25,10 +25,11 @@ pub struct RobotsArgs {
     /// Built-in scenario: peng-2021 (Peng 2021's 100-furrow block and 25-picker crew).
     #[arg(long, value_name = "NAME")]
     pub scenario: Option<String>,
-    /// The team planned for this date, on its largest field (not built yet).
+    /// The team planned for this date (the published plan, else the latest draft), on its
+    /// largest field: pickers' fill times from their modelled speeds and the tray weight.
     #[arg(long, value_name = "D", requires = "team")]
     pub plan_date: Option<NaiveDate>,
-    /// The team leader whose planned team to compare (with --plan-date; not built yet).
+    /// The team leader whose planned team to compare (with --plan-date).
     #[arg(long, value_name = "LEADER", requires = "plan_date")]
     pub team: Option<String>,
     /// Policies, repeatable or comma-separated: manual, reactive, srpt, bab, msa.
@@ -115,29 +116,88 @@ struct Document<'a> {
     results: &'a [Row],
 }
 
-/// Runs the comparison and prints and draws what was asked for.
-pub(super) fn run(args: &RobotsArgs) -> Result<ExitCode> {
-    if args.plan_date.is_some() {
-        eprintln!(
-            "harvest robots: --plan-date/--team (a planned team on its largest field) is not built yet; use --scenario peng-2021"
-        );
-        return Ok(ExitCode::from(super::EXIT_NOT_BUILT));
+/// Whose harvest is run: the scenario's crew of equals (and its size), or a planned team's
+/// pickers, each with their own fill time (`crate::transport`).
+enum Crew {
+    Equal(CrewDistributions, usize),
+    Planned(PlannedCrew),
+}
+
+/// The block and crew of a planned team on its largest field, with a line saying which.
+async fn planned_team(
+    database_url: &str,
+    date: NaiveDate,
+    team: &str,
+    args: &RobotsArgs,
+) -> Result<(Block, Crew, String)> {
+    if args.pickers.is_some() {
+        return Err(invalid(
+            "--pickers is the scenario's crew size; a planned team has its own members".into(),
+        ));
     }
-    let (block, mut crew, default_pickers) = match args.scenario.as_deref() {
-        Some("peng-2021") => (Block::peng_2021(), peng_2021_crew(), PENG_2021_PICKERS),
-        Some(other) => return Err(invalid(format!("unknown scenario {other:?}: peng-2021"))),
-        None => {
+    let db = super::connect(database_url).await?;
+    let planned = crate::db::plans::planned_team_field(&db, date, team).await?;
+    db.close().await;
+    let (status, planned) = planned.ok_or_else(|| {
+        invalid(format!(
+            "no plan for {date} has a team led by {team:?}: run `harvest plan --date {date}` first"
+        ))
+    })?;
+    let block = crate::transport::block(&planned).map_err(invalid)?;
+    let (mut crew, _) = crate::transport::crew(&planned, &block).map_err(invalid)?;
+    if let Some(path) = &args.distributions {
+        for picker in &mut crew.pickers {
+            read_distributions(path, picker)?;
+        }
+    }
+    let title = format!(
+        "plan #{} ({status}) for {date}: {team}'s team on field {} ({} furrows of {} m)",
+        planned.plan_id, planned.field_id, block.furrows, block.furrow_length_m
+    );
+    Ok((block, Crew::Planned(crew), title))
+}
+
+/// Runs the comparison and prints and draws what was asked for.
+pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCode> {
+    let (block, crew, title) = match (
+        args.scenario.as_deref(),
+        args.plan_date,
+        args.team.as_deref(),
+    ) {
+        (Some("peng-2021"), None, None) => {
+            let mut crew = peng_2021_crew();
+            if let Some(path) = &args.distributions {
+                read_distributions(path, &mut crew)?;
+            }
+            let pickers = args.pickers.unwrap_or(PENG_2021_PICKERS);
+            (
+                Block::peng_2021(),
+                Crew::Equal(crew, pickers),
+                "peng-2021".to_owned(),
+            )
+        }
+        (Some(other), None, None) => {
+            return Err(invalid(format!("unknown scenario {other:?}: peng-2021")));
+        }
+        (None, Some(date), Some(team)) => planned_team(database_url, date, team, args).await?,
+        _ => {
             return Err(invalid(
-                "say what to compare: --scenario peng-2021 (or, later, --plan-date D --team LEADER)"
-                    .into(),
+                "say what to compare: --scenario peng-2021, or --plan-date D --team LEADER".into(),
             ));
         }
     };
-    if let Some(path) = &args.distributions {
-        read_distributions(path, &mut crew)?;
-    }
-    crew.validate().map_err(|e| invalid(e.to_string()))?;
-    let pickers = args.pickers.unwrap_or(default_pickers);
+    let pickers = match &crew {
+        Crew::Equal(distributions, pickers) => {
+            distributions
+                .validate()
+                .map_err(|e| invalid(e.to_string()))?;
+            *pickers
+        }
+        Crew::Planned(planned) => {
+            planned.validate().map_err(|e| invalid(e.to_string()))?;
+            planned.pickers.len()
+        }
+    };
     if pickers == 0 || args.runs == 0 {
         return Err(invalid("--pickers and --runs must be at least 1".into()));
     }
@@ -145,9 +205,21 @@ pub(super) fn run(args: &RobotsArgs) -> Result<ExitCode> {
     let bar = progress_bar((setups.len() * args.runs) as u64);
     let mut reports = Vec::with_capacity(setups.len());
     for setup in &setups {
-        let report = monte_carlo(&block, &crew, pickers, setup, args.runs, args.seed, &|| {
-            bar.inc(1)
-        })
+        let step = || bar.inc(1);
+        let report = match &crew {
+            Crew::Equal(distributions, n) => monte_carlo(
+                &block,
+                distributions,
+                *n,
+                setup,
+                args.runs,
+                args.seed,
+                &step,
+            ),
+            Crew::Planned(planned) => {
+                monte_carlo_planned(&block, planned, setup, args.runs, args.seed, &step)
+            }
+        }
         .map_err(|e| invalid(e.to_string()))?;
         reports.push(report);
     }
@@ -161,7 +233,7 @@ pub(super) fn run(args: &RobotsArgs) -> Result<ExitCode> {
             .map_err(|e| Error::Invalid(e.to_string()))?;
         outln!("{json}");
     } else {
-        print_text(&rows, args, pickers);
+        print_text(&rows, args, pickers, &title);
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -391,10 +463,9 @@ fn write(path: &Path, svg: &str) -> Result<()> {
     std::fs::write(path, svg).map_err(|e| Error::io(path, e))
 }
 
-fn print_text(rows: &[Row], args: &RobotsArgs, pickers: usize) {
+fn print_text(rows: &[Row], args: &RobotsArgs, pickers: usize, title: &str) {
     outln!(
-        "{}: {pickers} pickers, {} runs per row (seeds {}…), 95 % intervals of the mean",
-        args.scenario.as_deref().unwrap_or(""),
+        "{title}: {pickers} pickers, {} runs per row (seeds {}…), 95 % intervals of the mean",
         args.runs,
         args.seed
     );
