@@ -96,7 +96,7 @@ pub fn crew(
     }
     let furrow_m = block.furrows as f64 * block.furrow_length_m;
     let yield_g_per_m = planned.estimated_yield_g as f64 / furrow_m;
-    if !(yield_g_per_m > 0.0) {
+    if yield_g_per_m.is_nan() || yield_g_per_m <= 0.0 {
         return Err(format!(
             "field {} has no estimated yield for the day",
             planned.field_id
