@@ -10,6 +10,7 @@ mod cli;
 mod db;
 mod import_command;
 mod imports;
+mod migrations;
 mod page_cache;
 mod plan_pages;
 mod planning;

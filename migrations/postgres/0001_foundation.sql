@@ -18,9 +18,8 @@ CREATE TABLE fields (
     row_spacing_m   DOUBLE PRECISION CHECK (row_spacing_m > 0),
     -- Packing stations as `x:y` pairs in metres, `;`-separated.
     stations        TEXT,
-    -- Set until a field map describes the field (one first seen in check-ins or yield
-    -- estimates needs a person to fill it in); the field import clears it.
-    needs_review    BOOLEAN NOT NULL DEFAULT TRUE
+    -- Set when the field was created from a check-in and needs a person to fill it in.
+    needs_review    BOOLEAN NOT NULL DEFAULT FALSE
 );
 
 CREATE TABLE imports (
@@ -66,6 +65,7 @@ CREATE TABLE check_ins (
 );
 -- An identical tray record is the same tray: re-imports skip it.
 CREATE UNIQUE INDEX check_ins_identity ON check_ins (date, worker_id, field_id, time_s, weight_g);
+CREATE INDEX check_ins_worker ON check_ins (worker_id, date);
 
 CREATE TABLE yield_estimates (
     date                DATE NOT NULL,

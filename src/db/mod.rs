@@ -15,6 +15,7 @@ use sqlx::sqlite::{SqliteConnectOptions, SqliteJournalMode, SqlitePool, SqlitePo
 use crate::error::{Error, Result};
 
 pub mod days;
+mod edited_foundation;
 pub mod imports;
 pub mod overview;
 pub mod picking_days;
@@ -121,7 +122,14 @@ impl Db {
     /// pending migration.
     #[tracing::instrument]
     pub async fn connect(url: &str) -> Result<Db> {
-        let db = match Backend::of_url(url)? {
+        let db = Db::open(url).await?;
+        db.migrate().await?;
+        Ok(db)
+    }
+
+    /// Connects to `url` like [`Db::connect`], without migrating.
+    pub async fn open(url: &str) -> Result<Db> {
+        Ok(match Backend::of_url(url)? {
             Backend::Sqlite => {
                 let options = SqliteConnectOptions::from_str(url)?
                     .create_if_missing(true)
@@ -141,9 +149,7 @@ impl Db {
                     .log_slow_statements(LevelFilter::Debug, Duration::from_secs(1));
                 Db::connect_postgres(options).await?
             }
-        };
-        db.migrate().await?;
-        Ok(db)
+        })
     }
 
     /// Opens an SQLite pool with the given options, without migrating.
@@ -168,8 +174,14 @@ impl Db {
     /// Applies the migrations of this backend that have not been applied yet.
     pub async fn migrate(&self) -> Result<()> {
         match self {
-            Db::Sqlite(pool) => SQLITE_MIGRATIONS.run(pool).await?,
-            Db::Postgres(pool) => POSTGRES_MIGRATIONS.run(pool).await?,
+            Db::Sqlite(pool) => {
+                edited_foundation::accept(self, &SQLITE_MIGRATIONS).await?;
+                SQLITE_MIGRATIONS.run(pool).await?
+            }
+            Db::Postgres(pool) => {
+                edited_foundation::accept(self, &POSTGRES_MIGRATIONS).await?;
+                POSTGRES_MIGRATIONS.run(pool).await?
+            }
         }
         Ok(())
     }

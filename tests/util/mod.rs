@@ -55,9 +55,14 @@ enum Cleanup {
 impl TestDb {
     /// A new SQLite database in a temporary folder.
     pub async fn sqlite() -> TestDb {
+        TestDb::sqlite_unmigrated().await.migrated().await
+    }
+
+    /// A new SQLite database in a temporary folder, with no migration applied.
+    pub async fn sqlite_unmigrated() -> TestDb {
         let dir = tempfile::tempdir().expect("temporary folder");
         let url = format!("sqlite://{}", dir.path().join("test.db").display());
-        let db = Db::connect(&url).await.expect("SQLite test database");
+        let db = Db::open(&url).await.expect("SQLite test database");
         TestDb {
             db,
             url,
@@ -69,6 +74,12 @@ impl TestDb {
     /// variable is missing or the server is unreachable: a PostgreSQL test must never pass
     /// without PostgreSQL.
     pub async fn postgres() -> TestDb {
+        TestDb::postgres_unmigrated().await.migrated().await
+    }
+
+    /// A new schema in the PostgreSQL database of `TEST_DATABASE_URL`, with no migration
+    /// applied.
+    pub async fn postgres_unmigrated() -> TestDb {
         let base_url = std::env::var("TEST_DATABASE_URL")
             .expect("TEST_DATABASE_URL must name the PostgreSQL test database");
         let schema = unique_name("t");
@@ -84,12 +95,17 @@ impl TestDb {
         admin.close().await;
         let separator = if base_url.contains('?') { '&' } else { '?' };
         let url = format!("{base_url}{separator}options[search_path]={schema}");
-        let db = Db::connect(&url).await.expect("PostgreSQL test database");
+        let db = Db::open(&url).await.expect("PostgreSQL test database");
         TestDb {
             db,
             url,
             cleanup: Cleanup::Postgres { base_url, schema },
         }
+    }
+
+    async fn migrated(self) -> TestDb {
+        self.db.migrate().await.expect("migrations apply");
+        self
     }
 }
 
