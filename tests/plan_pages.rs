@@ -136,7 +136,10 @@ db_test! {
         assert_eq!(plan["method"], "rr3");
         assert_eq!(plan["comparison"].as_array().map(Vec::len), Some(4));
         let metrics = &plan["metrics"];
-        assert!(metrics["lower_bound_s"].as_f64() <= metrics["execution_time_s"].as_f64());
+        // Both must be numbers: on `Option`s, a missing bound (`None`) would pass `<=`.
+        let lower_bound_s = metrics["lower_bound_s"].as_f64().expect("lower_bound_s");
+        let execution_time_s = metrics["execution_time_s"].as_f64().expect("execution_time_s");
+        assert!(0.0 < lower_bound_s && lower_bound_s <= execution_time_s, "{metrics}");
         assert_eq!(app.count("SELECT COUNT(*) FROM plan_fields").await, 10);
     }
 }

@@ -57,7 +57,10 @@ db_test! {
         });
         assert_eq!(count as i64, listed - 1);
         let metrics = &first["metrics"];
-        assert!(metrics["lower_bound_s"].as_f64() <= metrics["execution_time_s"].as_f64());
+        // Both must be numbers: on `Option`s, a missing bound (`None`) would pass `<=`.
+        let lower_bound_s = metrics["lower_bound_s"].as_f64().expect("lower_bound_s");
+        let execution_time_s = metrics["execution_time_s"].as_f64().expect("execution_time_s");
+        assert!(0.0 < lower_bound_s && lower_bound_s <= execution_time_s, "{metrics}");
         assert_eq!(first["method"], "rr3");
         assert_eq!(first["status"], "draft");
         let drafts: i64 = on_pool!(&test.db, pool => {

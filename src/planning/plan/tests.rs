@@ -63,10 +63,11 @@ fn the_metrics_of_a_scored_allocation_match_a_hand_computation() {
     assert!((m.mean_speed_entropy - 1.0).abs() < 1e-12);
     // The LP may split w6 between the fruits; it cannot do worse than this plan.
     assert!(m.lower_bound_s <= m.execution_time_s);
-    // Top-up in Ben's team: w4 picks 0.8/2.8 of 20 kg = 5.714 kg × £0.80 = £4.571 in
-    // 1.984 h, owed 1.984 × £11.44 = £22.70 → £18.13; w2 picks 14.286 kg → £11.43, owed
-    // £22.70 → £11.27. Every other worker is checked the same way by the code; here we pin
-    // Ben's team's share by scoring it alone.
+    // Top-up in Ben's team, by hand: ept 20 000 g ÷ 2.8 g/s = 7 142.857 s = 1.984 127 h,
+    // owed 1.984 127 × £11.44 = £22.698 413 each. w4 picks 0.8 × 7 142.857 = 5 714.286 g
+    // × £0.80/kg = £4.571 429 → topped up £18.126 984; w2 picks 14 285.714 g → £11.428 571
+    // → £11.269 841. Together £29.396 825 (= 2 × £22.698 413 − 20 kg × £0.80). Every other
+    // worker is checked the same way by the code; here we pin Ben's team by scoring it alone.
     let ben = [teams[1].clone()];
     let alone = Allocation {
         members: vec![ids(&["w2", "w4"])],
@@ -80,11 +81,7 @@ fn the_metrics_of_a_scored_allocation_match_a_hand_computation() {
         &PlanOptions::default(),
     )
     .unwrap();
-    let hours = want[1] / 3_600.0;
-    let owed = 11.44 * hours;
-    let w4 = (owed - 20.0 * 0.8 / 2.8 * 0.80).max(0.0);
-    let w2 = (owed - 20.0 * 2.0 / 2.8 * 0.80).max(0.0);
-    assert!((ben_plan.metrics.topup_cost - (w4 + w2)).abs() < 1e-9);
+    assert!((ben_plan.metrics.topup_cost - 29.396_825).abs() < 1e-6);
 }
 
 #[test]
@@ -176,15 +173,46 @@ fn the_methods_on_a_small_day_give_the_teams_worked_out_by_hand() {
             ids(&["w4", "w5", "w6"])
         ]
     );
-    // RR2 and RR3 start from these; no team may shrink below two workers, so with three
-    // teams of seven workers at most one team has three, and only it can give.
-    for method in [Method::Rr2, Method::Rr3] {
-        let members = teams_of(method);
-        assert!(
-            members.iter().all(|m| m.len() >= 2),
-            "{method}: {members:?}"
-        );
-    }
+    // RR2 and RR3 by §3.2.2: take the pair of teams with the largest Δept, move from its
+    // shorter team the worker the rule picks among those whose move reduces Δept, drop the
+    // pair when no move helps or the shorter team has two or fewer workers. Speeds are
+    // (strawberry, raspberry), 0.8 where unknown. Teams: Ana 40 kg S, Ben 20 kg S, Cat 30 kg R.
+    //
+    // RR2 from RR0: Ana {w2, w7} S 7.0 → 5 714.3 s; Ben {w1, w5, w6} S 5.8 → 3 448.3 s;
+    // Cat {w3, w4} R 2.3 → 13 043.5 s. Widest pair Ben–Cat (9 595.2): moving w1 leaves
+    // Ben 4 166.7 / Cat 9 677.4 (gap 5 510.8), w5 4 000.0 / 6 250.0 (2 250.0), w6 11 111.1 /
+    // 5 660.4 (5 450.7); the largest reduction is w5 → Cat {w3, w4, w5} R 4.8 → 6 250 s,
+    // Ben {w1, w6} S 5.0 → 4 000 s. Now every pair's shorter team has two workers (Ben–Cat:
+    // Ben; Ana–Ben: Ben; Ana–Cat: Ana at 5 714.3 < 6 250): each pair is dropped.
+    assert_eq!(
+        teams_of(Method::Rr2),
+        vec![
+            ids(&["w2", "w7"]),
+            ids(&["w1", "w6"]),
+            ids(&["w3", "w4", "w5"])
+        ]
+    );
+    // RR3 from RR1: Ana {w2, w3} S 5.0 → 8 000 s; Ben {w1, w7} S 6.0 → 3 333.3 s;
+    // Cat {w4, w5, w6} R 7.0 → 4 285.7 s. Widest Ana–Ben (4 666.7): Ben has two, dropped.
+    // Next Ana–Cat (3 714.3), moves from Cat to Ana: w4 Cat 5 454.5 / Ana 6 896.6 (gap
+    // 1 442.0), w5 6 666.7 / 6 896.6 (229.9), w6 7 500.0 / 4 444.4 (3 055.6). All reduce;
+    // w4 and w5 are unknown at strawberry, w6 knows it, so §3.2.2.2 picks w6 over the larger
+    // reduction → Ana {w2, w3, w6} S 9.0 → 4 444.4 s, Cat {w4, w5} R 4.0 → 7 500 s.
+    // Widest Ben–Cat (4 166.7): Ben has two, dropped. Ana–Cat (3 055.6), moves from Ana to
+    // Cat: w2 5 714.3 / 6 250.0 (535.7), w3 6 666.7 / 6 250.0 (416.7), w6 8 000 / 4 285.7
+    // (3 714.3, wider). Neither w2 nor w3 knows raspberry, and the fields' fruits differ
+    // (no balancing, §3.2.2.3), so the larger reduction goes: w3 → Cat {w3, w4, w5}
+    // R 4.8 → 6 250 s, Ana {w2, w6} S 6.0 → 6 666.7 s. Ana–Cat (416.7), moves from Cat:
+    // w3 back (gap 3 055.6), w4 (Cat 9 090.9 / Ana 5 882.4), w5 (Cat 13 043.5): none
+    // reduces it, dropped; the list is empty.
+    assert_eq!(
+        teams_of(Method::Rr3),
+        vec![
+            ids(&["w2", "w6"]),
+            ids(&["w1", "w7"]),
+            ids(&["w3", "w4", "w5"])
+        ]
+    );
 }
 
 #[test]

@@ -112,12 +112,21 @@ fn a_replay_scores_every_method_on_every_day_and_skips_what_cannot_run() {
         assert!(summary.metrics.iter().all(|m| m.quartiles.n == n));
     }
     assert_eq!(replay.tests.len(), Metric::ALL.len());
-    assert!(
-        replay
-            .tests
-            .iter()
-            .all(|t| t.df == 4 && (0.0..=1.0).contains(&t.p))
-    );
+    // Kruskal–Wallis by hand. Days 1 and 2 are alike and Actual's day 3 has the same trays, so
+    // each method has one value on all its days: N = 3 + 4 × 2 = 11 values, and every value's
+    // rank equals its group's mean rank. With the tie correction
+    // H = (N − 1) · Σ nᵢ (R̄ᵢ − R̄)² ÷ Σ (rⱼ − R̄)², both sums are then the same, so H = N − 1
+    // = 10 for every metric on which the methods differ, and p = P(χ²₄ > 10) = e^−5 (1 + 5)
+    // = 0.040 428. The lower bound is one value for every method: all tied, H = 0, p = 1.
+    for test in &replay.tests {
+        let (h, p) = match test.metric {
+            Metric::LowerBoundS => (0.0, 1.0),
+            _ => (10.0, 0.040_428),
+        };
+        assert_eq!(test.df, 4);
+        assert!((test.h - h).abs() < 1e-9, "{test:?}");
+        assert!((test.p - p).abs() < 1e-6, "{test:?}");
+    }
 }
 
 #[test]
