@@ -94,6 +94,14 @@ db_test! {
             for other in ["rr0", "rr1", "rr2"] {
                 assert!(at("rr3", "execution_time_s") < at(other, "execution_time_s"), "{mode}: rr3 vs {other}");
             }
+            // The smoothed variants finish sooner than the farm's own teams, as scored by the
+            // same model (RESULTS.md, "Against the paper").
+            for smoothed in ["rr2", "rr3"] {
+                assert!(
+                    at(smoothed, "execution_time_s") < at("actual", "execution_time_s"),
+                    "{mode}: {smoothed} vs actual"
+                );
+            }
             // §5.1.3: RR1 places the fewest pickers on a fruit they have not picked.
             for other in variants {
                 assert!(at("rr1", "unskilled_pct") <= at(other, "unskilled_pct"), "{mode}: rr1 vs {other}");
