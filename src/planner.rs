@@ -9,10 +9,10 @@ use chrono::NaiveDate;
 
 use crate::db::days::{self, FieldEstimate};
 use crate::db::plans::{self, MethodMetrics, PlanBasis, PlanStatus, StoredPlan};
-use crate::db::{Db, worker_model};
+use crate::db::{Db, settings, worker_model};
 use crate::error::{Error, Result};
 use crate::planning::{
-    Allocation, DataMode, FieldWork, Method, Plan, PlanOptions, TeamWork, plan, score,
+    Allocation, DataMode, FieldWork, Method, PayRates, Plan, PlanOptions, TeamWork, plan, score,
 };
 use crate::workforce::WorkerModel;
 
@@ -228,16 +228,28 @@ pub async fn model_for(db: &Db, date: NaiveDate) -> Result<WorkerModel> {
     worker_model::for_plan_date(db, date).await
 }
 
-fn options() -> PlanOptions {
+fn options(pay: PayRates) -> PlanOptions {
     PlanOptions {
         mode: DataMode::Live,
+        pay,
         ..PlanOptions::default()
     }
 }
 
-/// Plans `date` with `edits` (checked by [`DayBasis::input`] first) by every method, and
-/// stores the chosen method's plan as the date's draft, with what it was planned from.
+/// [`generate_at_rates`] at the farm's stored pay rates (`db::settings`).
 pub async fn generate(db: &Db, basis: &DayBasis, edits: &Edits) -> Result<Generated> {
+    generate_at_rates(db, basis, edits, settings::pay_rates(db).await?).await
+}
+
+/// Plans `date` with `edits` (checked by [`DayBasis::input`] first) by every method, the
+/// top-up cost at `pay`, and stores the chosen method's plan as the date's draft, with what
+/// it was planned from.
+pub async fn generate_at_rates(
+    db: &Db,
+    basis: &DayBasis,
+    edits: &Edits,
+    pay: PayRates,
+) -> Result<Generated> {
     let (teams, workers) = basis.input(edits).map_err(|problems| {
         let messages: Vec<String> = problems.into_iter().map(|p| p.message).collect();
         Error::Invalid(messages.join("; "))
@@ -247,9 +259,10 @@ pub async fn generate(db: &Db, basis: &DayBasis, edits: &Edits) -> Result<Genera
     let chosen = edits.method;
     // Four allocations and four linear programmes: off the async workers.
     let planned = tokio::task::spawn_blocking(move || {
+        let options = options(pay);
         METHODS
             .iter()
-            .map(|&method| plan(date, method, &teams, &workers, &model, &options()))
+            .map(|&method| plan(date, method, &teams, &workers, &model, &options))
             .collect::<std::result::Result<Vec<Plan>, _>>()
     })
     .await
@@ -300,14 +313,26 @@ pub enum MoveError {
     App(#[from] Error),
 }
 
-/// Moves `worker` of draft `plan_id` to the team at `to_position`, rescores the edited
-/// allocation (metrics and lower bound) with the live model and stores it, keeping the
-/// metrics from before. Returns the plan as now stored.
+/// [`move_worker_at_rates`] at the farm's stored pay rates (`db::settings`).
 pub async fn move_worker(
     db: &Db,
     plan_id: i64,
     worker: &str,
     to_position: usize,
+) -> std::result::Result<StoredPlan, MoveError> {
+    let pay = settings::pay_rates(db).await?;
+    move_worker_at_rates(db, plan_id, worker, to_position, pay).await
+}
+
+/// Moves `worker` of draft `plan_id` to the team at `to_position`, rescores the edited
+/// allocation (metrics and lower bound, the top-up cost at `pay`) with the live model and
+/// stores it, keeping the metrics from before. Returns the plan as now stored.
+pub async fn move_worker_at_rates(
+    db: &Db,
+    plan_id: i64,
+    worker: &str,
+    to_position: usize,
+    pay: PayRates,
 ) -> std::result::Result<StoredPlan, MoveError> {
     let stored = plans::load(db, plan_id)
         .await?
@@ -367,7 +392,7 @@ pub async fn move_worker(
             &work,
             &Allocation { members },
             &model,
-            &options(),
+            &options(pay),
         )
     })
     .await

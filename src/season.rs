@@ -12,9 +12,11 @@ use importers::CheckIn;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::db::{Db, days, picking_days::picking_days, worker_model};
+use crate::db::{Db, days, picking_days::picking_days, settings, worker_model};
 use crate::error::{Error, Result};
-use crate::planning::{DataMode, Method, PlanOptions, Replay, ReplayDay, TeamWork, replay};
+use crate::planning::{
+    DataMode, Method, PayRates, PlanOptions, Replay, ReplayDay, TeamWork, replay,
+};
 use crate::workforce::{LevelOverride, PickingDay, WorkerModel, WorkerModelParams};
 
 /// What to replay.
@@ -42,6 +44,8 @@ pub struct SeasonInput {
     overrides: Vec<LevelOverride>,
     /// The workers the methods allocate, per date of `teams`.
     workers: Vec<Vec<String>>,
+    /// The pay rates of the top-up cost: the farm's stored ones unless replaced.
+    pay: PayRates,
 }
 
 /// A finished replay with the dates it covered.
@@ -90,10 +94,21 @@ pub async fn load(db: &Db, request: &ReplayRequest) -> Result<SeasonInput> {
         picking_days,
         overrides,
         workers,
+        pay: settings::pay_rates(db).await?,
     })
 }
 
 impl SeasonInput {
+    /// The pay rates the replay scores the top-up cost with.
+    pub fn pay_rates(&self) -> &PayRates {
+        &self.pay
+    }
+
+    /// Replays with `pay` instead of the stored pay rates.
+    pub fn with_pay_rates(self, pay: PayRates) -> SeasonInput {
+        SeasonInput { pay, ..self }
+    }
+
     /// The steps [`SeasonInput::run`] reports: one per model fitted, and the replay.
     pub fn steps(&self) -> u64 {
         match self.request.mode {
@@ -112,6 +127,7 @@ impl SeasonInput {
             picking_days,
             overrides,
             workers,
+            pay,
         } = self;
         let params = WorkerModelParams::new().seed(request.seed);
         let fit = |days: &[PickingDay]| {
@@ -153,6 +169,7 @@ impl SeasonInput {
             .collect();
         let options = PlanOptions {
             mode: request.mode,
+            pay,
             ..PlanOptions::default()
         };
         let result = replay(&replay_days, &request.methods, &options);

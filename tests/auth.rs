@@ -12,7 +12,7 @@ use crate::util::harvest;
 use crate::web::TestApp;
 
 /// Every page only a manager may open (GET).
-const MANAGER_PAGES: [&str; 12] = [
+const MANAGER_PAGES: [&str; 13] = [
     "/",
     "/imports",
     "/imports/1",
@@ -25,10 +25,11 @@ const MANAGER_PAGES: [&str; 12] = [
     "/workers",
     "/workers/W001",
     "/review",
+    "/settings",
 ];
 
 /// Every manager form other than the upload (POST, with a form body).
-const MANAGER_FORMS: [&str; 8] = [
+const MANAGER_FORMS: [&str; 9] = [
     "/imports/tokens",
     "/imports/tokens/1/revoke",
     "/plan/2026-06-06",
@@ -37,6 +38,7 @@ const MANAGER_FORMS: [&str; 8] = [
     "/plans/1/runners",
     "/plans/1/teams/0/split",
     "/workers/W001/levels",
+    "/settings",
 ];
 
 /// Every API route (GET); `POST /api/v1/imports` is tested on its own.

@@ -15,6 +15,7 @@ mod page_cache;
 mod plan_pages;
 mod planning;
 mod sample_data;
+mod settings;
 mod simulate;
 mod team;
 mod web;

@@ -11,6 +11,8 @@ use crate::error::{Error, Result};
 use crate::planning::{DataMode, Method, Replay};
 use crate::season::{self, ReplayRequest};
 
+use super::pay::PayArgs;
+
 /// Which data the replay may use (§4.3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -40,6 +42,9 @@ pub struct EvaluateArgs {
     /// Seed of the k-means initialisation.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// The pay rates of the top-up cost.
+    #[command(flatten)]
+    pub pay: PayArgs,
     /// Print one JSON document (per-day rows and the summary) instead of text.
     #[arg(long)]
     pub json: bool,
@@ -65,6 +70,8 @@ pub(super) async fn run(database_url: &str, args: EvaluateArgs) -> Result<ExitCo
     };
     let input = season::load(&db, &request).await?;
     db.close().await;
+    let pay = args.pay.over(input.pay_rates())?;
+    let input = input.with_pay_rates(pay);
     let bar = ProgressBar::new(input.steps());
     let result = input.run(&|| bar.inc(1))?;
     bar.finish_and_clear();

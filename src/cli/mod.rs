@@ -26,6 +26,7 @@ mod evaluate;
 mod export;
 mod import;
 mod model;
+mod pay;
 mod plan;
 mod sample_data;
 mod simulate;

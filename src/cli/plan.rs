@@ -15,6 +15,8 @@ use crate::planner::{self, Edits, MoveError, hours, hours_change, kilograms_to_g
 use crate::planning::{Method, Metrics};
 use crate::runner_split::{self, FieldPlan};
 
+use super::pay::PayArgs;
+
 /// Options of `plan`.
 ///
 /// Without `--move`, `--publish`, `--list` or `--show`, plans `--date` afresh and stores it as
@@ -52,6 +54,9 @@ pub struct PlanArgs {
     #[arg(long, value_name = "PLAN_ID",
           conflicts_with_all = ["date", "method", "absent", "yields", "team_leaders", "moves", "publish"])]
     pub show: Option<i64>,
+    /// The pay rates of the top-up cost, for generating and moves.
+    #[command(flatten)]
+    pub pay: PayArgs,
     /// Print one JSON document instead of text.
     #[arg(long)]
     pub json: bool,
@@ -114,6 +119,7 @@ async fn dispatch(db: &Db, args: &PlanArgs) -> Result<()> {
     let mut stored = plans::load(db, id)
         .await?
         .ok_or_else(|| Error::Invalid(format!("there is no plan #{id}")))?;
+    let pay = args.pay.read(db).await?;
     for (worker, leader) in &args.moves {
         let position = stored
             .plan
@@ -132,7 +138,7 @@ async fn dispatch(db: &Db, args: &PlanArgs) -> Result<()> {
                     leaders.join(", ")
                 ))
             })?;
-        stored = planner::move_worker(db, id, worker, position)
+        stored = planner::move_worker_at_rates(db, id, worker, position, pay.clone())
             .await
             .map_err(|e| match e {
                 MoveError::App(error) => error,
@@ -158,7 +164,8 @@ async fn generate(db: &Db, date: NaiveDate, args: &PlanArgs) -> Result<()> {
         absent: args.absent.iter().cloned().collect::<BTreeSet<_>>(),
     };
     let basis = planner::day_basis(db, date).await?;
-    let generated = planner::generate(db, &basis, &edits).await?;
+    let pay = args.pay.read(db).await?;
+    let generated = planner::generate_at_rates(db, &basis, &edits, pay).await?;
     let stored = plans::load(db, generated.plan_id)
         .await?
         .ok_or_else(|| Error::Invalid(format!("plan #{} vanished", generated.plan_id)))?;

@@ -21,6 +21,7 @@ pub mod overview;
 pub mod picking_days;
 pub mod plans;
 pub mod runner_splits;
+pub mod settings;
 pub mod stats;
 pub mod users;
 pub mod worker_model;

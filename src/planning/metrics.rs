@@ -17,13 +17,18 @@ pub struct PayRates {
     pub piece_rate_per_kg: [f64; 4],
 }
 
+/// The UK National Living Wage (workers aged 21 and over) from 1 April 2024, in pounds per
+/// hour: the default minimum wage; a farm sets its own (`harvest plan --minimum-wage-per-h`,
+/// the Settings page).
+pub const UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01: f64 = 11.44;
+
 impl Default for PayRates {
-    /// The UK minimum wage of 2023 (£11.44/h) and illustrative piece rates set so that a picker
-    /// of typical speed earns about the minimum wage: strawberry £0.80/kg (≈ 4 g/s), raspberry
+    /// [`UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01`] and illustrative piece rates set so that a
+    /// picker of typical speed earns about that wage: strawberry £0.80/kg (≈ 4 g/s), raspberry
     /// £2.00/kg (≈ 1.6 g/s), blackberry £1.80/kg (≈ 1.8 g/s), cherry £1.10/kg (≈ 3 g/s).
     fn default() -> Self {
         Self {
-            minimum_wage_per_h: 11.44,
+            minimum_wage_per_h: UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01,
             piece_rate_per_kg: [0.80, 2.00, 1.80, 1.10],
         }
     }
@@ -33,6 +38,26 @@ impl PayRates {
     /// The piece rate of a fruit per kilogram.
     pub fn rate_per_kg(&self, fruit: Fruit) -> f64 {
         self.piece_rate_per_kg[fruit.index()]
+    }
+
+    /// What is wrong with these rates, if anything: the wage must be a positive number of
+    /// pounds per hour and each piece rate a number of pounds per kilogram, zero or more.
+    pub fn problem(&self) -> Option<String> {
+        if !(self.minimum_wage_per_h.is_finite() && self.minimum_wage_per_h > 0.0) {
+            return Some(format!(
+                "the minimum wage must be more than £0 per hour, not {}",
+                self.minimum_wage_per_h
+            ));
+        }
+        Fruit::ALL
+            .into_iter()
+            .find(|&fruit| !(self.rate_per_kg(fruit).is_finite() && self.rate_per_kg(fruit) >= 0.0))
+            .map(|fruit| {
+                format!(
+                    "the {fruit} piece rate must be £0 per kg or more, not {}",
+                    self.rate_per_kg(fruit)
+                )
+            })
     }
 }
 

@@ -33,7 +33,7 @@ mod stats;
 
 pub use actual::{ActualTeams, ObservedMetrics, actual_teams};
 pub use input::{DataMode, FieldWork, SpeedModel, TeamWork};
-pub use metrics::{Metrics, PayRates};
+pub use metrics::{Metrics, PayRates, UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01};
 pub use plan::{
     Allocation, Method, Plan, PlanOptions, PlannedTeam, PlannedWorker, allocate, plan, score,
 };

@@ -33,6 +33,7 @@ mod overview;
 mod page_cache;
 mod plan;
 mod review;
+mod settings;
 mod team;
 mod workers;
 
@@ -121,6 +122,7 @@ pub fn app(state: AppState) -> Router {
         .merge(imports::router())
         .merge(plan::router())
         .merge(team::router())
+        .merge(settings::router())
         .route("/healthz", get(|| async { "ok" }))
         .route("/static/app.css", get(stylesheet))
         .fallback(|| async { WebError::NotFound })

@@ -25,6 +25,7 @@ use super::error::WebError;
 use super::{AppState, render};
 use crate::charts::{BoxGroup, box_plot_svg};
 use crate::db::overview::data_version;
+use crate::db::settings;
 use crate::db::users::User;
 use crate::error::Error;
 use crate::jobs::Status;
@@ -252,8 +253,10 @@ async fn page(
         return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
     };
     let version = data_version(&state.db).await?;
+    // The replay scores the top-up at the stored pay rates: new rates, a new review.
+    let pay = settings::pay_rates(&state.db).await?;
     let key = format!(
-        "review/{version}/{}/{}",
+        "review/{version}/{pay:?}/{}/{}",
         from.map(|d| d.to_string()).unwrap_or_default(),
         to.map(|d| d.to_string()).unwrap_or_default()
     );
