@@ -15,11 +15,13 @@ use sqlx::sqlite::{SqliteConnectOptions, SqliteJournalMode, SqlitePool, SqlitePo
 use crate::error::{Error, Result};
 
 pub mod days;
+mod edited_foundation;
 pub mod imports;
 pub mod overview;
 pub mod picking_days;
 pub mod plans;
 pub mod runner_splits;
+pub mod settings;
 pub mod stats;
 pub mod teams;
 pub mod users;
@@ -221,7 +223,14 @@ impl Db {
     /// pending migration.
     #[tracing::instrument]
     pub async fn connect(url: &str) -> Result<Db> {
-        let db = match Backend::of_url(url)? {
+        let db = Db::open(url).await?;
+        db.migrate().await?;
+        Ok(db)
+    }
+
+    /// Connects to `url` like [`Db::connect`], without migrating.
+    pub async fn open(url: &str) -> Result<Db> {
+        Ok(match Backend::of_url(url)? {
             Backend::Sqlite => {
                 let options = SqliteConnectOptions::from_str(url)?
                     .create_if_missing(true)
@@ -241,9 +250,7 @@ impl Db {
                     .log_slow_statements(LevelFilter::Debug, Duration::from_secs(1));
                 Db::connect_postgres(options).await?
             }
-        };
-        db.migrate().await?;
-        Ok(db)
+        })
     }
 
     /// Opens an SQLite pool with the given options, without migrating.
@@ -268,8 +275,14 @@ impl Db {
     /// Applies the migrations of this backend that have not been applied yet.
     pub async fn migrate(&self) -> Result<()> {
         match self {
-            Db::Sqlite(pool) => SQLITE_MIGRATIONS.run(pool).await?,
-            Db::Postgres(pool) => POSTGRES_MIGRATIONS.run(pool).await?,
+            Db::Sqlite(pool) => {
+                edited_foundation::accept(self, &SQLITE_MIGRATIONS).await?;
+                SQLITE_MIGRATIONS.run(pool).await?
+            }
+            Db::Postgres(pool) => {
+                edited_foundation::accept(self, &POSTGRES_MIGRATIONS).await?;
+                POSTGRES_MIGRATIONS.run(pool).await?
+            }
         }
         Ok(())
     }
