@@ -24,9 +24,6 @@ pub enum FileProblem {
     /// Bytes that are neither text nor a spreadsheet.
     #[error("not a table: it holds binary data that is not a spreadsheet (CSV, XLSX, XLS or ODS)")]
     Binary,
-    /// UTF-16 text, which spreadsheet programs write as "Unicode text".
-    #[error("the text is UTF-16; save it as \"CSV UTF-8\" instead")]
-    Utf16,
     /// A workbook the spreadsheet reader rejected.
     #[error("cannot be read as a {format} workbook: {message}")]
     Workbook {

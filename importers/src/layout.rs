@@ -8,6 +8,7 @@ use crate::error::FileProblem;
 use crate::header::{Column, Header};
 use crate::kind::Kind;
 use crate::options::{ReadOptions, WeightUnit};
+use crate::read_as::{DateForms, UnitSource};
 use crate::records::{CheckIn, FieldRecord, WorkerListEntry, YieldEstimate};
 use crate::value::find_iso_week;
 use crate::value::{self, Conventions};
@@ -99,12 +100,7 @@ impl Layout {
             missing: Vec::new(),
         };
         let optional = |column| header.index(column);
-        let unit = |column, default| {
-            header
-                .unit(column)
-                .or(options.weight_unit)
-                .unwrap_or(default)
-        };
+        let unit = weight_unit(kind, header, options).map_or(WeightUnit::Grams, |(unit, _)| unit);
         let layout = match kind {
             Kind::CheckIns => {
                 let worker = needs.required(Column::WorkerId);
@@ -130,7 +126,7 @@ impl Layout {
                     worker,
                     field,
                     weight,
-                    unit: unit(Column::Weight, WeightUnit::Grams),
+                    unit,
                     when,
                 }
             }
@@ -138,7 +134,7 @@ impl Layout {
                 date: needs.required(Column::Date),
                 field: needs.required(Column::FieldId),
                 estimate: needs.required(Column::EstimatedYield),
-                unit: unit(Column::EstimatedYield, WeightUnit::Kilograms),
+                unit,
                 team_leader: optional(Column::TeamLeader),
             },
             Kind::Workers => {
@@ -173,14 +169,21 @@ impl Layout {
         needs.finish(layout)
     }
 
-    /// The record a row holds, or every problem with it joined by `; `.
+    /// The record a row holds, or every problem with it joined by `; `. The forms of the
+    /// dates read are noted in `date_forms`.
     pub(crate) fn record(
         &self,
         cells: &impl Cells,
         conventions: &Conventions,
+        date_forms: &mut DateForms,
     ) -> Result<Record, String> {
         let mut problems = Problems::default();
         let p = &mut problems;
+        let mut dated = |column: usize| {
+            if let Some(form) = value::date_form(&cells.cell(column), conventions) {
+                date_forms.note(form);
+            }
+        };
         let record = match *self {
             Layout::CheckIns {
                 worker,
@@ -194,12 +197,19 @@ impl Layout {
                 let weight_g = p.take(value::weight_g(&cells.cell(weight), unit, conventions));
                 let when = match when {
                     When::Split { date, time } => {
-                        let date = p.take(value::date(&cells.cell(date), conventions));
+                        let day = p.take(value::date(&cells.cell(date), conventions));
+                        if day.is_some() {
+                            dated(date);
+                        }
                         let time = p.take(value::time(&cells.cell(time)));
-                        date.zip(time)
+                        day.zip(time)
                     }
                     When::Timestamp(stamp) => {
-                        p.take(value::timestamp(&cells.cell(stamp), conventions))
+                        let when = p.take(value::timestamp(&cells.cell(stamp), conventions));
+                        if when.is_some() {
+                            dated(stamp);
+                        }
+                        when
                     }
                 };
                 (|| {
@@ -220,12 +230,15 @@ impl Layout {
                 unit,
                 team_leader,
             } => {
-                let date = p.take(value::date(&cells.cell(date), conventions));
+                let day = p.take(value::date(&cells.cell(date), conventions));
+                if day.is_some() {
+                    dated(date);
+                }
                 let field_id = p.take(value::id(&cells.cell(field), "field id"));
                 let estimate = p.take(value::yield_g(&cells.cell(estimate), unit, conventions));
                 (|| {
                     Some(Record::YieldEstimate(YieldEstimate {
-                        date: date?,
+                        date: day?,
                         field_id: field_id?,
                         estimated_yield_g: estimate?,
                         team_leader: text(cells, team_leader),
@@ -245,9 +258,14 @@ impl Layout {
                     // A list without an availability column lists those expected.
                     None => Some(true),
                 };
-                let week = match week.map(|column| value::week(&cells.cell(column), conventions)) {
-                    Some(Err(reason)) => p.take(Err(reason)),
-                    Some(Ok(Some(week))) => Some(week),
+                let week = match week
+                    .map(|column| (column, value::week(&cells.cell(column), conventions)))
+                {
+                    Some((_, Err(reason))) => p.take(Err(reason)),
+                    Some((column, Ok(Some(week)))) => {
+                        dated(column);
+                        Some(week)
+                    }
                     _ => default_week.or_else(|| p.take(Err("no week".to_owned()))),
                 };
                 (|| {
@@ -303,6 +321,26 @@ impl Layout {
             _ => Err(problems.0.join("; ")),
         }
     }
+}
+
+/// The unit of the weight (check-ins) or yield (estimates) column and where it came from:
+/// the header's unit wins, then `options.weight_unit`, then grams for trays and kilograms
+/// for yields. `None` for kinds without weights.
+pub(crate) fn weight_unit(
+    kind: Kind,
+    header: &Header,
+    options: &ReadOptions,
+) -> Option<(WeightUnit, UnitSource)> {
+    let (column, default) = match kind {
+        Kind::CheckIns => (Column::Weight, WeightUnit::Grams),
+        Kind::YieldEstimates => (Column::EstimatedYield, WeightUnit::Kilograms),
+        Kind::Workers | Kind::Fields => return None,
+    };
+    Some(match (header.unit(column), options.weight_unit) {
+        (Some(unit), _) => (unit, UnitSource::Header),
+        (None, Some(unit)) => (unit, UnitSource::Given),
+        (None, None) => (default, UnitSource::Default),
+    })
 }
 
 fn text(cells: &impl Cells, column: Option<usize>) -> Option<String> {

@@ -6,15 +6,20 @@
 //!
 //! - **Format** comes from the content: a zip is XLSX (or ODS when it says so, XLSB when
 //!   so named), an OLE compound file is XLS, readable text is CSV whatever its name.
-//!   Text is UTF-8 (a byte order mark is skipped) or, when its start is not valid UTF-8,
-//!   Windows-1252. The delimiter is the commonest of `,` `;` tab in the header line, or
-//!   what a first line `sep=;` says. Workbooks read their first sheet or the named one.
-//! - **Header** is the first non-blank row. Headers match ignoring case, spaces and
-//!   punctuation, through a table of farm synonyms (`Picker No`, `Block`, `Net Wt (kg)`,
-//!   `Scan Date`, …); a caller's column map wins. The kind comes from the headers (see
-//!   [`Kind`]), else from the file name.
-//! - **Rows** are numbered as a spreadsheet shows them (header row 1; in CSV the line a
-//!   row starts on). Blank rows are skipped. A CSV row with more or fewer cells than the
+//!   Text is UTF-8, UTF-16 (LE or BE), Windows-1250, -1251, -1252 or ISO-8859-2
+//!   ([`TextEncoding`]): a byte order mark decides, then [`ReadOptions::encoding`], then
+//!   UTF-8 when the start of the file is valid UTF-8, else Windows-1252 — assumed, and
+//!   [`ReadAs`] says so. The delimiter is the commonest of `,` `;` tab in the first line
+//!   that has any, or what a first line `sep=;` says. Workbooks read their first sheet or
+//!   the named one.
+//! - **Header** is the first of the top ten non-blank rows that maps to the columns a kind
+//!   needs; rows above it (a title such as `Packhouse export 04/06/2021`) are skipped, and
+//!   when none maps the file fails with what is wrong with its first row of several cells.
+//!   Headers match ignoring case, spaces and punctuation, through a table of farm synonyms
+//!   (`Picker No`, `Block`, `Net Wt (kg)`, `Scan Date`, …); a caller's column map wins. The
+//!   kind comes from the headers (see [`Kind`]), else from the file name.
+//! - **Rows** are numbered as a spreadsheet shows them (in CSV the line a row starts on;
+//!   the first data row under a header on row 1 is row 2). Blank rows are skipped. A CSV row with more or fewer cells than the
 //!   header is rejected (an unquoted delimiter inside a value shifts every cell after it).
 //!   A workbook's cells right of the last header are ignored (notes beside the table).
 //! - **Dates**: ISO `YYYY-MM-DD` always; otherwise day first, `DD/MM/YYYY` (UK farms;
@@ -47,19 +52,23 @@
 //! ```
 
 mod cell;
+mod encoding;
 mod error;
 mod header;
 mod kind;
 mod layout;
 mod options;
+mod read_as;
 mod reader;
 mod records;
 mod source;
 mod value;
 
+pub use encoding::{EncodingSource, TextEncoding};
 pub use error::{FileError, FileProblem};
 pub use kind::{Kind, UnknownName};
 pub use options::{ReadOptions, WeightUnit};
+pub use read_as::{DateForm, ReadAs, UnitSource};
 pub use reader::{Format, Rows, open, open_bytes};
 pub use records::{CheckIn, FieldRecord, Fruit, WorkerListEntry, YieldEstimate};
 
@@ -80,7 +89,7 @@ pub enum Record {
 /// A row that could not be read, and why.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct Reject {
-    /// The row number as a spreadsheet shows it (the header is row 1).
+    /// The row number as a spreadsheet shows it (in CSV, the line it starts on).
     pub row: u64,
     /// The row as text, its cells joined with the file's delimiter (`,` for workbooks).
     pub raw: String,
@@ -94,7 +103,7 @@ pub struct Reject {
 pub enum Row {
     /// A row read into a record.
     Accepted {
-        /// The row number as a spreadsheet shows it (the header is row 1).
+        /// The row number as a spreadsheet shows it (in CSV, the line it starts on).
         row: u64,
         /// The record.
         record: Record,

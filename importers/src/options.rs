@@ -3,16 +3,20 @@
 use chrono::NaiveDate;
 
 use crate::Kind;
+use crate::encoding::TextEncoding;
 use crate::kind::UnknownName;
 
 /// A unit a weight can be written in.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
 pub enum WeightUnit {
     /// Grams.
+    #[serde(rename = "g")]
     Grams,
     /// Kilograms.
+    #[serde(rename = "kg")]
     Kilograms,
     /// Avoirdupois pounds (453.59237 g).
+    #[serde(rename = "lb")]
     Pounds,
 }
 
@@ -106,6 +110,10 @@ pub struct ReadOptions {
     /// The week a worker list is for (any day of it; its Monday is used), when the file
     /// has no `Week` column.
     pub week_start: Option<NaiveDate>,
+    /// The text encoding of a CSV file. A byte order mark wins over it; without either,
+    /// text is UTF-8 when its start is valid UTF-8, else Windows-1252 (and
+    /// [`crate::ReadAs`] says it was assumed). Ignored for workbooks.
+    pub encoding: Option<TextEncoding>,
 }
 
 #[cfg(test)]

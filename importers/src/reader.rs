@@ -8,12 +8,16 @@ use std::path::Path;
 use chrono::format::{Item, StrftimeItems};
 
 use crate::cell::Cells;
+use crate::encoding::{Decoded, EncodingSource, TextEncoding};
 use crate::error::{FileError, FileProblem};
 use crate::header::Header;
 use crate::kind::Kind;
 use crate::layout::Layout;
+use crate::layout::weight_unit;
 use crate::options::ReadOptions;
-use crate::source::csv::{CsvSource, Encoding, sniff_delimiter};
+use crate::options::WeightUnit;
+use crate::read_as::{DateForms, ReadAs, UnitSource};
+use crate::source::csv::{CsvSource, sniff_delimiter};
 use crate::source::sheet::SheetSource;
 use crate::value::Conventions;
 use crate::{Reject, Row};
@@ -22,7 +26,8 @@ use crate::{Reject, Row};
 const HEAD_BYTES: usize = 64 * 1024;
 
 /// A file format we read.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "UPPERCASE")]
 pub enum Format {
     /// Delimited text: comma, semicolon or tab.
     Csv,
@@ -52,17 +57,18 @@ impl Format {
 /// What the first bytes of a file say it is.
 enum Sniffed {
     Text {
-        /// Bytes to skip: a byte order mark, and a spreadsheet's `sep=;` line.
-        skip: u64,
-        delimiter: u8,
-        encoding: Encoding,
+        /// Bytes of a byte order mark to skip.
+        bom: usize,
+        encoding: TextEncoding,
+        source: EncodingSource,
     },
     Workbook(Format),
 }
 
 /// Tells a file's format from its content; the extension only chooses between
-/// workbook formats sharing a container.
-fn sniff(head: &[u8], file_name: &str) -> Result<Sniffed, FileProblem> {
+/// workbook formats sharing a container. Anything else is taken for text, checked once
+/// decoded ([`text_source`]).
+fn sniff(head: &[u8], file_name: &str, encoding: Option<TextEncoding>) -> Sniffed {
     let extension = Path::new(file_name)
         .extension()
         .and_then(|e| e.to_str())
@@ -70,25 +76,38 @@ fn sniff(head: &[u8], file_name: &str) -> Result<Sniffed, FileProblem> {
     if head.starts_with(b"PK\x03\x04") {
         // An ODS names its type in an uncompressed first entry; XLSX and XLSB do not.
         let ods = contains(head, b"application/vnd.oasis.opendocument.spreadsheet");
-        return Ok(Sniffed::Workbook(match extension.as_deref() {
+        return Sniffed::Workbook(match extension.as_deref() {
             _ if ods => Format::Ods,
             Some("ods") => Format::Ods,
             Some("xlsb") => Format::Xlsb,
             _ => Format::Xlsx,
-        }));
+        });
     }
     if head.starts_with(&[0xD0, 0xCF, 0x11, 0xE0, 0xA1, 0xB1, 0x1A, 0xE1]) {
-        return Ok(Sniffed::Workbook(Format::Xls));
+        return Sniffed::Workbook(Format::Xls);
     }
-    if head.starts_with(&[0xFF, 0xFE]) || head.starts_with(&[0xFE, 0xFF]) {
-        return Err(FileProblem::Utf16);
+    let (encoding, bom, source) = crate::encoding::settle(head, encoding);
+    Sniffed::Text {
+        bom,
+        encoding,
+        source,
     }
-    let bom = if head.starts_with(&[0xEF, 0xBB, 0xBF]) {
-        3
-    } else {
-        0
+}
+
+/// The rows of text: `input` (after any byte order mark) decoded to UTF-8, its start
+/// checked to be a table's text, and its delimiter sniffed.
+fn text_source(
+    input: Box<dyn Read + Send>,
+    encoding: TextEncoding,
+) -> Result<CsvSource, FileProblem> {
+    let mut input: Box<dyn Read + Send> = match encoding {
+        TextEncoding::Utf8 => input,
+        other => Box::new(Decoded::new(input, other)),
     };
-    let text = &head[bom..];
+    let mut text = Vec::with_capacity(HEAD_BYTES);
+    (&mut input)
+        .take(HEAD_BYTES as u64)
+        .read_to_end(&mut text)?;
     if text.iter().all(u8::is_ascii_whitespace) {
         return Err(FileProblem::Empty);
     }
@@ -96,7 +115,9 @@ fn sniff(head: &[u8], file_name: &str) -> Result<Sniffed, FileProblem> {
         .iter()
         .filter(|&&b| (b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c)) || b == 0x7f)
         .count();
-    if text.contains(&0) || controls * 100 > text.len() {
+    // Bytes the decoder could not map (U+FFFD): binary data read as UTF-16, say.
+    let replaced = text.windows(3).filter(|w| *w == [0xEF, 0xBF, 0xBD]).count();
+    if text.contains(&0) || controls * 100 > text.len() || replaced * 3 * 100 > text.len() {
         return Err(FileProblem::Binary);
     }
     // Spreadsheet programs honour (and some exports write) a first line `sep=;`.
@@ -110,20 +131,12 @@ fn sniff(head: &[u8], file_name: &str) -> Result<Sniffed, FileProblem> {
             Some((sep, 5 + newline.len()))
         });
     let (delimiter, skip) = match sep_line {
-        Some((sep, line)) => (sep, bom + line),
-        None => (sniff_delimiter(text), bom),
+        Some((sep, line)) => (sep, line),
+        None => (sniff_delimiter(&text), 0),
     };
-    let encoding = match std::str::from_utf8(text) {
-        Ok(_) => Encoding::Utf8,
-        // Cut off mid-character at the end of the head: still UTF-8.
-        Err(error) if error.error_len().is_none() => Encoding::Utf8,
-        Err(_) => Encoding::Windows1252,
-    };
-    Ok(Sniffed::Text {
-        skip: skip as u64,
-        delimiter,
-        encoding,
-    })
+    let mut start = Cursor::new(text);
+    start.set_position(skip as u64);
+    Ok(CsvSource::new(Box::new(start.chain(input)), delimiter))
 }
 
 fn contains(haystack: &[u8], needle: &[u8]) -> bool {
@@ -144,16 +157,17 @@ pub fn open(path: impl AsRef<Path>, options: &ReadOptions) -> Result<Rows, FileE
         .take(HEAD_BYTES as u64)
         .read_to_end(&mut head)
         .map_err(|e| fail(e.into()))?;
-    match sniff(&head, &file_name).map_err(fail)? {
+    match sniff(&head, &file_name, options.encoding) {
         Sniffed::Text {
-            skip,
-            delimiter,
+            bom,
             encoding,
+            source,
         } => {
             let mut start = Cursor::new(head);
-            start.set_position(skip);
-            let source = CsvSource::new(Box::new(start.chain(file)), delimiter, encoding);
-            Rows::start(file_name, Format::Csv, Source::Csv(source), options)
+            start.set_position(bom as u64);
+            let csv = text_source(Box::new(start.chain(file)), encoding).map_err(fail)?;
+            let source = Source::Csv(csv, encoding, source);
+            Rows::start(file_name, Format::Csv, source, options)
         }
         Sniffed::Workbook(format) => {
             file.read_to_end(&mut head).map_err(|e| fail(e.into()))?;
@@ -169,42 +183,46 @@ pub fn open_bytes(
     bytes: Vec<u8>,
     options: &ReadOptions,
 ) -> Result<Rows, FileError> {
+    let fail = |problem: FileProblem| FileError::new(file_name, problem);
     let head = &bytes[..bytes.len().min(HEAD_BYTES)];
-    match sniff(head, file_name).map_err(|p| FileError::new(file_name, p))? {
+    match sniff(head, file_name, options.encoding) {
         Sniffed::Text {
-            skip,
-            delimiter,
+            bom,
             encoding,
+            source,
         } => {
             let mut input = Cursor::new(bytes);
-            input.set_position(skip);
-            let source = CsvSource::new(Box::new(input), delimiter, encoding);
-            Rows::start(
-                file_name.to_owned(),
-                Format::Csv,
-                Source::Csv(source),
-                options,
-            )
+            input.set_position(bom as u64);
+            let csv = text_source(Box::new(input), encoding).map_err(fail)?;
+            let source = Source::Csv(csv, encoding, source);
+            Rows::start(file_name.to_owned(), Format::Csv, source, options)
         }
         Sniffed::Workbook(format) => {
-            let source = SheetSource::open(bytes, format, options.sheet.as_deref())
-                .map_err(|p| FileError::new(file_name, p))?;
+            let source =
+                SheetSource::open(bytes, format, options.sheet.as_deref()).map_err(fail)?;
             Rows::start(file_name.to_owned(), format, Source::Sheet(source), options)
         }
     }
 }
 
 enum Source {
-    Csv(CsvSource),
+    /// Text, with its encoding and how that was settled.
+    Csv(CsvSource, TextEncoding, EncodingSource),
     Sheet(SheetSource),
 }
+
+/// How many non-blank rows at the top of a file are tried as its header: a title, a date
+/// or a note above the table take a few at most.
+const HEADER_SEARCH_ROWS: usize = 10;
 
 /// The rows of an opened file, read one at a time. Each item is a [`Row`] — accepted or
 /// rejected — or, only if the file cannot be read further (an I/O error part-way), a
 /// [`FileError`], after which the iteration ends.
 ///
-/// Blank rows are skipped. Row numbers are as a spreadsheet shows them: the header is
-/// row 1 and the first data row row 2 (in CSV, the line a row starts on).
+/// The header is the first of the top non-blank rows that maps to a kind's required
+/// columns; rows above it (a title, an export date) are skipped. Blank rows are skipped.
+/// Row numbers are as a spreadsheet shows them (in CSV, the line a row starts on), so the
+/// first data row of a file whose header is row 1 is row 2.
 pub struct Rows {
     file_name: String,
     kind: Kind,
@@ -215,6 +233,10 @@ pub struct Rows {
     source: Source,
     /// The number of header cells; CSV rows must have as many.
     width: usize,
+    header_row: u64,
+    rows_above_header: usize,
+    weight_unit: Option<(WeightUnit, UnitSource)>,
+    date_forms: DateForms,
     failed: bool,
 }
 
@@ -231,37 +253,52 @@ impl Rows {
         {
             return Err(fail(FileProblem::BadDateFormat(format.clone())));
         }
-        let names: Vec<String> = match &mut source {
-            Source::Csv(csv) => match csv.next_row() {
-                None => return Err(fail(FileProblem::Empty)),
-                Some(Err(problem)) => return Err(fail(problem)),
-                Some(Ok((_, row))) => header_names(&row),
-            },
-            Source::Sheet(sheet) => match sheet.next_row() {
-                None => return Err(fail(FileProblem::Empty)),
-                Some((_, row)) => header_names(&row),
-            },
+        // When no row maps, the file fails with what was wrong with its first row of
+        // several cells (the likeliest header), else with its first row.
+        let mut first_problem = None;
+        let mut table_problem = None;
+        let mut found = None;
+        for rows_above_header in 0..HEADER_SEARCH_ROWS {
+            let (row, names) = match &mut source {
+                Source::Csv(csv, ..) => match csv.next_row() {
+                    None => break,
+                    Some(Err(problem)) => return Err(fail(problem)),
+                    Some(Ok((row, cells))) => (row, header_names(&cells)),
+                },
+                Source::Sheet(sheet) => match sheet.next_row() {
+                    None => break,
+                    Some((row, cells)) => (row, header_names(&cells)),
+                },
+            };
+            let names = trim_trailing_empty(names);
+            let cells = names.len();
+            match read_header(names, options, &file_name) {
+                Ok(header) => {
+                    found = Some((row, rows_above_header, header));
+                    break;
+                }
+                Err(problem) if cells > 1 => {
+                    table_problem.get_or_insert(problem);
+                }
+                Err(problem) => {
+                    first_problem.get_or_insert(problem);
+                }
+            }
+        }
+        let Some((header_row, rows_above_header, (header, kind, layout))) = found else {
+            return Err(fail(
+                table_problem
+                    .or(first_problem)
+                    .unwrap_or(FileProblem::Empty),
+            ));
         };
-        let names = trim_trailing_empty(names);
-        let width = names.len();
+        let width = header.names.len();
         if let Source::Sheet(sheet) = &mut source {
             sheet.set_width(width);
         }
-        if let [single] = names.as_slice() {
-            return Err(fail(FileProblem::NotATable(single.clone())));
-        }
-        let header = Header::resolve(names, &options.column_map).map_err(fail)?;
-        let kind = match options.kind.or_else(|| header.detect_kind(&file_name)) {
-            Some(kind) => kind,
-            None => {
-                return Err(fail(FileProblem::UnknownKind {
-                    found: header.names.clone(),
-                }));
-            }
-        };
-        let layout = Layout::new(kind, &header, options, &file_name).map_err(fail)?;
-        let decimal_comma = matches!(&source, Source::Csv(csv) if csv.delimiter() == ';');
+        let decimal_comma = matches!(&source, Source::Csv(csv, ..) if csv.delimiter() == ';');
         Ok(Rows {
+            weight_unit: weight_unit(kind, &header, options),
             file_name,
             kind,
             format,
@@ -273,6 +310,9 @@ impl Rows {
             },
             source,
             width,
+            header_row,
+            rows_above_header,
+            date_forms: DateForms::default(),
             failed: false,
         })
     }
@@ -297,13 +337,63 @@ impl Rows {
         &self.headers
     }
 
+    /// The row number of the header, as a spreadsheet shows it.
+    pub fn header_row(&self) -> u64 {
+        self.header_row
+    }
+
     /// The sheet being read, for a workbook.
     pub fn sheet(&self) -> Option<&str> {
         match &self.source {
             Source::Sheet(sheet) => Some(sheet.sheet()),
-            Source::Csv(_) => None,
+            Source::Csv(..) => None,
         }
     }
+
+    /// How the file is being read: what was settled or guessed. The date forms are those
+    /// seen in the rows read so far; after the last row, in the whole file.
+    pub fn read_as(&self) -> ReadAs {
+        let (encoding, delimiter) = match &self.source {
+            Source::Csv(csv, encoding, source) => {
+                (Some((*encoding, *source)), Some(csv.delimiter()))
+            }
+            Source::Sheet(_) => (None, None),
+        };
+        ReadAs {
+            format: self.format,
+            sheet: self.sheet().map(str::to_owned),
+            header_row: self.header_row,
+            rows_above_header: self.rows_above_header,
+            headers: self.headers.clone(),
+            encoding: encoding.map(|(encoding, _)| encoding),
+            encoding_source: encoding.map(|(_, source)| source),
+            delimiter,
+            weight_unit: self.weight_unit.map(|(unit, _)| unit),
+            weight_unit_source: self.weight_unit.map(|(_, source)| source),
+            date_forms: self.date_forms.to_vec(),
+            date_format: self.conventions.date_format.clone(),
+        }
+    }
+}
+
+/// The header, kind and layout a row gives, when it is a header.
+fn read_header(
+    names: Vec<String>,
+    options: &ReadOptions,
+    file_name: &str,
+) -> Result<(Header, Kind, Layout), FileProblem> {
+    if let [single] = names.as_slice() {
+        return Err(FileProblem::NotATable(single.clone()));
+    }
+    let header = Header::resolve(names, &options.column_map)?;
+    let kind = options
+        .kind
+        .or_else(|| header.detect_kind(file_name))
+        .ok_or_else(|| FileProblem::UnknownKind {
+            found: header.names.clone(),
+        })?;
+    let layout = Layout::new(kind, &header, options, file_name)?;
+    Ok((header, kind, layout))
 }
 
 impl Iterator for Rows {
@@ -316,6 +406,7 @@ impl Iterator for Rows {
             conventions,
             source,
             width,
+            date_forms,
             failed,
             ..
         } = self;
@@ -323,17 +414,17 @@ impl Iterator for Rows {
             return None;
         }
         match source {
-            Source::Csv(csv) => {
+            Source::Csv(csv, ..) => {
                 let delimiter = csv.delimiter();
                 match csv.next_row()? {
-                    Ok((line, row)) => Some(Ok(judge(
-                        line,
-                        &row,
-                        Some(*width),
-                        delimiter,
-                        layout,
-                        conventions,
-                    ))),
+                    Ok((line, row)) => {
+                        let read = RowReader {
+                            layout,
+                            conventions,
+                            date_forms,
+                        };
+                        Some(Ok(read.judge(line, &row, Some(*width), delimiter)))
+                    }
                     Err(problem) => {
                         *failed = true;
                         Some(Err(FileError::new(file_name, problem)))
@@ -342,7 +433,12 @@ impl Iterator for Rows {
             }
             Source::Sheet(sheet) => {
                 let (number, row) = sheet.next_row()?;
-                Some(Ok(judge(number, &row, None, ',', layout, conventions)))
+                let read = RowReader {
+                    layout,
+                    conventions,
+                    date_forms,
+                };
+                Some(Ok(read.judge(number, &row, None, ',')))
             }
         }
     }
@@ -365,26 +461,28 @@ fn trim_trailing_empty(mut names: Vec<String>) -> Vec<String> {
     names
 }
 
-/// What a row becomes: a record, or a reject with its reason.
-fn judge(
-    row: u64,
-    cells: &impl Cells,
-    width: Option<usize>,
-    delimiter: char,
-    layout: &Layout,
-    conventions: &Conventions,
-) -> Row {
-    let result = match width.and_then(|width| wrong_cell_count(cells, width)) {
-        Some(reason) => Err(reason),
-        None => layout.record(cells, conventions),
-    };
-    match result {
-        Ok(record) => Row::Accepted { row, record },
-        Err(reason) => Row::Rejected(Reject {
-            row,
-            raw: cells.raw(delimiter),
-            reason,
-        }),
+/// What turns a row into a record, and notes the date forms it sees.
+struct RowReader<'r> {
+    layout: &'r Layout,
+    conventions: &'r Conventions,
+    date_forms: &'r mut DateForms,
+}
+
+impl RowReader<'_> {
+    /// What a row becomes: a record, or a reject with its reason.
+    fn judge(self, row: u64, cells: &impl Cells, width: Option<usize>, delimiter: char) -> Row {
+        let result = match width.and_then(|width| wrong_cell_count(cells, width)) {
+            Some(reason) => Err(reason),
+            None => self.layout.record(cells, self.conventions, self.date_forms),
+        };
+        match result {
+            Ok(record) => Row::Accepted { row, record },
+            Err(reason) => Row::Rejected(Reject {
+                row,
+                raw: cells.raw(delimiter),
+                reason,
+            }),
+        }
     }
 }
 

@@ -9,6 +9,7 @@ use chrono::{Datelike, Days, NaiveDate, Weekday};
 
 use crate::cell::Cell;
 use crate::options::{UNIT_WORDS, WeightUnit};
+use crate::read_as::DateForm;
 use crate::records::Fruit;
 
 /// The heaviest tray we accept, in grams: a tray over 50 kg is a scale or typing error.
@@ -48,6 +49,24 @@ pub(crate) fn date(cell: &Cell, conventions: &Conventions) -> Result<NaiveDate, 
         Cell::Number(serial) => serial_date(*serial).ok_or_else(|| not_a_date(&cell.display())),
         Cell::Text(text) => date_text(text, conventions).map(|(date, _)| date),
         Cell::DateTime { date: None, .. } | Cell::Bool(_) => Err(not_a_date(&cell.display())),
+    }
+}
+
+/// The form a date cell that [`date`], [`timestamp`] or [`week`] read is written in.
+pub(crate) fn date_form(cell: &Cell, conventions: &Conventions) -> Option<DateForm> {
+    match cell {
+        Cell::DateTime { date: Some(_), .. } => Some(DateForm::DateCell),
+        Cell::Number(_) => Some(DateForm::SerialNumber),
+        Cell::Text(text) => Some(match scan_date(text) {
+            Some((digits, _)) if digits.first.1 == 4 => DateForm::Iso,
+            Some(_) if conventions.date_format.is_none() => DateForm::DayFirst,
+            _ if find_iso_week(text).is_some() => DateForm::IsoWeek,
+            _ if conventions.date_format.is_some() && number(text, false).is_none() => {
+                DateForm::GivenFormat
+            }
+            _ => DateForm::SerialNumber,
+        }),
+        Cell::Empty | Cell::DateTime { date: None, .. } | Cell::Bool(_) => None,
     }
 }
 

@@ -107,18 +107,13 @@ fn a_worker_list_without_a_week_says_how_to_give_it() {
 }
 
 #[test]
-fn utf16_text_asks_for_utf8() {
-    let bytes: Vec<u8> = [0xFF, 0xFE]
-        .into_iter()
-        .chain(
-            "WorkerID\tFieldID"
-                .encode_utf16()
-                .flat_map(u16::to_le_bytes),
-        )
-        .collect();
+fn a_file_where_no_row_maps_fails_with_what_its_likeliest_header_lacks() {
     assert_eq!(
-        file_error("c.txt", bytes),
-        "c.txt: the text is UTF-16; save it as \"CSV UTF-8\" instead"
+        file_error(
+            "day.csv",
+            "Packhouse export 04/06/2021\nWorkerID,FieldID,Date,Time\n001,F0,2021-06-04,07:00\n"
+        ),
+        "day.csv: required column Weight is missing (found WorkerID, FieldID, Date, Time)"
     );
 }
 

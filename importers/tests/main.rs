@@ -5,5 +5,6 @@ mod bad_files;
 mod csv_files;
 mod fuzz;
 mod kinds;
+mod read_as;
 mod util;
 mod workbooks;

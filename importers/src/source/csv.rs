@@ -11,32 +11,25 @@ use csv::ByteRecord;
 use crate::cell::{Cell, Cells};
 use crate::error::FileProblem;
 
-/// How the text's bytes map to characters.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Encoding {
-    /// UTF-8 (with or without a byte order mark).
-    Utf8,
-    /// Windows-1252, what spreadsheet programs on Windows write as plain "CSV"; chosen
-    /// when the start of the file is not valid UTF-8.
-    Windows1252,
-}
-
-/// The delimiter of a table: the most frequent of `,`, `;` and tab in its first line
-/// (outside quotes), `,` on a tie or when there is none.
+/// The delimiter of a table: the most frequent of `,`, `;` and tab (outside quotes) in its
+/// first line that has any — a title line above the header has none — `,` on a tie or when
+/// no line has one.
 pub(crate) fn sniff_delimiter(head: &[u8]) -> u8 {
+    let delimiters = [b',', b';', b'\t'];
     let mut counts = [0usize; 3];
     let mut quoted = false;
     for &byte in head {
         match byte {
             b'"' => quoted = !quoted,
-            b'\n' | b'\r' if !quoted => break,
-            b',' if !quoted => counts[0] += 1,
-            b';' if !quoted => counts[1] += 1,
-            b'\t' if !quoted => counts[2] += 1,
-            _ => {}
+            b'\n' | b'\r' if !quoted && counts != [0; 3] => break,
+            _ if quoted => {}
+            _ => {
+                if let Some(i) = delimiters.iter().position(|&d| d == byte) {
+                    counts[i] += 1;
+                }
+            }
         }
     }
-    let delimiters = [b',', b';', b'\t'];
     let best = (0..3).fold(0, |best, i| if counts[i] > counts[best] { i } else { best });
     delimiters[best]
 }
@@ -46,14 +39,14 @@ pub(crate) struct CsvSource {
     reader: csv::Reader<Box<dyn Read + Send>>,
     record: ByteRecord,
     delimiter: u8,
-    encoding: Encoding,
     /// The row number given to the last record read.
     last_row: u64,
 }
 
 impl CsvSource {
-    /// A reader over `input`, which starts after any byte order mark.
-    pub(crate) fn new(input: Box<dyn Read + Send>, delimiter: u8, encoding: Encoding) -> CsvSource {
+    /// A reader over `input`: UTF-8 text (decoded already if the file was not) after any
+    /// byte order mark.
+    pub(crate) fn new(input: Box<dyn Read + Send>, delimiter: u8) -> CsvSource {
         let reader = csv::ReaderBuilder::new()
             .delimiter(delimiter)
             .has_headers(false)
@@ -64,7 +57,6 @@ impl CsvSource {
             reader,
             record: ByteRecord::new(),
             delimiter,
-            encoding,
             last_row: 0,
         }
     }
@@ -88,7 +80,6 @@ impl CsvSource {
         let row_number = self.row_number();
         let row = CsvRow {
             record: &self.record,
-            encoding: self.encoding,
         };
         Some(Ok((row_number, row)))
     }
@@ -132,13 +123,12 @@ fn csv_io_error(error: csv::Error) -> std::io::Error {
 /// One row, borrowed from the reader's record.
 pub(crate) struct CsvRow<'r> {
     record: &'r ByteRecord,
-    encoding: Encoding,
 }
 
 impl Cells for CsvRow<'_> {
     fn cell(&self, index: usize) -> Cell<'_> {
         match self.record.get(index) {
-            Some(bytes) => Cell::text(decode(bytes, self.encoding)),
+            Some(bytes) => Cell::text(decode(bytes)),
             None => Cell::Empty,
         }
     }
@@ -153,34 +143,15 @@ impl Cells for CsvRow<'_> {
             if i > 0 {
                 raw.push(delimiter);
             }
-            raw.push_str(&decode(bytes, self.encoding));
+            raw.push_str(&decode(bytes));
         }
         raw
     }
 }
 
-fn decode(bytes: &[u8], encoding: Encoding) -> Cow<'_, str> {
-    match std::str::from_utf8(bytes) {
-        Ok(text) => Cow::Borrowed(text),
-        Err(_) if encoding == Encoding::Windows1252 => {
-            Cow::Owned(bytes.iter().map(|&b| windows_1252(b)).collect())
-        }
-        Err(_) => String::from_utf8_lossy(bytes),
-    }
-}
-
-/// The character a Windows-1252 byte stands for (undefined bytes map to the same code
-/// point, as web browsers do).
-fn windows_1252(byte: u8) -> char {
-    const HIGH: [char; 32] = [
-        '€', '\u{81}', '‚', 'ƒ', '„', '…', '†', '‡', 'ˆ', '‰', 'Š', '‹', 'Œ', '\u{8d}', 'Ž',
-        '\u{8f}', '\u{90}', '‘', '’', '“', '”', '•', '–', '—', '˜', '™', 'š', '›', 'œ', '\u{9d}',
-        'ž', 'Ÿ',
-    ];
-    match byte {
-        0x80..=0x9f => HIGH[usize::from(byte - 0x80)],
-        _ => char::from(byte),
-    }
+/// A cell's text; bytes that are not UTF-8 in a file taken for UTF-8 become U+FFFD.
+fn decode(bytes: &[u8]) -> Cow<'_, str> {
+    String::from_utf8_lossy(bytes)
 }
 
 #[cfg(test)]
@@ -194,11 +165,6 @@ mod tests {
         assert_eq!(sniff_delimiter(b"a\tb\tc"), b'\t');
         assert_eq!(sniff_delimiter(b"\"a;b\",c"), b',');
         assert_eq!(sniff_delimiter(b"single"), b',');
-    }
-
-    #[test]
-    fn windows_1252_bytes_decode_to_their_characters() {
-        assert_eq!(decode(b"Jos\xe9 \x80", Encoding::Windows1252), "José €");
-        assert_eq!(decode("José".as_bytes(), Encoding::Windows1252), "José");
+        assert_eq!(sniff_delimiter(b"Export 04/06/2021\n\na;b;c\n"), b';');
     }
 }

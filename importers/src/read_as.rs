@@ -1,0 +1,170 @@
+//! What was settled or guessed about a file while reading it — the header row, the text
+//! encoding, the date forms, the weight unit — so a person can check the guesses before
+//! trusting an import (`harvest import --dry-run`, "Check first" on the Imports page).
+
+use crate::encoding::{EncodingSource, TextEncoding};
+use crate::options::WeightUnit;
+use crate::reader::Format;
+
+/// A way dates were written in a file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DateForm {
+    /// `YYYY-MM-DD` (and the paper's `2020 - 05 - 04`).
+    Iso,
+    /// `DD/MM/YYYY`, day first (UK farms), read so when no date format is given.
+    DayFirst,
+    /// The caller's chrono format ([`crate::ReadOptions::date_format`]).
+    GivenFormat,
+    /// A workbook's date cells.
+    DateCell,
+    /// Spreadsheet serial numbers (days since 1899-12-30).
+    SerialNumber,
+    /// ISO weeks such as `2021-W18` (a worker list's week).
+    IsoWeek,
+}
+
+impl DateForm {
+    const ALL: [DateForm; 6] = [
+        DateForm::Iso,
+        DateForm::DayFirst,
+        DateForm::GivenFormat,
+        DateForm::DateCell,
+        DateForm::SerialNumber,
+        DateForm::IsoWeek,
+    ];
+}
+
+/// The date forms seen so far in a file.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct DateForms(u8);
+
+impl DateForms {
+    /// Notes that a date was read in `form`.
+    pub(crate) fn note(&mut self, form: DateForm) {
+        self.0 |= 1 << form as u8;
+    }
+
+    pub(crate) fn to_vec(self) -> Vec<DateForm> {
+        DateForm::ALL
+            .into_iter()
+            .filter(|&form| self.0 & (1 << form as u8) != 0)
+            .collect()
+    }
+}
+
+/// Where the unit of a file's weights or yields came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum UnitSource {
+    /// The column's header names it (`Net Wt (kg)`).
+    Header,
+    /// The caller gave it ([`crate::ReadOptions::weight_unit`]).
+    Given,
+    /// Neither did: grams for tray check-ins, kilograms for yield estimates.
+    Default,
+}
+
+/// How a file was read: what was settled or guessed, as [`crate::Rows::read_as`] reports it.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct ReadAs {
+    /// The file's format, told from its content.
+    pub format: Format,
+    /// The sheet read, for a workbook.
+    pub sheet: Option<String>,
+    /// The header's row number, as a spreadsheet shows it.
+    pub header_row: u64,
+    /// Non-blank rows above the header that were skipped (a title, an export date).
+    pub rows_above_header: usize,
+    /// The header row as written.
+    pub headers: Vec<String>,
+    /// The text encoding, for CSV.
+    pub encoding: Option<TextEncoding>,
+    /// How the encoding was settled, for CSV.
+    pub encoding_source: Option<EncodingSource>,
+    /// The delimiter, for CSV.
+    pub delimiter: Option<char>,
+    /// The unit of the weight or yield column whose header names none, for check-ins and
+    /// yield estimates (a value may still carry its own, `4.2 kg`).
+    pub weight_unit: Option<WeightUnit>,
+    /// Where that unit came from.
+    pub weight_unit_source: Option<UnitSource>,
+    /// The ways dates were written in the rows read.
+    pub date_forms: Vec<DateForm>,
+    /// The chrono format given for dates, if any.
+    pub date_format: Option<String>,
+}
+
+impl ReadAs {
+    /// True when something was guessed that a person should look at even when not asked
+    /// to: rows skipped above the header, or an encoding assumed.
+    pub fn worth_noting(&self) -> bool {
+        self.rows_above_header > 0 || self.encoding_source == Some(EncodingSource::Assumed)
+    }
+
+    /// One line per fact, in plain words: `header on row 3 (2 rows above it skipped)`,
+    /// `text in Windows-1252, assumed: …`, `dates as DD/MM/YYYY (day first)`, `weights in
+    /// kg (named in the header)`.
+    pub fn lines(&self) -> Vec<String> {
+        let mut lines = Vec::new();
+        let skipped = match self.rows_above_header {
+            0 => String::new(),
+            1 => " (1 row above it skipped)".to_owned(),
+            n => format!(" ({n} rows above it skipped)"),
+        };
+        let sheet = self
+            .sheet
+            .as_ref()
+            .map_or_else(String::new, |sheet| format!(" of sheet '{sheet}'"));
+        lines.push(format!(
+            "header on row {}{sheet}{skipped}: {}",
+            self.header_row,
+            self.headers.join(", ")
+        ));
+        if let (Some(encoding), Some(source)) = (self.encoding, self.encoding_source) {
+            lines.push(match source {
+                EncodingSource::ByteOrderMark => {
+                    format!("text in {encoding} (its byte order mark says so)")
+                }
+                EncodingSource::Given => format!("text in {encoding} (as given)"),
+                EncodingSource::ValidUtf8 => format!("text in {encoding}"),
+                EncodingSource::Assumed => format!(
+                    "text in {encoding}, assumed: the file is not UTF-8 and no encoding was \
+                     given; if names look wrong, give its encoding (e.g. windows-1250) and \
+                     import it again with replace"
+                ),
+            });
+        }
+        if !self.date_forms.is_empty() {
+            let forms: Vec<String> = self
+                .date_forms
+                .iter()
+                .map(|form| match form {
+                    DateForm::Iso => "YYYY-MM-DD".to_owned(),
+                    DateForm::DayFirst => {
+                        "DD/MM/YYYY (day first; give a date format such as %m/%d/%Y if the \
+                         month comes first)"
+                            .to_owned()
+                    }
+                    DateForm::GivenFormat => format!(
+                        "the given format {}",
+                        self.date_format.as_deref().unwrap_or_default()
+                    ),
+                    DateForm::DateCell => "date cells".to_owned(),
+                    DateForm::SerialNumber => "spreadsheet serial numbers".to_owned(),
+                    DateForm::IsoWeek => "ISO weeks (2021-W18)".to_owned(),
+                })
+                .collect();
+            lines.push(format!("dates as {}", forms.join(", ")));
+        }
+        if let (Some(unit), Some(source)) = (self.weight_unit, self.weight_unit_source) {
+            let why = match source {
+                UnitSource::Header => "named in the header",
+                UnitSource::Given => "as given",
+                UnitSource::Default => "the default; the header names no unit",
+            };
+            lines.push(format!("weights in {unit} ({why})"));
+        }
+        lines
+    }
+}
