@@ -15,11 +15,13 @@ use crate::error::Error;
 /// How to import.
 #[derive(Clone, Debug, Default)]
 pub struct ImportOptions {
-    /// How to read the files (kind, sheet, column map, date format, weight unit, week).
+    /// How to read the files (kind, sheet, column map, date format, weight unit, week,
+    /// encoding).
     pub read: ReadOptions,
     /// Replace the stored rows of the dates each file covers.
     pub replace: bool,
-    /// Read and check everything, report the counts, store nothing.
+    /// Read and check everything, report the counts and how the files were read (header
+    /// row, encoding, date forms, weight unit), store nothing.
     pub dry_run: bool,
 }
 
@@ -74,6 +76,17 @@ impl FileReport {
                 error: error.to_string(),
             },
         }
+    }
+}
+
+/// How a file was read, one fact a line, for a report: everything for a dry run (the header
+/// row, encoding, date forms, weight unit), only what needs a look for an import (a title
+/// skipped above the header, an encoding assumed).
+pub fn read_as_lines(summary: &ImportSummary, dry_run: bool) -> Vec<String> {
+    match &summary.read_as {
+        Some(read_as) if dry_run => read_as.lines(),
+        Some(read_as) => read_as.notes(),
+        None => Vec::new(),
     }
 }
 
@@ -145,7 +158,7 @@ pub fn data_files_in(dir: &Path, read: &ReadOptions) -> Result<Vec<PathBuf>, Err
 
 async fn store(
     db: &Db,
-    rows: Rows,
+    mut rows: Rows,
     sha256: String,
     options: &ImportOptions,
     progress: &(dyn Fn(u64) + Sync),
@@ -164,7 +177,7 @@ async fn store(
         replace: options.replace,
     };
     let mut writer = ImportWriter::begin(db, new).await.map_err(fail)?;
-    for (read, row) in (1u64..).zip(rows) {
+    for (read, row) in (1u64..).zip(rows.by_ref()) {
         // An error part-way drops the writer, which rolls the whole file back.
         match row? {
             Row::Rejected(reject) => {
@@ -187,7 +200,11 @@ async fn store(
             progress(read);
         }
     }
-    writer.finish(options.dry_run).await.map_err(fail)
+    let summary = writer.finish(options.dry_run).await.map_err(fail)?;
+    Ok(ImportSummary {
+        read_as: Some(rows.read_as()),
+        ..summary
+    })
 }
 
 fn kind_rank(kind: Kind) -> usize {

@@ -153,3 +153,76 @@ db_test! {
         assert!(browser.text("body").await.contains("403") || browser.text("h1").await.to_lowercase().contains("forbidden"));
     }
 }
+
+db_test! {
+    async fn a_manager_checks_a_file_first_then_imports_it_and_pages_the_history_at_desktop_and_phone_widths(test: TestDb) {
+        let app = TestApp::spawn(&test).await;
+        let password = app.add_user("mira", Role::Manager, None).await;
+        for day in 1..=26 {
+            let new = harvest::db::imports::NewImport {
+                file_name: format!("checkins_2026-05-{day:02}.csv"),
+                sha256: format!("sha-{day}"),
+                kind: "check_ins",
+                replace: false,
+            };
+            harvest::db::imports::ImportWriter::begin(&test.db, new).await.expect("begin").finish(false).await.expect("finish");
+        }
+        let files = tempfile::tempdir().expect("upload folder");
+        // A Polish office's worker list: a title above the header, Windows-1250 text.
+        let list = files.path().join("workers_week_2026-W19.csv");
+        std::fs::write(&list, b"Lista pracownik\xf3w\n\nWorkerID,Name,Available\nW7,Gabriela Wi\x9cniewska,yes\nW8,\xa3ucja B\xb9k,maybe\n").expect("write the list");
+        let shot = |name: &str| format!("imports-{name}-{}", test.backend());
+        let browser = Browser::start(1366, 900).await;
+        log_in(&browser, &app, "mira", &password).await;
+
+        // Check first, with the encoding chosen: the guesses and the reject, nothing stored.
+        browser.goto(&app.url("/imports")).await;
+        browser.fill("#files", &list.display().to_string()).await;
+        browser.click("#encoding option[value='Windows-1250']").await;
+        browser.click("#check").await;
+        let heading = browser.text("#report-heading").await;
+        let read_as = browser.text("ul.read-as").await;
+        let rejects = browser.text("table.rejects").await;
+        browser.screenshot(&shot("1-check-1366")).await;
+        assert_eq!(heading, "Check — nothing was stored");
+        assert!(read_as.contains("header on row 3 (1 row above it skipped)"), "{read_as}");
+        assert!(read_as.contains("text in Windows-1250 (as given)"), "{read_as}");
+        assert!(rejects.contains("available 'maybe' is not yes or no"), "{rejects}");
+        assert_eq!(app.count("SELECT COUNT(*) FROM workers").await, 0);
+
+        // Then import it: the name is stored as written.
+        browser.fill("#files", &list.display().to_string()).await;
+        browser.click("#encoding option[value='Windows-1250']").await;
+        browser.click("#import").await;
+        assert_eq!(browser.text("#report-heading").await, "Report");
+        let name: String = harvest::on_pool!(&test.db, pool => sqlx::query_scalar("SELECT name FROM workers WHERE id = 'W7'").fetch_one(pool).await.expect("name"));
+        assert_eq!(name, "Gabriela Wiśniewska");
+
+        // The history: the latest 25, each start time on one line, and older ones a page back.
+        browser.goto(&app.url("/imports")).await;
+        assert_eq!(browser.find_all("table.history tbody tr").await.len(), 25);
+        // The lines of a cell are the distinct tops of its text's boxes.
+        let lines = browser
+            .script(
+                "return Math.max(...[...document.querySelectorAll('table.history td.when')].map(td => { \
+                 const range = document.createRange(); range.selectNodeContents(td); \
+                 return new Set([...range.getClientRects()].map(box => Math.round(box.top))).size; }));",
+            )
+            .await;
+        assert_eq!(lines.as_i64(), Some(1), "a start time wraps over {lines} lines at 1366 px");
+        browser.script("document.querySelector('#history').scrollIntoView(); return null;").await;
+        browser.screenshot(&shot("2-history-1366")).await;
+        browser.click("nav.pages a[rel=next]").await;
+        browser.wait_for("location.search.includes('before=')", 10).await;
+        assert_eq!(browser.find_all("table.history tbody tr").await.len(), 2);
+
+        // On a phone the page does not scroll sideways; the history table scrolls in its box.
+        browser.set_window(360, 800).await;
+        browser.goto(&app.url("/imports")).await;
+        let overflow = browser.script("return document.documentElement.scrollWidth - window.innerWidth;").await;
+        browser.screenshot(&shot("3-form-360")).await;
+        browser.script("document.querySelector('#history').scrollIntoView(); return null;").await;
+        browser.screenshot(&shot("4-history-360")).await;
+        assert!(overflow.as_i64().is_some_and(|px| px <= 0), "the page scrolls sideways by {overflow} px at 360 px");
+    }
+}

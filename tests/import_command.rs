@@ -6,7 +6,7 @@ use harvest::db::stats::table_counts;
 use harvest::on_pool;
 
 use crate::db_test;
-use crate::util::{TestDb, harvest, import_is_writing, write_big_check_ins};
+use crate::util::{TestDb, harvest, import_is_writing, run_ok, write_big_check_ins};
 
 const HEADER: &str = "WorkerID,FieldID,Weight,Date,Time\n";
 
@@ -28,6 +28,31 @@ fn json(output: &std::process::Output) -> serde_json::Value {
 
 async fn count(test: &TestDb, sql: &'static str) -> i64 {
     on_pool!(&test.db, pool => sqlx::query_scalar(sql).fetch_one(pool).await.expect("count"))
+}
+
+async fn name_of(test: &TestDb, worker: &str) -> Option<String> {
+    on_pool!(&test.db, pool => {
+        sqlx::query_scalar("SELECT name FROM workers WHERE id = $1")
+            .bind(worker)
+            .fetch_one(pool)
+            .await
+            .expect("worker")
+    })
+}
+
+/// A worker list as a Polish office's Excel saves it: Windows-1250, `ś` is byte 0x9C.
+const POLISH_LIST: &[u8] = b"WorkerID,Name,Available\nW7,Gabriela Wi\x9cniewska,yes\n";
+
+/// A packhouse export with a title above the header, kilograms and day-first dates; rows
+/// 5 to 16 have negative weights.
+fn titled_export() -> String {
+    let mut text = String::from(
+        "Packhouse export 04/06/2021\n\nPicker No,Block,Net Wt (kg),Scan Date,Scan Time\n001,F0,4.1,04/06/2021,07:00\n",
+    );
+    for minute in 0..12 {
+        text.push_str(&format!("002,F0,-1,04/06/2021,08:{minute:02}\n"));
+    }
+    text
 }
 
 db_test! {
@@ -164,6 +189,120 @@ db_test! {
         let status = child.wait().expect("wait for the import");
 
         assert!(!status.success(), "the import was not killed");
+        assert_eq!(table_counts(&test.db).await.expect("counts"), before);
+    }
+}
+
+db_test! {
+    async fn a_windows_1250_worker_list_is_stored_right_with_its_encoding(test: TestDb) {
+        let dir = tempfile::tempdir().expect("temporary folder");
+        let path = dir.path().join("workers_week_2026-W19.csv");
+        std::fs::write(&path, POLISH_LIST).expect("write the list");
+
+        let output = harvest(&test.url, &["import", "--encoding", "windows-1250", "--json", path.to_str().expect("path")]);
+
+        assert_eq!(output.status.code(), Some(0), "{}", String::from_utf8_lossy(&output.stderr));
+        let read_as = &json(&output)["files"][0]["read_as"];
+        assert_eq!(read_as["encoding"], "Windows-1250");
+        assert_eq!(read_as["encoding_source"], "given");
+        assert_eq!(name_of(&test, "W7").await.as_deref(), Some("Gabriela Wiśniewska"));
+    }
+}
+
+db_test! {
+    async fn a_file_that_is_not_utf8_says_which_encoding_was_assumed_and_replace_corrects_it(test: TestDb) {
+        let dir = tempfile::tempdir().expect("temporary folder");
+        let path = dir.path().join("workers_week_2026-W19.csv");
+        std::fs::write(&path, POLISH_LIST).expect("write the list");
+        let file = path.to_str().expect("path");
+
+        let first = run_ok(&test, &["import", file]);
+        let misread = name_of(&test, "W7").await;
+        let again = run_ok(&test, &["import", "--encoding", "windows-1250", "--replace", file]);
+
+        assert!(first.contains("text in Windows-1252, assumed: the file is not UTF-8"), "{first}");
+        assert_eq!(misread.as_deref(), Some("Gabriela Wiœniewska"));
+        assert!(!again.contains("assumed"), "{again}");
+        assert_eq!(name_of(&test, "W7").await.as_deref(), Some("Gabriela Wiśniewska"));
+        assert_eq!(count(&test, "SELECT COUNT(*) FROM availability").await, 1);
+    }
+}
+
+db_test! {
+    async fn a_utf16_file_with_a_byte_order_mark_imports(test: TestDb) {
+        let dir = tempfile::tempdir().expect("temporary folder");
+        let path = dir.path().join("checkins_2026-05-04.txt");
+        let text = "WorkerID\tFieldID\tWeight\tDate\tTime\r\n001\tF0\t4000\t2026-05-04\t07:00\r\n002\tF0\t3900\t2026-05-04\t07:20\r\n";
+        let bytes: Vec<u8> = [0xFF, 0xFE].into_iter().chain(text.encode_utf16().flat_map(u16::to_le_bytes)).collect();
+        std::fs::write(&path, bytes).expect("write the file");
+
+        let output = harvest(&test.url, &["import", "--json", path.to_str().expect("path")]);
+
+        assert_eq!(output.status.code(), Some(0), "{}", String::from_utf8_lossy(&output.stderr));
+        let report = &json(&output)["files"][0];
+        assert_eq!(report["accepted"], 2);
+        assert_eq!(report["read_as"]["encoding"], "UTF-16LE");
+        assert_eq!(report["read_as"]["encoding_source"], "byte_order_mark");
+        assert_eq!(count(&test, "SELECT COUNT(*) FROM check_ins").await, 2);
+    }
+}
+
+db_test! {
+    async fn a_dry_run_reports_its_guesses_and_the_first_rejects_and_stores_nothing(test: TestDb) {
+        let dir = tempfile::tempdir().expect("temporary folder");
+        let file = write(dir.path(), "export.csv", &titled_export());
+        let before = table_counts(&test.db).await.expect("counts");
+
+        let text = run_ok(&test, &["import", "--dry-run", &file]);
+        let as_json = json(&harvest(&test.url, &["import", "--dry-run", "--json", &file]));
+
+        assert_eq!(table_counts(&test.db).await.expect("counts"), before);
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], "export.csv: 13 rows of check_ins read, 1 would accept, 0 duplicates, 12 rejected", "{text}");
+        assert_eq!(lines[1], "  header on row 3 (1 row above it skipped): Picker No, Block, Net Wt (kg), Scan Date, Scan Time");
+        assert_eq!(lines[2], "  text in UTF-8");
+        assert!(lines[3].starts_with("  dates as DD/MM/YYYY (day first"), "{text}");
+        assert_eq!(lines[4], "  weights in kg (named in the header)");
+        assert_eq!(lines[5], "  row 5: weight -1 kg is not positive");
+        assert_eq!(lines.iter().filter(|line| line.starts_with("  row ")).count(), 10, "{text}");
+        assert!(text.contains("  … and 2 more rejected rows"), "{text}");
+        assert_eq!(lines.last().copied(), Some("  nothing was stored (dry run)"));
+        let report = &as_json["files"][0];
+        assert_eq!(report["import_id"], serde_json::Value::Null);
+        assert_eq!(report["read_as"]["header_row"], 3);
+        assert_eq!(report["read_as"]["date_forms"], serde_json::json!(["day_first"]));
+        assert_eq!(report["read_as"]["weight_unit"], "kg");
+        assert_eq!(report["rejects"].as_array().map(Vec::len), Some(12));
+    }
+}
+
+db_test! {
+    async fn a_file_with_a_title_imports_and_says_which_row_was_its_header(test: TestDb) {
+        let dir = tempfile::tempdir().expect("temporary folder");
+        let file = write(dir.path(), "export.csv", &titled_export());
+
+        let text = run_ok(&test, &["import", &file]);
+
+        assert!(text.contains("  header on row 3 (1 row above it skipped)"), "{text}");
+        assert!(!text.contains("text in UTF-8"), "an import notes only what needs a look: {text}");
+        assert_eq!(count(&test, "SELECT COUNT(*) FROM check_ins WHERE weight_g = 4100").await, 1);
+        assert_eq!(count(&test, "SELECT COUNT(*) FROM import_rejects WHERE row_number = 5").await, 1);
+    }
+}
+
+db_test! {
+    async fn a_file_where_no_row_maps_fails_as_a_whole(test: TestDb) {
+        let dir = tempfile::tempdir().expect("temporary folder");
+        let file = write(dir.path(), "export.csv", "Packhouse export\n\nPicker,Block,Scan Date,Scan Time\n001,F0,2026-05-04,07:00\n");
+        let before = table_counts(&test.db).await.expect("counts");
+
+        let output = harvest(&test.url, &["import", &file]);
+
+        assert_eq!(output.status.code(), Some(1));
+        assert_eq!(
+            String::from_utf8_lossy(&output.stderr).trim(),
+            "export.csv: required column Weight is missing (found Picker, Block, Scan Date, Scan Time)"
+        );
         assert_eq!(table_counts(&test.db).await.expect("counts"), before);
     }
 }

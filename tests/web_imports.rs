@@ -373,3 +373,99 @@ db_test! {
         assert_eq!(stored, 400_000);
     }
 }
+
+/// A packhouse export with a title above the header; row 5 has a negative weight.
+const TITLED: &str = "Packhouse export 04/05/2026\n\n\
+                      WorkerID,FieldID,Weight (kg),Date,Time\n\
+                      001,F0,4.0,04/05/2026,07:00:00\n\
+                      002,F0,-0.4,04/05/2026,07:05:00\n";
+
+db_test! {
+    async fn check_first_reports_what_was_guessed_and_stores_nothing(test: TestDb) {
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let form = Form::new()
+            .part("files", file("export.csv", TITLED))
+            .text("kind", "auto")
+            .text("encoding", "auto")
+            .text("dry_run", "on");
+
+        let (status, page) = upload(&app, &manager, form).await;
+
+        assert_eq!(status, StatusCode::OK, "{page}");
+        assert!(page.contains("Check — nothing was stored"), "{page}");
+        assert!(page.contains("1 would be accepted"), "{page}");
+        assert!(page.contains("<li>header on row 3 (1 row above it skipped): WorkerID, FieldID, Weight (kg), Date, Time</li>"), "{page}");
+        assert!(page.contains("<li>text in UTF-8</li>"), "{page}");
+        assert!(page.contains("<li>dates as DD/MM/YYYY (day first"), "{page}");
+        assert!(page.contains("<li>weights in kg (named in the header)</li>"), "{page}");
+        assert!(page.contains("<td class=\"num\">5</td><td>weight -0.4 kg is not positive</td>"), "{page}");
+        assert_eq!(app.count("SELECT COUNT(*) FROM imports").await, 0);
+        assert_eq!(app.count("SELECT COUNT(*) FROM check_ins").await, 0);
+
+        let (_, imported) = upload(&app, &manager, Form::new().part("files", file("export.csv", TITLED))).await;
+        assert!(imported.contains("<h2 id=\"report-heading\">Report</h2>"), "{imported}");
+        assert!(imported.contains("<li>header on row 3"), "a title above the header is noted on an import too: {imported}");
+        assert!(!imported.contains("<li>text in UTF-8</li>"), "{imported}");
+        assert_eq!(app.count("SELECT COUNT(*) FROM check_ins").await, 1);
+    }
+}
+
+db_test! {
+    async fn the_encoding_chosen_on_the_page_reads_a_windows_1250_list_and_detection_says_what_it_assumed(test: TestDb) {
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let list = b"WorkerID,Name,Available\nW7,Gabriela Wi\x9cniewska,yes\n".to_vec();
+        let part = |bytes: Vec<u8>| Part::bytes(bytes).file_name("workers_week_2026-W19.csv");
+
+        let (_, assumed) = upload(&app, &manager, Form::new().part("files", part(list.clone()))).await;
+        let (status, chosen) = upload(
+            &app,
+            &manager,
+            Form::new().part("files", part(list)).text("encoding", "Windows-1250").text("replace", "on"),
+        )
+        .await;
+
+        assert!(assumed.contains("<li>text in Windows-1252, assumed: the file is not UTF-8"), "{assumed}");
+        assert_eq!(status, StatusCode::OK, "{chosen}");
+        assert!(chosen.contains("<option value=\"Windows-1250\" selected>"), "the choice is kept: {chosen}");
+        let name: String = harvest::on_pool!(&test.db, pool => sqlx::query_scalar("SELECT name FROM workers WHERE id = 'W7'").fetch_one(pool).await.expect("name"));
+        assert_eq!(name, "Gabriela Wiśniewska");
+
+        let (bad, refused) = upload(&app, &manager, Form::new().part("files", file("w.csv", "x")).text("encoding", "ebcdic")).await;
+        assert_eq!(bad, StatusCode::BAD_REQUEST);
+        assert!(refused.contains("id=\"encoding-error\">Unknown encoding &#39;ebcdic&#39;"), "{refused}");
+    }
+}
+
+db_test! {
+    async fn the_history_lists_the_latest_25_imports_and_pages_back_to_older_ones(test: TestDb) {
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        for day in 1..=30 {
+            let new = harvest::db::imports::NewImport {
+                file_name: format!("checkins_2026-05-{day:02}.csv"),
+                sha256: format!("sha-{day}"),
+                kind: "check_ins",
+                replace: false,
+            };
+            harvest::db::imports::ImportWriter::begin(&test.db, new).await.expect("begin").finish(false).await.expect("finish");
+        }
+        let rows = |page: &str| page.matches("<td><a href=\"/imports/").count();
+
+        let newest = manager.get(app.url("/imports")).send().await.expect("GET").text().await.expect("body");
+        let oldest_shown = app.count("SELECT MIN(id) FROM (SELECT id FROM imports ORDER BY id DESC LIMIT 25) AS newest").await;
+        let older_link = format!("<a href=\"/imports?before={oldest_shown}#history\" rel=\"next\">Older imports</a>");
+        let older = manager.get(app.url(&format!("/imports?before={oldest_shown}"))).send().await.expect("GET").text().await.expect("body");
+
+        assert_eq!(rows(&newest), 25);
+        assert!(newest.contains("checkins_2026-05-30.csv") && !newest.contains("checkins_2026-05-05.csv"), "{newest}");
+        assert!(newest.contains(&older_link), "{newest}");
+        assert!(!newest.contains("Newest imports"), "{newest}");
+        assert_eq!(rows(&older), 5);
+        assert!(older.contains("checkins_2026-05-01.csv"), "{older}");
+        assert!(older.contains("<a href=\"/imports#history\">Newest imports</a>"), "{older}");
+        assert!(!older.contains("Older imports"), "{older}");
+        assert!(newest.contains("<td class=\"when\">"), "{newest}");
+    }
+}

@@ -96,17 +96,32 @@ pub struct ReadAs {
 }
 
 impl ReadAs {
-    /// True when something was guessed that a person should look at even when not asked
-    /// to: rows skipped above the header, or an encoding assumed.
-    pub fn worth_noting(&self) -> bool {
-        self.rows_above_header > 0 || self.encoding_source == Some(EncodingSource::Assumed)
-    }
-
-    /// One line per fact, in plain words: `header on row 3 (2 rows above it skipped)`,
-    /// `text in Windows-1252, assumed: …`, `dates as DD/MM/YYYY (day first)`, `weights in
+    /// One line per fact, in plain words: `header on row 3 (1 row above it skipped): …`,
+    /// `text in Windows-1252, assumed: …`, `dates as DD/MM/YYYY (day first; …)`, `weights in
     /// kg (named in the header)`.
     pub fn lines(&self) -> Vec<String> {
-        let mut lines = Vec::new();
+        [
+            Some(self.header_line()),
+            self.encoding_line(),
+            self.dates_line(),
+            self.weights_line(),
+        ]
+        .into_iter()
+        .flatten()
+        .collect()
+    }
+
+    /// The lines of what was guessed that a person should look at even when not asked to:
+    /// rows skipped above the header, an encoding assumed. Empty when nothing was.
+    pub fn notes(&self) -> Vec<String> {
+        let skipped = (self.rows_above_header > 0).then(|| self.header_line());
+        let assumed = self
+            .encoding_line()
+            .filter(|_| self.encoding_source == Some(EncodingSource::Assumed));
+        skipped.into_iter().chain(assumed).collect()
+    }
+
+    fn header_line(&self) -> String {
         let skipped = match self.rows_above_header {
             0 => String::new(),
             1 => " (1 row above it skipped)".to_owned(),
@@ -116,55 +131,60 @@ impl ReadAs {
             .sheet
             .as_ref()
             .map_or_else(String::new, |sheet| format!(" of sheet '{sheet}'"));
-        lines.push(format!(
+        format!(
             "header on row {}{sheet}{skipped}: {}",
             self.header_row,
             self.headers.join(", ")
-        ));
-        if let (Some(encoding), Some(source)) = (self.encoding, self.encoding_source) {
-            lines.push(match source {
-                EncodingSource::ByteOrderMark => {
-                    format!("text in {encoding} (its byte order mark says so)")
-                }
-                EncodingSource::Given => format!("text in {encoding} (as given)"),
-                EncodingSource::ValidUtf8 => format!("text in {encoding}"),
-                EncodingSource::Assumed => format!(
-                    "text in {encoding}, assumed: the file is not UTF-8 and no encoding was \
-                     given; if names look wrong, give its encoding (e.g. windows-1250) and \
-                     import it again with replace"
+        )
+    }
+
+    fn encoding_line(&self) -> Option<String> {
+        let (encoding, source) = self.encoding.zip(self.encoding_source)?;
+        Some(match source {
+            EncodingSource::ByteOrderMark => {
+                format!("text in {encoding} (its byte order mark says so)")
+            }
+            EncodingSource::Given => format!("text in {encoding} (as given)"),
+            EncodingSource::ValidUtf8 => format!("text in {encoding}"),
+            EncodingSource::Assumed => format!(
+                "text in {encoding}, assumed: the file is not UTF-8 and no encoding was given; \
+                 if names look wrong, give its encoding (e.g. windows-1250) and import it again \
+                 with replace"
+            ),
+        })
+    }
+
+    fn dates_line(&self) -> Option<String> {
+        if self.date_forms.is_empty() {
+            return None;
+        }
+        let forms: Vec<String> = self
+            .date_forms
+            .iter()
+            .map(|form| match form {
+                DateForm::Iso => "YYYY-MM-DD".to_owned(),
+                DateForm::DayFirst => "DD/MM/YYYY (day first; give a date format such as \
+                                       %m/%d/%Y if the month comes first)"
+                    .to_owned(),
+                DateForm::GivenFormat => format!(
+                    "the given format {}",
+                    self.date_format.as_deref().unwrap_or_default()
                 ),
-            });
-        }
-        if !self.date_forms.is_empty() {
-            let forms: Vec<String> = self
-                .date_forms
-                .iter()
-                .map(|form| match form {
-                    DateForm::Iso => "YYYY-MM-DD".to_owned(),
-                    DateForm::DayFirst => {
-                        "DD/MM/YYYY (day first; give a date format such as %m/%d/%Y if the \
-                         month comes first)"
-                            .to_owned()
-                    }
-                    DateForm::GivenFormat => format!(
-                        "the given format {}",
-                        self.date_format.as_deref().unwrap_or_default()
-                    ),
-                    DateForm::DateCell => "date cells".to_owned(),
-                    DateForm::SerialNumber => "spreadsheet serial numbers".to_owned(),
-                    DateForm::IsoWeek => "ISO weeks (2021-W18)".to_owned(),
-                })
-                .collect();
-            lines.push(format!("dates as {}", forms.join(", ")));
-        }
-        if let (Some(unit), Some(source)) = (self.weight_unit, self.weight_unit_source) {
-            let why = match source {
-                UnitSource::Header => "named in the header",
-                UnitSource::Given => "as given",
-                UnitSource::Default => "the default; the header names no unit",
-            };
-            lines.push(format!("weights in {unit} ({why})"));
-        }
-        lines
+                DateForm::DateCell => "date cells".to_owned(),
+                DateForm::SerialNumber => "spreadsheet serial numbers".to_owned(),
+                DateForm::IsoWeek => "ISO weeks (2021-W18)".to_owned(),
+            })
+            .collect();
+        Some(format!("dates as {}", forms.join(", ")))
+    }
+
+    fn weights_line(&self) -> Option<String> {
+        let (unit, source) = self.weight_unit.zip(self.weight_unit_source)?;
+        let why = match source {
+            UnitSource::Header => "named in the header",
+            UnitSource::Given => "as given",
+            UnitSource::Default => "the default; the header names no unit",
+        };
+        Some(format!("weights in {unit} ({why})"))
     }
 }

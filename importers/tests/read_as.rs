@@ -68,7 +68,7 @@ fn a_title_and_a_blank_line_above_the_header_are_skipped_and_rows_keep_their_lin
         (Some(WeightUnit::Kilograms), Some(UnitSource::Header))
     );
     assert_eq!(read_as.date_forms, [DateForm::DayFirst]);
-    assert!(read_as.worth_noting());
+    assert_eq!(read_as.notes().len(), 1);
     assert_eq!(
         read_as.lines()[0],
         "header on row 3 (1 row above it skipped): WorkerID, FieldID, Net Wt (kg), Date, Time"
@@ -136,7 +136,7 @@ fn a_windows_1250_worker_list_keeps_polish_names_when_its_encoding_is_given() {
         (read_as.encoding, read_as.encoding_source),
         (Some(TextEncoding::Windows1250), Some(EncodingSource::Given))
     );
-    assert!(!read_as.worth_noting());
+    assert!(read_as.notes().is_empty());
 }
 
 #[test]
@@ -153,7 +153,7 @@ fn text_that_is_not_utf8_is_read_as_windows_1252_and_the_report_says_it_was_assu
             Some(EncodingSource::Assumed)
         )
     );
-    assert!(read_as.worth_noting());
+    assert_eq!(read_as.notes(), [read_as.lines()[1].clone()]);
     let line = &read_as.lines()[1];
     assert!(
         line.starts_with("text in Windows-1252, assumed: the file is not UTF-8"),
@@ -274,5 +274,5 @@ fn a_header_on_the_first_line_is_row_one_with_nothing_skipped() {
     .unwrap();
 
     assert_eq!((rows.kind(), rows.header_row()), (Kind::CheckIns, 1));
-    assert!(!rows.read_as().worth_noting());
+    assert!(rows.read_as().notes().is_empty());
 }

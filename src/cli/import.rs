@@ -5,11 +5,13 @@ use std::process::ExitCode;
 
 use chrono::NaiveDate;
 use clap::Args;
-use importers::{Kind, ReadOptions, WeightUnit};
+use importers::{Kind, ReadOptions, TextEncoding, WeightUnit};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::error::{Error, Result};
-use crate::import::{FileReport, ImportOptions, data_files_in, import_file, rebuild_model_after};
+use crate::import::{
+    FileReport, ImportOptions, data_files_in, import_file, read_as_lines, rebuild_model_after,
+};
 
 /// Options of `import`.
 #[derive(Debug, Args)]
@@ -25,7 +27,8 @@ pub struct ImportArgs {
     /// Replace the stored rows of the dates (or weeks) each file covers.
     #[arg(long)]
     pub replace: bool,
-    /// Read and check everything and report what would happen; store nothing.
+    /// Read and check everything and report what would happen — the header row chosen, the
+    /// encoding, the date forms and weight unit, the first rejects; store nothing.
     #[arg(long)]
     pub dry_run: bool,
     /// The sheet of a workbook to read (default: the first).
@@ -43,6 +46,11 @@ pub struct ImportArgs {
     /// The week a worker list is for (any day of it), when the file does not say.
     #[arg(long)]
     pub week: Option<NaiveDate>,
+    /// The text encoding of CSV files: utf-8, utf-16, utf-16be, windows-1250, windows-1251,
+    /// windows-1252 or iso-8859-2. A byte order mark wins; without either, UTF-8 when the
+    /// file is valid UTF-8, else Windows-1252 (the report says it was assumed).
+    #[arg(long, value_parser = parse_encoding)]
+    pub encoding: Option<TextEncoding>,
     /// Print one JSON document instead of text.
     #[arg(long)]
     pub json: bool,
@@ -56,6 +64,11 @@ fn parse_kind(text: &str) -> std::result::Result<Kind, String> {
 
 fn parse_weight_unit(text: &str) -> std::result::Result<WeightUnit, String> {
     WeightUnit::parse(text).ok_or_else(|| format!("'{text}' is not a weight unit: g, kg or lb"))
+}
+
+fn parse_encoding(text: &str) -> std::result::Result<TextEncoding, String> {
+    text.parse()
+        .map_err(|e: importers::UnknownName| e.to_string())
 }
 
 fn parse_mapping(text: &str) -> std::result::Result<(String, String), String> {
@@ -76,6 +89,7 @@ pub(super) async fn run(database_url: &str, args: ImportArgs) -> Result<ExitCode
             date_format: args.date_format,
             weight_unit: args.weight_unit,
             week_start: args.week,
+            encoding: args.encoding,
         },
         replace: args.replace,
         dry_run: args.dry_run,
@@ -127,6 +141,9 @@ pub(super) async fn run(database_url: &str, args: ImportArgs) -> Result<ExitCode
     })
 }
 
+/// Rejected rows a dry run lists in text; `--json` has them all.
+const REJECTS_IN_DRY_RUN: usize = 10;
+
 fn print_report(report: &FileReport, dry_run: bool) {
     match report {
         FileReport::Failed { error, .. } => eprintln!("{error}"),
@@ -151,8 +168,25 @@ fn print_report(report: &FileReport, dry_run: bool) {
                 summary.duplicates,
                 summary.rejected
             );
-            for reject in &summary.rejects {
+            for line in read_as_lines(summary, dry_run) {
+                outln!("  {line}");
+            }
+            let shown = if dry_run {
+                REJECTS_IN_DRY_RUN
+            } else {
+                usize::MAX
+            };
+            for reject in summary.rejects.iter().take(shown) {
                 outln!("  row {}: {}", reject.row, reject.reason);
+            }
+            if summary.rejects.len() > shown {
+                outln!(
+                    "  … and {} more rejected rows (all of them with --json)",
+                    summary.rejects.len() - shown
+                );
+            }
+            if dry_run {
+                outln!("  nothing was stored (dry run)");
             }
         }
     }

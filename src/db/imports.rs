@@ -9,7 +9,7 @@
 use std::collections::{BTreeMap, HashSet};
 
 use chrono::{NaiveDate, SecondsFormat, Utc};
-use importers::{CheckIn, FieldRecord, WorkerListEntry, YieldEstimate};
+use importers::{CheckIn, FieldRecord, ReadAs, WorkerListEntry, YieldEstimate};
 use serde::Serialize;
 use sqlx::QueryBuilder;
 
@@ -37,7 +37,7 @@ pub struct NewImport {
 /// A row that could not be read, with the reason shown to the user.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct StoredReject {
-    /// The row number as a spreadsheet shows it (the header is row 1).
+    /// The row number as a spreadsheet shows it (in CSV, the line it starts on).
     pub row: u64,
     /// The row's cells as text.
     #[serde(skip)]
@@ -69,6 +69,10 @@ pub struct ImportSummary {
     pub replaced: u64,
     /// The rejected rows with their reasons.
     pub rejects: Vec<StoredReject>,
+    /// How the file was read: its header row, encoding, date forms and weight unit (not
+    /// kept: absent for a file already imported).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub read_as: Option<ReadAs>,
 }
 
 #[derive(sqlx::FromRow)]
@@ -107,7 +111,88 @@ pub async fn find_by_sha256(db: &Db, sha256: &str) -> Result<Option<ImportSummar
         rejected: row.rejected as u64,
         replaced: row.replaced as u64,
         rejects: Vec::new(),
+        read_as: None,
     }))
+}
+
+/// One import as the history lists it.
+#[derive(Clone, Debug, Serialize, sqlx::FromRow)]
+pub struct ImportRecord {
+    /// The import's id.
+    pub id: i64,
+    /// The file's name as the user gave it.
+    pub file_name: String,
+    /// The kind of records it held.
+    pub kind: String,
+    /// Whether it replaced the stored rows of the dates it covered.
+    pub replace: bool,
+    /// Data rows read.
+    pub rows_read: i64,
+    /// Rows stored.
+    pub accepted: i64,
+    /// Rows identical to ones already stored.
+    pub duplicates: i64,
+    /// Rows rejected.
+    pub rejected: i64,
+    /// Stored rows it swapped out.
+    pub replaced: i64,
+    /// When it started, RFC 3339 in UTC.
+    pub started_at: String,
+}
+
+const IMPORT_COLUMNS: &str = "id, file_name, kind, replace, rows_read, accepted, duplicates, \
+                              rejected, replaced, started_at";
+
+/// Up to `limit` finished imports, newest first; with `before`, only those older than that
+/// import (the next page of the history).
+#[tracing::instrument(skip(db))]
+pub async fn history(db: &Db, before: Option<i64>, limit: i64) -> Result<Vec<ImportRecord>> {
+    let sql = format!(
+        "SELECT {IMPORT_COLUMNS} FROM imports WHERE finished_at IS NOT NULL AND id < $1
+         ORDER BY id DESC LIMIT $2"
+    );
+    Ok(on_pool!(db, pool => {
+        sqlx::query_as(sqlx::AssertSqlSafe(sql))
+            .bind(before.unwrap_or(i64::MAX))
+            .bind(limit)
+            .fetch_all(pool)
+            .await?
+    }))
+}
+
+/// One import by id.
+#[tracing::instrument(skip(db))]
+pub async fn find_import(db: &Db, id: i64) -> Result<Option<ImportRecord>> {
+    let sql = format!("SELECT {IMPORT_COLUMNS} FROM imports WHERE id = $1");
+    Ok(on_pool!(db, pool => {
+        sqlx::query_as(sqlx::AssertSqlSafe(sql))
+            .bind(id)
+            .fetch_optional(pool)
+            .await?
+    }))
+}
+
+/// The first `limit` rejected rows of an import, by row number.
+#[tracing::instrument(skip(db))]
+pub async fn rejects_of(db: &Db, import_id: i64, limit: i64) -> Result<Vec<StoredReject>> {
+    let rows: Vec<(i64, String, String)> = on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT row_number, raw_row, reason FROM import_rejects
+             WHERE import_id = $1 ORDER BY row_number LIMIT $2",
+        )
+        .bind(import_id)
+        .bind(limit)
+        .fetch_all(pool)
+        .await?
+    });
+    Ok(rows
+        .into_iter()
+        .map(|(row, raw, reason)| StoredReject {
+            row: row as u64,
+            raw,
+            reason,
+        })
+        .collect())
 }
 
 /// One file being stored. Feed it rows, then [`ImportWriter::finish`] commits (or, for a dry

@@ -6,6 +6,8 @@
 //! oversized request is refused with 413 and stores nothing. The import itself runs on a
 //! blocking thread, one at a time: the readers are synchronous, and SQLite has one writer.
 //! Re-uploading a file is harmless: the same bytes are answered `already_imported`.
+//! "Check first" (`dry_run`, also `?dry_run=1` on the API) reads and reports everything —
+//! the header row, encoding, date forms, weight unit and rejects — and stores nothing.
 
 use askama::Template;
 use axum::body::Bytes;
@@ -15,18 +17,17 @@ use axum::http::{HeaderMap, StatusCode, header};
 use axum::response::{IntoResponse, Redirect, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
-use importers::{Kind, ReadOptions};
-use serde::{Deserialize, Serialize};
+use importers::{Kind, ReadOptions, TextEncoding};
+use serde::Deserialize;
 
 use super::auth::{ApiManager, Manager};
 use super::error::{ApiError, WebError, capitalise};
 use super::{AppState, render};
 use crate::db::Db;
-use crate::db::imports::{ImportSummary, StoredReject};
+use crate::db::imports::{self, ImportRecord, ImportSummary, StoredReject};
 use crate::db::users::{self, ApiTokenListing, User};
 use crate::error::Error;
-use crate::import::{FileReport, ImportOptions, import_bytes, rebuild_model_after};
-use crate::on_pool;
+use crate::import::{FileReport, ImportOptions, import_bytes, read_as_lines, rebuild_model_after};
 
 /// Rejected rows listed per file in an upload's report; the import's own page lists more.
 const REJECTS_IN_REPORT: usize = 100;
@@ -34,8 +35,11 @@ const REJECTS_IN_REPORT: usize = 100;
 /// Rejected rows listed on an import's page.
 const REJECTS_ON_PAGE: i64 = 5000;
 
-/// Imports listed in the history.
-const HISTORY_LENGTH: i64 = 50;
+/// Imports a page of the history lists; "Older imports" shows the next page.
+const HISTORY_PAGE: i64 = 25;
+
+/// Imports `GET /api/v1/imports` lists.
+const API_HISTORY_LENGTH: i64 = 50;
 
 /// The pages and reads, under the small body limit.
 pub(super) fn router() -> Router<AppState> {
@@ -67,7 +71,11 @@ struct Upload {
     kind: Option<Kind>,
     kind_text: String,
     kind_error: Option<String>,
+    encoding: Option<TextEncoding>,
+    encoding_text: String,
+    encoding_error: Option<String>,
     replace: bool,
+    dry_run: bool,
 }
 
 impl Upload {
@@ -85,20 +93,42 @@ impl Upload {
         }
     }
 
+    fn set_encoding(&mut self, text: &str) {
+        let text = text.trim();
+        self.encoding_text = text.to_owned();
+        if text.is_empty() || text == "auto" {
+            self.encoding = None;
+        } else if let Some(encoding) = TextEncoding::parse(text) {
+            self.encoding = Some(encoding);
+        } else {
+            self.encoding_error = text
+                .parse::<TextEncoding>()
+                .err()
+                .map(|e| capitalise(&e.to_string()));
+        }
+    }
+
+    /// The first problem with the options asked for.
+    fn option_error(&self) -> Option<&String> {
+        self.kind_error.as_ref().or(self.encoding_error.as_ref())
+    }
+
     fn options(&self) -> ImportOptions {
         ImportOptions {
             read: ReadOptions {
                 kind: self.kind,
+                encoding: self.encoding,
                 ..ReadOptions::default()
             },
             replace: self.replace,
-            dry_run: false,
+            dry_run: self.dry_run,
         }
     }
 }
 
 /// Reads a multipart form: every part with a file name is a file (an empty part with an
-/// empty name is a file input left blank); `kind` and `replace` are options.
+/// empty name is a file input left blank); `kind`, `encoding`, `replace` and `dry_run` (the
+/// "Check first" button) are options.
 async fn read_multipart(mut multipart: Multipart, limit_bytes: usize) -> Result<Upload, WebError> {
     let too_large = |error: MultipartError| {
         if error.status() == StatusCode::PAYLOAD_TOO_LARGE {
@@ -125,7 +155,9 @@ async fn read_multipart(mut multipart: Multipart, limit_bytes: usize) -> Result<
                 bytes,
             }),
             (None, "kind") => upload.set_kind(&String::from_utf8_lossy(&bytes)),
+            (None, "encoding") => upload.set_encoding(&String::from_utf8_lossy(&bytes)),
             (None, "replace") => upload.replace = truthy(&String::from_utf8_lossy(&bytes)),
+            (None, "dry_run") => upload.dry_run = truthy(&String::from_utf8_lossy(&bytes)),
             (None, _) => {}
         }
     }
@@ -184,21 +216,6 @@ async fn import_all(
     Ok(reports)
 }
 
-/// One import in the history.
-#[derive(Clone, Debug, Serialize, sqlx::FromRow)]
-struct ImportRecord {
-    id: i64,
-    file_name: String,
-    kind: String,
-    replace: bool,
-    rows_read: i64,
-    accepted: i64,
-    duplicates: i64,
-    rejected: i64,
-    replaced: i64,
-    started_at: String,
-}
-
 impl ImportRecord {
     /// When it started, as a person reads it: `2026-05-04 21:03:11 UTC`.
     fn started(&self) -> String {
@@ -210,78 +227,32 @@ impl ImportRecord {
     }
 }
 
-const IMPORT_COLUMNS: &str = "id, file_name, kind, replace, rows_read, accepted, duplicates, \
-                              rejected, replaced, started_at";
-
-/// The latest finished imports, newest first.
-#[tracing::instrument(skip(db))]
-async fn history(db: &Db) -> Result<Vec<ImportRecord>, Error> {
-    let sql = format!(
-        "SELECT {IMPORT_COLUMNS} FROM imports WHERE finished_at IS NOT NULL
-         ORDER BY id DESC LIMIT $1"
-    );
-    Ok(on_pool!(db, pool => {
-        sqlx::query_as(sqlx::AssertSqlSafe(sql))
-            .bind(HISTORY_LENGTH)
-            .fetch_all(pool)
-            .await?
-    }))
-}
-
-/// One import by id.
-#[tracing::instrument(skip(db))]
-async fn find_import(db: &Db, id: i64) -> Result<Option<ImportRecord>, Error> {
-    let sql = format!("SELECT {IMPORT_COLUMNS} FROM imports WHERE id = $1");
-    Ok(on_pool!(db, pool => {
-        sqlx::query_as(sqlx::AssertSqlSafe(sql))
-            .bind(id)
-            .fetch_optional(pool)
-            .await?
-    }))
-}
-
-/// The first rejected rows of an import, by row number.
-#[tracing::instrument(skip(db))]
-async fn rejects_of(db: &Db, import_id: i64, limit: i64) -> Result<Vec<StoredReject>, Error> {
-    let rows: Vec<(i64, String, String)> = on_pool!(db, pool => {
-        sqlx::query_as(
-            "SELECT row_number, raw_row, reason FROM import_rejects
-             WHERE import_id = $1 ORDER BY row_number LIMIT $2",
-        )
-        .bind(import_id)
-        .bind(limit)
-        .fetch_all(pool)
-        .await?
-    });
-    Ok(rows
-        .into_iter()
-        .map(|(row, raw, reason)| StoredReject {
-            row: row as u64,
-            raw,
-            reason,
-        })
-        .collect())
-}
-
 /// One file's report as the page shows it.
 struct ReportView {
     file: String,
     error: Option<String>,
     summary: ImportSummary,
     more_rejects: usize,
+    /// How the file was read, one fact a line: all of it for a check, what needs a look
+    /// (a skipped title, an assumed encoding) for an import.
+    read_as: Vec<String>,
+    dry_run: bool,
 }
 
-impl From<FileReport> for ReportView {
-    fn from(report: FileReport) -> Self {
+impl ReportView {
+    fn new(report: FileReport, dry_run: bool) -> Self {
         match report {
             FileReport::Imported(mut summary) => {
                 let more_rejects = summary.rejects.len().saturating_sub(REJECTS_IN_REPORT);
                 summary.rejects.truncate(REJECTS_IN_REPORT);
+                let read_as = read_as_lines(&summary, dry_run);
                 ReportView {
                     file: summary.file.clone(),
                     error: None,
                     summary,
                     more_rejects,
+                    read_as,
+                    dry_run,
                 }
             }
             FileReport::Failed { file, error } => ReportView {
@@ -289,6 +260,8 @@ impl From<FileReport> for ReportView {
                 error: Some(error),
                 summary: ImportSummary::default(),
                 more_rejects: 0,
+                read_as: Vec::new(),
+                dry_run,
             },
         }
     }
@@ -323,16 +296,81 @@ impl KindChoice {
     }
 }
 
+/// One option of the form's encoding menu.
+struct EncodingChoice {
+    value: &'static str,
+    label: &'static str,
+    selected: bool,
+}
+
+impl EncodingChoice {
+    /// "Detect" and the encodings we read, with `selected` (an encoding's name) marked.
+    fn all(selected: &str) -> Vec<EncodingChoice> {
+        let detect = EncodingChoice {
+            value: "auto",
+            label: "Detect (UTF-8, else Windows-1252)",
+            selected: TextEncoding::parse(selected).is_none(),
+        };
+        let encodings = TextEncoding::ALL
+            .into_iter()
+            .map(|encoding| EncodingChoice {
+                value: encoding.as_str(),
+                label: match encoding {
+                    TextEncoding::Utf8 => "UTF-8",
+                    TextEncoding::Utf16Le => "UTF-16 little-endian (Excel \"Unicode text\")",
+                    TextEncoding::Utf16Be => "UTF-16 big-endian",
+                    TextEncoding::Windows1250 => {
+                        "Windows-1250 (Central European: Polish, Czech, …)"
+                    }
+                    TextEncoding::Windows1251 => "Windows-1251 (Cyrillic: Bulgarian, Ukrainian, …)",
+                    TextEncoding::Windows1252 => "Windows-1252 (Western European)",
+                    TextEncoding::Iso8859_2 => "ISO-8859-2 (Latin-2, Central European)",
+                },
+                selected: TextEncoding::parse(selected) == Some(encoding),
+            });
+        std::iter::once(detect).chain(encodings).collect()
+    }
+}
+
+/// One page of the history, newest first.
+struct HistoryPage {
+    imports: Vec<ImportRecord>,
+    /// Set when this is not the first page.
+    newer: bool,
+    /// The `before` of the next page, when there are older imports.
+    older: Option<i64>,
+}
+
+impl HistoryPage {
+    /// The imports older than `before` (all, without it), a page of them.
+    async fn read(db: &Db, before: Option<i64>) -> Result<HistoryPage, Error> {
+        // One more than a page tells whether there is an older page.
+        let mut imports = imports::history(db, before, HISTORY_PAGE + 1).await?;
+        let older = (imports.len() as i64 > HISTORY_PAGE).then(|| {
+            imports.truncate(HISTORY_PAGE as usize);
+            imports.last().map_or(0, |import| import.id)
+        });
+        Ok(HistoryPage {
+            imports,
+            newer: before.is_some(),
+            older,
+        })
+    }
+}
+
 #[derive(Template)]
 #[template(path = "imports.html")]
 struct ImportsPage {
     signed_in: Option<User>,
     kind_choices: Vec<KindChoice>,
+    encoding_choices: Vec<EncodingChoice>,
     replace: bool,
     files_error: Option<String>,
     kind_error: Option<String>,
+    encoding_error: Option<String>,
     reports: Vec<ReportView>,
-    history: Vec<ImportRecord>,
+    dry_run: bool,
+    history: HistoryPage,
     limit_mb: usize,
     tokens: Vec<TokenView>,
     token_name: String,
@@ -342,14 +380,26 @@ struct ImportsPage {
 
 impl ImportsPage {
     async fn new(state: &AppState, user: User) -> Result<ImportsPage, WebError> {
+        ImportsPage::at(state, user, None).await
+    }
+
+    /// The page with the history page of imports older than `before`.
+    async fn at(
+        state: &AppState,
+        user: User,
+        before: Option<i64>,
+    ) -> Result<ImportsPage, WebError> {
         Ok(ImportsPage {
             signed_in: Some(user),
             kind_choices: KindChoice::all(""),
+            encoding_choices: EncodingChoice::all(""),
             replace: false,
             files_error: None,
             kind_error: None,
+            encoding_error: None,
             reports: Vec::new(),
-            history: history(&state.db).await?,
+            dry_run: false,
+            history: HistoryPage::read(&state.db, before).await?,
             limit_mb: state.config.max_upload_bytes.div_ceil(1 << 20),
             tokens: users::list_api_tokens(&state.db)
                 .await?
@@ -363,8 +413,19 @@ impl ImportsPage {
     }
 }
 
-async fn page(State(state): State<AppState>, Manager(user): Manager) -> Result<Response, WebError> {
-    let page = ImportsPage::new(&state, user).await?;
+/// The query of `GET /imports`: `?before=ID` pages the history back.
+#[derive(Debug, Default, Deserialize)]
+#[serde(default)]
+struct PageQuery {
+    before: Option<i64>,
+}
+
+async fn page(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Query(query): Query<PageQuery>,
+) -> Result<Response, WebError> {
+    let page = ImportsPage::at(&state, user, query.before).await?;
     Ok(render(&page)?.into_response())
 }
 
@@ -380,19 +441,31 @@ async fn upload(
     if upload.files.is_empty() {
         files_error = Some("Choose at least one file to import.".to_owned());
     }
-    if upload.kind_error.is_some() || files_error.is_some() {
+    let dry_run = upload.dry_run;
+    if upload.option_error().is_some() || files_error.is_some() {
         status = StatusCode::BAD_REQUEST;
     } else {
-        tracing::info!(files = upload.files.len(), login = user.login, "upload");
+        tracing::info!(
+            files = upload.files.len(),
+            login = user.login,
+            dry_run,
+            "upload"
+        );
         let options = upload.options();
         reports = import_all(&state, upload.files, options).await?;
     }
     let page = ImportsPage {
         kind_choices: KindChoice::all(&upload.kind_text),
+        encoding_choices: EncodingChoice::all(&upload.encoding_text),
         replace: upload.replace,
         files_error,
         kind_error: upload.kind_error,
-        reports: reports.into_iter().map(ReportView::from).collect(),
+        encoding_error: upload.encoding_error,
+        reports: reports
+            .into_iter()
+            .map(|report| ReportView::new(report, dry_run))
+            .collect(),
+        dry_run,
         ..ImportsPage::new(&state, user).await?
     };
     Ok((status, render(&page)?).into_response())
@@ -483,10 +556,10 @@ async fn import_page(
     Manager(user): Manager,
     Path(id): Path<i64>,
 ) -> Result<Response, WebError> {
-    let import = find_import(&state.db, id)
+    let import = imports::find_import(&state.db, id)
         .await?
         .ok_or(WebError::NotFound)?;
-    let rejects = rejects_of(&state.db, id, REJECTS_ON_PAGE).await?;
+    let rejects = imports::rejects_of(&state.db, id, REJECTS_ON_PAGE).await?;
     let page = ImportPage {
         signed_in: Some(user),
         import,
@@ -499,7 +572,9 @@ async fn api_history(
     State(state): State<AppState>,
     ApiManager(_): ApiManager,
 ) -> Result<Json<Vec<ImportRecord>>, ApiError> {
-    Ok(Json(history(&state.db).await?))
+    Ok(Json(
+        imports::history(&state.db, None, API_HISTORY_LENGTH).await?,
+    ))
 }
 
 /// The query of `POST /api/v1/imports`.
@@ -512,6 +587,10 @@ struct ApiQuery {
     kind: Option<String>,
     /// Replace the stored rows of the dates the file covers.
     replace: Option<String>,
+    /// The text encoding of a CSV file, when detection is not wanted.
+    encoding: Option<String>,
+    /// Read and report, store nothing.
+    dry_run: Option<String>,
 }
 
 /// `POST /api/v1/imports`: the file as the raw body (named by `?name=` or `X-File-Name`) or
@@ -556,11 +635,17 @@ async fn api_import(
     if let Some(kind) = &query.kind {
         upload.set_kind(kind);
     }
+    if let Some(encoding) = &query.encoding {
+        upload.set_encoding(encoding);
+    }
     if let Some(replace) = &query.replace {
         upload.replace = truthy(replace);
     }
-    if let Some(error) = upload.kind_error.take() {
-        return Err(WebError::App(Error::Invalid(error)).into());
+    if let Some(dry_run) = &query.dry_run {
+        upload.dry_run = truthy(dry_run);
+    }
+    if let Some(error) = upload.option_error() {
+        return Err(WebError::App(Error::Invalid(error.clone())).into());
     }
     if upload.files.iter().all(|file| file.bytes.is_empty()) {
         return Err(WebError::App(Error::Invalid("the request holds no file".into())).into());
