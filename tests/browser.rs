@@ -183,6 +183,7 @@ db_test! {
         let heading = browser.text("#report-heading").await;
         let read_as = browser.text("ul.read-as").await;
         let rejects = browser.text("table.rejects").await;
+        browser.script("document.querySelector('#report').scrollIntoView(); return null;").await;
         browser.screenshot(&shot("1-check-1366")).await;
         assert_eq!(heading, "Check — nothing was stored");
         assert!(read_as.contains("header on row 3 (1 row above it skipped)"), "{read_as}");
@@ -223,6 +224,17 @@ db_test! {
         browser.screenshot(&shot("3-form-360")).await;
         browser.script("document.querySelector('#history').scrollIntoView(); return null;").await;
         browser.screenshot(&shot("4-history-360")).await;
+        // A list not imported yet, its encoding left to detection: the report says it assumed one.
+        let next_week = files.path().join("workers_week_2026-W20.csv");
+        std::fs::write(&next_week, b"WorkerID,Name,Available\nW7,Gabriela Wi\x9cniewska,yes\n").expect("write the list");
+        browser.fill("#files", &next_week.display().to_string()).await;
+        browser.click("#check").await;
+        let assumed = browser.text("ul.read-as").await;
+        assert!(assumed.contains("text in Windows-1252, assumed"), "{assumed}");
+        let report_overflow = browser.script("return document.documentElement.scrollWidth - window.innerWidth;").await;
+        browser.script("document.querySelector('#report').scrollIntoView(); return null;").await;
+        browser.screenshot(&shot("5-check-360")).await;
         assert!(overflow.as_i64().is_some_and(|px| px <= 0), "the page scrolls sideways by {overflow} px at 360 px");
+        assert!(report_overflow.as_i64().is_some_and(|px| px <= 0), "the report scrolls sideways by {report_overflow} px at 360 px");
     }
 }
