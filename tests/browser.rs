@@ -158,15 +158,7 @@ db_test! {
     async fn a_manager_checks_a_file_first_then_imports_it_and_pages_the_history_at_desktop_and_phone_widths(test: TestDb) {
         let app = TestApp::spawn(&test).await;
         let password = app.add_user("mira", Role::Manager, None).await;
-        for day in 1..=26 {
-            let new = harvest::db::imports::NewImport {
-                file_name: format!("checkins_2026-05-{day:02}.csv"),
-                sha256: format!("sha-{day}"),
-                kind: "check_ins",
-                replace: false,
-            };
-            harvest::db::imports::ImportWriter::begin(&test.db, new).await.expect("begin").finish(false).await.expect("finish");
-        }
+        crate::util::add_empty_imports(&test.db, 26).await;
         let files = tempfile::tempdir().expect("upload folder");
         // A Polish office's worker list: a title above the header, Windows-1250 text.
         let list = files.path().join("workers_week_2026-W19.csv");

@@ -442,15 +442,7 @@ db_test! {
     async fn the_history_lists_the_latest_25_imports_and_pages_back_to_older_ones(test: TestDb) {
         let app = TestApp::spawn(&test).await;
         let manager = app.manager().await;
-        for day in 1..=30 {
-            let new = harvest::db::imports::NewImport {
-                file_name: format!("checkins_2026-05-{day:02}.csv"),
-                sha256: format!("sha-{day}"),
-                kind: "check_ins",
-                replace: false,
-            };
-            harvest::db::imports::ImportWriter::begin(&test.db, new).await.expect("begin").finish(false).await.expect("finish");
-        }
+        crate::util::add_empty_imports(&test.db, 30).await;
         let rows = |page: &str| page.matches("<td><a href=\"/imports/").count();
 
         let newest = manager.get(app.url("/imports")).send().await.expect("GET").text().await.expect("body");

@@ -100,6 +100,7 @@ impl Layout {
             missing: Vec::new(),
         };
         let optional = |column| header.index(column);
+        // Only check-ins and yield estimates read a unit; the others ignore it.
         let unit = weight_unit(kind, header, options).map_or(WeightUnit::Grams, |(unit, _)| unit);
         let layout = match kind {
             Kind::CheckIns => {

@@ -98,13 +98,11 @@ impl Upload {
         self.encoding_text = text.to_owned();
         if text.is_empty() || text == "auto" {
             self.encoding = None;
-        } else if let Some(encoding) = TextEncoding::parse(text) {
-            self.encoding = Some(encoding);
         } else {
-            self.encoding_error = text
-                .parse::<TextEncoding>()
-                .err()
-                .map(|e| capitalise(&e.to_string()));
+            match text.parse::<TextEncoding>() {
+                Ok(encoding) => self.encoding = Some(encoding),
+                Err(unknown) => self.encoding_error = Some(capitalise(&unknown.to_string())),
+            }
         }
     }
 
@@ -267,68 +265,64 @@ impl ReportView {
     }
 }
 
-/// One option of the form's kind menu.
-struct KindChoice {
+/// One option of a menu of the form (what the files hold, their encoding).
+struct Choice {
     value: &'static str,
     label: &'static str,
     selected: bool,
 }
 
-impl KindChoice {
-    /// "Detect" and the four kinds, with `selected` (a kind's name) marked.
-    fn all(selected: &str) -> Vec<KindChoice> {
-        let detect = KindChoice {
+impl Choice {
+    /// "Detect" (labelled `detect`) then `options` as `(option, value, label)`, with the one
+    /// `chosen` marked, or "Detect" when none is.
+    fn menu<T: PartialEq + Copy>(
+        detect: &'static str,
+        options: impl IntoIterator<Item = (T, &'static str, &'static str)>,
+        chosen: Option<T>,
+    ) -> Vec<Choice> {
+        let detect = Choice {
             value: "auto",
-            label: "Detect from the headers",
-            selected: Kind::parse(selected).is_none(),
+            label: detect,
+            selected: chosen.is_none(),
         };
-        let kinds = Kind::ALL.into_iter().map(|kind| KindChoice {
-            value: kind.as_str(),
-            label: match kind {
+        let options = options.into_iter().map(|(option, value, label)| Choice {
+            value,
+            label,
+            selected: chosen == Some(option),
+        });
+        std::iter::once(detect).chain(options).collect()
+    }
+
+    /// "Detect from the headers" and the four kinds, with `selected` (a kind's name) marked.
+    fn kinds(selected: &str) -> Vec<Choice> {
+        let kinds = Kind::ALL.into_iter().map(|kind| {
+            let label = match kind {
                 Kind::CheckIns => "Tray check-ins",
                 Kind::YieldEstimates => "Yield estimates",
                 Kind::Workers => "Worker list",
                 Kind::Fields => "Field map",
-            },
-            selected: Kind::parse(selected) == Some(kind),
+            };
+            (kind, kind.as_str(), label)
         });
-        std::iter::once(detect).chain(kinds).collect()
+        Choice::menu("Detect from the headers", kinds, Kind::parse(selected))
     }
-}
 
-/// One option of the form's encoding menu.
-struct EncodingChoice {
-    value: &'static str,
-    label: &'static str,
-    selected: bool,
-}
-
-impl EncodingChoice {
     /// "Detect" and the encodings we read, with `selected` (an encoding's name) marked.
-    fn all(selected: &str) -> Vec<EncodingChoice> {
-        let detect = EncodingChoice {
-            value: "auto",
-            label: "Detect (UTF-8, else Windows-1252)",
-            selected: TextEncoding::parse(selected).is_none(),
-        };
-        let encodings = TextEncoding::ALL
-            .into_iter()
-            .map(|encoding| EncodingChoice {
-                value: encoding.as_str(),
-                label: match encoding {
-                    TextEncoding::Utf8 => "UTF-8",
-                    TextEncoding::Utf16Le => "UTF-16 little-endian (Excel \"Unicode text\")",
-                    TextEncoding::Utf16Be => "UTF-16 big-endian",
-                    TextEncoding::Windows1250 => {
-                        "Windows-1250 (Central European: Polish, Czech, …)"
-                    }
-                    TextEncoding::Windows1251 => "Windows-1251 (Cyrillic: Bulgarian, Ukrainian, …)",
-                    TextEncoding::Windows1252 => "Windows-1252 (Western European)",
-                    TextEncoding::Iso8859_2 => "ISO-8859-2 (Latin-2, Central European)",
-                },
-                selected: TextEncoding::parse(selected) == Some(encoding),
-            });
-        std::iter::once(detect).chain(encodings).collect()
+    fn encodings(selected: &str) -> Vec<Choice> {
+        let encodings = TextEncoding::ALL.into_iter().map(|encoding| {
+            let label = match encoding {
+                TextEncoding::Utf8 => "UTF-8",
+                TextEncoding::Utf16Le => "UTF-16 little-endian (Excel \"Unicode text\")",
+                TextEncoding::Utf16Be => "UTF-16 big-endian",
+                TextEncoding::Windows1250 => "Windows-1250 (Central European: Polish, Czech, …)",
+                TextEncoding::Windows1251 => "Windows-1251 (Cyrillic: Bulgarian, Ukrainian, …)",
+                TextEncoding::Windows1252 => "Windows-1252 (Western European)",
+                TextEncoding::Iso8859_2 => "ISO-8859-2 (Latin-2, Central European)",
+            };
+            (encoding, encoding.as_str(), label)
+        });
+        let detect = "Detect (UTF-8, else Windows-1252)";
+        Choice::menu(detect, encodings, TextEncoding::parse(selected))
     }
 }
 
@@ -362,8 +356,8 @@ impl HistoryPage {
 #[template(path = "imports.html")]
 struct ImportsPage {
     signed_in: Option<User>,
-    kind_choices: Vec<KindChoice>,
-    encoding_choices: Vec<EncodingChoice>,
+    kind_choices: Vec<Choice>,
+    encoding_choices: Vec<Choice>,
     replace: bool,
     files_error: Option<String>,
     kind_error: Option<String>,
@@ -391,8 +385,8 @@ impl ImportsPage {
     ) -> Result<ImportsPage, WebError> {
         Ok(ImportsPage {
             signed_in: Some(user),
-            kind_choices: KindChoice::all(""),
-            encoding_choices: EncodingChoice::all(""),
+            kind_choices: Choice::kinds(""),
+            encoding_choices: Choice::encodings(""),
             replace: false,
             files_error: None,
             kind_error: None,
@@ -455,8 +449,8 @@ async fn upload(
         reports = import_all(&state, upload.files, options).await?;
     }
     let page = ImportsPage {
-        kind_choices: KindChoice::all(&upload.kind_text),
-        encoding_choices: EncodingChoice::all(&upload.encoding_text),
+        kind_choices: Choice::kinds(&upload.kind_text),
+        encoding_choices: Choice::encodings(&upload.encoding_text),
         replace: upload.replace,
         files_error,
         kind_error: upload.kind_error,

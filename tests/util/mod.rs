@@ -244,3 +244,22 @@ pub async fn import_is_writing(test: &TestDb) -> bool {
         }
     }
 }
+
+/// Stores `count` finished, empty check-in imports named `checkins_2026-05-DD.csv` (DD from
+/// 01), oldest first, for tests of the import history.
+pub async fn add_empty_imports(db: &Db, count: u32) {
+    for day in 1..=count {
+        let new = harvest::db::imports::NewImport {
+            file_name: format!("checkins_2026-05-{day:02}.csv"),
+            sha256: format!("sha-{day}"),
+            kind: "check_ins",
+            replace: false,
+        };
+        harvest::db::imports::ImportWriter::begin(db, new)
+            .await
+            .expect("begin an import")
+            .finish(false)
+            .await
+            .expect("finish the import");
+    }
+}
