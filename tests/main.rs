@@ -4,6 +4,7 @@
 mod util;
 
 mod auth;
+mod backup;
 mod browser;
 mod browser_print;
 mod cli;

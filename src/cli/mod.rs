@@ -21,6 +21,7 @@ macro_rules! outln {
     }};
 }
 
+mod backup;
 mod demo;
 mod evaluate;
 mod export;
@@ -75,8 +76,10 @@ pub enum Command {
     SampleData(SampleDataArgs),
     /// Manage the people who log in to the web app, and their API tokens.
     User(user::UserArgs),
-    /// Write a consistent copy of the database to a file.
-    Backup(NotBuilt),
+    /// Write a consistent, portable copy of the database to a file (while it serves).
+    Backup(backup::BackupArgs),
+    /// Restore a backup into an empty database (of either backend).
+    Restore(backup::RestoreArgs),
 }
 
 /// Options of `demo` and `serve`.
@@ -184,7 +187,9 @@ async fn run(cli: Cli) -> Result<ExitCode> {
         Command::Simulate(args) => simulate::run(&cli.database_url, &args).await,
         Command::Status(args) => status::run(&cli.database_url, args).await,
         Command::Export(args) => export::run(&cli.database_url, &args).await,
-        Command::Robots(_) | Command::Backup(_) => {
+        Command::Backup(args) => backup::backup(&cli.database_url, &args).await,
+        Command::Restore(args) => backup::restore(&cli.database_url, &args).await,
+        Command::Robots(_) => {
             eprintln!("harvest {name}: not built yet; see the open issues for its plan");
             Ok(ExitCode::from(EXIT_NOT_BUILT))
         }
@@ -206,6 +211,7 @@ fn command_name(command: &Command) -> &'static str {
         Command::SampleData(_) => "sample-data",
         Command::User(_) => "user",
         Command::Backup(_) => "backup",
+        Command::Restore(_) => "restore",
     }
 }
 

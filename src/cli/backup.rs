@@ -1,0 +1,133 @@
+//! `harvest backup` and `harvest restore`: a consistent, portable copy of the store, and back.
+
+use std::fs::File;
+use std::io::{BufReader, BufWriter, IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde::Serialize;
+
+use crate::db::backup::{self, Summary};
+use crate::error::{Error, Result};
+
+/// Options of `backup`.
+#[derive(Debug, Args)]
+pub struct BackupArgs {
+    /// The file to write (written beside as FILE.partial, then renamed: never half a file).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Print a JSON summary instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Options of `restore`.
+#[derive(Debug, Args)]
+pub struct RestoreArgs {
+    /// A file written by `harvest backup` (from either database backend).
+    pub file: PathBuf,
+    /// Replace everything the database holds (by default only an empty database is restored into).
+    #[arg(long)]
+    pub force: bool,
+    /// Print a JSON summary instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The `--json` document of both commands.
+#[derive(Serialize)]
+struct Report<'a> {
+    file: String,
+    #[serde(flatten)]
+    summary: &'a Summary,
+    total_rows: u64,
+}
+
+fn spinner(message: &'static str) -> ProgressBar {
+    let target = if std::io::stderr().is_terminal() {
+        ProgressDrawTarget::stderr()
+    } else {
+        ProgressDrawTarget::hidden()
+    };
+    let bar = ProgressBar::with_draw_target(None, target);
+    if let Ok(style) = ProgressStyle::with_template("{msg} {pos} rows ({per_sec})") {
+        bar.set_style(style);
+    }
+    bar.set_message(message);
+    bar
+}
+
+fn print(path: &Path, summary: &Summary, json: bool, verb: &str) -> Result<()> {
+    if json {
+        let report = Report {
+            file: path.display().to_string(),
+            summary,
+            total_rows: summary.total_rows(),
+        };
+        let text = serde_json::to_string(&report).map_err(|e| Error::Invalid(e.to_string()))?;
+        outln!("{text}");
+    } else {
+        outln!(
+            "{verb} {} rows in {} tables ({}, migrations up to {}, taken {}): {}",
+            summary.total_rows(),
+            summary.rows.iter().filter(|(_, n)| *n > 0).count(),
+            summary.header.backend,
+            summary.header.migrations.last().copied().unwrap_or(0),
+            summary.header.taken_at,
+            path.display()
+        );
+    }
+    Ok(())
+}
+
+/// Writes the backup.
+pub(super) async fn backup(database_url: &str, args: &BackupArgs) -> Result<ExitCode> {
+    let db = super::connect(database_url).await?;
+    let mut partial = args.out.clone().into_os_string();
+    partial.push(".partial");
+    let partial = PathBuf::from(partial);
+    let file = File::create(&partial).map_err(|e| Error::io(&partial, e))?;
+    let mut out = BufWriter::new(file);
+    let bar = spinner("backing up");
+    let written = backup::write(&db, &mut out, &|| bar.inc(1)).await;
+    bar.finish_and_clear();
+    db.close().await;
+    let finished = written.and_then(|summary| {
+        out.flush().map_err(|e| Error::io(&partial, e))?;
+        out.get_ref()
+            .sync_all()
+            .map_err(|e| Error::io(&partial, e))?;
+        std::fs::rename(&partial, &args.out).map_err(|e| Error::io(&args.out, e))?;
+        Ok(summary)
+    });
+    let summary = match finished {
+        Ok(summary) => summary,
+        Err(error) => {
+            let _ = std::fs::remove_file(&partial);
+            return Err(error);
+        }
+    };
+    print(&args.out, &summary, args.json, "Backed up")?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Checks the whole file, then restores it in one transaction.
+pub(super) async fn restore(database_url: &str, args: &RestoreArgs) -> Result<ExitCode> {
+    let name = args.file.display().to_string();
+    let open = || {
+        File::open(&args.file)
+            .map(BufReader::new)
+            .map_err(|e| Error::io(&args.file, e))
+    };
+    let summary = backup::verify(&name, open()?)?;
+    let db = super::connect(database_url).await?;
+    let bar = spinner("restoring");
+    let restored = backup::restore(&db, &name, &summary, open()?, args.force, &|| bar.inc(1)).await;
+    bar.finish_and_clear();
+    db.close().await;
+    restored?;
+    print(&args.file, &summary, args.json, "Restored")?;
+    Ok(ExitCode::SUCCESS)
+}
