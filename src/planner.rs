@@ -17,7 +17,13 @@ use crate::planning::{
 use crate::workforce::WorkerModel;
 
 /// The allocation methods a manager may plan with, in the paper's order.
-pub const METHODS: [Method; 4] = [Method::Rr0, Method::Rr1, Method::Rr2, Method::Rr3];
+pub const METHODS: [Method; 5] = [
+    Method::Rr0,
+    Method::Rr1,
+    Method::Rr2,
+    Method::Rr3,
+    Method::Opt,
+];
 
 /// What a manager changed about the evening's sheet before generating.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -260,6 +266,7 @@ pub async fn generate(db: &Db, basis: &DayBasis, edits: &Edits) -> Result<Genera
         .map(|p| MethodMetrics {
             method: p.method,
             metrics: p.metrics,
+            search: p.search,
         })
         .collect();
     let plan = planned

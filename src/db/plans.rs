@@ -12,7 +12,9 @@ use sqlx::QueryBuilder;
 
 use crate::db::Db;
 use crate::error::{Error, Result};
-use crate::planning::{FieldWork, Method, Metrics, Plan, PlannedTeam, PlannedWorker};
+use crate::planning::{
+    FieldWork, Method, Metrics, Plan, PlannedTeam, PlannedWorker, SearchOutcome,
+};
 use crate::{on_pool, on_tx};
 
 /// Where a stored plan stands.
@@ -62,6 +64,9 @@ pub struct MethodMetrics {
     pub method: Method,
     /// Its metrics on the same fields, yields and workers.
     pub metrics: Metrics,
+    /// What `opt`'s search did (absent for the other methods and in plans stored before).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub search: Option<SearchOutcome>,
 }
 
 /// What a draft was planned from, beyond its teams (which carry the fields, their edited
@@ -504,6 +509,8 @@ pub async fn load(db: &Db, plan_id: i64) -> Result<Option<StoredPlan>> {
             speed_g_per_s,
         });
     }
+    let comparison: Vec<MethodMetrics> = from_json(&row.comparison)?;
+    let method = parse_method(&row.method)?;
     Ok(Some(StoredPlan {
         id: plan_id,
         status: PlanStatus::parse(&row.status)?,
@@ -511,11 +518,16 @@ pub async fn load(db: &Db, plan_id: i64) -> Result<Option<StoredPlan>> {
         published_at: row.published_at,
         plan: Plan {
             date: row.date,
-            method: parse_method(&row.method)?,
+            method,
             teams: planned,
             metrics: from_json(&row.metrics)?,
+            // The search of the plan as generated; a hand move keeps it (the page says so).
+            search: comparison
+                .iter()
+                .find(|c| c.method == method)
+                .and_then(|c| c.search),
         },
-        comparison: from_json(&row.comparison)?,
+        comparison,
         previous_metrics: row.previous_metrics.as_deref().map(from_json).transpose()?,
         last_move: row.last_move,
         absent,

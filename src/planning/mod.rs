@@ -1,4 +1,4 @@
-//! Team allocation (RR0–RR3) and the plan metrics (Harman & Sklar 2022 §3.2, §4.2), the
+//! Team allocation (RR0–RR3, and `opt`: RR3 optimised) and the plan metrics (Harman & Sklar 2022 §3.2, §4.2), the
 //! farm's own teams from its check-ins, and a season replay comparing them (§4.3, §5.1).
 //!
 //! Everything here is plain data in, plain data out: [`allocate`] puts every available
@@ -24,6 +24,7 @@ mod actual;
 mod input;
 mod lower_bound;
 mod metrics;
+mod optimise;
 mod plan;
 mod replay;
 mod roster;
@@ -34,6 +35,7 @@ mod stats;
 pub use actual::{ActualTeams, ObservedMetrics, actual_teams};
 pub use input::{DataMode, FieldWork, SpeedModel, TeamWork};
 pub use metrics::{Metrics, PayRates};
+pub use optimise::{DEFAULT_BUDGET, EXHAUSTIVE_LIMIT, SearchOutcome};
 pub use plan::{
     Allocation, Method, Plan, PlanOptions, PlannedTeam, PlannedWorker, allocate, plan, score,
 };

@@ -1,16 +1,20 @@
 //! The public entry points: allocate workers with a method, score an allocation, plan a day.
 
+use std::time::Duration;
+
 use chrono::NaiveDate;
 use serde::{Deserialize, Serialize};
 
 use super::lower_bound::lower_bound_s;
 use super::metrics::{Metrics, PayRates, metrics};
+use super::optimise::{DEFAULT_BUDGET, SearchOutcome, optimise};
 use super::roster::Roster;
 use super::round_robin::{Preference, deal};
 use super::smoothing::{CandidateRule, smooth};
 use super::{DataMode, FieldWork, PlanError, SpeedModel, TeamWork};
 
-/// Where a day's teams come from: the farm's own, or one of the four variants (§4.3).
+/// Where a day's teams come from: the farm's own, one of the four variants (§4.3), or RR3
+/// optimised (issue 13).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Method {
@@ -24,16 +28,20 @@ pub enum Method {
     Rr2,
     /// RR1 then smoothing with the repaired (§3.2.2.2) and balanced (§3.2.2.3) choice.
     Rr3,
+    /// RR3's teams improved by a search for the lowest execution time (not in the paper; see
+    /// `optimise`).
+    Opt,
 }
 
 impl Method {
-    /// Every method, in the paper's order.
-    pub const ALL: [Method; 5] = [
+    /// Every method, in the paper's order, then ours.
+    pub const ALL: [Method; 6] = [
         Method::Actual,
         Method::Rr0,
         Method::Rr1,
         Method::Rr2,
         Method::Rr3,
+        Method::Opt,
     ];
 
     /// The lower-case name used on the command line and in JSON.
@@ -44,6 +52,7 @@ impl Method {
             Method::Rr1 => "rr1",
             Method::Rr2 => "rr2",
             Method::Rr3 => "rr3",
+            Method::Opt => "opt",
         }
     }
 
@@ -70,6 +79,9 @@ pub struct PlanOptions {
     /// The most workers smoothing may move; `None` means workers × teams, enough for every
     /// worker to change team once per other team.
     pub max_moves: Option<usize>,
+    /// How long `opt` may search; `None` means 200 ms. The budget only cuts the search short
+    /// (the plan then says it stopped early); a search that finishes is the same every run.
+    pub opt_budget: Option<Duration>,
 }
 
 /// Who is in which team: `members[i]` are the workers of the day's `teams[i]`.
@@ -114,6 +126,9 @@ pub struct Plan {
     pub teams: Vec<PlannedTeam>,
     /// The metrics of §4.2, all from the same model.
     pub metrics: Metrics,
+    /// What `opt`'s search did (none for the other methods).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub search: Option<SearchOutcome>,
 }
 
 /// Puts every one of `workers` in exactly one of `teams` with `method` (RR0–RR3).
@@ -125,7 +140,7 @@ pub fn allocate<M: SpeedModel + ?Sized>(
     options: &PlanOptions,
 ) -> Result<Allocation, PlanError> {
     let roster = Roster::new(teams, workers.iter().map(String::as_str), model)?;
-    let members = allocate_on(&roster, method, options)?;
+    let (members, _) = allocate_on(&roster, method, options)?;
     Ok(allocation_of(&roster, &members))
 }
 
@@ -139,8 +154,10 @@ pub fn plan<M: SpeedModel + ?Sized>(
     options: &PlanOptions,
 ) -> Result<Plan, PlanError> {
     let roster = Roster::new(teams, workers.iter().map(String::as_str), model)?;
-    let members = allocate_on(&roster, method, options)?;
-    score_on(date, method, &roster, &members, &options.pay)
+    let (members, search) = allocate_on(&roster, method, options)?;
+    let mut plan = score_on(date, method, &roster, &members, &options.pay)?;
+    plan.search = search;
+    Ok(plan)
 }
 
 /// Scores any allocation of the day (the farm's own, or one edited by hand) with the model.
@@ -169,11 +186,12 @@ pub fn score<M: SpeedModel + ?Sized>(
     score_on(date, method, &roster, &members, &options.pay)
 }
 
+/// The members of each team by `method`, and what `opt`'s search did.
 fn allocate_on(
     roster: &Roster,
     method: Method,
     options: &PlanOptions,
-) -> Result<Vec<Vec<usize>>, PlanError> {
+) -> Result<(Vec<Vec<usize>>, Option<SearchOutcome>), PlanError> {
     let (workers, teams) = (roster.workers.len(), roster.teams.len());
     if workers < teams {
         return Err(PlanError::TooFewWorkers { workers, teams });
@@ -200,7 +218,7 @@ fn allocate_on(
             );
             members
         }
-        Method::Rr3 => {
+        Method::Rr3 | Method::Opt => {
             let mut members = deal(roster, &repaired);
             smooth(
                 roster,
@@ -208,10 +226,28 @@ fn allocate_on(
                 CandidateRule::RepairedBalanced,
                 max_moves,
             );
+            if method == Method::Opt {
+                // A team RR3 left empty (a tiny day) never finishes: staffing it may take a
+                // worker new to its fruit, so each such team allows one more.
+                let empty = members.iter().filter(|m| m.is_empty()).count();
+                let unskilled = unskilled_count(roster, &members) + empty;
+                let budget = options.opt_budget.unwrap_or(DEFAULT_BUDGET);
+                let search = optimise(roster, &mut members, unskilled, budget);
+                return Ok((members, Some(search)));
+            }
             members
         }
     };
-    Ok(members)
+    Ok((members, None))
+}
+
+/// Workers on a team whose fruits they have no data for.
+fn unskilled_count(roster: &Roster, members: &[Vec<usize>]) -> usize {
+    members
+        .iter()
+        .enumerate()
+        .map(|(team, m)| m.iter().filter(|&&w| !roster.skilled(w, team)).count())
+        .sum()
 }
 
 fn allocation_of(roster: &Roster, members: &[Vec<usize>]) -> Allocation {
@@ -255,6 +291,7 @@ fn score_on(
         method,
         teams,
         metrics: metrics(roster, members, lower_bound, pay),
+        search: None,
     })
 }
 
