@@ -4,6 +4,7 @@
 //! input), move a worker between a draft's teams and rescore it, publish.
 
 use std::collections::{BTreeMap, BTreeSet};
+use std::time::Duration;
 
 use chrono::NaiveDate;
 
@@ -28,8 +29,9 @@ pub const METHODS: [Method; 5] = [
 /// What a manager changed about the evening's sheet before generating.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Edits {
-    /// The method to plan with.
-    pub method: Method,
+    /// The method to plan with; `None`: the method whose plan has the lowest execution time
+    /// (the first in [`METHODS`] order on a tie).
+    pub method: Option<Method>,
     /// Estimated yields (grams) replacing the sheet's, by field id.
     pub yields_g: BTreeMap<String, u64>,
     /// Team leaders replacing the sheet's, by field id.
@@ -39,8 +41,8 @@ pub struct Edits {
 }
 
 impl Edits {
-    /// No edits: the sheet as it is, planned with `method`.
-    pub fn new(method: Method) -> Edits {
+    /// No edits: the sheet as it is, planned with `method` (`None`: the fastest plan).
+    pub fn new(method: Option<Method>) -> Edits {
         Edits {
             method,
             yields_g: BTreeMap::new(),
@@ -118,10 +120,10 @@ impl DayBasis {
                 format!("no yield estimates for {date}: import yields_{date}.csv (on the Imports page or with harvest import) first"),
             ));
         }
-        if edits.method == Method::Actual {
+        if edits.method == Some(Method::Actual) {
             problems.push(Problem::new(
                 ProblemAt::Method,
-                "the actual teams come from the check-ins; plan with rr0, rr1, rr2 or rr3",
+                "the actual teams come from the check-ins; plan with rr0, rr1, rr2, rr3 or opt",
             ));
         }
         let known: BTreeSet<&str> = self.fields.iter().map(|f| f.field_id.as_str()).collect();
@@ -241,21 +243,30 @@ fn options() -> PlanOptions {
     }
 }
 
-/// Plans `date` with `edits` (checked by [`DayBasis::input`] first) by every method, and
-/// stores the chosen method's plan as the date's draft, with what it was planned from.
-pub async fn generate(db: &Db, basis: &DayBasis, edits: &Edits) -> Result<Generated> {
+/// Plans `date` with `edits` (checked by [`DayBasis::input`] first) by every method, `opt`
+/// searching for at most `opt_budget`, and stores the chosen method's plan as the date's
+/// draft, with what it was planned from.
+pub async fn generate(
+    db: &Db,
+    basis: &DayBasis,
+    edits: &Edits,
+    opt_budget: Duration,
+) -> Result<Generated> {
     let (teams, workers) = basis.input(edits).map_err(|problems| {
         let messages: Vec<String> = problems.into_iter().map(|p| p.message).collect();
         Error::Invalid(messages.join("; "))
     })?;
     let date = basis.date;
     let model = model_for(db, date).await?;
-    let chosen = edits.method;
-    // Four allocations and four linear programmes: off the async workers.
+    let options = PlanOptions {
+        opt_budget: Some(opt_budget),
+        ..options()
+    };
+    // Five allocations, one a search, and five linear programmes: off the async workers.
     let planned = tokio::task::spawn_blocking(move || {
         METHODS
             .iter()
-            .map(|&method| plan(date, method, &teams, &workers, &model, &options()))
+            .map(|&method| plan(date, method, &teams, &workers, &model, &options))
             .collect::<std::result::Result<Vec<Plan>, _>>()
     })
     .await
@@ -269,6 +280,7 @@ pub async fn generate(db: &Db, basis: &DayBasis, edits: &Edits) -> Result<Genera
             search: p.search,
         })
         .collect();
+    let chosen = edits.method.unwrap_or_else(|| fastest(&comparison));
     let plan = planned
         .into_iter()
         .find(|p| p.method == chosen)
@@ -288,6 +300,71 @@ pub async fn generate(db: &Db, basis: &DayBasis, edits: &Edits) -> Result<Genera
         plan,
         comparison,
     })
+}
+
+/// The method whose plan has the lowest execution time; the first of them on a tie, so that
+/// `opt` is chosen only when it beats RR3.
+pub fn fastest(comparison: &[MethodMetrics]) -> Method {
+    comparison
+        .iter()
+        .min_by(|a, b| {
+            a.metrics
+                .execution_time_s
+                .total_cmp(&b.metrics.execution_time_s)
+        })
+        .map_or(Method::Rr3, |c| c.method)
+}
+
+/// Why the plan is by its method, in words, from every method's metrics as generated: the
+/// lowest execution time, or a choice by hand; and what `opt`'s search did. `None` for plans
+/// stored without the comparison.
+pub fn method_note(method: Method, comparison: &[MethodMetrics]) -> Option<String> {
+    let own = comparison.iter().find(|c| c.method == method)?;
+    let name = |m: Method| m.as_str().to_uppercase();
+    let best = fastest(comparison);
+    let mut note = if best == method {
+        let next = comparison
+            .iter()
+            .filter(|c| c.method != method)
+            .min_by(|a, b| {
+                a.metrics
+                    .execution_time_s
+                    .total_cmp(&b.metrics.execution_time_s)
+            })
+            .map_or_else(String::new, |c| {
+                format!("; next {} {}", name(c.method), hours(c.metrics.execution_time_s))
+            });
+        format!(
+            "{} has the lowest execution time of the {} methods as generated ({}{next}).",
+            name(method),
+            comparison.len(),
+            hours(own.metrics.execution_time_s)
+        )
+    } else {
+        let fastest = comparison.iter().find(|c| c.method == best)?;
+        format!(
+            "{} was chosen by hand; {} has the lowest execution time as generated ({} against {}).",
+            name(method),
+            name(best),
+            hours(fastest.metrics.execution_time_s),
+            hours(own.metrics.execution_time_s)
+        )
+    };
+    if let Some(search) = own.search {
+        note.push(' ');
+        note.push_str(&if search.stopped_early {
+            "The search stopped at its time budget: a longer budget may find a faster plan."
+                .to_owned()
+        } else if search.proved_optimal {
+            "Every allocation was searched: no plan of these workers is faster.".to_owned()
+        } else {
+            format!(
+                "The search made {} moves and swaps from RR3's teams, until none helped.",
+                search.changes
+            )
+        });
+    }
+    Some(note)
 }
 
 /// Why a move was not made.

@@ -29,7 +29,7 @@ pub struct EvaluateArgs {
     #[arg(long, value_enum, default_value_t = Mode::Historic)]
     pub mode: Mode,
     /// Methods to compare, comma-separated.
-    #[arg(long, value_delimiter = ',', default_value = "actual,rr0,rr1,rr2,rr3", value_parser = parse_method)]
+    #[arg(long, value_delimiter = ',', default_value = "actual,rr0,rr1,rr2,rr3,opt", value_parser = parse_method)]
     pub methods: Vec<Method>,
     /// First date to replay (default: the first with yield estimates).
     #[arg(long)]
@@ -47,7 +47,7 @@ pub struct EvaluateArgs {
 
 fn parse_method(text: &str) -> std::result::Result<Method, String> {
     Method::parse(text)
-        .ok_or_else(|| format!("'{text}' is not a method: actual, rr0, rr1, rr2 or rr3"))
+        .ok_or_else(|| format!("'{text}' is not a method: actual, rr0, rr1, rr2, rr3 or opt"))
 }
 
 /// Replays the season and prints the comparison.

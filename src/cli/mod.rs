@@ -91,6 +91,9 @@ pub struct ServeArgs {
     /// Mark the session cookie `Secure`: set this when users reach the app over HTTPS.
     #[arg(long, env = "HARVEST_SECURE_COOKIES")]
     pub secure_cookies: bool,
+    /// How long the `opt` method may search when a plan is generated, in milliseconds.
+    #[arg(long, value_name = "MS", env = "HARVEST_OPT_BUDGET_MS", default_value_t = 200)]
+    pub opt_budget_ms: u64,
 }
 
 impl ServeArgs {
@@ -99,6 +102,7 @@ impl ServeArgs {
         crate::web::WebConfig {
             max_upload_bytes: self.max_upload_mb.saturating_mul(1 << 20),
             secure_cookies: self.secure_cookies,
+            opt_budget: std::time::Duration::from_millis(self.opt_budget_ms),
             ..crate::web::WebConfig::default()
         }
     }

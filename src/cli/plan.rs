@@ -25,9 +25,14 @@ pub struct PlanArgs {
     /// The picking date (its yield estimates and weekly worker list must be imported).
     #[arg(long, required_unless_present_any = ["list", "show"])]
     pub date: Option<NaiveDate>,
-    /// Allocation method: rr0, rr1, rr2 or rr3 [default: rr3].
+    /// Allocation method: rr0, rr1, rr2, rr3 or opt (RR3 optimised) [default: the one whose
+    /// plan has the lowest execution time].
     #[arg(long, value_parser = parse_method)]
     pub method: Option<Method>,
+    /// How long opt may search, in milliseconds; a search cut short says so.
+    #[arg(long, value_name = "MS", default_value_t = 200,
+          conflicts_with_all = ["moves", "publish", "list", "show"])]
+    pub opt_budget_ms: u64,
     /// Workers on the weekly list who will not come, comma-separated.
     #[arg(long, value_delimiter = ',')]
     pub absent: Vec<String>,
@@ -60,7 +65,7 @@ pub struct PlanArgs {
 fn parse_method(text: &str) -> std::result::Result<Method, String> {
     Method::parse(text)
         .filter(|m| *m != Method::Actual)
-        .ok_or_else(|| format!("'{text}' is not a method: rr0, rr1, rr2 or rr3"))
+        .ok_or_else(|| format!("'{text}' is not a method: rr0, rr1, rr2, rr3 or opt"))
 }
 
 fn parse_pair(text: &str) -> std::result::Result<(String, String), String> {
@@ -152,13 +157,14 @@ async fn dispatch(db: &Db, args: &PlanArgs) -> Result<()> {
 
 async fn generate(db: &Db, date: NaiveDate, args: &PlanArgs) -> Result<()> {
     let edits = Edits {
-        method: args.method.unwrap_or(Method::Rr3),
+        method: args.method,
         yields_g: args.yields.iter().cloned().collect(),
         team_leaders: args.team_leaders.iter().cloned().collect(),
         absent: args.absent.iter().cloned().collect::<BTreeSet<_>>(),
     };
     let basis = planner::day_basis(db, date).await?;
-    let generated = planner::generate(db, &basis, &edits).await?;
+    let budget = std::time::Duration::from_millis(args.opt_budget_ms);
+    let generated = planner::generate(db, &basis, &edits, budget).await?;
     let stored = plans::load(db, generated.plan_id)
         .await?
         .ok_or_else(|| Error::Invalid(format!("plan #{} vanished", generated.plan_id)))?;
@@ -267,6 +273,9 @@ async fn print_plan(db: &Db, stored: &StoredPlan, json: bool) -> Result<()> {
         "{}",
         metrics_line(&plan.metrics, stored.previous_metrics.as_ref())
     );
+    if let Some(note) = planner::method_note(plan.method, &stored.comparison) {
+        outln!("{note}");
+    }
     if let Some(change) = &stored.last_move {
         outln!("Last move: {change}");
     }

@@ -52,17 +52,20 @@ pub struct WebConfig {
     pub upload_timeout: Duration,
     /// Mark the session cookie `Secure` (serve behind HTTPS).
     pub secure_cookies: bool,
+    /// How long `opt` may search when a plan is generated.
+    pub opt_budget: Duration,
 }
 
 impl Default for WebConfig {
-    /// 50 MB uploads, 30 s per request, 10 minutes per upload, cookies without `Secure`
-    /// (the app serves plain HTTP on loopback by default).
+    /// 50 MB uploads, 30 s per request, 10 minutes per upload, 200 ms for `opt`'s search,
+    /// cookies without `Secure` (the app serves plain HTTP on loopback by default).
     fn default() -> Self {
         WebConfig {
             max_upload_bytes: 50 * 1024 * 1024,
             request_timeout: Duration::from_secs(30),
             upload_timeout: Duration::from_secs(600),
             secure_cookies: false,
+            opt_budget: crate::planning::DEFAULT_BUDGET,
         }
     }
 }

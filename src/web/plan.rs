@@ -159,20 +159,29 @@ struct MethodChoice {
     selected: bool,
 }
 
+/// The menu's value for "the method whose plan has the lowest execution time".
+const FASTEST: &str = "fastest";
+
 impl MethodChoice {
-    fn all(selected: Method) -> Vec<MethodChoice> {
-        METHODS
-            .iter()
-            .map(|&method| MethodChoice {
+    /// The fastest plan (the default, `None`), then every method.
+    fn all(selected: Option<Method>) -> Vec<MethodChoice> {
+        let fastest = MethodChoice {
+            value: FASTEST,
+            label: "The lowest execution time of all methods (recommended)",
+            selected: selected.is_none(),
+        };
+        std::iter::once(fastest)
+            .chain(METHODS.iter().map(|&method| MethodChoice {
                 value: method.as_str(),
                 label: match method {
                     Method::Rr0 => "RR0 — round robin",
                     Method::Rr1 => "RR1 — repaired round robin",
                     Method::Rr2 => "RR2 — round robin, smoothed",
-                    _ => "RR3 — repaired and smoothed (recommended)",
+                    Method::Rr3 => "RR3 — repaired and smoothed",
+                    _ => "OPT — RR3, optimised",
                 },
-                selected: method == selected,
-            })
+                selected: Some(method) == selected,
+            }))
             .collect()
     }
 }
@@ -231,7 +240,7 @@ impl FormPage {
                 })
                 .collect(),
             absent_count: 0,
-            methods: MethodChoice::all(Method::Rr3),
+            methods: MethodChoice::all(None),
             day_error: None,
             absent_error: None,
             method_error: None,
@@ -258,7 +267,7 @@ async fn form_page(
     // The sheet as imported may already need a person (a field in no team, no worker list);
     // a date without estimates says so in the page itself.
     if !basis.fields.is_empty()
-        && let Err(problems) = basis.input(&Edits::new(Method::Rr3))
+        && let Err(problems) = basis.input(&Edits::new(None))
     {
         apply_problems(&mut page, problems);
     }
@@ -306,7 +315,7 @@ async fn generate(
     let date = parse_date(&date).ok_or(WebError::NotFound)?;
     let basis = planner::day_basis(&state.db, date).await?;
     let mut page = FormPage::new(&state, user, &basis).await?;
-    let mut edits = Edits::new(Method::Rr3);
+    let mut edits = Edits::new(None);
     let values: BTreeMap<&str, &str> = form
         .iter()
         .filter(|(name, _)| name != "absent")
@@ -317,10 +326,14 @@ async fn generate(
         .filter(|(name, _)| name == "absent")
         .map(|(_, value)| value.clone())
         .collect();
-    if let Some(text) = values.get("method") {
+    if let Some(text) = values.get("method").filter(|t| t.trim() != FASTEST) {
         match Method::parse(text).filter(|m| METHODS.contains(m)) {
-            Some(method) => edits.method = method,
-            None => page.method_error = Some(format!("Choose RR0, RR1, RR2 or RR3, not '{text}'.")),
+            Some(method) => edits.method = Some(method),
+            None => {
+                page.method_error = Some(format!(
+                    "Choose the lowest execution time, RR0, RR1, RR2, RR3 or OPT, not '{text}'."
+                ))
+            }
         }
     }
     let mut parse_errors = page.method_error.is_some();
@@ -361,9 +374,9 @@ async fn generate(
         apply_problems(&mut page, problems);
         return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
     }
-    match planner::generate(&state.db, &basis, &edits).await {
+    match planner::generate(&state.db, &basis, &edits, state.config.opt_budget).await {
         Ok(generated) => {
-            tracing::info!(plan_id = generated.plan_id, %date, method = %edits.method, "plan generated");
+            tracing::info!(plan_id = generated.plan_id, %date, method = %generated.plan.method, "plan generated");
             Ok(Redirect::to(&format!("/plans/{}", generated.plan_id)).into_response())
         }
         Err(Error::Invalid(message)) => {
@@ -607,6 +620,8 @@ struct PlanPage {
     id: i64,
     date: NaiveDate,
     method: String,
+    /// Why this method, and what `opt`'s search did.
+    method_note: Option<String>,
     status: &'static str,
     is_draft: bool,
     superseded: bool,
@@ -721,6 +736,7 @@ impl PlanPage {
             id: stored.id,
             date: plan.date,
             method: plan.method.as_str().to_uppercase(),
+            method_note: planner::method_note(plan.method, &stored.comparison),
             status: status_word(stored.status),
             is_draft: stored.status == PlanStatus::Draft,
             superseded: stored.status == PlanStatus::Superseded,
