@@ -1,4 +1,8 @@
-//! RR3 for 600 workers and 40 fields in 20 teams (issue 4: under 20 ms).
+//! RR3 for 600 workers and 40 fields in 20 teams (issue 4: under 20 ms), and `opt` on the
+//! same day (issue 13: within 1 % of the lower bound in 200 ms), with the curve of its gap
+//! to the bound against its time budget printed first.
+
+use std::time::{Duration, Instant};
 
 use chrono::NaiveDate;
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -64,5 +68,52 @@ fn rr3(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, rr3);
+fn opt(c: &mut Criterion) {
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    let (model, workers) = model(&mut rng);
+    let teams = teams(&mut rng);
+    let date = NaiveDate::from_ymd_opt(2021, 6, 2).unwrap();
+    let with_budget = |ms: u64| PlanOptions {
+        opt_budget: Some(Duration::from_millis(ms)),
+        ..PlanOptions::default()
+    };
+    let rr3 = plan(date, Method::Rr3, &teams, &workers, &model, &with_budget(0)).unwrap();
+    let bound = rr3.metrics.lower_bound_s;
+    let gap = |s: f64| 100.0 * (s / bound - 1.0);
+    eprintln!(
+        "opt's gap to the LP bound ({bound:.0} s) against its budget; RR3's gap {:.2} %",
+        gap(rr3.metrics.execution_time_s)
+    );
+    eprintln!("budget ms | wall ms | gap % | changes | stopped early");
+    for ms in [1, 2, 5, 10, 20, 50, 100, 200, 500, 2000] {
+        let start = Instant::now();
+        let opt = plan(
+            date,
+            Method::Opt,
+            &teams,
+            &workers,
+            &model,
+            &with_budget(ms),
+        )
+        .unwrap();
+        let wall = start.elapsed().as_secs_f64() * 1e3;
+        let search = opt.search.unwrap();
+        eprintln!(
+            "{ms:>9} | {wall:>7.1} | {:>5.2} | {:>7} | {}",
+            gap(opt.metrics.execution_time_s),
+            search.changes,
+            search.stopped_early
+        );
+    }
+    let options = with_budget(200);
+    let mut group = c.benchmark_group("planning");
+    group.sample_size(10);
+    group.bench_function(
+        "opt allocate, 600 workers, 40 fields, 20 teams, 200 ms budget",
+        |b| b.iter(|| allocate(Method::Opt, &teams, &workers, &model, &options).unwrap()),
+    );
+    group.finish();
+}
+
+criterion_group!(benches, rr3, opt);
 criterion_main!(benches);

@@ -13,7 +13,7 @@ use crate::db::plans::{self, MethodMetrics, PlanBasis, PlanStatus, StoredPlan};
 use crate::db::{Db, worker_model};
 use crate::error::{Error, Result};
 use crate::planning::{
-    Allocation, DataMode, FieldWork, Method, Plan, PlanOptions, TeamWork, plan, score,
+    Allocation, DataMode, FieldWork, Method, Plan, PlanOptions, TeamWork, plan_each, score,
 };
 use crate::workforce::WorkerModel;
 
@@ -262,11 +262,11 @@ pub async fn generate(
         opt_budget: Some(opt_budget),
         ..options()
     };
-    // Five allocations, one a search, and five linear programmes: off the async workers.
+    // Five allocations, one a search of up to `opt_budget`, and a linear programme: off the
+    // async workers.
     let planned = tokio::task::spawn_blocking(move || {
-        METHODS
-            .iter()
-            .map(|&method| plan(date, method, &teams, &workers, &model, &options))
+        plan_each(date, &METHODS, &teams, &workers, &model, &options)
+            .into_iter()
             .collect::<std::result::Result<Vec<Plan>, _>>()
     })
     .await
@@ -332,7 +332,11 @@ pub fn method_note(method: Method, comparison: &[MethodMetrics]) -> Option<Strin
                     .total_cmp(&b.metrics.execution_time_s)
             })
             .map_or_else(String::new, |c| {
-                format!("; next {} {}", name(c.method), hours(c.metrics.execution_time_s))
+                format!(
+                    "; next {} {}",
+                    name(c.method),
+                    hours(c.metrics.execution_time_s)
+                )
             });
         format!(
             "{} has the lowest execution time of the {} methods as generated ({}{next}).",

@@ -13,6 +13,7 @@ mod imports;
 mod page_cache;
 mod plan_pages;
 mod planning;
+mod planning_opt;
 mod sample_data;
 mod simulate;
 mod team;

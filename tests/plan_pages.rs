@@ -123,9 +123,11 @@ db_test! {
         assert!(form.contains("id=\"plan-form\"") && form.contains("id=\"generate\""), "{form}");
         assert!(form.contains("name=\"yield:F03\"") && form.contains("value=\"1890\""), "{form}");
         assert!(form.contains("value=\"Ivana Toth\""), "the sheet's team leader is not prefilled");
+        assert!(form.contains("<option value=\"fastest\" selected>The lowest execution time of all methods"), "{form}");
         assert!(shown.contains("id=\"execution-time\""), "{shown}");
         assert!(shown.contains("id=\"metrics\""));
-        for method in ["RR0", "RR1", "RR2", "RR3"] {
+        assert!(shown.contains("<p class=\"method-note\" id=\"method-note\">RR3 "), "{shown}");
+        for method in ["RR0", "RR1", "RR2", "RR3", "OPT"] {
             assert!(shown.contains(&format!("{method} as generated")), "{method} missing");
         }
         assert!(shown.contains("Ivana Toth") && shown.contains("F03 (strawberry, 1890 kg)"), "{shown}");
@@ -134,7 +136,7 @@ db_test! {
         let plan = plan_json(&app, &manager, id).await;
         assert_eq!(plan["status"], "draft");
         assert_eq!(plan["method"], "rr3");
-        assert_eq!(plan["comparison"].as_array().map(Vec::len), Some(4));
+        assert_eq!(plan["comparison"].as_array().map(Vec::len), Some(5));
         let metrics = &plan["metrics"];
         assert!(metrics["lower_bound_s"].as_f64() <= metrics["execution_time_s"].as_f64());
         assert_eq!(app.count("SELECT COUNT(*) FROM plan_fields").await, 10);

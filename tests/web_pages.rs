@@ -276,7 +276,7 @@ db_test! {
         assert_eq!(page.matches("<svg").count(), 10, "five metrics, two modes");
         assert_eq!(page.matches("<span class=\"kruskal-wallis\">Kruskal–Wallis H = ").count(), 10);
         assert!(page.contains("Historic: 2026-05-04 – 2026-06-06") && page.contains("Live: "), "{page}");
-        for method in ["actual", "rr0", "rr1", "rr2", "rr3"] {
+        for method in ["actual", "rr0", "rr1", "rr2", "rr3", "opt"] {
             assert!(page.contains(&format!("{method}\n</text>")), "{method} labels a box");
         }
 

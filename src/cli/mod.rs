@@ -92,7 +92,12 @@ pub struct ServeArgs {
     #[arg(long, env = "HARVEST_SECURE_COOKIES")]
     pub secure_cookies: bool,
     /// How long the `opt` method may search when a plan is generated, in milliseconds.
-    #[arg(long, value_name = "MS", env = "HARVEST_OPT_BUDGET_MS", default_value_t = 200)]
+    #[arg(
+        long,
+        value_name = "MS",
+        env = "HARVEST_OPT_BUDGET_MS",
+        default_value_t = 200
+    )]
     pub opt_budget_ms: u64,
 }
 

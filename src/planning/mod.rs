@@ -37,7 +37,8 @@ pub use input::{DataMode, FieldWork, SpeedModel, TeamWork};
 pub use metrics::{Metrics, PayRates};
 pub use optimise::{DEFAULT_BUDGET, EXHAUSTIVE_LIMIT, SearchOutcome};
 pub use plan::{
-    Allocation, Method, Plan, PlanOptions, PlannedTeam, PlannedWorker, allocate, plan, score,
+    Allocation, Method, Plan, PlanOptions, PlannedTeam, PlannedWorker, allocate, plan, plan_each,
+    score,
 };
 pub use replay::{
     KruskalWallis, MethodSummary, Metric, MetricQuartiles, Replay, ReplayDay, ReplayRow,

@@ -160,6 +160,35 @@ pub fn plan<M: SpeedModel + ?Sized>(
     Ok(plan)
 }
 
+/// Plans the day by each of `methods` (RR0–RR3, `opt`), as [`plan`] does one by one but with
+/// one lower bound for them all (it depends only on the day's workers and fields); one result
+/// per method, in order.
+pub fn plan_each<M: SpeedModel + ?Sized>(
+    date: NaiveDate,
+    methods: &[Method],
+    teams: &[TeamWork],
+    workers: &[String],
+    model: &M,
+    options: &PlanOptions,
+) -> Vec<Result<Plan, PlanError>> {
+    let day = Roster::new(teams, workers.iter().map(String::as_str), model)
+        .and_then(|roster| Ok((lower_bound_s(&roster)?, roster)));
+    let (bound, roster) = match day {
+        Ok(day) => day,
+        Err(error) => return methods.iter().map(|_| Err(error.clone())).collect(),
+    };
+    methods
+        .iter()
+        .map(|&method| {
+            let (members, search) = allocate_on(&roster, method, options)?;
+            Ok(Plan {
+                search,
+                ..scored(date, method, &roster, &members, bound, &options.pay)
+            })
+        })
+        .collect()
+}
+
 /// Scores any allocation of the day (the farm's own, or one edited by hand) with the model.
 /// The lower bound is over the allocation's workers.
 pub fn score<M: SpeedModel + ?Sized>(
@@ -267,6 +296,18 @@ fn score_on(
     pay: &PayRates,
 ) -> Result<Plan, PlanError> {
     let lower_bound = lower_bound_s(roster)?;
+    Ok(scored(date, method, roster, members, lower_bound, pay))
+}
+
+/// The plan of `members` with the day's lower bound already computed.
+fn scored(
+    date: NaiveDate,
+    method: Method,
+    roster: &Roster,
+    members: &[Vec<usize>],
+    lower_bound: f64,
+    pay: &PayRates,
+) -> Plan {
     let teams = roster
         .teams
         .iter()
@@ -286,13 +327,13 @@ fn score_on(
             ept_s: roster.ept_s(team, &roster.speed_sums(m)),
         })
         .collect();
-    Ok(Plan {
+    Plan {
         date,
         method,
         teams,
         metrics: metrics(roster, members, lower_bound, pay),
         search: None,
-    })
+    }
 }
 
 #[cfg(test)]

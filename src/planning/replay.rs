@@ -8,7 +8,7 @@ use serde::Serialize;
 use super::stats::{Quartiles, kruskal_wallis, quartiles};
 use super::{
     Method, Metrics, ObservedMetrics, PlanError, PlanOptions, SpeedModel, TeamWork, actual_teams,
-    plan, score,
+    plan_each, score,
 };
 
 /// One day of the season as the replay sees it.
@@ -165,7 +165,7 @@ pub struct Replay {
 /// workers than teams) is listed in `skipped` and left out of that day's rows.
 ///
 /// Days are independent, so they run in parallel (rayon); the rows keep date then method
-/// order.
+/// order. The allocation methods of a day share one lower bound ([`plan_each`]).
 pub fn replay<M: SpeedModel + Sync + ?Sized>(
     days: &[ReplayDay<'_, M>],
     methods: &[Method],
@@ -173,11 +173,7 @@ pub fn replay<M: SpeedModel + Sync + ?Sized>(
 ) -> Replay {
     let outcomes: Vec<_> = days
         .par_iter()
-        .flat_map_iter(|day| {
-            methods
-                .iter()
-                .map(move |&method| (day.date, method, replay_one(day, method, options)))
-        })
+        .flat_map_iter(|day| replay_day(day, methods, options))
         .collect();
     let mut rows = Vec::new();
     let mut skipped = Vec::new();
@@ -233,39 +229,55 @@ pub fn replay<M: SpeedModel + Sync + ?Sized>(
     }
 }
 
-fn replay_one<M: SpeedModel + ?Sized>(
+/// Every method on one day, in the order of `methods`.
+fn replay_day<M: SpeedModel + ?Sized>(
     day: &ReplayDay<'_, M>,
-    method: Method,
+    methods: &[Method],
     options: &PlanOptions,
-) -> Result<ReplayRow, PlanError> {
-    let (scored, observed) = if method == Method::Actual {
-        let actual = actual_teams(day.date, &day.teams, &day.check_ins);
-        let scored = score(
-            day.date,
-            method,
-            &day.teams,
-            &actual.allocation,
-            day.model,
-            options,
-        )?;
-        (scored, Some(actual.observed))
-    } else {
-        let scored = plan(
-            day.date,
-            method,
-            &day.teams,
-            &day.workers,
-            day.model,
-            options,
-        )?;
-        (scored, None)
-    };
-    Ok(ReplayRow {
+) -> Vec<(NaiveDate, Method, Result<ReplayRow, PlanError>)> {
+    let allocating: Vec<Method> = methods
+        .iter()
+        .copied()
+        .filter(|&m| m != Method::Actual)
+        .collect();
+    let mut planned = plan_each(
+        day.date,
+        &allocating,
+        &day.teams,
+        &day.workers,
+        day.model,
+        options,
+    )
+    .into_iter();
+    let row = |method: Method, metrics: Metrics, observed: Option<ObservedMetrics>| ReplayRow {
         date: day.date,
         method,
-        metrics: scored.metrics,
+        metrics,
         observed,
-    })
+    };
+    methods
+        .iter()
+        .map(|&method| {
+            let outcome = if method == Method::Actual {
+                let actual = actual_teams(day.date, &day.teams, &day.check_ins);
+                score(
+                    day.date,
+                    method,
+                    &day.teams,
+                    &actual.allocation,
+                    day.model,
+                    options,
+                )
+                .map(|scored| row(method, scored.metrics, Some(actual.observed)))
+            } else {
+                planned
+                    .next()
+                    .unwrap_or(Err(PlanError::NotAnAllocationMethod(method)))
+                    .map(|scored| row(method, scored.metrics, None))
+            };
+            (day.date, method, outcome)
+        })
+        .collect()
 }
 
 #[cfg(test)]
