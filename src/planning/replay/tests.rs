@@ -72,9 +72,9 @@ fn a_replay_scores_every_method_on_every_day_and_skips_what_cannot_run() {
     let days = season(&model);
     let methods = Method::ALL;
     let replay = replay(&days, &methods, &PlanOptions::default());
-    // Days 1 and 2: all five methods; day 3: one worker for two teams, so only Actual.
-    assert_eq!(replay.rows.len(), 5 + 5 + 1);
-    assert_eq!(replay.skipped.len(), 4);
+    // Days 1 and 2: every method; day 3: one worker for two teams, so only Actual.
+    assert_eq!(replay.rows.len(), 2 * methods.len() + 1);
+    assert_eq!(replay.skipped.len(), methods.len() - 1);
     assert!(
         replay
             .skipped
@@ -101,7 +101,7 @@ fn a_replay_scores_every_method_on_every_day_and_skips_what_cannot_run() {
             .all(|r| r.observed.is_none())
     );
     // The summary has each method with each metric; Actual over three days, the others two.
-    assert_eq!(replay.summary.len(), 5);
+    assert_eq!(replay.summary.len(), methods.len());
     for summary in &replay.summary {
         assert_eq!(summary.metrics.len(), Metric::ALL.len());
         let n = if summary.method == Method::Actual {
@@ -116,7 +116,7 @@ fn a_replay_scores_every_method_on_every_day_and_skips_what_cannot_run() {
         replay
             .tests
             .iter()
-            .all(|t| t.df == 4 && (0.0..=1.0).contains(&t.p))
+            .all(|t| t.df == methods.len() - 1 && (0.0..=1.0).contains(&t.p))
     );
 }
 
