@@ -30,6 +30,8 @@ pub struct ReplayRequest {
     pub to: Option<NaiveDate>,
     /// Seed of the k-means initialisation.
     pub seed: u64,
+    /// How long `opt` may search each day (`None`: 200 ms).
+    pub opt_budget: Option<std::time::Duration>,
 }
 
 /// The stored data a replay needs, read and ready to run.
@@ -153,6 +155,7 @@ impl SeasonInput {
             .collect();
         let options = PlanOptions {
             mode: request.mode,
+            opt_budget: request.opt_budget,
             ..PlanOptions::default()
         };
         let result = replay(&replay_days, &request.methods, &options);

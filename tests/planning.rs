@@ -58,7 +58,8 @@ db_test! {
         assert_eq!(count as i64, listed - 1);
         let metrics = &first["metrics"];
         assert!(metrics["lower_bound_s"].as_f64() <= metrics["execution_time_s"].as_f64());
-        assert_eq!(first["method"], "rr3");
+        // By default, the method whose plan is fastest (tests/planning_opt.rs checks the choice).
+        assert!(["rr3", "opt"].contains(&first["method"].as_str().expect("method")), "{}", first["method"]);
         assert_eq!(first["status"], "draft");
         let drafts: i64 = on_pool!(&test.db, pool => {
             sqlx::query_scalar("SELECT COUNT(*) FROM plans WHERE status = 'draft'").fetch_one(pool).await.expect("plans")

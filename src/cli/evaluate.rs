@@ -40,6 +40,9 @@ pub struct EvaluateArgs {
     /// Seed of the k-means initialisation.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// How long opt may search each day, in milliseconds.
+    #[arg(long, value_name = "MS", default_value_t = 200)]
+    pub opt_budget_ms: u64,
     /// Print one JSON document (per-day rows and the summary) instead of text.
     #[arg(long)]
     pub json: bool,
@@ -62,6 +65,7 @@ pub(super) async fn run(database_url: &str, args: EvaluateArgs) -> Result<ExitCo
         from: args.from,
         to: args.to,
         seed: args.seed,
+        opt_budget: Some(std::time::Duration::from_millis(args.opt_budget_ms)),
     };
     let input = season::load(&db, &request).await?;
     db.close().await;

@@ -7,8 +7,8 @@ use serde::Serialize;
 
 use super::stats::{Quartiles, kruskal_wallis, quartiles};
 use super::{
-    Method, Metrics, ObservedMetrics, PlanError, PlanOptions, SpeedModel, TeamWork, actual_teams,
-    plan_each, score,
+    Method, Metrics, ObservedMetrics, Plan, PlanError, PlanOptions, SearchOutcome, SpeedModel,
+    TeamWork, actual_teams, plan_each, score,
 };
 
 /// One day of the season as the replay sees it.
@@ -100,6 +100,9 @@ pub struct ReplayRow {
     pub metrics: Metrics,
     /// For the actual teams, the metrics on the clock.
     pub observed: Option<ObservedMetrics>,
+    /// For `opt`, what its search did.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub search: Option<SearchOutcome>,
 }
 
 /// A method that could not be run on a day, and why.
@@ -249,11 +252,12 @@ fn replay_day<M: SpeedModel + ?Sized>(
         options,
     )
     .into_iter();
-    let row = |method: Method, metrics: Metrics, observed: Option<ObservedMetrics>| ReplayRow {
+    let row = |method: Method, plan: Plan, observed: Option<ObservedMetrics>| ReplayRow {
         date: day.date,
         method,
-        metrics,
+        metrics: plan.metrics,
         observed,
+        search: plan.search,
     };
     methods
         .iter()
@@ -268,12 +272,12 @@ fn replay_day<M: SpeedModel + ?Sized>(
                     day.model,
                     options,
                 )
-                .map(|scored| row(method, scored.metrics, Some(actual.observed)))
+                .map(|scored| row(method, scored, Some(actual.observed)))
             } else {
                 planned
                     .next()
                     .unwrap_or(Err(PlanError::NotAnAllocationMethod(method)))
-                    .map(|scored| row(method, scored.metrics, None))
+                    .map(|scored| row(method, scored, None))
             };
             (day.date, method, outcome)
         })

@@ -295,6 +295,7 @@ fn start(state: &AppState, key: String, from: Option<NaiveDate>, to: Option<Naiv
                 from,
                 to,
                 seed: 0,
+                opt_budget: None,
             };
             let historic = season::load(&db, &request(DataMode::Historic)).await?;
             let live = season::load(&db, &request(DataMode::Live)).await?;
