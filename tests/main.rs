@@ -15,6 +15,7 @@ mod migrations;
 mod page_cache;
 mod plan_pages;
 mod planning;
+mod planning_opt;
 mod sample_data;
 mod settings;
 mod simulate;

@@ -61,7 +61,8 @@ db_test! {
         let lower_bound_s = metrics["lower_bound_s"].as_f64().expect("lower_bound_s");
         let execution_time_s = metrics["execution_time_s"].as_f64().expect("execution_time_s");
         assert!(0.0 < lower_bound_s && lower_bound_s <= execution_time_s, "{metrics}");
-        assert_eq!(first["method"], "rr3");
+        // By default, the method whose plan is fastest (tests/planning_opt.rs checks the choice).
+        assert!(["rr3", "opt"].contains(&first["method"].as_str().expect("method")), "{}", first["method"]);
         assert_eq!(first["status"], "draft");
         let drafts: i64 = on_pool!(&test.db, pool => {
             sqlx::query_scalar("SELECT COUNT(*) FROM plans WHERE status = 'draft'").fetch_one(pool).await.expect("plans")

@@ -31,7 +31,7 @@ pub struct EvaluateArgs {
     #[arg(long, value_enum, default_value_t = Mode::Historic)]
     pub mode: Mode,
     /// Methods to compare, comma-separated.
-    #[arg(long, value_delimiter = ',', default_value = "actual,rr0,rr1,rr2,rr3", value_parser = parse_method)]
+    #[arg(long, value_delimiter = ',', default_value = "actual,rr0,rr1,rr2,rr3,opt", value_parser = parse_method)]
     pub methods: Vec<Method>,
     /// First date to replay (default: the first with yield estimates).
     #[arg(long)]
@@ -45,6 +45,9 @@ pub struct EvaluateArgs {
     /// The pay rates of the top-up cost.
     #[command(flatten)]
     pub pay: PayArgs,
+    /// How long opt may search each day, in milliseconds.
+    #[arg(long, value_name = "MS", default_value_t = 200)]
+    pub opt_budget_ms: u64,
     /// Print one JSON document (per-day rows and the summary) instead of text.
     #[arg(long)]
     pub json: bool,
@@ -52,7 +55,7 @@ pub struct EvaluateArgs {
 
 fn parse_method(text: &str) -> std::result::Result<Method, String> {
     Method::parse(text)
-        .ok_or_else(|| format!("'{text}' is not a method: actual, rr0, rr1, rr2 or rr3"))
+        .ok_or_else(|| format!("'{text}' is not a method: actual, rr0, rr1, rr2, rr3 or opt"))
 }
 
 /// Replays the season and prints the comparison.
@@ -67,6 +70,7 @@ pub(super) async fn run(database_url: &str, args: EvaluateArgs) -> Result<ExitCo
         from: args.from,
         to: args.to,
         seed: args.seed,
+        opt_budget: Some(std::time::Duration::from_millis(args.opt_budget_ms)),
     };
     let input = season::load(&db, &request).await?;
     db.close().await;

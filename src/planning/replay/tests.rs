@@ -72,9 +72,9 @@ fn a_replay_scores_every_method_on_every_day_and_skips_what_cannot_run() {
     let days = season(&model);
     let methods = Method::ALL;
     let replay = replay(&days, &methods, &PlanOptions::default());
-    // Days 1 and 2: all five methods; day 3: one worker for two teams, so only Actual.
-    assert_eq!(replay.rows.len(), 5 + 5 + 1);
-    assert_eq!(replay.skipped.len(), 4);
+    // Days 1 and 2: every method; day 3: one worker for two teams, so only Actual.
+    assert_eq!(replay.rows.len(), 2 * methods.len() + 1);
+    assert_eq!(replay.skipped.len(), methods.len() - 1);
     assert!(
         replay
             .skipped
@@ -101,7 +101,7 @@ fn a_replay_scores_every_method_on_every_day_and_skips_what_cannot_run() {
             .all(|r| r.observed.is_none())
     );
     // The summary has each method with each metric; Actual over three days, the others two.
-    assert_eq!(replay.summary.len(), 5);
+    assert_eq!(replay.summary.len(), methods.len());
     for summary in &replay.summary {
         assert_eq!(summary.metrics.len(), Metric::ALL.len());
         let n = if summary.method == Method::Actual {
@@ -113,17 +113,19 @@ fn a_replay_scores_every_method_on_every_day_and_skips_what_cannot_run() {
     }
     assert_eq!(replay.tests.len(), Metric::ALL.len());
     // Kruskal–Wallis by hand. Days 1 and 2 are alike and Actual's day 3 has the same trays, so
-    // each method has one value on all its days: N = 3 + 4 × 2 = 11 values, and every value's
-    // rank equals its group's mean rank. With the tie correction
+    // each method has one value on all its days: N = 3 + 5 × 2 = 13 values (Actual and five
+    // methods), and every value's rank equals its group's mean rank (also where two methods,
+    // say RR3 and OPT, tie with each other). With the tie correction
     // H = (N − 1) · Σ nᵢ (R̄ᵢ − R̄)² ÷ Σ (rⱼ − R̄)², both sums are then the same, so H = N − 1
-    // = 10 for every metric on which the methods differ, and p = P(χ²₄ > 10) = e^−5 (1 + 5)
-    // = 0.040 428. The lower bound is one value for every method: all tied, H = 0, p = 1.
+    // = 12 for every metric on which the methods differ, and p = P(χ²₅ > 12)
+    // = erfc(√6) + √(2/π) e^−6 (√12 + 12^1.5 ⁄ 3) = 0.034 788. The lower bound is one value for
+    // every method: all tied, H = 0, p = 1.
     for test in &replay.tests {
         let (h, p) = match test.metric {
             Metric::LowerBoundS => (0.0, 1.0),
-            _ => (10.0, 0.040_428),
+            _ => (12.0, 0.034_788),
         };
-        assert_eq!(test.df, 4);
+        assert_eq!(test.df, methods.len() - 1);
         assert!((test.h - h).abs() < 1e-9, "{test:?}");
         assert!((test.p - p).abs() < 1e-6, "{test:?}");
     }

@@ -228,6 +228,8 @@ struct PlanPage {
     id: i64,
     date: NaiveDate,
     method: String,
+    /// Why this method, and what `opt`'s search did.
+    method_note: Option<String>,
     status: &'static str,
     is_draft: bool,
     superseded: bool,
@@ -342,6 +344,7 @@ impl PlanPage {
             id: stored.id,
             date: plan.date,
             method: plan.method.as_str().to_uppercase(),
+            method_note: planner::method_note(plan.method, &stored.comparison),
             status: status_word(stored.status),
             is_draft: stored.status == PlanStatus::Draft,
             superseded: stored.status == PlanStatus::Superseded,
