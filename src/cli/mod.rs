@@ -29,6 +29,7 @@ mod import;
 mod model;
 mod pay;
 mod plan;
+mod robots;
 mod sample_data;
 mod simulate;
 mod status;
@@ -72,7 +73,7 @@ pub enum Command {
     /// Write a date's published plan as CSV or XLSX, one row per member.
     Export(export::ExportArgs),
     /// Compare human runners with crop-transport robots under predictive scheduling.
-    Robots(NotBuilt),
+    Robots(robots::RobotsArgs),
     /// Write a synthetic, realistic season of farm files (deterministic for a seed).
     SampleData(SampleDataArgs),
     /// Manage the people who log in to the web app, and their API tokens.
@@ -152,14 +153,6 @@ pub struct SampleDataArgs {
     pub json: bool,
 }
 
-/// A command that is planned but not built yet. It takes any arguments so that it can say
-/// so instead of complaining about them.
-#[derive(Debug, Args)]
-pub struct NotBuilt {
-    #[arg(trailing_var_arg = true, allow_hyphen_values = true, hide = true)]
-    args: Vec<String>,
-}
-
 /// The exit code of a command that is not built yet.
 const EXIT_NOT_BUILT: u8 = 2;
 
@@ -184,7 +177,6 @@ pub fn main() -> ExitCode {
 }
 
 async fn run(cli: Cli) -> Result<ExitCode> {
-    let name = command_name(&cli.command);
     match cli.command {
         Command::Demo(args) => demo::demo(&cli.database_url, &args).await,
         Command::Serve(args) => demo::serve(&cli.database_url, &args).await,
@@ -197,31 +189,9 @@ async fn run(cli: Cli) -> Result<ExitCode> {
         Command::Simulate(args) => simulate::run(&cli.database_url, &args).await,
         Command::Status(args) => status::run(&cli.database_url, args).await,
         Command::Export(args) => export::run(&cli.database_url, &args).await,
+        Command::Robots(args) => robots::run(&args),
         Command::Backup(args) => backup::backup(&cli.database_url, &args).await,
         Command::Restore(args) => backup::restore(&cli.database_url, &args).await,
-        Command::Robots(_) => {
-            eprintln!("harvest {name}: not built yet; see the open issues for its plan");
-            Ok(ExitCode::from(EXIT_NOT_BUILT))
-        }
-    }
-}
-
-fn command_name(command: &Command) -> &'static str {
-    match command {
-        Command::Demo(_) => "demo",
-        Command::Serve(_) => "serve",
-        Command::Import(_) => "import",
-        Command::Model(_) => "model",
-        Command::Plan(_) => "plan",
-        Command::Evaluate(_) => "evaluate",
-        Command::Simulate(_) => "simulate",
-        Command::Status(_) => "status",
-        Command::Export(_) => "export",
-        Command::Robots(_) => "robots",
-        Command::SampleData(_) => "sample-data",
-        Command::User(_) => "user",
-        Command::Backup(_) => "backup",
-        Command::Restore(_) => "restore",
     }
 }
 
