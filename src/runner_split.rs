@@ -106,6 +106,10 @@ pub fn scenario(
 pub struct PatchTask {
     /// The row (bed), counted from 1.
     pub row: usize,
+    /// The aisle the picker stands in to pick it, counted from 0 (aisle `a` lies between
+    /// rows `a` and `a + 1`). Absent from plans stored before it was recorded.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub aisle: Option<usize>,
     /// How far along the row the patch's middle is, metres.
     pub along_m: f64,
     /// When the picker is expected to start it, seconds after the start of the day.
@@ -123,8 +127,9 @@ pub struct PickerPlan {
     pub patches: Vec<PatchTask>,
 }
 
-/// A picker's consecutive patches in one row or two neighbouring rows (both sides of an
-/// aisle, or an aisle's two neighbours), read as one instruction: "rows 9–10, 0:38 to 1:49".
+/// A picker's consecutive patches in one aisle (one row, or both rows either side of it), read
+/// as one instruction: "rows 9–10, 0:38 to 1:49". For plans stored without aisles, consecutive
+/// patches within two neighbouring rows.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Stint {
     /// The lower row, counted from 1.
@@ -166,6 +171,14 @@ impl Stint {
         self.last_row.max(row) - self.first_row.min(row) <= 1
     }
 
+    /// Whether `patch` continues this stint, which began in `aisle`.
+    fn continues(&self, aisle: Option<usize>, patch: &PatchTask) -> bool {
+        match (aisle, patch.aisle) {
+            (Some(a), Some(b)) => a == b,
+            _ => self.takes(patch.row),
+        }
+    }
+
     /// The stint widened to `row`, ending at `finish_s`.
     fn extend(&mut self, row: usize, finish_s: f64) {
         self.first_row = self.first_row.min(row);
@@ -194,17 +207,29 @@ impl Stint {
 }
 
 impl PickerPlan {
-    /// The patches as stints: consecutive patches merged while they stay within two
-    /// neighbouring rows. What a person reads; the patches themselves stay in the JSON.
+    /// The patches as stints: consecutive patches in one aisle merged. What a person reads —
+    /// where to start, then each move with its time; the patches themselves stay in the JSON.
     pub fn stints(&self) -> Vec<Stint> {
-        let mut stints: Vec<Stint> = Vec::new();
+        let mut stints: Vec<(Option<usize>, Stint)> = Vec::new();
         for patch in &self.patches {
             match stints.last_mut() {
-                Some(last) if last.takes(patch.row) => last.extend(patch.row, patch.finish_s),
-                _ => stints.push(Stint::at(patch.row, patch.start_s, patch.finish_s)),
+                Some((aisle, last)) if last.continues(*aisle, patch) => {
+                    last.extend(patch.row, patch.finish_s)
+                }
+                _ => stints.push((
+                    patch.aisle,
+                    Stint::at(patch.row, patch.start_s, patch.finish_s),
+                )),
             }
         }
-        stints
+        stints.into_iter().map(|(_, stint)| stint).collect()
+    }
+
+    /// How often the picker walks back into an aisle already worked in and left (`None` for a
+    /// plan stored without aisles).
+    pub fn aisle_reentries(&self) -> Option<u32> {
+        let aisles: Option<Vec<usize>> = self.patches.iter().map(|p| p.aisle).collect();
+        aisles.map(sim::aisle_reentries)
     }
 
     /// When the picker is expected to finish the last patch, as `h:mm`.
@@ -404,6 +429,7 @@ pub fn field_plan(
                 .zip(times)
                 .map(|(&k, &(start_s, finish_s))| PatchTask {
                     row: day.patches[k].row + 1,
+                    aisle: sim.field().aisle_of(day.patches[k].pick_cell),
                     along_m: (day.patches[k].position.x_m * 10.0).round() / 10.0,
                     start_s: start_s.round(),
                     finish_s: finish_s.round(),
@@ -519,16 +545,24 @@ pub fn summarise(
 pub fn describe(split: &SplitSummary, finish_s: Option<f64>, members: &[&str]) -> (bool, String) {
     let size = split.members.split(';').filter(|m| !m.is_empty()).count();
     let pickers = size.saturating_sub(usize::try_from(split.runners).unwrap_or(0));
+    let noun = if split.runners == 1 {
+        "runner"
+    } else {
+        "runners"
+    };
     let ratio = format!(
-        "{} runners : {pickers} pickers ({:.0} %)",
+        "{} {noun} : {pickers} pickers ({:.0} %)",
         split.runners,
         split.runner_share * 100.0
     );
     if split.members == members.join(";") {
         let finish = finish_s.map_or_else(|| "?".to_owned(), clock);
+        let advice = edge_advice(split.runners, size)
+            .map(|a| format!(" {a}"))
+            .unwrap_or_default();
         (
             true,
-            format!("Recommended {ratio}, expected finish {finish}."),
+            format!("Recommended {ratio}, expected finish {finish}.{advice}"),
         )
     } else {
         (
@@ -536,6 +570,14 @@ pub fn describe(split: &SplitSummary, finish_s: Option<f64>, members: &[&str]) -
             format!("Runner split out of date since a move (it was {ratio})."),
         )
     }
+}
+
+/// What a manager should know of a stored split of `runners` in a team of `team_size` at an
+/// edge of its sweep (the web's and `--store`'s sweeps go past every other edge, so only 1
+/// runner and 1 picker remain): "… compare with self-transport."
+pub fn edge_advice(runners: i32, team_size: usize) -> Option<&'static str> {
+    let runners = usize::try_from(runners).unwrap_or(0);
+    sim::Edge::past_edges(runners, team_size).advice(runners, team_size.saturating_sub(runners))
 }
 
 /// Seconds after the start as `h:mm` (rounded to the minute), for people.
@@ -590,6 +632,7 @@ mod tests {
     fn consecutive_patches_within_two_neighbouring_rows_read_as_one_stint() {
         let task = |row, start_s, finish_s| PatchTask {
             row,
+            aisle: None,
             along_m: 0.0,
             start_s,
             finish_s,
@@ -625,6 +668,43 @@ mod tests {
         assert_eq!(stints[0].label(), "9–10 0:00");
         assert_eq!(stints[2].label(), "4 0:08");
         assert_eq!(picker.finish_clock(), "0:10");
+    }
+
+    #[test]
+    fn a_stint_is_one_aisle_and_walking_back_into_an_aisle_is_a_reentry() {
+        let task = |row, aisle, start_s| PatchTask {
+            row,
+            aisle: Some(aisle),
+            along_m: 0.0,
+            start_s,
+            finish_s: start_s + 50.0,
+        };
+        // Aisle 9 lies between rows 9 and 10; rows 10 then 11 from aisle 10 are another aisle
+        // even though rows 9–10 and 10 neighbour each other.
+        let picker = PickerPlan {
+            worker_id: "W1".into(),
+            patches: vec![
+                task(9, 9, 0.0),
+                task(10, 9, 60.0),
+                task(10, 10, 120.0),
+                task(11, 10, 180.0),
+                task(9, 9, 240.0),
+                task(9, 9, 300.0),
+            ],
+        };
+
+        let rows: Vec<String> = picker.stints().iter().map(Stint::rows).collect();
+
+        assert_eq!(rows, ["rows 9–10", "rows 10–11", "row 9"]);
+        assert_eq!(picker.aisle_reentries(), Some(1));
+        let stored_before = PickerPlan {
+            worker_id: "W1".into(),
+            patches: vec![PatchTask {
+                aisle: None,
+                ..task(9, 9, 0.0)
+            }],
+        };
+        assert_eq!(stored_before.aisle_reentries(), None);
     }
 
     #[test]
@@ -679,6 +759,32 @@ mod tests {
         let sim = Simulator::new(Scenario::small_field()).unwrap();
         let strategy = Strategy::new(PickerMechanism::Rr, RunnerMode::W, RunnerMechanism::Rr);
         assert!(field_plan(&sim, "F1", &ids(3), 2, strategy, 1).is_err());
+    }
+
+    #[test]
+    fn a_split_at_one_runner_says_fewer_could_be_better_and_to_compare_with_self_transport() {
+        let split = |runners: i32| SplitSummary {
+            position: 0,
+            members: "W1;W2;W3;W4".into(),
+            runners,
+            runner_share: f64::from(runners) / 4.0,
+            computed_at: String::new(),
+        };
+        let members = ["W1", "W2", "W3", "W4"];
+
+        let (fresh, one) = describe(&split(1), Some(3_600.0), &members);
+        let (_, two) = describe(&split(2), Some(3_600.0), &members);
+
+        assert!(fresh);
+        assert!(
+            one.starts_with("Recommended 1 runner : 3 pickers (25 %), expected finish 1:00. ")
+                && one.ends_with("compare with self-transport."),
+            "{one}"
+        );
+        assert_eq!(
+            two,
+            "Recommended 2 runners : 2 pickers (50 %), expected finish 1:00."
+        );
     }
 
     #[test]

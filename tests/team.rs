@@ -336,7 +336,7 @@ db_test! {
         assert_eq!(marked, i64::from(runners));
         let shown = harvest(&test.url, &["plan", "--show", &plan_id.to_string()]);
         let shown = String::from_utf8_lossy(&shown.stdout);
-        assert!(shown.contains(&format!("Recommended {runners} runners : ")), "{shown}");
+        assert!(shown.contains(&format!("Recommended {runners} runner")), "{shown}");
         assert!(shown.contains("Runner split: not run yet (harvest simulate --plan-date 2026-06-06 --team"), "{shown}");
         assert_eq!(refused.status.code(), Some(1));
         assert!(String::from_utf8_lossy(&refused.stderr).contains("--store keeps a planned team's split"));
@@ -419,8 +419,12 @@ db_test! {
             let team_runners = split["runners"].as_i64().expect("runners");
             let size = json["members"].as_array().expect("members").len() as i64;
             let finish = harvest::runner_split::clock(split["field_plan"]["finish_s"].as_f64().expect("finish"));
+            let advice = harvest::runner_split::edge_advice(team_runners as i32, size as usize)
+                .map(|a| format!(" {a}"))
+                .unwrap_or_default();
+            let noun = if team_runners == 1 { "runner" } else { "runners" };
             let expected = format!(
-                "Recommended {team_runners} runners : {} pickers ({:.0} %), expected finish {finish}.",
+                "Recommended {team_runners} {noun} : {} pickers ({:.0} %), expected finish {finish}.{advice}",
                 size - team_runners,
                 split["runner_share"].as_f64().expect("share") * 100.0
             );

@@ -14,7 +14,7 @@ use crate::error::SimError;
 use crate::field::{Field, Point};
 use crate::grid::Cell;
 use crate::jps::{Path, PathFinder};
-use crate::metrics::{Metrics, PatchView, PickerMetrics, RunnerMetrics, Snapshot};
+use crate::metrics::{Metrics, PatchView, PickerMetrics, RunnerMetrics, Snapshot, aisle_reentries};
 use crate::patches::Patch;
 use crate::planning::Plan;
 use crate::strategy::{RunnerMechanism, RunnerMode, Strategy};
@@ -508,6 +508,11 @@ impl<'a> Execution<'a> {
                 } else {
                     0.0
                 },
+                aisle_reentries: aisle_reentries(
+                    p.tasks
+                        .iter()
+                        .filter_map(|&k| self.field.aisle_of(self.patches[k].pick_cell)),
+                ),
             })
             .collect::<Vec<_>>();
         let runners = self

@@ -29,13 +29,16 @@ pub use execution::{Execution, ExecutionInput};
 pub use field::{Field, FieldGeometry, Point, RowEnd};
 pub use grid::{Cell, Grid};
 pub use jps::{Path, PathFinder};
-pub use metrics::{FieldLayout, Metrics, PatchView, PickerMetrics, RunnerMetrics, Snapshot};
+pub use metrics::{
+    FieldLayout, Metrics, PatchView, PickerMetrics, RunnerMetrics, Snapshot, aisle_reentries,
+};
 pub use patches::{Crop, Patch, RowCount, empty_patches, fruit_count, generate_patches};
 pub use planning::{Plan, PlanInput, PlannedFill, plan};
 pub use scenario::{Scenario, TRAY_G, WALKING_SPEED_M_PER_S};
 pub use simulate::{Day, Outcome, RunRecord, Simulator};
 pub use strategy::{PickerMechanism, RunnerMechanism, RunnerMode, Strategy};
 pub use sweep::{
-    Recommendation, SMALL_TEAM, SweepPoint, SweepReport, default_runner_counts,
-    runner_counts_for_shares, share_range, sweep, sweep_with_progress,
+    EVERY_COUNT_TEAM, Edge, Recommendation, SMALL_TEAM, SweepPoint, SweepReport,
+    default_runner_counts, runner_counts_for_shares, share_range, sweep, sweep_past_edges,
+    sweep_with_progress,
 };

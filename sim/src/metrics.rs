@@ -25,6 +25,26 @@ pub struct PickerMetrics {
     pub fills: u32,
     /// Productive share of the day: picking time ÷ execution time.
     pub efficiency: f64,
+    /// How often the picker walks back into an aisle it has already worked in and left: what
+    /// makes a field plan hard to follow (issue 12). See [`aisle_reentries`].
+    pub aisle_reentries: u32,
+}
+
+/// Re-entries in a sequence of aisles worked in: consecutive tasks in one aisle are one visit,
+/// and every visit to an aisle visited before counts once (`3, 3, 5, 3` → 1).
+pub fn aisle_reentries(aisles: impl IntoIterator<Item = usize>) -> u32 {
+    let mut seen = std::collections::BTreeSet::new();
+    let mut last = None;
+    let mut reentries = 0;
+    for aisle in aisles {
+        if last != Some(aisle) {
+            if !seen.insert(aisle) {
+                reentries += 1;
+            }
+            last = Some(aisle);
+        }
+    }
+    reentries
 }
 
 /// One runner's day.

@@ -62,6 +62,8 @@ pub struct RunRecord {
     pub fruit_picked: u64,
     /// Ripe fruit available.
     pub fruit_available: u64,
+    /// Aisle re-entries per picker, the mean over the pickers (see `PickerMetrics`).
+    pub aisle_reentries_per_picker: f64,
 }
 
 /// A run's record with its full measurements.
@@ -204,6 +206,12 @@ impl Simulator {
             max_min_fruit_picked: metrics.max_min_fruit_picked,
             fruit_picked: metrics.fruit_picked,
             fruit_available: metrics.fruit_available,
+            aisle_reentries_per_picker: metrics
+                .pickers
+                .iter()
+                .map(|p| f64::from(p.aisle_reentries))
+                .sum::<f64>()
+                / metrics.pickers.len().max(1) as f64,
         };
         Ok(Outcome { record, metrics })
     }

@@ -8,8 +8,13 @@ use crate::simulate::{RunRecord, Simulator};
 use crate::stats::Summary;
 use crate::strategy::{PickerMechanism, RunnerMechanism, RunnerMode, Strategy};
 
-/// Teams up to this size are swept over every integer split; larger ones over shares.
+/// Teams up to this size are swept over every integer split (1 to size − 1 runners).
 pub const SMALL_TEAM: usize = 15;
+
+/// Teams up to this size are swept over every runner count from 1 to the share grid's largest
+/// (75 %); larger ones over the share grid alone (issue 12). Up to 40 workers that is at most
+/// 30 counts: a split job of a few seconds (BENCHMARKS.md).
+pub const EVERY_COUNT_TEAM: usize = 40;
 
 /// One (strategy, split) point of a sweep, summarised over its seeds.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -32,6 +37,8 @@ pub struct SweepPoint {
     pub wait_time_s: Summary,
     /// Max − min fruit picked over the seeds.
     pub max_min_fruit_picked: Summary,
+    /// Aisle re-entries per picker over the seeds.
+    pub aisle_reentries_per_picker: Summary,
 }
 
 impl SweepPoint {
@@ -67,6 +74,64 @@ pub struct Recommendation {
     /// Runner shares of the neighbouring splits (same strategy) whose execution time is not
     /// significantly different (Welch's t-test, 5 %): as good a choice on this evidence.
     pub not_significantly_different: Vec<f64>,
+    /// Where the point lies among the splits tried (same strategy): a boundary is not an
+    /// optimum.
+    pub edge: Edge,
+}
+
+impl Recommendation {
+    /// A sentence for a manager when the point is at an edge of the splits tried.
+    pub fn advice(&self) -> Option<&'static str> {
+        self.edge.advice(self.runners, self.pickers)
+    }
+}
+
+/// Where a recommended split lies among the splits tried with its strategy.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Edge {
+    /// Splits with fewer and with more runners were tried and were slower on average.
+    Inside,
+    /// The fewest runners tried: fewer might be faster still.
+    Fewest,
+    /// The most runners tried: more might be faster still.
+    Most,
+}
+
+impl Edge {
+    /// Where `runners` of a team of `team_size` lies after [`sweep_past_edges`] from the default
+    /// counts, which passes every edge but 1 runner and 1 picker: for a stored split, whose
+    /// sweep is not kept.
+    pub fn past_edges(runners: usize, team_size: usize) -> Self {
+        if runners <= 1 {
+            Edge::Fewest
+        } else if runners + 1 >= team_size {
+            Edge::Most
+        } else {
+            Edge::Inside
+        }
+    }
+
+    /// A sentence for a manager when a split of `runners` and `pickers` is at this edge.
+    pub fn advice(self, runners: usize, pickers: usize) -> Option<&'static str> {
+        match self {
+            Edge::Inside => None,
+            Edge::Fewest if runners <= 1 => Some(
+                "This is the fewest runners possible; fewer runners could be better still: \
+                 compare with self-transport.",
+            ),
+            Edge::Fewest => {
+                Some("This is the fewest runners tried; fewer runners could be better still.")
+            }
+            Edge::Most if pickers <= 1 => Some(
+                "Every worker but one would run: the team is probably larger than the field \
+                 needs.",
+            ),
+            Edge::Most => {
+                Some("This is the most runners tried; more runners could be better still.")
+            }
+        }
+    }
 }
 
 /// All runs of a sweep, their summaries and the recommendation.
@@ -81,12 +146,15 @@ pub struct SweepReport {
 }
 
 /// The splits to try for a team of `team_size`: every integer split (1 to size − 1 runners)
-/// for teams up to [`SMALL_TEAM`], otherwise 10 % to 75 % of runners in 5 % steps (§5.2.1).
+/// for teams up to [`SMALL_TEAM`]; every count from 1 to 75 % of the team up to
+/// [`EVERY_COUNT_TEAM`]; otherwise 10 % to 75 % of runners in 5 % steps (§5.2.1).
+/// [`sweep_past_edges`] goes beyond these when the best is at either end.
 pub fn default_runner_counts(team_size: usize) -> Vec<usize> {
-    if team_size <= SMALL_TEAM {
-        (1..team_size).collect()
-    } else {
-        runner_counts_for_shares(team_size, &share_range(0.10, 0.75, 0.05))
+    let grid = runner_counts_for_shares(team_size, &share_range(0.10, 0.75, 0.05));
+    match grid.last() {
+        _ if team_size <= SMALL_TEAM => (1..team_size).collect(),
+        Some(&most) if team_size <= EVERY_COUNT_TEAM => (1..=most).collect(),
+        _ => grid,
     }
 }
 
@@ -131,6 +199,66 @@ pub fn sweep_with_progress(
     seeds: &[u64],
     on_run: &(dyn Fn() + Sync),
 ) -> Result<SweepReport, SimError> {
+    let runs = run_all(sim, runner_counts, strategies, seeds, on_run)?;
+    Ok(report(runs, strategies, seeds.len()))
+}
+
+/// [`sweep_with_progress`] that does not stop at an edge it can pass (issue 12): while the
+/// best point is at the fewest (most) runners tried and fewer (more) are possible, the count
+/// one step beyond — the gap between the edge and its neighbour, within 1 to size − 1 — is
+/// run too, for every strategy, until the time rises. `on_total` is told the number of runs
+/// at the start and whenever it grows.
+pub fn sweep_past_edges(
+    sim: &Simulator,
+    runner_counts: &[usize],
+    strategies: &[Strategy],
+    seeds: &[u64],
+    on_total: &(dyn Fn(usize) + Sync),
+    on_run: &(dyn Fn() + Sync),
+) -> Result<SweepReport, SimError> {
+    let mut counts = runner_counts.to_vec();
+    counts.sort_unstable();
+    counts.dedup();
+    let per_count = strategies.len() * seeds.len();
+    on_total(counts.len() * per_count);
+    let mut runs = run_all(sim, &counts, strategies, seeds, on_run)?;
+    loop {
+        let swept = report(runs, strategies, seeds.len());
+        let Some(next) = next_count(&counts, &swept.recommendation, sim.team_size()) else {
+            return Ok(swept);
+        };
+        counts.push(next);
+        counts.sort_unstable();
+        on_total(counts.len() * per_count);
+        runs = swept.runs;
+        runs.extend(run_all(sim, &[next], strategies, seeds, on_run)?);
+    }
+}
+
+/// The count beyond the edge `best` is at, if there is one to try.
+fn next_count(counts: &[usize], best: &Recommendation, team_size: usize) -> Option<usize> {
+    let (&fewest, &most) = (counts.first()?, counts.last()?);
+    match best.edge {
+        Edge::Fewest if fewest > 1 => {
+            let step = counts.get(1).map_or(1, |&next| next - fewest);
+            Some(fewest.saturating_sub(step).max(1))
+        }
+        Edge::Most if most + 1 < team_size => {
+            let step = counts.len().checked_sub(2).map_or(1, |i| most - counts[i]);
+            Some((most + step).min(team_size - 1))
+        }
+        _ => None,
+    }
+}
+
+/// Every (strategy, runners, seed) run, on both cores.
+fn run_all(
+    sim: &Simulator,
+    runner_counts: &[usize],
+    strategies: &[Strategy],
+    seeds: &[u64],
+    on_run: &(dyn Fn() + Sync),
+) -> Result<Vec<RunRecord>, SimError> {
     if runner_counts.is_empty() || strategies.is_empty() || seeds.is_empty() {
         return Err(SimError::InvalidTeam(
             "a sweep needs at least one split, strategy and seed".into(),
@@ -144,21 +272,31 @@ pub fn sweep_with_progress(
             }
         }
     }
-    let runs: Vec<RunRecord> = jobs
-        .par_iter()
+    jobs.par_iter()
         .map(|&(strategy, runners, seed)| {
             let record = sim.run(runners, strategy, seed).map(|o| o.record);
             on_run();
             record
         })
-        .collect::<Result<_, _>>()?;
-    let points: Vec<SweepPoint> = runs.chunks(seeds.len()).map(summarise).collect();
+        .collect()
+}
+
+/// The runs ordered by strategy (as given), runners and seed (as given), summarised per
+/// (strategy, runners), and the recommendation.
+fn report(mut runs: Vec<RunRecord>, strategies: &[Strategy], seeds: usize) -> SweepReport {
+    let rank = |r: &RunRecord| {
+        let strategy = Strategy::new(r.picker_mechanism, r.runner_mode, r.runner_mechanism);
+        strategies.iter().position(|&s| s == strategy)
+    };
+    // Stable: each (strategy, runners)'s seeds stay in the order they were run.
+    runs.sort_by_key(|r| (rank(r), r.runners));
+    let points: Vec<SweepPoint> = runs.chunks(seeds).map(summarise).collect();
     let recommendation = recommend(&points);
-    Ok(SweepReport {
+    SweepReport {
         runs,
         points,
         recommendation,
-    })
+    }
 }
 
 fn summarise(runs: &[RunRecord]) -> SweepPoint {
@@ -174,6 +312,7 @@ fn summarise(runs: &[RunRecord]) -> SweepPoint {
         execution_time_s: of(|r| r.execution_time_s),
         wait_time_s: of(|r| r.wait_time_s),
         max_min_fruit_picked: of(|r| r.max_min_fruit_picked as f64),
+        aisle_reentries_per_picker: of(|r| r.aisle_reentries_per_picker),
     }
 }
 
@@ -192,6 +331,11 @@ fn recommend(points: &[SweepPoint]) -> Recommendation {
     let p = &points[best];
     let same = |i: usize| points.get(i).filter(|q| q.strategy() == p.strategy());
     let neighbours = [best.checked_sub(1).and_then(same), same(best + 1)];
+    let edge = match neighbours {
+        [None, _] => Edge::Fewest,
+        [_, None] => Edge::Most,
+        _ => Edge::Inside,
+    };
     Recommendation {
         runner_share: p.runner_share,
         runners: p.runners,
@@ -207,5 +351,6 @@ fn recommend(points: &[SweepPoint]) -> Recommendation {
             .filter(|q| !q.execution_time_s.differs_from(&p.execution_time_s))
             .map(|q| q.runner_share)
             .collect(),
+        edge,
     }
 }

@@ -42,6 +42,7 @@ fn run_records_and_recommendations_carry_the_cli_json_names() {
             "max_min_fruit_picked",
             "fruit_picked",
             "fruit_available",
+            "aisle_reentries_per_picker",
         ])
     );
     assert_eq!(run["picker_mechanism"], "ssi");
@@ -54,6 +55,7 @@ fn run_records_and_recommendations_carry_the_cli_json_names() {
         "pickers",
         "execution_time_s",
         "ci95",
+        "edge",
     ] {
         assert!(rec.get(key).is_some(), "recommendation lacks {key}");
     }

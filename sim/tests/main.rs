@@ -1,6 +1,7 @@
 //! Integration tests of the simulator, one binary (modules by subject).
 
 mod api;
+mod edges;
 mod field;
 mod invariants;
 mod jps;

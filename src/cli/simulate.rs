@@ -16,7 +16,7 @@ use serde::Serialize;
 use sim::{
     PickerMechanism, Recommendation, RunRecord, RunnerMechanism, RunnerMode, Scenario, Simulator,
     Strategy, SweepPoint, SweepReport, default_runner_counts, runner_counts_for_shares,
-    share_range, sweep_with_progress,
+    share_range, sweep_past_edges, sweep_with_progress,
 };
 
 use crate::charts;
@@ -37,8 +37,10 @@ pub struct SimulateArgs {
     /// The team leader whose planned team to simulate (with --plan-date).
     #[arg(long, value_name = "LEADER")]
     pub team: Option<String>,
-    /// Runner shares to try, FROM:TO:STEP (e.g. 0.1:0.75:0.05). Default: every integer split
-    /// for teams up to 15, otherwise 10 % to 75 % in 5 % steps.
+    /// Runner shares to try, FROM:TO:STEP (e.g. 0.1:0.75:0.05), swept as given. Default: every
+    /// integer split for teams up to 15, every count from 1 to 75 % of the team up to 40,
+    /// otherwise 10 % to 75 % in 5 % steps; and when the best is at either end, further
+    /// counts beyond it until the time rises.
     #[arg(long, value_name = "FROM:TO:STEP")]
     pub runner_shares: Option<String>,
     /// Picking task allocation: rr, osi or ssi.
@@ -153,14 +155,24 @@ pub(super) async fn run(database_url: &str, args: &SimulateArgs) -> Result<ExitC
     }
     let seeds: Vec<u64> = (0..args.seeds).map(|i| args.seed.wrapping_add(i)).collect();
     let sim = Simulator::new(scenario).map_err(|e| invalid(e.to_string()))?;
-    let counts = match &args.runner_shares {
-        Some(text) => runner_counts_for_shares(sim.team_size(), &parse_shares(text)?),
-        None => default_runner_counts(sim.team_size()),
-    };
-    let runs = (strategies.len() * counts.len() * seeds.len()) as u64;
-    let bar = progress_bar(runs);
-    let report = sweep_with_progress(&sim, &counts, &strategies, &seeds, &|| bar.inc(1))
-        .map_err(|e| invalid(e.to_string()))?;
+    let bar = progress_bar();
+    // The shares asked for are swept as given; the default counts go past an edge.
+    let report = match &args.runner_shares {
+        Some(text) => {
+            let counts = runner_counts_for_shares(sim.team_size(), &parse_shares(text)?);
+            bar.set_length((strategies.len() * counts.len() * seeds.len()) as u64);
+            sweep_with_progress(&sim, &counts, &strategies, &seeds, &|| bar.inc(1))
+        }
+        None => sweep_past_edges(
+            &sim,
+            &default_runner_counts(sim.team_size()),
+            &strategies,
+            &seeds,
+            &|runs| bar.set_length(runs as u64),
+            &|| bar.inc(1),
+        ),
+    }
+    .map_err(|e| invalid(e.to_string()))?;
     bar.finish_and_clear();
     if let Some(planned) = planned.as_ref().filter(|_| args.store) {
         let split =
@@ -252,13 +264,13 @@ fn parse_shares(text: &str) -> Result<Vec<f64>> {
     Ok(share_range(from, to, step))
 }
 
-fn progress_bar(len: u64) -> ProgressBar {
+fn progress_bar() -> ProgressBar {
     let target = if std::io::stderr().is_terminal() {
         ProgressDrawTarget::stderr()
     } else {
         ProgressDrawTarget::hidden()
     };
-    let bar = ProgressBar::with_draw_target(Some(len), target);
+    let bar = ProgressBar::with_draw_target(Some(0), target);
     if let Ok(style) = ProgressStyle::with_template("simulating [{bar:40}] {pos}/{len} runs {eta}")
     {
         bar.set_style(style.progress_chars("=> "));
@@ -312,6 +324,9 @@ fn print_text(sim: &Simulator, report: &SweepReport, seeds: usize, strategies: u
         );
         print_row(&share, point, "");
     }
+    outln!(
+        "(re-entries: times a picker walks back into an aisle already worked and left, per picker)"
+    );
     outln!();
     outln!(
         "Recommended: {} runners and {} pickers ({:.0} % runners), execution time {:.0} s \
@@ -323,6 +338,9 @@ fn print_text(sim: &Simulator, report: &SweepReport, seeds: usize, strategies: u
         r.ci95[0],
         r.ci95[1]
     );
+    if let Some(advice) = r.advice() {
+        outln!("{advice}");
+    }
     if r.not_significantly_different.is_empty() {
         outln!("Its neighbouring splits are significantly slower (Welch's t-test, 5 %).");
     } else {
@@ -369,21 +387,23 @@ fn print_text(sim: &Simulator, report: &SweepReport, seeds: usize, strategies: u
 
 fn print_header(first: &str, last: &str) {
     outln!(
-        "{first:<14} {:>11} {:>17} {:>8} {:>8}  {last}",
+        "{first:<14} {:>11} {:>17} {:>8} {:>8} {:>10}  {last}",
         "mean exec s",
         "95 % interval s",
         "wait s",
-        "max-min"
+        "max-min",
+        "re-entries"
     );
 }
 
 fn print_row(label: &str, point: &SweepPoint, last: &str) {
     let e = &point.execution_time_s;
     outln!(
-        "{label:<14} {:>11.0} {:>17} {:>8.0} {:>8.0}  {last}",
+        "{label:<14} {:>11.0} {:>17} {:>8.0} {:>8.0} {:>10.1}  {last}",
         e.mean,
         format!("{:.0}–{:.0}", e.ci95[0], e.ci95[1]),
         point.wait_time_s.mean,
-        point.max_min_fruit_picked.mean
+        point.max_min_fruit_picked.mean,
+        point.aisle_reentries_per_picker.mean
     );
 }

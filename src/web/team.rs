@@ -123,10 +123,16 @@ fn simulate_team(
     let sim = sim::Simulator::new(scenario).map_err(|e| e.to_string())?;
     let counts = sim::default_runner_counts(sim.team_size());
     let seeds = runner_split::web_seeds();
-    progress.set_total((counts.len() * seeds.len()) as u64);
     let strategies = [runner_split::default_strategy()];
-    let report = sim::sweep_with_progress(&sim, &counts, &strategies, &seeds, &|| progress.step())
-        .map_err(|e| e.to_string())?;
+    let report = sim::sweep_past_edges(
+        &sim,
+        &counts,
+        &strategies,
+        &seeds,
+        &|runs| progress.set_total(runs as u64),
+        &|| progress.step(),
+    )
+    .map_err(|e| e.to_string())?;
     runner_split::summarise(&sim, planned, &report, &seeds)
 }
 
@@ -168,6 +174,8 @@ struct SplitView {
     plan: FieldPlan,
     /// Whether the printed page lists the runners' condensed pickup sequences.
     print_sequence: bool,
+    /// When the split is at an edge of its sweep: what the manager should know.
+    advice: Option<&'static str>,
 }
 
 /// A team with what is known of its split, for the templates.
@@ -190,6 +198,10 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
         let stale = s.members != team.member_ids().join(";");
         Some(SplitView {
             print_sequence: room_for_pickup_sequences(&plan),
+            advice: runner_split::edge_advice(
+                s.runners,
+                s.members.split(';').filter(|m| !m.is_empty()).count(),
+            ),
             stale,
             runners: s.runners,
             pickers: plan.pickers.len(),
