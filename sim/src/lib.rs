@@ -34,7 +34,7 @@ pub use metrics::{
 };
 pub use patches::{Crop, Patch, RowCount, empty_patches, fruit_count, generate_patches};
 pub use planning::{Plan, PlanInput, PlannedFill, plan};
-pub use scenario::{Scenario, TRAY_G, WALKING_SPEED_M_PER_S};
+pub use scenario::{REENTRY_PENALTY_S, Scenario, TRAY_G, WALKING_SPEED_M_PER_S};
 pub use simulate::{Day, Outcome, RunRecord, Simulator};
 pub use strategy::{PickerMechanism, RunnerMechanism, RunnerMode, Strategy};
 pub use sweep::{

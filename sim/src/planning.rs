@@ -60,6 +60,9 @@ pub struct PlanInput<'a> {
     pub runners: &'a [Runner],
     /// Seconds a runner and a picker spend swapping a tray.
     pub handover_s: f64,
+    /// Seconds added to a picker's bid for a patch in an aisle it has worked in and left (0:
+    /// the paper's bid). See [`crate::Scenario::reentry_penalty_s`].
+    pub reentry_penalty_s: f64,
 }
 
 /// Allocates every patch with ripe fruit to a picker, and in modes W and P every transport task
@@ -115,8 +118,10 @@ struct PickerState {
 
 #[derive(Clone, Copy, Debug)]
 struct Bid {
-    end_s: f64,
     fills: u32,
+    /// What the auction compares: when the picker would finish the patch, plus the re-entry
+    /// penalty when the patch lies in an aisle the picker has left.
+    cost: f64,
 }
 
 struct Planner<'a> {
@@ -128,6 +133,10 @@ struct Planner<'a> {
     task_times: Vec<Vec<(f64, f64)>>,
     fills: Vec<PlannedFill>,
     provisional: Vec<Award>,
+    /// Per picker, the aisle of its last task.
+    aisles: Vec<Option<usize>>,
+    /// Per picker, per aisle: worked in and left.
+    left: Vec<Vec<bool>>,
 }
 
 impl<'a> Planner<'a> {
@@ -156,11 +165,23 @@ impl<'a> Planner<'a> {
             task_times: vec![Vec::new(); input.pickers.len()],
             fills: Vec::new(),
             provisional: Vec::new(),
+            aisles: vec![None; input.pickers.len()],
+            left: vec![vec![false; input.field.geometry().rows + 1]; input.pickers.len()],
+        }
+    }
+
+    /// What picker `p` is charged on top of its finish for patch `k`: the re-entry penalty if
+    /// `k` lies in an aisle `p` has left and is not back in. It depends on `p`'s own schedule alone, so it changes
+    /// only when `p` wins a task, and lazy SSI stays exact for the cost with it.
+    fn penalty_s(&self, p: usize, k: usize) -> f64 {
+        match self.input.field.aisle_of(self.input.patches[k].pick_cell) {
+            Some(a) if self.left[p][a] && self.aisles[p] != Some(a) => self.input.reentry_penalty_s,
+            _ => 0.0,
         }
     }
 
     /// The bid of picker `p` for patch `k`: the time it would finish all its tasks plus this one
-    /// (§3.3.3). Unoccluded fruit is picked first; each time capacity is reached a transport task
+    /// (§3.3.3), plus the re-entry penalty (issue 12; 0 for the paper's bid). Unoccluded fruit is picked first; each time capacity is reached a transport task
     /// is created, and in mode W the picker waits for the runner the transport auction picks.
     fn bid(&mut self, p: usize, k: usize, pass: Pass) -> Bid {
         let input = self.input;
@@ -215,7 +236,13 @@ impl<'a> Planner<'a> {
         while let Some(award) = self.provisional.pop() {
             self.book.remove(&award);
         }
+        let cost = t + self.penalty_s(p, k);
         if pass == Pass::Commit {
+            let aisle = input.field.aisle_of(patch.pick_cell);
+            if let Some(last) = self.aisles[p].filter(|&last| Some(last) != aisle) {
+                self.left[p][last] = true;
+            }
+            self.aisles[p] = aisle;
             self.states[p] = PickerState {
                 end_s: t,
                 cell: patch.pick_cell,
@@ -225,7 +252,7 @@ impl<'a> Planner<'a> {
             self.tasks[p].push(k);
             self.task_times[p].push((start, t));
         }
-        Bid { end_s: t, fills }
+        Bid { fills, cost }
     }
 
     /// A lower bound of picker `p`'s bid for patch `k`: every wait for a runner taken as just
@@ -247,18 +274,19 @@ impl<'a> Planner<'a> {
                 waited += (full_s + h) - full_s;
             }
         }
+        let end_s = start + waited + picker.picking_time_s(patch.unoccluded, patch.occluded);
         Bid {
-            end_s: start + waited + picker.picking_time_s(patch.unoccluded, patch.occluded),
             fills,
+            cost: end_s + self.penalty_s(p, k),
         }
     }
 
     /// The exact cost of `p` for `k`, evaluating provisional transports only when needed.
     fn exact(&mut self, p: usize, k: usize, lower: Bid) -> f64 {
         if self.mode == RunnerMode::W && lower.fills > 0 {
-            self.bid(p, k, Pass::Evaluate).end_s
+            self.bid(p, k, Pass::Evaluate).cost
         } else {
-            lower.end_s
+            lower.cost
         }
     }
 
@@ -268,7 +296,7 @@ impl<'a> Planner<'a> {
         scratch.clear();
         for p in 0..self.input.pickers.len() {
             let lower = self.lower_bound(p, k);
-            scratch.push((lower.end_s, p, lower));
+            scratch.push((lower.cost, p, lower));
         }
         scratch.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
         let mut best = (f64::INFINITY, usize::MAX);
@@ -335,7 +363,7 @@ impl<'a> Planner<'a> {
                 *queue = self.candidates(p, order, &taken);
             } else {
                 *top = Candidate {
-                    cost: self.bid(p, order[c.rank], Pass::Evaluate).end_s,
+                    cost: self.bid(p, order[c.rank], Pass::Evaluate).cost,
                     rank: c.rank,
                     version: self.book.version,
                 };
@@ -358,7 +386,7 @@ impl<'a> Planner<'a> {
                 let lower = self.lower_bound(p, k);
                 let waits = self.mode == RunnerMode::W && lower.fills > 0;
                 all.push(Candidate {
-                    cost: lower.end_s,
+                    cost: lower.cost,
                     rank,
                     version: if waits { STALE } else { EXACT },
                 });
@@ -570,7 +598,7 @@ mod tests {
                     continue;
                 }
                 for p in 0..input.pickers.len() {
-                    let cost = planner.bid(p, k, Pass::Evaluate).end_s;
+                    let cost = planner.bid(p, k, Pass::Evaluate).cost;
                     if (cost, rank, p) < best {
                         best = (cost, rank, p);
                     }
@@ -595,6 +623,7 @@ mod tests {
                     pickers: &day.pickers,
                     runners: &day.runners,
                     handover_s: sim.scenario().handover_s,
+                    reentry_penalty_s: sim.scenario().reentry_penalty_s,
                 };
                 assert_eq!(
                     plan(input, strategy).picker_tasks,

@@ -29,6 +29,11 @@ pub struct Scenario {
     pub handover_s: f64,
     /// Length of one execution step, seconds.
     pub step_s: f64,
+    /// Seconds added to a picking bid for a patch in an aisle the picker has already worked in
+    /// and left (issue 12): the auction's price for a field plan that sends a picker back and
+    /// forth. Not a time anyone spends; 0 gives the paper's bid (§3.3.3). See
+    /// [`REENTRY_PENALTY_S`].
+    pub reentry_penalty_s: f64,
     /// The team, in the farm's order (indices are reported back as `worker`).
     pub workers: Vec<Worker>,
 }
@@ -38,6 +43,9 @@ pub const WALKING_SPEED_M_PER_S: f64 = 1.0;
 
 /// A standard tray, grams (§4.1.1).
 pub const TRAY_G: f64 = 4_000.0;
+
+/// The re-entry penalty of every scenario, seconds: see [`Scenario::reentry_penalty_s`].
+pub const REENTRY_PENALTY_S: f64 = 60.0;
 
 impl Scenario {
     /// The small research field (§4.1.2): a 7-worker team, 20-fruit punnets, fruit counted
@@ -83,6 +91,7 @@ impl Scenario {
             capacity: Capacity::Fruit(20),
             handover_s: 5.0,
             step_s: 1.0,
+            reentry_penalty_s: REENTRY_PENALTY_S,
             workers: [8.0, 7.0, 6.2, 5.5, 4.8, 4.0, 3.2]
                 .iter()
                 .map(|&g| Worker {
@@ -145,6 +154,7 @@ impl Scenario {
             capacity: Capacity::Grams(TRAY_G),
             handover_s: 10.0,
             step_s: 1.0,
+            reentry_penalty_s: REENTRY_PENALTY_S,
             workers,
         }
     }
@@ -172,6 +182,7 @@ impl Scenario {
             capacity: Capacity::Grams(TRAY_G),
             handover_s: 10.0,
             step_s: 1.0,
+            reentry_penalty_s: REENTRY_PENALTY_S,
             workers: picking_speeds_g_per_s
                 .iter()
                 .map(|&g| Worker {
@@ -203,6 +214,12 @@ impl Scenario {
             return Err(SimError::InvalidTeam(format!(
                 "handover must be 0 s or more, got {}",
                 self.handover_s
+            )));
+        }
+        if !(self.reentry_penalty_s.is_finite() && self.reentry_penalty_s >= 0.0) {
+            return Err(SimError::InvalidTeam(format!(
+                "re-entry penalty must be 0 s or more, got {}",
+                self.reentry_penalty_s
             )));
         }
         if !(self.step_s.is_finite() && self.step_s > 0.0) {

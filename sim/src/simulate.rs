@@ -167,6 +167,7 @@ impl Simulator {
                 pickers: &day.pickers,
                 runners: &day.runners,
                 handover_s: self.scenario.handover_s,
+                reentry_penalty_s: self.scenario.reentry_penalty_s,
             },
             strategy,
         )

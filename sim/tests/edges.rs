@@ -125,9 +125,9 @@ fn a_large_team_whose_best_is_below_the_share_grid_is_swept_down_to_one_runner()
 
 #[test]
 fn a_large_team_whose_best_is_above_the_share_grid_is_swept_up_until_the_time_rises() {
-    // Fast pickers, 400 g punnets and 300 m rows: a runner's trip takes longer than a picker
+    // Fast pickers, 300 g punnets and 300 m rows: a runner's trip takes longer than a picker
     // takes to fill several punnets, so most of the team should run.
-    let sim = team(2, 300.0, (12.0, 12.0), 44, 1.0, 400.0);
+    let sim = team(2, 300.0, (12.0, 12.0), 44, 1.0, 300.0);
     let grid = default_runner_counts(44);
     let top = *grid.last().unwrap();
 

@@ -77,6 +77,7 @@ fn case() -> impl Strategy<Value = Case> {
                         capacity: Capacity::Fruit(capacity),
                         handover_s: 3.0,
                         step_s: 1.0,
+                        reentry_penalty_s: sim::REENTRY_PENALTY_S,
                         workers: speeds
                             .into_iter()
                             .map(|g| Worker {

@@ -39,6 +39,7 @@ fn two_pickers(mechanism: PM) -> Plan {
         pickers: &pickers,
         runners: &runners,
         handover_s: 2.0,
+        reentry_penalty_s: 0.0,
     };
     plan(input, Strategy::new(mechanism, Mode::W, RM::Osi))
 }
@@ -99,6 +100,7 @@ fn transport(mode: Mode, mechanism: RM) -> Plan {
         pickers: &pickers,
         runners: &runners,
         handover_s: 2.0,
+        reentry_penalty_s: 0.0,
     };
     plan(input, Strategy::new(PM::Osi, mode, mechanism))
 }
@@ -200,6 +202,7 @@ fn executing_the_tiny_w_osi_plan_on_the_grid_takes_the_planned_time() {
         pickers: &pickers,
         runners: &runners,
         handover_s: 2.0,
+        reentry_penalty_s: 0.0,
     };
     let plan = plan(input, strategy);
     let metrics = sim::Execution::new(
@@ -237,9 +240,14 @@ fn executing_the_tiny_w_osi_plan_on_the_grid_takes_the_planned_time() {
     );
 }
 
-/// Plain SSI / OSI without waits (modes P and E): the cheapest bid by brute force.
+/// Plain SSI / OSI without waits (modes P and E): the cheapest bid by brute force, a bid being
+/// the picker's finish plus the scenario's re-entry penalty for a patch in an aisle it left.
 fn brute_force(sim: &sim::Simulator, day: &sim::Day, sequential: bool) -> Vec<Vec<usize>> {
     let field = sim.field();
+    let penalty_s = sim.scenario().reentry_penalty_s;
+    let aisle = |k: usize| field.aisle_of(day.patches[k].pick_cell);
+    // Per picker: the aisles of its tasks so far.
+    let mut visited: Vec<Vec<Option<usize>>> = vec![Vec::new(); day.pickers.len()];
     let mut order: Vec<usize> = (0..day.patches.len())
         .filter(|&k| day.patches[k].ripe() > 0)
         .collect();
@@ -267,15 +275,18 @@ fn brute_force(sim: &sim::Simulator, day: &sim::Day, sequential: bool) -> Vec<Ve
         let mut best = (f64::INFINITY, usize::MAX, usize::MAX);
         for &i in &candidates {
             for p in 0..day.pickers.len() {
-                let c = cost(&state, p, left[i]);
+                let here = aisle(left[i]);
+                let gone = visited[p].last() != Some(&here) && visited[p].contains(&here);
+                let c = cost(&state, p, left[i]) + if gone { penalty_s } else { 0.0 };
                 if (c, i, p) < best {
                     best = (c, i, p);
                 }
             }
         }
-        let (c, i, p) = best;
+        let (_, i, p) = best;
         let k = left.remove(i);
-        state[p] = (c, day.patches[k].pick_cell);
+        state[p] = (cost(&state, p, k), day.patches[k].pick_cell);
+        visited[p].push(aisle(k));
         tasks[p].push(k);
     }
     tasks

@@ -117,6 +117,48 @@ async fn planned_team(
 struct Report<'a> {
     runs: &'a [RunRecord],
     recommendation: &'a Recommendation,
+    field_plan: FieldPlanMeasures,
+}
+
+/// How followable the recommendation's field plan (first seed) is, per picker, fastest first.
+#[derive(Serialize)]
+struct FieldPlanMeasures {
+    /// The seed of the plan.
+    seed: u64,
+    /// Times each picker walks back into an aisle already worked in and left.
+    aisle_reentries: Vec<u32>,
+    /// Lines on each picker's sheet: the start and each move to another aisle.
+    stints: Vec<usize>,
+}
+
+impl FieldPlanMeasures {
+    fn of(plan: &crate::runner_split::FieldPlan) -> Self {
+        Self {
+            seed: plan.seed,
+            aisle_reentries: plan
+                .pickers
+                .iter()
+                .map(|p| p.aisle_reentries().unwrap_or(0))
+                .collect(),
+            stints: plan.pickers.iter().map(|p| p.stints().len()).collect(),
+        }
+    }
+
+    fn line(&self) -> String {
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
+        let max = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
+        let reentries: Vec<f64> = self.aisle_reentries.iter().map(|&n| f64::from(n)).collect();
+        let stints: Vec<f64> = self.stints.iter().map(|&n| n as f64).collect();
+        format!(
+            "Field plan at the recommendation (seed {}): per picker {:.1} aisle re-entries \
+             (most {:.0}) and {:.1} lines on the sheet (most {:.0}).",
+            self.seed,
+            mean(&reentries),
+            max(&reentries),
+            mean(&stints),
+            max(&stints)
+        )
+    }
 }
 
 /// Runs the sweep and prints and draws what was asked for.
@@ -198,15 +240,27 @@ pub(super) async fn run(database_url: &str, args: &SimulateArgs) -> Result<ExitC
             .map_err(|e| invalid(e.to_string()))?;
         write(path, &svg)?;
     }
+    let worker_ids = match &planned {
+        Some(planned) => planned.worker_ids.clone(),
+        None => (1..=sim.team_size()).map(|i| format!("W{i:03}")).collect(),
+    };
+    let field_id = planned.as_ref().map_or("scenario", |p| p.field_id.as_str());
+    let plan =
+        crate::runner_split::recommended_field_plan(&sim, field_id, &worker_ids, &report, seeds[0])
+            .map_err(invalid)?;
+    let measures = FieldPlanMeasures::of(&plan);
     if args.json {
         let json = serde_json::to_string(&Report {
             runs: &report.runs,
             recommendation: &report.recommendation,
+            field_plan: measures,
         })
         .map_err(|e| Error::Invalid(e.to_string()))?;
         outln!("{json}");
     } else {
         print_text(&sim, &report, seeds.len(), strategies.len());
+        outln!();
+        outln!("{}", measures.line());
     }
     Ok(ExitCode::SUCCESS)
 }
