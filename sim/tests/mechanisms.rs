@@ -274,9 +274,9 @@ fn brute_force(sim: &sim::Simulator, day: &sim::Day, sequential: bool) -> Vec<Ve
         };
         let mut best = (f64::INFINITY, usize::MAX, usize::MAX);
         for &i in &candidates {
-            for p in 0..day.pickers.len() {
+            for (p, seen) in visited.iter().enumerate() {
                 let here = aisle(left[i]);
-                let gone = visited[p].last() != Some(&here) && visited[p].contains(&here);
+                let gone = seen.last() != Some(&here) && seen.contains(&here);
                 let c = cost(&state, p, left[i]) + if gone { penalty_s } else { 0.0 };
                 if (c, i, p) < best {
                     best = (c, i, p);
