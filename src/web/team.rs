@@ -126,6 +126,8 @@ struct SplitView {
     plan: FieldPlan,
     /// Whether the printed page lists the runners' condensed pickup sequences.
     print_sequence: bool,
+    /// When the split is at an edge of its sweep: what the manager should know.
+    advice: Option<&'static str>,
 }
 
 /// A team with what is known of its split, for the templates.
@@ -148,6 +150,7 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
         let stale = s.members != team.member_ids();
         SplitView {
             print_sequence: room_for_pickup_sequences(&plan),
+            advice: runner_split::edge_advice(s.runners, s.members.len()),
             stale,
             runners: s.runners,
             pickers: plan.pickers.len(),
