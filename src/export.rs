@@ -1,5 +1,5 @@
-//! A plan as a file: one row per member (date, team leader, fields, worker, role, level,
-//! speed), as CSV or XLSX. The web's export routes and `harvest export` write the same bytes.
+//! A plan as a file: one row per member (date, team leader, fields, worker id and name, role,
+//! level, speed), as CSV or XLSX. The web's export routes and `harvest export` write the same bytes.
 
 use rust_xlsxwriter::{Format, Workbook};
 
@@ -7,11 +7,12 @@ use crate::db::teams::ExportRow;
 use crate::error::{Error, Result};
 
 /// The header row of both formats.
-pub const HEADER: [&str; 7] = [
+pub const HEADER: [&str; 8] = [
     "date",
     "team_leader",
     "fields",
-    "worker",
+    "worker_id",
+    "worker_name",
     "role",
     "level",
     "speed_g_per_s",
@@ -32,6 +33,7 @@ pub fn to_csv(rows: &[ExportRow]) -> Result<Vec<u8>> {
                 row.team_leader.clone(),
                 row.fields.join(FIELD_SEPARATOR),
                 row.worker_id.clone(),
+                row.worker_name.clone().unwrap_or_default(),
                 row.role.to_string(),
                 row.level.to_string(),
                 format!("{:.2}", row.speed_g_per_s),
@@ -66,14 +68,17 @@ pub fn to_xlsx(rows: &[ExportRow]) -> Result<Vec<u8>> {
             .write_string(r, 2, row.fields.join(FIELD_SEPARATOR))
             .map_err(failed)?;
         sheet.write_string(r, 3, &row.worker_id).map_err(failed)?;
+        if let Some(name) = &row.worker_name {
+            sheet.write_string(r, 4, name).map_err(failed)?;
+        }
         sheet
-            .write_string(r, 4, row.role.as_str())
+            .write_string(r, 5, row.role.as_str())
             .map_err(failed)?;
         sheet
-            .write_number(r, 5, f64::from(row.level))
+            .write_number(r, 6, f64::from(row.level))
             .map_err(failed)?;
         sheet
-            .write_number_with_format(r, 6, row.speed_g_per_s, &speed)
+            .write_number_with_format(r, 7, row.speed_g_per_s, &speed)
             .map_err(failed)?;
     }
     workbook.save_to_buffer().map_err(failed)

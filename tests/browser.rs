@@ -57,6 +57,32 @@ pub(crate) const SEASON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_dat
 pub(crate) const TOMORROW: &str = "2026-06-06";
 const LEADER: &str = "Gabriela Wisniewska";
 
+/// The widths every page is checked at: a laptop and a phone.
+const WIDTHS: [u32; 2] = [1366, 360];
+
+/// At each of [`WIDTHS`]: every input in its column, nothing scrolling sideways; saves a
+/// screenshot of each (`NAME-WIDTH`), and leaves the window at `back_to` px wide.
+async fn assert_lays_out(browser: &Browser, name: &str, back_to: u32) {
+    for width in WIDTHS {
+        browser.set_window(width, 1000).await;
+        let problems = browser.layout_problems().await;
+        browser.screenshot(&format!("{name}-{width}")).await;
+        assert!(problems.is_empty(), "{name} at {width} px: {problems:#?}");
+    }
+    browser.set_window(back_to, 1000).await;
+}
+
+/// The names of the workers, by id, as the worker lists gave them.
+async fn worker_names(test: &TestDb) -> std::collections::HashMap<String, String> {
+    let rows: Vec<(String, String)> = harvest::on_pool!(&test.db, pool => {
+        sqlx::query_as("SELECT id, name FROM workers WHERE name IS NOT NULL")
+            .fetch_all(pool)
+            .await
+            .expect("names")
+    });
+    rows.into_iter().collect()
+}
+
 /// Imports the sample season as `harvest demo` does: all of it but tomorrow's yields.
 pub(crate) fn import_the_season_but_tomorrows_yields(test: &TestDb) -> tempfile::TempDir {
     let dir = tempfile::tempdir().expect("temporary folder");
@@ -90,7 +116,7 @@ db_test! {
             W002,F03,-300,2026-06-05,15:11:00\n\
             ,F03,4000,2026-06-05,15:12:00\n").expect("write the day's file");
         let yields = std::path::Path::new(SEASON).join(format!("yields_{TOMORROW}.csv"));
-        let browser = Browser::start(1280, 1000).await;
+        let browser = Browser::start(1366, 1000).await;
 
         // Log in and upload tomorrow's yields with a late check-in file that has two bad rows.
         log_in(&browser, &app, "mira", &manager_password).await;
@@ -102,8 +128,25 @@ db_test! {
         assert!(rejects.contains("weight"), "{rejects}");
         assert_eq!(browser.find_all("table.rejects tbody tr").await.len(), 2);
 
-        // Generate tomorrow's plan with one worker absent.
+        // The form: each input in its column; the absent list by name, filtered by typing.
         browser.goto(&app.url(&format!("/plan/{TOMORROW}"))).await;
+        assert_lays_out(&browser, &shot("2-plan-form"), 1366).await;
+        let names = worker_names(&test).await;
+        let first = browser.find("#absent-groups li label").await;
+        let label = browser.text_of(&first).await;
+        let id = browser.text("#absent-groups li label .worker-id").await;
+        assert_eq!(label, format!("{} {id}", names[&id]), "the name first, the id beside it");
+        let listed = browser.find_all("#absent-groups li").await.len();
+        let part: String = names[&id].chars().take(4).collect();
+        browser.fill("#absent-filter", &part).await;
+        let shown = browser.script("return [...document.querySelectorAll('#absent-groups li')].filter(li => !li.hidden).map(li => li.innerText);").await;
+        let shown: Vec<String> = shown.as_array().expect("texts").iter().map(|t| t.as_str().unwrap_or_default().to_lowercase()).collect();
+        browser.screenshot(&shot("2-plan-form-filtered")).await;
+        assert!(!shown.is_empty() && shown.len() < listed, "{} of {listed} shown for {part:?}", shown.len());
+        assert!(shown.iter().all(|t| t.contains(&part.to_lowercase())), "{shown:?}");
+        browser.fill("#absent-filter", "").await;
+
+        // Generate tomorrow's plan with one worker absent.
         let absent = browser.find("#plan-form input[type=checkbox][name=absent]").await;
         let absent_worker = browser.attribute(&absent, "value").await;
         browser.click_element(&absent).await;
@@ -114,6 +157,12 @@ db_test! {
         browser.screenshot(&shot("2-plan")).await;
         assert!(plan_url.contains("/plans/"), "{plan_url}");
         assert!(browser.find_all(&format!("#worker-{absent_worker}")).await.is_empty(), "the absent worker was planned");
+        let member = browser.find("[id^=worker-]").await;
+        let member_id = browser.attribute(&member, "id").await.trim_start_matches("worker-").to_owned();
+        let row = browser.text(&format!("#worker-{member_id} td")).await;
+        assert!(row.starts_with(&format!("{} {member_id}", names[&member_id])), "{row}");
+        assert!(browser.text("section[aria-labelledby=metrics-heading] p.muted").await.contains(&names[&absent_worker]));
+        assert_lays_out(&browser, &shot("2-plan-page"), 1366).await;
 
         // Move a worker to another team: the metrics change.
         let form = format!("{} form", "[id^=worker-]");
@@ -147,8 +196,33 @@ db_test! {
             assert!(!page.contains(other), "{other} is on {LEADER}'s page: {page}");
         }
         assert!(!browser.find_all(".picker").await.is_empty(), "no pickers on the team page");
-        let overflow = browser.script("return document.documentElement.scrollWidth - window.innerWidth;").await;
-        assert!(overflow.as_i64().is_some_and(|px| px <= 0), "the page scrolls sideways by {overflow} px at 360 px");
+        // The day at a glance first, then the pickers, by name.
+        let today = browser.text(".team-today").await;
+        assert!(today.contains("expected finish") && today.contains(&browser.text("#finish-time").await), "{today}");
+        let picker = browser.text(".picker .who").await;
+        let picker_id = browser.text(".picker .who .worker-id").await;
+        assert_eq!(picker, format!("{} {picker_id}", names[&picker_id]));
+        assert_lays_out(&browser, &shot("5-team-leader"), 360).await;
+
+        // Without signal the page opens again from the copy the service worker kept, with
+        // its stylesheet, saying when it was saved.
+        browser.wait_for("navigator.serviceWorker && navigator.serviceWorker.controller !== null", 30).await;
+        browser.goto(&app.url("/team")).await;
+        browser.script("window.kept = null; caches.open('harvest-team-v1').then(c => c.keys()).then(k => { window.kept = k.map(r => new URL(r.url).pathname); }); return null;").await;
+        browser.wait_for("window.kept && window.kept.includes('/team') && window.kept.includes('/static/app.css')", 30).await;
+        assert!(browser.find_all("#saved-copy:not([hidden])").await.is_empty(), "a page with signal is no copy");
+        browser.set_offline(true).await;
+        browser.goto(&app.url("/team")).await;
+        let notice = browser.text("#saved-copy").await;
+        let offline_pickers = browser.find_all(".picker").await.len();
+        let accent = browser.script("return getComputedStyle(document.querySelector('header.site')).backgroundColor;").await;
+        browser.screenshot(&shot("6-team-leader-offline")).await;
+        browser.set_offline(false).await;
+        assert!(notice.starts_with("saved at ") && notice.ends_with("— may be out of date"), "{notice}");
+        assert!(offline_pickers > 0, "the copy has the pickers");
+        assert_eq!(accent, "rgb(179, 38, 46)", "the copy has its stylesheet");
+        browser.goto(&app.url("/team")).await;
+        assert!(browser.find_all("#saved-copy:not([hidden])").await.is_empty(), "with signal again the page is fetched anew");
         browser.goto(&app.url("/plan")).await;
         assert!(browser.text("body").await.contains("403") || browser.text("h1").await.to_lowercase().contains("forbidden"));
     }

@@ -182,7 +182,16 @@ db_test! {
         });
         assert_eq!(planned.len() as i64, listed - 2);
         let shown = page(&app, &manager, &format!("/plans/{id}")).await;
-        assert!(shown.contains("Absent: W004, W052."), "{shown}");
+        // Names first, the id small beside each (issue 12).
+        let names: Vec<String> = on_pool!(&test.db, pool => {
+            sqlx::query_scalar("SELECT name FROM workers WHERE id IN ('W004', 'W052') ORDER BY id")
+                .fetch_all(pool).await.expect("names")
+        });
+        let absent = format!(
+            "Absent: {} <small class=\"worker-id\">W004</small>, {} <small class=\"worker-id\">W052</small>.",
+            names[0], names[1]
+        );
+        assert!(shown.contains(&absent), "{absent} in {shown}");
     }
 }
 

@@ -246,9 +246,10 @@ db_test! {
         let manager = app.manager().await;
         let members = app.count("SELECT COUNT(*) FROM plan_members").await as usize;
         let teams = app.count("SELECT COUNT(*) FROM plan_teams").await as usize;
-        let piotr: Vec<String> = on_pool!(&test.db, pool => sqlx::query_scalar(
-            "SELECT m.worker_id FROM plan_members m JOIN plan_teams t
+        let piotr: Vec<(String, String)> = on_pool!(&test.db, pool => sqlx::query_as(
+            "SELECT m.worker_id, w.name FROM plan_members m JOIN plan_teams t
                ON t.plan_id = m.plan_id AND t.position = m.team_position
+             JOIN workers w ON w.id = m.worker_id
              WHERE t.team_leader = $1 ORDER BY m.worker_id")
             .bind(SMALL_TEAM).fetch_all(pool).await.expect("members"));
 
@@ -261,10 +262,10 @@ db_test! {
         assert!(csv.headers()["content-disposition"].to_str().unwrap().contains("plan-2026-06-06.csv"));
         let csv = csv.text().await.expect("body");
         let lines: Vec<&str> = csv.lines().collect();
-        assert_eq!(lines[0], "date,team_leader,fields,worker,role,level,speed_g_per_s");
+        assert_eq!(lines[0], "date,team_leader,fields,worker_id,worker_name,role,level,speed_g_per_s");
         assert_eq!(lines.len(), members + 1);
-        for worker in &piotr {
-            let prefix = format!("{DATE},{SMALL_TEAM},F13,{worker},picker,");
+        for (worker, name) in &piotr {
+            let prefix = format!("{DATE},{SMALL_TEAM},F13,{worker},{name},picker,");
             assert!(lines.iter().any(|line| line.starts_with(&prefix)), "{prefix} in {csv}");
         }
         assert_eq!(xlsx.status(), StatusCode::OK);
@@ -273,10 +274,12 @@ db_test! {
         let range = workbook.worksheet_range("plan").expect("the plan sheet");
         let rows: Vec<&[Data]> = range.rows().collect();
         assert_eq!(rows.len(), members + 1);
-        assert_eq!(cell(rows[0], 3), "worker");
+        assert_eq!((cell(rows[0], 3), cell(rows[0], 4)), ("worker_id".to_owned(), "worker_name".to_owned()));
         assert_eq!(rows.iter().filter(|row| cell(row, 1) == SMALL_TEAM).count(), piotr.len());
-        assert!(matches!(rows[1][6], Data::Float(speed) if speed > 0.0), "{:?}", rows[1]);
-        assert_eq!(csv.lines().nth(1).map(|l| l.split(',').nth(3).unwrap().to_owned()), Some(cell(rows[1], 3)));
+        assert!(matches!(rows[1][7], Data::Float(speed) if speed > 0.0), "{:?}", rows[1]);
+        for column in [3, 4] {
+            assert_eq!(csv.lines().nth(1).map(|l| l.split(',').nth(column).unwrap().to_owned()), Some(cell(rows[1], column)));
+        }
         assert_eq!(print.status(), StatusCode::OK);
         let print = print.text().await.expect("body");
         assert_eq!(print.matches("<div class=\"print-team\">").count(), teams);
@@ -305,7 +308,7 @@ db_test! {
         assert_eq!(csv.status.code(), Some(0), "{}", String::from_utf8_lossy(&csv.stderr));
         let text = String::from_utf8(csv.stdout).expect("UTF-8");
         assert_eq!(text.lines().count(), members + 1);
-        assert!(text.starts_with("date,team_leader,fields,worker,role,level,speed_g_per_s\n"));
+        assert!(text.starts_with("date,team_leader,fields,worker_id,worker_name,role,level,speed_g_per_s\n"));
         assert_eq!(xlsx.status.code(), Some(0), "{}", String::from_utf8_lossy(&xlsx.stderr));
         let mut workbook: Xlsx<_> = calamine::open_workbook(&file).expect("the XLSX file");
         assert_eq!(workbook.worksheet_range("plan").expect("sheet").rows().count(), members + 1);

@@ -255,9 +255,14 @@ db_test! {
         let app = TestApp::spawn(&test).await;
         let manager = app.manager().await;
 
-        let (status, first) = get(&manager, app.url("/review")).await;
-
+        // A look starts nothing; the button's POST does.
+        let (status, idle) = get(&manager, app.url("/review")).await;
         assert_eq!(status, StatusCode::OK);
+        assert!(idle.contains("The season has not been reviewed yet") && !idle.contains("Replaying the season"), "{idle}");
+        assert!(idle.contains("<form class=\"filters\" method=\"post\" action=\"/review\">"), "{idle}");
+        let started = manager.post(app.url("/review")).form(&[("from", ""), ("to", "")]).send().await.expect("POST");
+        assert_eq!(started.url().path(), "/review", "the POST shows the range's page");
+        let first = started.text().await.expect("body");
         let running = first.contains("Replaying the season");
         assert!(running || first.contains("Kruskal–Wallis H ="), "{first}");
         if running {
@@ -280,12 +285,17 @@ db_test! {
             assert!(page.contains(&format!("{method}\n</text>")), "{method} labels a box");
         }
 
-        let (status, bad) = get(&manager, app.url("/review?from=2026-06-01&to=2026-05-01")).await;
-        assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY);
+        let bad = manager.post(app.url("/review")).form(&[("from", "2026-06-01"), ("to", "2026-05-01")]).send().await.expect("POST");
+        assert_eq!(bad.status(), StatusCode::UNPROCESSABLE_ENTITY);
+        let bad = bad.text().await.expect("body");
         assert!(bad.contains("<p class=\"field-error\" id=\"to-error\">the last date must not be before the first"), "{bad}");
-        let (status, short) = get(&manager, app.url("/review?from=2026-05-04&to=2026-05-12")).await;
+        // Another range not run yet keeps the last result shown, and a look still starts nothing.
+        let (status, other) = get(&manager, app.url("/review?from=2026-05-04&to=2026-05-12")).await;
         assert_eq!(status, StatusCode::OK);
-        assert!(short.contains("Replaying the season") || short.contains("Historic: 2026-05-04 – 2026-05-12"));
+        assert!(other.contains("Not run for this range") && other.contains("Historic: 2026-05-04 – 2026-06-06"), "{other}");
+        let short = manager.post(app.url("/review")).form(&[("from", "2026-05-04"), ("to", "2026-05-12")]).send().await.expect("POST");
+        let short = short.text().await.expect("body");
+        assert!(short.contains("Replaying the season") || short.contains("Historic: 2026-05-04 – 2026-05-12"), "{short}");
     }
 }
 
@@ -294,7 +304,7 @@ db_test! {
         let app = TestApp::spawn(&test).await;
         let manager = app.manager().await;
 
-        let mut page = get(&manager, app.url("/review")).await.1;
+        let mut page = manager.post(app.url("/review")).form(&[("from", ""), ("to", "")]).send().await.expect("POST").text().await.expect("body");
         for _ in 0..100 {
             if !page.contains("Replaying the season") {
                 break;
@@ -304,6 +314,6 @@ db_test! {
         }
 
         assert!(page.contains("The replay could not run: no yield estimates in that range"), "{page}");
-        assert!(page.contains("href=\"/review?from=&amp;to=&amp;retry=1\">Try again</a>"), "{page}");
+        assert!(page.contains("“Run the review” tries again.") && page.contains("id=\"run-review\""), "{page}");
     }
 }

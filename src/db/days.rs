@@ -177,14 +177,20 @@ pub async fn estimates(db: &Db, date: NaiveDate) -> Result<Vec<FieldEstimate>> {
         .collect())
 }
 
-/// The date to plan next: the first date after the last check-in that has yield estimates,
-/// or `None` when there is none.
+/// The date to plan next: the earliest date with yield estimates and no published plan, or
+/// `None` when there is none (the picker then suggests tomorrow).
+///
+/// Only dates after the last check-in count: a farm that imported its past season (as the
+/// demo does) has estimates for every past day and no plan published here, and a day with
+/// check-ins has been picked already (issue 12, "Smaller things": the season's next day).
 #[tracing::instrument(skip(db))]
 pub async fn next_date_to_plan(db: &Db) -> Result<Option<NaiveDate>> {
     let found: Option<NaiveDate> = on_pool!(db, pool => {
         sqlx::query_scalar(
             "SELECT MIN(y.date) FROM yield_estimates y
-             WHERE y.date > COALESCE((SELECT MAX(c.date) FROM check_ins c), $1)",
+             WHERE y.date > COALESCE((SELECT MAX(c.date) FROM check_ins c), $1)
+               AND NOT EXISTS (
+                   SELECT 1 FROM plans p WHERE p.date = y.date AND p.status = 'published')",
         )
         .bind(EARLIEST)
         .fetch_one(pool)

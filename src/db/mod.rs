@@ -16,6 +16,7 @@ use crate::error::{Error, Result};
 
 pub mod days;
 pub mod imports;
+pub mod names;
 pub mod overview;
 pub mod picking_days;
 pub mod plans;

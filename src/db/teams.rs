@@ -49,6 +49,8 @@ impl std::fmt::Display for MemberRole {
 pub struct Member {
     /// The worker's id.
     pub worker_id: String,
+    /// The worker's display name, when the worker list gave one.
+    pub name: Option<String>,
     /// Picker or runner.
     pub role: MemberRole,
     /// Expertise level at the team's fruit (−1 unknown, 0–5).
@@ -60,6 +62,7 @@ pub struct Member {
 #[derive(sqlx::FromRow)]
 struct MemberRow {
     worker_id: String,
+    name: Option<String>,
     role: String,
     fruit_level: i32,
     speed_g_per_s: f64,
@@ -70,6 +73,7 @@ impl MemberRow {
         Ok(Member {
             role: MemberRole::parse(&self.role)?,
             worker_id: self.worker_id,
+            name: self.name.filter(|n| !n.trim().is_empty()),
             fruit_level: self.fruit_level,
             speed_g_per_s: self.speed_g_per_s,
         })
@@ -127,9 +131,10 @@ pub async fn plan_team(db: &Db, plan_id: i64, position: i32) -> Result<Option<Pl
         match team {
             Some(team) => {
                 let members: Vec<MemberRow> = sqlx::query_as(
-                    "SELECT worker_id, role, fruit_level, speed_g_per_s FROM plan_members
-                     WHERE plan_id = $1 AND team_position = $2
-                     ORDER BY CASE role WHEN 'runner' THEN 0 ELSE 1 END, worker_id",
+                    "SELECT m.worker_id, w.name, m.role, m.fruit_level, m.speed_g_per_s
+                     FROM plan_members m LEFT JOIN workers w ON w.id = m.worker_id
+                     WHERE m.plan_id = $1 AND m.team_position = $2
+                     ORDER BY CASE m.role WHEN 'runner' THEN 0 ELSE 1 END, m.worker_id",
                 )
                 .bind(plan_id)
                 .bind(position)
@@ -287,6 +292,8 @@ pub struct ExportRow {
     pub fields: Vec<String>,
     /// The worker's id.
     pub worker_id: String,
+    /// The worker's display name, when the worker list gave one.
+    pub worker_name: Option<String>,
     /// Picker or runner.
     pub role: MemberRole,
     /// Expertise level at the team's fruit.
@@ -314,11 +321,12 @@ pub async fn export_rows(db: &Db, plan_id: i64) -> Result<Option<Vec<ExportRow>>
             .fetch_optional(pool)
             .await?;
         let rows = sqlx::query_as(
-            "SELECT p.date, t.team_leader, t.fields, m.worker_id, m.role, m.fruit_level,
+            "SELECT p.date, t.team_leader, t.fields, m.worker_id, w.name, m.role, m.fruit_level,
                     m.speed_g_per_s
              FROM plans p
              JOIN plan_teams t ON t.plan_id = p.id
              JOIN plan_members m ON m.plan_id = p.id AND m.team_position = t.position
+             LEFT JOIN workers w ON w.id = m.worker_id
              WHERE p.id = $1
              ORDER BY t.position, CASE m.role WHEN 'runner' THEN 0 ELSE 1 END, m.worker_id",
         )
@@ -338,6 +346,7 @@ pub async fn export_rows(db: &Db, plan_id: i64) -> Result<Option<Vec<ExportRow>>
                 team_leader: row.team_leader,
                 fields: split_list(&row.fields),
                 worker_id: member.worker_id,
+                worker_name: member.name,
                 role: member.role,
                 level: member.fruit_level,
                 speed_g_per_s: member.speed_g_per_s,

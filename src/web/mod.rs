@@ -124,6 +124,15 @@ pub fn app(state: AppState) -> Router {
         .merge(team::router())
         .route("/healthz", get(|| async { "ok" }))
         .route("/static/app.css", get(stylesheet))
+        .route(
+            "/static/plan-form.js",
+            get(|| script(include_str!("../../static/plan-form.js"))),
+        )
+        .route(
+            "/static/team.js",
+            get(|| script(include_str!("../../static/team.js"))),
+        )
+        .route("/sw.js", get(service_worker))
         .fallback(|| async { WebError::NotFound })
         .layer(DefaultBodyLimit::max(SMALL_BODY_BYTES))
         .layer(TimeoutLayer::with_status_code(
@@ -211,6 +220,22 @@ async fn stylesheet() -> impl IntoResponse {
     (
         [(header::CONTENT_TYPE, "text/css; charset=utf-8")],
         include_str!("../../static/app.css"),
+    )
+}
+
+async fn script(body: &'static str) -> impl IntoResponse {
+    ([(header::CONTENT_TYPE, "text/javascript; charset=utf-8")], body)
+}
+
+/// The team leader's service worker (`static/sw.js`), served from the root so that its scope
+/// can be `/team`; never kept by the browser's HTTP cache, so that a new one is found at once.
+async fn service_worker() -> impl IntoResponse {
+    (
+        [
+            (header::CONTENT_TYPE, "text/javascript; charset=utf-8"),
+            (header::CACHE_CONTROL, "no-cache"),
+        ],
+        include_str!("../../static/sw.js"),
     )
 }
 

@@ -5,17 +5,19 @@
 //! A replay takes seconds, so it runs as a background job ([`crate::jobs::Jobs`]), the CPU
 //! work on a blocking thread. The finished review (its charts already drawn) is kept in
 //! memory under the data it was computed from — the newest import, the overrides and the
-//! date range — so the page answers at once until the data changes. While the job runs the
-//! page shows its progress and reloads itself every two seconds (no JavaScript).
+//! date range — so the page answers at once until the data changes. A look at the page
+//! (GET) never starts work: it shows the review of its range, else the last one computed
+//! with its range, and a "Run the review" button whose POST starts the replay. While the job
+//! runs the page shows its progress and reloads itself every two seconds (no JavaScript).
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, PoisonError};
 
 use askama::Template;
 use axum::Router;
-use axum::extract::{Query, State};
+use axum::extract::{Form, Query, State};
 use axum::http::StatusCode;
-use axum::response::{IntoResponse, Response};
+use axum::response::{IntoResponse, Redirect, Response};
 use axum::routing::get;
 use chrono::NaiveDate;
 use serde::Deserialize;
@@ -58,24 +60,37 @@ const SHOWN: [(Metric, &str, &str, f64); 5] = [
     ),
 ];
 
-/// Finished reviews by key, shared by every request of one app.
+/// Finished reviews by key, and the last one finished, shared by every request of one app.
 #[derive(Clone, Debug, Default)]
-pub(super) struct Reviews(Arc<Mutex<HashMap<String, Arc<Review>>>>);
+pub(super) struct Reviews(Arc<Mutex<KeptReviews>>);
+
+#[derive(Debug, Default)]
+struct KeptReviews {
+    by_key: HashMap<String, Arc<Review>>,
+    last: Option<Arc<Review>>,
+}
 
 impl Reviews {
     fn get(&self, key: &str) -> Option<Arc<Review>> {
-        self.lock().get(key).cloned()
+        self.lock().by_key.get(key).cloned()
+    }
+
+    /// The review finished last, whatever its range or data.
+    fn last(&self) -> Option<Arc<Review>> {
+        self.lock().last.clone()
     }
 
     fn insert(&self, key: String, review: Review) {
         let mut reviews = self.lock();
-        if reviews.len() >= KEPT_REVIEWS {
-            reviews.clear();
+        if reviews.by_key.len() >= KEPT_REVIEWS {
+            reviews.by_key.clear();
         }
-        reviews.insert(key, Arc::new(review));
+        let review = Arc::new(review);
+        reviews.last = Some(review.clone());
+        reviews.by_key.insert(key, review);
     }
 
-    fn lock(&self) -> std::sync::MutexGuard<'_, HashMap<String, Arc<Review>>> {
+    fn lock(&self) -> std::sync::MutexGuard<'_, KeptReviews> {
         self.0.lock().unwrap_or_else(PoisonError::into_inner)
     }
 }
@@ -172,18 +187,16 @@ fn p_text(p: f64) -> String {
 }
 
 pub(super) fn router() -> Router<AppState> {
-    Router::new().route("/review", get(page))
+    Router::new().route("/review", get(page).post(run))
 }
 
-/// `?from=&to=` (ISO dates, both optional) and `retry=1` after a failure.
+/// `from` and `to` (ISO dates, both optional), as the query of a GET or the form of a POST.
 #[derive(Debug, Default, Deserialize)]
 struct RangeQuery {
     #[serde(default)]
     from: String,
     #[serde(default)]
     to: String,
-    #[serde(default)]
-    retry: String,
 }
 
 /// What the page shows besides the range form.
@@ -195,6 +208,8 @@ enum Shown {
         total: u64,
     },
     Failed(String),
+    /// Not run for this range (or its data changed since): the last review computed, if any.
+    NotRun(Option<Arc<Review>>),
     /// The range was refused; nothing runs.
     Nothing,
 }
@@ -226,11 +241,13 @@ fn parse_date(text: &str, which: &str) -> Result<Option<NaiveDate>, String> {
         .ok_or_else(|| format!("the {which} date must look like 2026-05-04, not '{text}'"))
 }
 
-async fn page(
-    State(state): State<AppState>,
-    Manager(user): Manager,
-    Query(query): Query<RangeQuery>,
-) -> Result<Response, WebError> {
+/// The page for `query`'s range: refused (422) when a date is wrong; else with the key the
+/// range's review is kept (and its job runs) under.
+async fn range_page(
+    state: &AppState,
+    user: User,
+    query: &RangeQuery,
+) -> Result<(ReviewPage, Option<Range>), WebError> {
     let from = parse_date(&query.from, "first");
     let mut to = parse_date(&query.to, "last");
     if let (Ok(Some(first)), Ok(Some(last))) = (&from, &to)
@@ -240,7 +257,7 @@ async fn page(
             "the last date must not be before the first ({first})"
         ));
     }
-    let mut page = ReviewPage {
+    let page = ReviewPage {
         signed_in: Some(user),
         from_text: query.from.trim().to_owned(),
         to_text: query.to.trim().to_owned(),
@@ -249,7 +266,7 @@ async fn page(
         shown: Shown::Nothing,
     };
     let (Ok(from), Ok(to)) = (from, to) else {
-        return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
+        return Ok((page, None));
     };
     let version = data_version(&state.db).await?;
     let key = format!(
@@ -257,9 +274,30 @@ async fn page(
         from.map(|d| d.to_string()).unwrap_or_default(),
         to.map(|d| d.to_string()).unwrap_or_default()
     );
-    page.shown = match (state.reviews.get(&key), state.jobs.status(&key)) {
+    Ok((page, Some(Range { key, from, to })))
+}
+
+/// A valid range and the key of its review.
+struct Range {
+    key: String,
+    from: Option<NaiveDate>,
+    to: Option<NaiveDate>,
+}
+
+/// `GET /review`: only reads — the range's review, its job's progress or failure, else the
+/// last review computed and the button that runs this one.
+async fn page(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Query(query): Query<RangeQuery>,
+) -> Result<Response, WebError> {
+    let (mut page, range) = range_page(&state, user, &query).await?;
+    let Some(range) = range else {
+        return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
+    };
+    page.shown = match (state.reviews.get(&range.key), state.jobs.status(&range.key)) {
         (Some(review), _) => Shown::Result(review),
-        (None, Some(Status::Failed { message })) if query.retry != "1" => Shown::Failed(message),
+        (None, Some(Status::Failed { message })) => Shown::Failed(message),
         (None, Some(Status::Running { done, total })) => Shown::Progress {
             percent: Status::Running { done, total }.percent(),
             done,
@@ -270,16 +308,38 @@ async fn page(
             done: 0,
             total: 0,
         },
-        (None, _) => {
-            start(&state, key, from, to);
-            Shown::Progress {
-                percent: 0,
-                done: 0,
-                total: 0,
-            }
-        }
+        (None, _) => Shown::NotRun(state.reviews.last()),
     };
     Ok(render(&page)?.into_response())
+}
+
+/// `POST /review`: starts the range's replay unless it is computed or running, then shows
+/// the page of the range (303), which follows the job.
+async fn run(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Form(form): Form<RangeQuery>,
+) -> Result<Response, WebError> {
+    let (page, range) = range_page(&state, user, &form).await?;
+    let Some(range) = range else {
+        return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
+    };
+    if state.reviews.get(&range.key).is_none() {
+        start(&state, range.key, range.from, range.to);
+    }
+    Ok(Redirect::to(&format!(
+        "/review?from={}&to={}",
+        url_text(&page.from_text),
+        url_text(&page.to_text)
+    ))
+    .into_response())
+}
+
+/// A date as typed, made safe for a query string (a valid one is digits and dashes already).
+fn url_text(text: &str) -> String {
+    text.chars()
+        .filter(|c| c.is_ascii_alphanumeric() || *c == '-')
+        .collect()
 }
 
 /// Starts the replay of both modes over the range as a background job.

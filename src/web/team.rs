@@ -20,6 +20,7 @@ use serde::Serialize;
 use super::auth::{ApiManager, Manager, SignedIn};
 use super::error::{ApiError, WebError};
 use super::{AppState, render};
+use crate::db::names::Names;
 use crate::db::plans::{self, PlanStatus};
 use crate::db::runner_splits::{self, Detail, StoredSplit};
 use crate::db::teams::{self, MemberRole, PlanTeam};
@@ -108,6 +109,7 @@ fn may_see(user: &User, team: &PlanTeam) -> Result<(), WebError> {
 /// One member as shown.
 struct MemberView {
     worker_id: String,
+    name: Option<String>,
     role: MemberRole,
     level: String,
     speed: String,
@@ -137,6 +139,8 @@ struct TeamView {
     team_leader: String,
     fields: String,
     members: Vec<MemberView>,
+    /// The members' display names, for the field plan's pickers and runners.
+    names: Names,
     split: Option<SplitView>,
     /// Appended to element ids: empty on a one-team page, `-POSITION` on the print page.
     anchor: String,
@@ -169,6 +173,7 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
         .iter()
         .map(|m| MemberView {
             worker_id: m.worker_id.clone(),
+            name: m.name.clone(),
             role: match &runners {
                 Some(ids) if ids.contains(&m.worker_id.as_str()) => MemberRole::Runner,
                 Some(_) => MemberRole::Picker,
@@ -186,6 +191,11 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
         team_leader: team.team_leader.clone(),
         fields: team.fields.join(", "),
         members,
+        names: team
+            .members
+            .iter()
+            .filter_map(|m| Some((m.worker_id.clone(), m.name.clone()?)))
+            .collect(),
         split,
         anchor,
     }

@@ -287,6 +287,53 @@ impl Browser {
         }
     }
 
+    /// Runs the DevTools command `cmd` with `params` through chromedriver (`goog/cdp/execute`).
+    pub async fn cdp(&self, cmd: &str, params: Value) -> Value {
+        self.call(
+            "POST",
+            "/goog/cdp/execute",
+            json!({ "cmd": cmd, "params": params }),
+        )
+        .await
+    }
+
+    /// Switches Chromium's network off (or on again) as DevTools' "Offline" does.
+    pub async fn set_offline(&self, offline: bool) {
+        self.cdp(
+            "Network.enable",
+            json!({}),
+        )
+        .await;
+        self.cdp(
+            "Network.emulateNetworkConditions",
+            json!({
+                "offline": offline,
+                "latency": 0,
+                "downloadThroughput": -1,
+                "uploadThroughput": -1,
+            }),
+        )
+        .await;
+    }
+
+    /// How the page's layout goes wrong, one line per problem (empty when it is right): an
+    /// input outside its table cell or its column's heading, or outside the window; the page
+    /// scrolling sideways. Inputs hidden (by `hidden`, `display: none`, `type=hidden`) are
+    /// not looked at; a column heading that is not shown (a phone's stacked table) is not a
+    /// bound.
+    pub async fn layout_problems(&self) -> Vec<String> {
+        let found = self.script(LAYOUT_CHECK).await;
+        found
+            .as_array()
+            .map(|problems| {
+                problems
+                    .iter()
+                    .filter_map(|p| p.as_str().map(str::to_owned))
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+
     /// Prints the page as Chromium would on A4 paper (with the page's print CSS) and returns
     /// the PDF's bytes; [`pdf_page_count`] counts its pages.
     pub async fn print_a4(&self) -> Vec<u8> {
@@ -323,6 +370,60 @@ impl Drop for Browser {
         let _ = self.driver.wait();
     }
 }
+
+/// The script of [`Browser::layout_problems`]: every shown input against its `td`/`th`, its
+/// column's heading (the `thead` cell over the same column, colspans counted) and the window,
+/// to within a pixel; then the page's width against the window's.
+const LAYOUT_CHECK: &str = r#"
+const problems = [];
+const slack = 1;
+const name = (el) => el.id || el.name || el.getAttribute('aria-label') || el.outerHTML.slice(0, 80);
+const outside = (inner, outer) => inner.left < outer.left - slack || inner.right > outer.right + slack;
+const columnStart = (cell) => {
+  let x = 0;
+  for (const c of cell.parentElement.cells) { if (c === cell) { return x; } x += c.colSpan; }
+  return x;
+};
+const headingOver = (cell) => {
+  const table = cell.closest('table');
+  const head = table && table.tHead && table.tHead.rows[0];
+  if (!head || cell.closest('thead')) { return null; }
+  const start = columnStart(cell);
+  let x = 0;
+  for (const h of head.cells) {
+    if (start >= x && start < x + h.colSpan) { return h; }
+    x += h.colSpan;
+  }
+  return null;
+};
+for (const input of document.querySelectorAll('input, select, textarea, button')) {
+  if (input.type === 'hidden' || input.closest('[hidden]')) { continue; }
+  const box = input.getBoundingClientRect();
+  if (box.width === 0 && box.height === 0) { continue; }
+  const cell = input.closest('td, th');
+  if (cell) {
+    const cellBox = cell.getBoundingClientRect();
+    if (outside(box, cellBox)) {
+      problems.push(`${name(input)} [${box.left}, ${box.right}] is outside its cell [${cellBox.left}, ${cellBox.right}]`);
+    }
+    const heading = headingOver(cell);
+    if (heading) {
+      const headBox = heading.getBoundingClientRect();
+      if (headBox.width > 0 && outside(box, headBox)) {
+        problems.push(`${name(input)} [${box.left}, ${box.right}] is outside its column "${heading.innerText.trim()}" [${headBox.left}, ${headBox.right}]`);
+      }
+    }
+  }
+  if (!input.closest('.scroll, .table-scroll') && (box.left < -slack || box.right > window.innerWidth + slack)) {
+    problems.push(`${name(input)} [${box.left}, ${box.right}] is outside the window (${window.innerWidth} px)`);
+  }
+}
+const wide = document.scrollingElement.scrollWidth;
+if (wide > window.innerWidth) {
+  problems.push(`the page scrolls sideways: ${wide} px in a ${window.innerWidth} px window`);
+}
+return problems;
+"#;
 
 /// The number of pages of a PDF Chromium printed (its `/Type /Page` objects).
 pub fn pdf_page_count(pdf: &[u8]) -> usize {

@@ -1,7 +1,7 @@
 //! `GET/POST /plan/{date}`: the evening's form (yields, team leaders, absences, method) and
 //! generating the date's draft from it, with each problem beside its input.
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use askama::Template;
 use axum::Router;
@@ -11,6 +11,7 @@ use axum::response::{IntoResponse, Redirect, Response};
 use axum::routing::get;
 use chrono::NaiveDate;
 
+use crate::db::names::{self, Names};
 use crate::db::plans;
 use crate::db::users::User;
 use crate::error::Error;
@@ -39,7 +40,54 @@ struct FieldRow {
 /// One worker's absence box.
 struct WorkerBox {
     id: String,
+    /// The display name, when the worker list gave one.
+    name: Option<String>,
     absent: bool,
+}
+
+/// The absence boxes of the workers who were in one team on the last plan before the date
+/// (or in none), sorted by name.
+struct AbsentGroup {
+    heading: String,
+    workers: Vec<WorkerBox>,
+}
+
+/// Under which heading a worker in no team of the last plan is listed.
+const NO_RECENT_TEAM: &str = "Not in a recent team";
+
+/// The week's `listed` workers grouped by the team they were in last (`last_teams`: worker
+/// → team leader), teams by leader, then those in none; each group sorted by name, then id.
+fn absent_groups(
+    listed: &[String],
+    names: &Names,
+    last_teams: &HashMap<String, String>,
+) -> Vec<AbsentGroup> {
+    let mut groups: BTreeMap<(bool, &str), Vec<WorkerBox>> = BTreeMap::new();
+    for id in listed {
+        let key = match last_teams.get(id) {
+            Some(leader) => (false, leader.as_str()),
+            None => (true, NO_RECENT_TEAM),
+        };
+        groups.entry(key).or_default().push(WorkerBox {
+            id: id.clone(),
+            name: names.get(id).map(str::to_owned),
+            absent: false,
+        });
+    }
+    groups
+        .into_iter()
+        .map(|((none, leader), mut workers)| {
+            workers.sort_by(|a, b| (names.of(&a.id), &a.id).cmp(&(names.of(&b.id), &b.id)));
+            AbsentGroup {
+                heading: if none {
+                    leader.to_owned()
+                } else {
+                    format!("Last in {leader}'s team")
+                },
+                workers,
+            }
+        })
+        .collect()
 }
 
 /// One option of the method menu.
@@ -74,7 +122,9 @@ struct FormPage {
     date: NaiveDate,
     fields: Vec<FieldRow>,
     leaders: Vec<String>,
-    workers: Vec<WorkerBox>,
+    groups: Vec<AbsentGroup>,
+    /// How many workers are on the week's list.
+    listed: usize,
     absent_count: usize,
     methods: Vec<MethodChoice>,
     day_error: Option<String>,
@@ -112,14 +162,12 @@ impl FormPage {
                 })
                 .collect(),
             leaders,
-            workers: basis
-                .listed
-                .iter()
-                .map(|id| WorkerBox {
-                    id: id.clone(),
-                    absent: false,
-                })
-                .collect(),
+            groups: absent_groups(
+                &basis.listed,
+                &names::worker_names(&state.db).await?,
+                &names::last_teams(&state.db, basis.date).await?,
+            ),
+            listed: basis.listed.len(),
             absent_count: 0,
             methods: MethodChoice::all(Method::Rr3),
             day_error: None,
@@ -234,10 +282,11 @@ async fn generate(
                 .insert(row.id.clone(), text.trim().to_owned());
         }
     }
-    for worker in &mut page.workers {
+    page.absent_count = 0;
+    for worker in page.groups.iter_mut().flat_map(|g| &mut g.workers) {
         worker.absent = edits.absent.contains(&worker.id);
+        page.absent_count += usize::from(worker.absent);
     }
-    page.absent_count = page.workers.iter().filter(|w| w.absent).count();
     page.methods = MethodChoice::all(edits.method);
     let problems = basis.input(&edits).err().unwrap_or_default();
     if parse_errors || !problems.is_empty() {

@@ -11,6 +11,7 @@ use chrono::NaiveDate;
 use serde::Deserialize;
 
 use super::status_word;
+use crate::db::names::{self, Names};
 use crate::db::plans::{self, PlanStatus, StoredPlan};
 use crate::db::runner_splits;
 use crate::db::users::User;
@@ -36,6 +37,8 @@ pub(super) fn router() -> Router<AppState> {
 /// One member of a team.
 struct MemberView {
     id: String,
+    /// The display name, when the worker list gave one.
+    name: Option<String>,
     level: i8,
     speed: String,
     /// Runs trays, by the team's current split.
@@ -238,7 +241,8 @@ struct PlanPage {
     method_names: Vec<String>,
     has_change: bool,
     last_move: Option<String>,
-    absent: Vec<String>,
+    /// The absent workers: (display name, id).
+    absent: Vec<(Option<String>, String)>,
     workers: usize,
     error: Option<String>,
     /// A team's split job is queued or running: the page refreshes itself.
@@ -246,7 +250,12 @@ struct PlanPage {
 }
 
 impl PlanPage {
-    fn new(user: User, stored: StoredPlan, splits: Splits) -> Result<PlanPage, askama::Error> {
+    fn new(
+        user: User,
+        stored: StoredPlan,
+        splits: Splits,
+        names: &Names,
+    ) -> Result<PlanPage, askama::Error> {
         let plan = &stored.plan;
         let compared: Vec<&Metrics> = METHODS
             .iter()
@@ -326,6 +335,7 @@ impl PlanPage {
                         .iter()
                         .map(|w| MemberView {
                             id: w.worker.clone(),
+                            name: names.get(&w.worker).map(str::to_owned),
                             level: w.fruit_level,
                             speed: format!("{:.2}", w.speed_g_per_s),
                             runner: runners.contains(&w.worker.as_str()),
@@ -357,7 +367,11 @@ impl PlanPage {
             has_change: stored.previous_metrics.is_some(),
             last_move: stored.last_move.clone(),
             workers: plan.teams.iter().map(|t| t.workers.len()).sum(),
-            absent: stored.absent,
+            absent: stored
+                .absent
+                .iter()
+                .map(|id| (names.get(id).map(str::to_owned), id.clone()))
+                .collect(),
             error: None,
         })
     }
@@ -391,7 +405,8 @@ async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, We
         };
         splits.push((status, stored));
     }
-    Ok(PlanPage::new(user, stored, splits).map_err(Error::from)?)
+    let names = names::worker_names(&state.db).await?;
+    Ok(PlanPage::new(user, stored, splits, &names).map_err(Error::from)?)
 }
 
 async fn plan_page(
