@@ -430,7 +430,8 @@ db_test! {
             assert_eq!(split_line(&done, position), expected);
             for runner in split["field_plan"]["runners"].as_array().expect("runners") {
                 let id = runner["worker_id"].as_str().expect("id");
-                assert!(done.contains(&format!("<td>{id} <span class=\"role-runner\">runner</span>")), "{id} not marked");
+                // The name first, the id small beside it (issue 12), then the mark.
+                assert!(done.contains(&format!("<small class=\"worker-id\">{id}</small> <span class=\"role-runner\">runner</span>")), "{id} not marked");
             }
         }
         assert_eq!(done.matches("class=\"role-runner\"").count() as i64, runners);

@@ -261,8 +261,9 @@ db_test! {
         assert!(idle.contains("The season has not been reviewed yet") && !idle.contains("Replaying the season"), "{idle}");
         assert!(idle.contains("<form class=\"filters\" method=\"post\" action=\"/review\">"), "{idle}");
         let started = manager.post(app.url("/review")).form(&[("from", ""), ("to", "")]).send().await.expect("POST");
-        assert_eq!(started.url().path(), "/review", "the POST shows the range's page");
-        let first = started.text().await.expect("body");
+        assert_eq!(started.status(), StatusCode::SEE_OTHER);
+        assert_eq!(started.headers()[LOCATION], "/review?from=&to=", "the POST shows the range's page");
+        let first = get(&manager, app.url("/review")).await.1;
         let running = first.contains("Replaying the season");
         assert!(running || first.contains("Kruskal–Wallis H ="), "{first}");
         if running {
@@ -294,7 +295,8 @@ db_test! {
         assert_eq!(status, StatusCode::OK);
         assert!(other.contains("Not run for this range") && other.contains("Historic: 2026-05-04 – 2026-06-06"), "{other}");
         let short = manager.post(app.url("/review")).form(&[("from", "2026-05-04"), ("to", "2026-05-12")]).send().await.expect("POST");
-        let short = short.text().await.expect("body");
+        assert_eq!(short.headers()[LOCATION], "/review?from=2026-05-04&to=2026-05-12");
+        let short = get(&manager, app.url("/review?from=2026-05-04&to=2026-05-12")).await.1;
         assert!(short.contains("Replaying the season") || short.contains("Historic: 2026-05-04 – 2026-05-12"), "{short}");
     }
 }
@@ -304,7 +306,9 @@ db_test! {
         let app = TestApp::spawn(&test).await;
         let manager = app.manager().await;
 
-        let mut page = manager.post(app.url("/review")).form(&[("from", ""), ("to", "")]).send().await.expect("POST").text().await.expect("body");
+        let started = manager.post(app.url("/review")).form(&[("from", ""), ("to", "")]).send().await.expect("POST");
+        assert_eq!(started.status(), StatusCode::SEE_OTHER);
+        let mut page = get(&manager, app.url("/review")).await.1;
         for _ in 0..100 {
             if !page.contains("Replaying the season") {
                 break;

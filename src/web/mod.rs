@@ -224,7 +224,10 @@ async fn stylesheet() -> impl IntoResponse {
 }
 
 async fn script(body: &'static str) -> impl IntoResponse {
-    ([(header::CONTENT_TYPE, "text/javascript; charset=utf-8")], body)
+    (
+        [(header::CONTENT_TYPE, "text/javascript; charset=utf-8")],
+        body,
+    )
 }
 
 /// The team leader's service worker (`static/sw.js`), served from the root so that its scope

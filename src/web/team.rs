@@ -38,8 +38,9 @@ const CHOOSER_LENGTH: i64 = 50;
 /// [`PRINT_LINE_CHARS`] characters, leaving room for the headings (measured in Chromium with
 /// the sample day's teams, and kept on the safe side).
 const PRINT_PAGE_LINES: usize = 76;
-/// Characters per printed table line (a line of a picker's rows holds ~110).
-const PRINT_LINE_CHARS: usize = 100;
+/// Characters per printed table line (a line of a picker's rows holds ~110, less the
+/// picker's name before it).
+const PRINT_LINE_CHARS: usize = 85;
 /// Lines of a printed team's headings, hints and table heads.
 const PRINT_FIXED_LINES: usize = 9;
 

@@ -22,6 +22,8 @@ pub struct Browser {
     _profile: tempfile::TempDir,
     /// Where [`Browser::screenshot`] writes.
     shots: PathBuf,
+    /// DevTools sessions with service workers kept offline by [`Browser::set_offline`].
+    offline_workers: std::sync::Mutex<Vec<String>>,
 }
 
 /// An element found on the page.
@@ -114,6 +116,7 @@ impl Browser {
             driver,
             _profile: profile,
             shots,
+            offline_workers: std::sync::Mutex::default(),
         };
         // Headless windows ignore --window-size for the viewport on some versions.
         browser
@@ -297,23 +300,60 @@ impl Browser {
         .await
     }
 
-    /// Switches Chromium's network off (or on again) as DevTools' "Offline" does.
+    /// Switches Chromium's network off (or on again) as DevTools' "Offline" does: for the
+    /// page and for each service worker (a worker is a target of its own, whose fetches the
+    /// page's emulation does not reach; it is told through `Target.sendMessageToTarget`).
     pub async fn set_offline(&self, offline: bool) {
-        self.cdp(
-            "Network.enable",
-            json!({}),
-        )
-        .await;
-        self.cdp(
-            "Network.emulateNetworkConditions",
-            json!({
-                "offline": offline,
-                "latency": 0,
-                "downloadThroughput": -1,
-                "uploadThroughput": -1,
-            }),
-        )
-        .await;
+        let conditions = json!({
+            "offline": offline,
+            "latency": 0,
+            "downloadThroughput": -1,
+            "uploadThroughput": -1,
+        });
+        self.cdp("Network.enable", json!({})).await;
+        self.cdp("Network.emulateNetworkConditions", conditions.clone())
+            .await;
+        if !offline {
+            // Back online: the workers' sessions lift their emulation as they are left.
+            let sessions = std::mem::take(&mut *self.offline_workers.lock().expect("sessions"));
+            for session in sessions {
+                self.cdp("Target.detachFromTarget", json!({ "sessionId": session }))
+                    .await;
+            }
+            return;
+        }
+        let targets = self.cdp("Target.getTargets", json!({})).await;
+        let workers: Vec<String> = targets["targetInfos"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter(|t| t["type"] == "service_worker")
+            .filter_map(|t| t["targetId"].as_str().map(str::to_owned))
+            .collect();
+        for target in workers {
+            let attached = self
+                .cdp(
+                    "Target.attachToTarget",
+                    json!({ "targetId": target, "flatten": false }),
+                )
+                .await;
+            let session = attached["sessionId"]
+                .as_str()
+                .unwrap_or_default()
+                .to_owned();
+            for (id, method, params) in [
+                (1, "Network.enable", json!({})),
+                (2, "Network.emulateNetworkConditions", conditions.clone()),
+            ] {
+                let message = json!({ "id": id, "method": method, "params": params });
+                self.cdp(
+                    "Target.sendMessageToTarget",
+                    json!({ "sessionId": session, "message": message.to_string() }),
+                )
+                .await;
+            }
+            self.offline_workers.lock().expect("sessions").push(session);
+        }
     }
 
     /// How the page's layout goes wrong, one line per problem (empty when it is right): an
