@@ -18,6 +18,7 @@ pub mod backup;
 pub mod days;
 mod edited_foundation;
 pub mod imports;
+pub mod names;
 pub mod overview;
 pub mod picking_days;
 pub mod plans;
