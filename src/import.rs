@@ -55,8 +55,9 @@ impl ImportError {
 #[derive(Debug, Serialize)]
 #[serde(untagged)]
 pub enum FileReport {
-    /// The file was read (some rows may have been rejected).
-    Imported(ImportSummary),
+    /// The file was read (some rows may have been rejected). Boxed: a summary with its
+    /// rejects and what was guessed is much larger than a failure.
+    Imported(Box<ImportSummary>),
     /// The file failed as a whole; nothing of it was stored.
     Failed {
         /// The file's name.
@@ -70,7 +71,7 @@ impl FileReport {
     /// The report of an import of the file `file`.
     pub fn new(file: String, outcome: Result<ImportSummary, ImportError>) -> FileReport {
         match outcome {
-            Ok(summary) => FileReport::Imported(summary),
+            Ok(summary) => FileReport::Imported(Box::new(summary)),
             Err(error) => FileReport::Failed {
                 file,
                 error: error.to_string(),

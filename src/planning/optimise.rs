@@ -459,7 +459,7 @@ impl<'r, 'a, 'c> Exhaustive<'r, 'a, 'c> {
 
     fn branch(&mut self, sums: &[PerFruit<f64>], sizes: &[usize], unskilled: usize) {
         self.nodes += 1;
-        if self.nodes % 4096 == 0 && self.clock.out_of_time() {
+        if self.nodes.is_multiple_of(4096) && self.clock.out_of_time() {
             self.out_of_time = true;
         }
         if self.out_of_time {

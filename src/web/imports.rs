@@ -236,7 +236,8 @@ struct ReportView {
 impl ReportView {
     fn new(report: FileReport, dry_run: bool) -> Self {
         match report {
-            FileReport::Imported(mut summary) => {
+            FileReport::Imported(summary) => {
+                let mut summary = *summary;
                 let more_rejects = summary.rejects.len().saturating_sub(REJECTS_IN_REPORT);
                 summary.rejects.truncate(REJECTS_IN_REPORT);
                 let read_as = read_as_lines(&summary, dry_run);
