@@ -65,16 +65,23 @@ pub async fn run(
         .map_err(failed)
 }
 
-/// The web's sweep of a planned team (every default runner count, the default strategy, the
-/// web's seeds) and its summary.
+/// The web's sweep of a planned team (every default runner count and past an edge where the
+/// best is, the default strategy, the web's seeds) and its summary.
 fn simulate(planned: &PlannedTeamField, progress: &Progress) -> Result<SplitResult, String> {
     let scenario = runner_split::scenario(planned, None)?;
     let sim = Simulator::new(scenario).map_err(|e| e.to_string())?;
     let counts = sim::default_runner_counts(sim.team_size());
     let seeds = runner_split::web_seeds();
-    progress.set_total((counts.len() * seeds.len()) as u64);
     let strategies = [runner_split::default_strategy()];
-    let report = sim::sweep_with_progress(&sim, &counts, &strategies, &seeds, &|| progress.step())
-        .map_err(|e| e.to_string())?;
+    // Past the edges of the count list until the time rises: never recommend an edge.
+    let report = sim::sweep_past_edges(
+        &sim,
+        &counts,
+        &strategies,
+        &seeds,
+        &|runs| progress.set_total(runs as u64),
+        &|| progress.step(),
+    )
+    .map_err(|e| e.to_string())?;
     runner_split::summarise(&sim, planned, &report, &seeds)
 }

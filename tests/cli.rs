@@ -1,9 +1,8 @@
-//! The command line as a person meets it: help everywhere, honest refusals for what is not
-//! built yet.
+//! The command line as a person meets it: help everywhere.
 
 use crate::util::{harvest, harvest_bin};
 
-const COMMANDS: [&str; 12] = [
+const COMMANDS: [&str; 14] = [
     "demo",
     "serve",
     "import",
@@ -15,11 +14,10 @@ const COMMANDS: [&str; 12] = [
     "robots",
     "sample-data",
     "user",
+    "export",
     "backup",
+    "restore",
 ];
-
-/// Commands whose issue has not landed yet: they must say so and exit 2.
-const NOT_BUILT: [&str; 2] = ["robots", "backup"];
 
 #[test]
 fn help_lists_every_planned_command() {
@@ -52,34 +50,6 @@ fn every_command_has_its_own_help() {
             "`harvest {command} --help` shows no usage line:\n{help}"
         );
     }
-}
-
-#[test]
-fn commands_not_built_yet_say_so_exit_2_and_touch_no_database() {
-    let dir = tempfile::tempdir().expect("temporary folder");
-    let db_file = dir.path().join("untouched.db");
-    let url = format!("sqlite://{}", db_file.display());
-    for command in NOT_BUILT {
-        let output = harvest(&url, &[command, "--some-future-flag", "value"]);
-        assert_eq!(
-            output.status.code(),
-            Some(2),
-            "`harvest {command}` exit code"
-        );
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        assert!(
-            stderr.contains("not built yet"),
-            "`harvest {command}` says: {stderr}"
-        );
-        assert!(
-            output.stdout.is_empty(),
-            "`harvest {command}` printed output"
-        );
-    }
-    assert!(
-        !db_file.exists(),
-        "a command that is not built created a database"
-    );
 }
 
 #[test]

@@ -4,16 +4,20 @@
 mod util;
 
 mod auth;
+mod backup;
 mod browser;
 mod browser_print;
 mod cli;
 mod db;
 mod import_command;
 mod imports;
+mod migrations;
 mod page_cache;
 mod plan_pages;
 mod planning;
+mod planning_opt;
 mod sample_data;
+mod settings;
 mod simulate;
 mod team;
 mod transport;

@@ -123,9 +123,11 @@ db_test! {
         assert!(form.contains("id=\"plan-form\"") && form.contains("id=\"generate\""), "{form}");
         assert!(form.contains("name=\"yield:F03\"") && form.contains("value=\"1890\""), "{form}");
         assert!(form.contains("value=\"Ivana Toth\""), "the sheet's team leader is not prefilled");
+        assert!(form.contains("<option value=\"fastest\" selected>The lowest execution time of all methods"), "{form}");
         assert!(shown.contains("id=\"execution-time\""), "{shown}");
         assert!(shown.contains("id=\"metrics\""));
-        for method in ["RR0", "RR1", "RR2", "RR3"] {
+        assert!(shown.contains("<p class=\"method-note\" id=\"method-note\">RR3 "), "{shown}");
+        for method in ["RR0", "RR1", "RR2", "RR3", "OPT"] {
             assert!(shown.contains(&format!("{method} as generated")), "{method} missing");
         }
         assert!(shown.contains("Ivana Toth") && shown.contains("F03 (strawberry, 1890 kg)"), "{shown}");
@@ -134,9 +136,12 @@ db_test! {
         let plan = plan_json(&app, &manager, id).await;
         assert_eq!(plan["status"], "draft");
         assert_eq!(plan["method"], "rr3");
-        assert_eq!(plan["comparison"].as_array().map(Vec::len), Some(4));
+        assert_eq!(plan["comparison"].as_array().map(Vec::len), Some(5));
         let metrics = &plan["metrics"];
-        assert!(metrics["lower_bound_s"].as_f64() <= metrics["execution_time_s"].as_f64());
+        // Both must be numbers: on `Option`s, a missing bound (`None`) would pass `<=`.
+        let lower_bound_s = metrics["lower_bound_s"].as_f64().expect("lower_bound_s");
+        let execution_time_s = metrics["execution_time_s"].as_f64().expect("execution_time_s");
+        assert!(0.0 < lower_bound_s && lower_bound_s <= execution_time_s, "{metrics}");
         assert_eq!(app.count("SELECT COUNT(*) FROM plan_fields").await, 10);
     }
 }
@@ -182,7 +187,16 @@ db_test! {
         });
         assert_eq!(planned.len() as i64, listed - 2);
         let shown = page(&app, &manager, &format!("/plans/{id}")).await;
-        assert!(shown.contains("Absent: W004, W052."), "{shown}");
+        // Names first, the id small beside each (issue 12).
+        let names: Vec<String> = on_pool!(&test.db, pool => {
+            sqlx::query_scalar("SELECT name FROM workers WHERE id IN ('W004', 'W052') ORDER BY id")
+                .fetch_all(pool).await.expect("names")
+        });
+        let absent = format!(
+            "Absent: {} <small class=\"worker-id\">W004</small>, {} <small class=\"worker-id\">W052</small>.",
+            names[0], names[1]
+        );
+        assert!(shown.contains(&absent), "{absent} in {shown}");
     }
 }
 

@@ -57,8 +57,12 @@ db_test! {
         });
         assert_eq!(count as i64, listed - 1);
         let metrics = &first["metrics"];
-        assert!(metrics["lower_bound_s"].as_f64() <= metrics["execution_time_s"].as_f64());
-        assert_eq!(first["method"], "rr3");
+        // Both must be numbers: on `Option`s, a missing bound (`None`) would pass `<=`.
+        let lower_bound_s = metrics["lower_bound_s"].as_f64().expect("lower_bound_s");
+        let execution_time_s = metrics["execution_time_s"].as_f64().expect("execution_time_s");
+        assert!(0.0 < lower_bound_s && lower_bound_s <= execution_time_s, "{metrics}");
+        // By default, the method whose plan is fastest (tests/planning_opt.rs checks the choice).
+        assert!(["rr3", "opt"].contains(&first["method"].as_str().expect("method")), "{}", first["method"]);
         assert_eq!(first["status"], "draft");
         let drafts: i64 = on_pool!(&test.db, pool => {
             sqlx::query_scalar("SELECT COUNT(*) FROM plans WHERE status = 'draft'").fetch_one(pool).await.expect("plans")
@@ -90,6 +94,14 @@ db_test! {
             // §5.1.1: RR3 has the lowest median execution time of RR0–RR3.
             for other in ["rr0", "rr1", "rr2"] {
                 assert!(at("rr3", "execution_time_s") < at(other, "execution_time_s"), "{mode}: rr3 vs {other}");
+            }
+            // The smoothed variants finish sooner than the farm's own teams, as scored by the
+            // same model (RESULTS.md, "Against the paper").
+            for smoothed in ["rr2", "rr3"] {
+                assert!(
+                    at(smoothed, "execution_time_s") < at("actual", "execution_time_s"),
+                    "{mode}: {smoothed} vs actual"
+                );
             }
             // §5.1.3: RR1 places the fewest pickers on a fruit they have not picked.
             for other in variants {

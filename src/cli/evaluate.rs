@@ -11,6 +11,8 @@ use crate::error::{Error, Result};
 use crate::planning::{DataMode, Method, Replay};
 use crate::season::{self, ReplayRequest};
 
+use super::pay::PayArgs;
+
 /// Which data the replay may use (§4.3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -29,7 +31,7 @@ pub struct EvaluateArgs {
     #[arg(long, value_enum, default_value_t = Mode::Historic)]
     pub mode: Mode,
     /// Methods to compare, comma-separated.
-    #[arg(long, value_delimiter = ',', default_value = "actual,rr0,rr1,rr2,rr3", value_parser = parse_method)]
+    #[arg(long, value_delimiter = ',', default_value = "actual,rr0,rr1,rr2,rr3,opt", value_parser = parse_method)]
     pub methods: Vec<Method>,
     /// First date to replay (default: the first with yield estimates).
     #[arg(long)]
@@ -40,6 +42,12 @@ pub struct EvaluateArgs {
     /// Seed of the k-means initialisation.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// The pay rates of the top-up cost.
+    #[command(flatten)]
+    pub pay: PayArgs,
+    /// How long opt may search each day, in milliseconds.
+    #[arg(long, value_name = "MS", default_value_t = 200)]
+    pub opt_budget_ms: u64,
     /// Print one JSON document (per-day rows and the summary) instead of text.
     #[arg(long)]
     pub json: bool,
@@ -47,7 +55,7 @@ pub struct EvaluateArgs {
 
 fn parse_method(text: &str) -> std::result::Result<Method, String> {
     Method::parse(text)
-        .ok_or_else(|| format!("'{text}' is not a method: actual, rr0, rr1, rr2 or rr3"))
+        .ok_or_else(|| format!("'{text}' is not a method: actual, rr0, rr1, rr2, rr3 or opt"))
 }
 
 /// Replays the season and prints the comparison.
@@ -62,9 +70,12 @@ pub(super) async fn run(database_url: &str, args: EvaluateArgs) -> Result<ExitCo
         from: args.from,
         to: args.to,
         seed: args.seed,
+        opt_budget: Some(std::time::Duration::from_millis(args.opt_budget_ms)),
     };
     let input = season::load(&db, &request).await?;
     db.close().await;
+    let pay = args.pay.over(input.pay_rates())?;
+    let input = input.with_pay_rates(pay);
     let bar = ProgressBar::new(input.steps());
     let result = input.run(&|| bar.inc(1))?;
     bar.finish_and_clear();

@@ -21,11 +21,13 @@ macro_rules! outln {
     }};
 }
 
+mod backup;
 mod demo;
 mod evaluate;
 mod export;
 mod import;
 mod model;
+mod pay;
 mod plan;
 mod robots;
 mod sample_data;
@@ -76,8 +78,10 @@ pub enum Command {
     SampleData(SampleDataArgs),
     /// Manage the people who log in to the web app, and their API tokens.
     User(user::UserArgs),
-    /// Write a consistent copy of the database to a file.
-    Backup(NotBuilt),
+    /// Write a consistent, portable copy of the database to a file (while it serves).
+    Backup(backup::BackupArgs),
+    /// Restore a backup into an empty database (of either backend).
+    Restore(backup::RestoreArgs),
 }
 
 /// Options of `demo` and `serve`.
@@ -92,6 +96,14 @@ pub struct ServeArgs {
     /// Mark the session cookie `Secure`: set this when users reach the app over HTTPS.
     #[arg(long, env = "HARVEST_SECURE_COOKIES")]
     pub secure_cookies: bool,
+    /// How long the `opt` method may search when a plan is generated, in milliseconds.
+    #[arg(
+        long,
+        value_name = "MS",
+        env = "HARVEST_OPT_BUDGET_MS",
+        default_value_t = 200
+    )]
+    pub opt_budget_ms: u64,
 }
 
 impl ServeArgs {
@@ -100,6 +112,7 @@ impl ServeArgs {
         crate::web::WebConfig {
             max_upload_bytes: self.max_upload_mb.saturating_mul(1 << 20),
             secure_cookies: self.secure_cookies,
+            opt_budget: std::time::Duration::from_millis(self.opt_budget_ms),
             ..crate::web::WebConfig::default()
         }
     }
@@ -140,17 +153,6 @@ pub struct SampleDataArgs {
     pub json: bool,
 }
 
-/// A command that is planned but not built yet. It takes any arguments so that it can say
-/// so instead of complaining about them.
-#[derive(Debug, Args)]
-pub struct NotBuilt {
-    #[arg(trailing_var_arg = true, allow_hyphen_values = true, hide = true)]
-    args: Vec<String>,
-}
-
-/// The exit code of a command that is not built yet.
-const EXIT_NOT_BUILT: u8 = 2;
-
 /// Parses the command line, runs the command and turns the outcome into an exit code.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -172,7 +174,6 @@ pub fn main() -> ExitCode {
 }
 
 async fn run(cli: Cli) -> Result<ExitCode> {
-    let name = command_name(&cli.command);
     match cli.command {
         Command::Demo(args) => demo::demo(&cli.database_url, &args).await,
         Command::Serve(args) => demo::serve(&cli.database_url, &args).await,
@@ -186,28 +187,8 @@ async fn run(cli: Cli) -> Result<ExitCode> {
         Command::Status(args) => status::run(&cli.database_url, args).await,
         Command::Export(args) => export::run(&cli.database_url, &args).await,
         Command::Robots(args) => robots::run(&cli.database_url, &args).await,
-        Command::Backup(_) => {
-            eprintln!("harvest {name}: not built yet; see the open issues for its plan");
-            Ok(ExitCode::from(EXIT_NOT_BUILT))
-        }
-    }
-}
-
-fn command_name(command: &Command) -> &'static str {
-    match command {
-        Command::Demo(_) => "demo",
-        Command::Serve(_) => "serve",
-        Command::Import(_) => "import",
-        Command::Model(_) => "model",
-        Command::Plan(_) => "plan",
-        Command::Evaluate(_) => "evaluate",
-        Command::Simulate(_) => "simulate",
-        Command::Status(_) => "status",
-        Command::Export(_) => "export",
-        Command::Robots(_) => "robots",
-        Command::SampleData(_) => "sample-data",
-        Command::User(_) => "user",
-        Command::Backup(_) => "backup",
+        Command::Backup(args) => backup::backup(&cli.database_url, &args).await,
+        Command::Restore(args) => backup::restore(&cli.database_url, &args).await,
     }
 }
 

@@ -16,6 +16,8 @@ use crate::planner::{self, Edits, MoveError, kilograms_to_grams};
 use crate::planning::{Method, Metrics};
 use crate::runner_split;
 
+use super::pay::PayArgs;
+
 /// Options of `plan`.
 ///
 /// Without `--move`, `--publish`, `--list` or `--show`, plans `--date` afresh and stores it as
@@ -26,9 +28,14 @@ pub struct PlanArgs {
     /// The picking date (its yield estimates and weekly worker list must be imported).
     #[arg(long, required_unless_present_any = ["list", "show"])]
     pub date: Option<NaiveDate>,
-    /// Allocation method: rr0, rr1, rr2 or rr3 [default: rr3].
+    /// Allocation method: rr0, rr1, rr2, rr3 or opt (RR3 optimised) [default: the one whose
+    /// plan has the lowest execution time].
     #[arg(long, value_parser = parse_method)]
     pub method: Option<Method>,
+    /// How long opt may search, in milliseconds; a search cut short says so.
+    #[arg(long, value_name = "MS", default_value_t = 200,
+          conflicts_with_all = ["moves", "publish", "list", "show"])]
+    pub opt_budget_ms: u64,
     /// Workers on the weekly list who will not come, comma-separated.
     #[arg(long, value_delimiter = ',')]
     pub absent: Vec<String>,
@@ -53,6 +60,9 @@ pub struct PlanArgs {
     #[arg(long, value_name = "PLAN_ID",
           conflicts_with_all = ["date", "method", "absent", "yields", "team_leaders", "moves", "publish"])]
     pub show: Option<i64>,
+    /// The pay rates of the top-up cost, for generating and moves.
+    #[command(flatten)]
+    pub pay: PayArgs,
     /// Print one JSON document instead of text.
     #[arg(long)]
     pub json: bool,
@@ -61,7 +71,7 @@ pub struct PlanArgs {
 fn parse_method(text: &str) -> std::result::Result<Method, String> {
     Method::parse(text)
         .filter(|m| *m != Method::Actual)
-        .ok_or_else(|| format!("'{text}' is not a method: rr0, rr1, rr2 or rr3"))
+        .ok_or_else(|| format!("'{text}' is not a method: rr0, rr1, rr2, rr3 or opt"))
 }
 
 fn parse_pair(text: &str) -> std::result::Result<(String, String), String> {
@@ -115,6 +125,7 @@ async fn dispatch(db: &Db, args: &PlanArgs) -> Result<()> {
     let mut stored = plans::load(db, id)
         .await?
         .ok_or_else(|| Error::Invalid(format!("there is no plan #{id}")))?;
+    let pay = args.pay.read(db).await?;
     for (worker, leader) in &args.moves {
         let position = stored
             .plan
@@ -133,7 +144,7 @@ async fn dispatch(db: &Db, args: &PlanArgs) -> Result<()> {
                     leaders.join(", ")
                 ))
             })?;
-        stored = planner::move_worker(db, id, worker, position)
+        stored = planner::move_worker_at_rates(db, id, worker, position, pay.clone())
             .await
             .map_err(|e| match e {
                 MoveError::App(error) => error,
@@ -153,13 +164,15 @@ async fn dispatch(db: &Db, args: &PlanArgs) -> Result<()> {
 
 async fn generate(db: &Db, date: NaiveDate, args: &PlanArgs) -> Result<()> {
     let edits = Edits {
-        method: args.method.unwrap_or(Method::Rr3),
+        method: args.method,
         yields_g: args.yields.iter().cloned().collect(),
         team_leaders: args.team_leaders.iter().cloned().collect(),
         absent: args.absent.iter().cloned().collect::<BTreeSet<_>>(),
     };
     let basis = planner::day_basis(db, date).await?;
-    let generated = planner::generate(db, &basis, &edits).await?;
+    let pay = args.pay.read(db).await?;
+    let budget = std::time::Duration::from_millis(args.opt_budget_ms);
+    let generated = planner::generate_at_rates(db, &basis, &edits, pay, budget).await?;
     let stored = plans::load(db, generated.plan_id)
         .await?
         .ok_or_else(|| Error::Invalid(format!("plan #{} vanished", generated.plan_id)))?;
@@ -268,6 +281,9 @@ async fn print_plan(db: &Db, stored: &StoredPlan, json: bool) -> Result<()> {
         "{}",
         metrics_line(&plan.metrics, stored.previous_metrics.as_ref())
     );
+    if let Some(note) = planner::method_note(plan.method, &stored.comparison) {
+        outln!("{note}");
+    }
     if let Some(change) = &stored.last_move {
         outln!("Last move: {change}");
     }

@@ -14,12 +14,16 @@ use sqlx::sqlite::{SqliteConnectOptions, SqliteJournalMode, SqlitePool, SqlitePo
 
 use crate::error::{Error, Result};
 
+pub mod backup;
 pub mod days;
+mod edited_foundation;
 pub mod imports;
+pub mod names;
 pub mod overview;
 pub mod picking_days;
 pub mod plans;
 pub mod runner_splits;
+pub mod settings;
 pub mod stats;
 pub mod teams;
 pub mod transport;
@@ -222,7 +226,14 @@ impl Db {
     /// pending migration.
     #[tracing::instrument]
     pub async fn connect(url: &str) -> Result<Db> {
-        let db = match Backend::of_url(url)? {
+        let db = Db::open(url).await?;
+        db.migrate().await?;
+        Ok(db)
+    }
+
+    /// Connects to `url` like [`Db::connect`], without migrating.
+    pub async fn open(url: &str) -> Result<Db> {
+        Ok(match Backend::of_url(url)? {
             Backend::Sqlite => {
                 let options = SqliteConnectOptions::from_str(url)?
                     .create_if_missing(true)
@@ -242,9 +253,7 @@ impl Db {
                     .log_slow_statements(LevelFilter::Debug, Duration::from_secs(1));
                 Db::connect_postgres(options).await?
             }
-        };
-        db.migrate().await?;
-        Ok(db)
+        })
     }
 
     /// Opens an SQLite pool with the given options, without migrating.
@@ -269,8 +278,14 @@ impl Db {
     /// Applies the migrations of this backend that have not been applied yet.
     pub async fn migrate(&self) -> Result<()> {
         match self {
-            Db::Sqlite(pool) => SQLITE_MIGRATIONS.run(pool).await?,
-            Db::Postgres(pool) => POSTGRES_MIGRATIONS.run(pool).await?,
+            Db::Sqlite(pool) => {
+                edited_foundation::accept(self, &SQLITE_MIGRATIONS).await?;
+                SQLITE_MIGRATIONS.run(pool).await?
+            }
+            Db::Postgres(pool) => {
+                edited_foundation::accept(self, &POSTGRES_MIGRATIONS).await?;
+                POSTGRES_MIGRATIONS.run(pool).await?
+            }
         }
         Ok(())
     }

@@ -1,4 +1,4 @@
-//! Stored transport comparisons (migration 0009): a planned team's self-transport, runner
+//! Stored transport comparisons (migration 0011): a planned team's self-transport, runner
 //! split and robots compared, with its chart, for the members it was computed for.
 
 use crate::db::{Db, join_list, split_list};

@@ -33,6 +33,7 @@ mod overview;
 mod page_cache;
 mod plan;
 mod review;
+mod settings;
 mod split_facts;
 mod team;
 mod transport;
@@ -54,17 +55,20 @@ pub struct WebConfig {
     pub upload_timeout: Duration,
     /// Mark the session cookie `Secure` (serve behind HTTPS).
     pub secure_cookies: bool,
+    /// How long `opt` may search when a plan is generated.
+    pub opt_budget: Duration,
 }
 
 impl Default for WebConfig {
-    /// 50 MB uploads, 30 s per request, 10 minutes per upload, cookies without `Secure`
-    /// (the app serves plain HTTP on loopback by default).
+    /// 50 MB uploads, 30 s per request, 10 minutes per upload, 200 ms for `opt`'s search,
+    /// cookies without `Secure` (the app serves plain HTTP on loopback by default).
     fn default() -> Self {
         WebConfig {
             max_upload_bytes: 50 * 1024 * 1024,
             request_timeout: Duration::from_secs(30),
             upload_timeout: Duration::from_secs(600),
             secure_cookies: false,
+            opt_budget: crate::planning::DEFAULT_BUDGET,
         }
     }
 }
@@ -123,9 +127,19 @@ pub fn app(state: AppState) -> Router {
         .merge(imports::router())
         .merge(plan::router())
         .merge(team::router())
+        .merge(settings::router())
         .merge(transport::router())
         .route("/healthz", get(|| async { "ok" }))
         .route("/static/app.css", get(stylesheet))
+        .route(
+            "/static/plan-form.js",
+            get(|| script(include_str!("../../static/plan-form.js"))),
+        )
+        .route(
+            "/static/team.js",
+            get(|| script(include_str!("../../static/team.js"))),
+        )
+        .route("/sw.js", get(service_worker))
         .fallback(|| async { WebError::NotFound })
         .layer(DefaultBodyLimit::max(SMALL_BODY_BYTES))
         .layer(TimeoutLayer::with_status_code(
@@ -213,6 +227,25 @@ async fn stylesheet() -> impl IntoResponse {
     (
         [(header::CONTENT_TYPE, "text/css; charset=utf-8")],
         include_str!("../../static/app.css"),
+    )
+}
+
+async fn script(body: &'static str) -> impl IntoResponse {
+    (
+        [(header::CONTENT_TYPE, "text/javascript; charset=utf-8")],
+        body,
+    )
+}
+
+/// The team leader's service worker (`static/sw.js`), served from the root so that its scope
+/// can be `/team`; never kept by the browser's HTTP cache, so that a new one is found at once.
+async fn service_worker() -> impl IntoResponse {
+    (
+        [
+            (header::CONTENT_TYPE, "text/javascript; charset=utf-8"),
+            (header::CACHE_CONTROL, "no-cache"),
+        ],
+        include_str!("../../static/sw.js"),
     )
 }
 

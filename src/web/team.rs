@@ -20,6 +20,7 @@ use serde::Serialize;
 use super::auth::{ApiManager, Manager, SignedIn};
 use super::error::{ApiError, WebError};
 use super::{AppState, render};
+use crate::db::names::Names;
 use crate::db::plans::{self, PlanStatus};
 use crate::db::runner_splits::{self, Detail, StoredSplit};
 use crate::db::teams::{self, MemberRole, PlanTeam};
@@ -37,8 +38,9 @@ const CHOOSER_LENGTH: i64 = 50;
 /// [`PRINT_LINE_CHARS`] characters, leaving room for the headings (measured in Chromium with
 /// the sample day's teams, and kept on the safe side).
 const PRINT_PAGE_LINES: usize = 76;
-/// Characters per printed table line (a line of a picker's rows holds ~110).
-const PRINT_LINE_CHARS: usize = 100;
+/// Characters per printed table line (a line of a picker's rows holds ~110, less the
+/// picker's name before it).
+const PRINT_LINE_CHARS: usize = 85;
 /// Lines of a printed team's headings, hints and table heads.
 const PRINT_FIXED_LINES: usize = 9;
 
@@ -108,6 +110,7 @@ fn may_see(user: &User, team: &PlanTeam) -> Result<(), WebError> {
 /// One member as shown.
 struct MemberView {
     worker_id: String,
+    name: Option<String>,
     role: MemberRole,
     level: String,
     speed: String,
@@ -126,6 +129,8 @@ struct SplitView {
     plan: FieldPlan,
     /// Whether the printed page lists the runners' condensed pickup sequences.
     print_sequence: bool,
+    /// When the split is at an edge of its sweep: what the manager should know.
+    advice: Option<&'static str>,
 }
 
 /// A team with what is known of its split, for the templates.
@@ -137,6 +142,8 @@ struct TeamView {
     team_leader: String,
     fields: String,
     members: Vec<MemberView>,
+    /// The members' display names, for the field plan's pickers and runners.
+    names: Names,
     split: Option<SplitView>,
     /// Appended to element ids: empty on a one-team page, `-POSITION` on the print page.
     anchor: String,
@@ -148,6 +155,7 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
         let stale = s.members != team.member_ids();
         SplitView {
             print_sequence: room_for_pickup_sequences(&plan),
+            advice: runner_split::edge_advice(s.runners, s.members.len()),
             stale,
             runners: s.runners,
             pickers: plan.pickers.len(),
@@ -169,6 +177,7 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
         .iter()
         .map(|m| MemberView {
             worker_id: m.worker_id.clone(),
+            name: m.name.clone(),
             role: match &runners {
                 Some(ids) if ids.contains(&m.worker_id.as_str()) => MemberRole::Runner,
                 Some(_) => MemberRole::Picker,
@@ -186,6 +195,11 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
         team_leader: team.team_leader.clone(),
         fields: team.fields.join(", "),
         members,
+        names: team
+            .members
+            .iter()
+            .filter_map(|m| Some((m.worker_id.clone(), m.name.clone()?)))
+            .collect(),
         split,
         anchor,
     }

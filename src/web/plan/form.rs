@@ -1,7 +1,7 @@
 //! `GET/POST /plan/{date}`: the evening's form (yields, team leaders, absences, method) and
 //! generating the date's draft from it, with each problem beside its input.
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use askama::Template;
 use axum::Router;
@@ -11,6 +11,7 @@ use axum::response::{IntoResponse, Redirect, Response};
 use axum::routing::get;
 use chrono::NaiveDate;
 
+use crate::db::names::{self, Names};
 use crate::db::plans;
 use crate::db::users::User;
 use crate::error::Error;
@@ -39,7 +40,54 @@ struct FieldRow {
 /// One worker's absence box.
 struct WorkerBox {
     id: String,
+    /// The display name, when the worker list gave one.
+    name: Option<String>,
     absent: bool,
+}
+
+/// The absence boxes of the workers who were in one team on the last plan before the date
+/// (or in none), sorted by name.
+struct AbsentGroup {
+    heading: String,
+    workers: Vec<WorkerBox>,
+}
+
+/// Under which heading a worker in no team of the last plan is listed.
+const NO_RECENT_TEAM: &str = "Not in a recent team";
+
+/// The week's `listed` workers grouped by the team they were in last (`last_teams`: worker
+/// → team leader), teams by leader, then those in none; each group sorted by name, then id.
+fn absent_groups(
+    listed: &[String],
+    names: &Names,
+    last_teams: &HashMap<String, String>,
+) -> Vec<AbsentGroup> {
+    let mut groups: BTreeMap<(bool, &str), Vec<WorkerBox>> = BTreeMap::new();
+    for id in listed {
+        let key = match last_teams.get(id) {
+            Some(leader) => (false, leader.as_str()),
+            None => (true, NO_RECENT_TEAM),
+        };
+        groups.entry(key).or_default().push(WorkerBox {
+            id: id.clone(),
+            name: names.get(id).map(str::to_owned),
+            absent: false,
+        });
+    }
+    groups
+        .into_iter()
+        .map(|((none, leader), mut workers)| {
+            workers.sort_by(|a, b| (names.of(&a.id), &a.id).cmp(&(names.of(&b.id), &b.id)));
+            AbsentGroup {
+                heading: if none {
+                    leader.to_owned()
+                } else {
+                    format!("Last in {leader}'s team")
+                },
+                workers,
+            }
+        })
+        .collect()
 }
 
 /// One option of the method menu.
@@ -49,20 +97,29 @@ struct MethodChoice {
     selected: bool,
 }
 
+/// The menu's value for "the method whose plan has the lowest execution time".
+const FASTEST: &str = "fastest";
+
 impl MethodChoice {
-    fn all(selected: Method) -> Vec<MethodChoice> {
-        METHODS
-            .iter()
-            .map(|&method| MethodChoice {
+    /// The fastest plan (the default, `None`), then every method.
+    fn all(selected: Option<Method>) -> Vec<MethodChoice> {
+        let fastest = MethodChoice {
+            value: FASTEST,
+            label: "The lowest execution time of all methods (recommended)",
+            selected: selected.is_none(),
+        };
+        std::iter::once(fastest)
+            .chain(METHODS.iter().map(|&method| MethodChoice {
                 value: method.as_str(),
                 label: match method {
                     Method::Rr0 => "RR0 — round robin",
                     Method::Rr1 => "RR1 — repaired round robin",
                     Method::Rr2 => "RR2 — round robin, smoothed",
-                    _ => "RR3 — repaired and smoothed (recommended)",
+                    Method::Rr3 => "RR3 — repaired and smoothed",
+                    _ => "OPT — RR3, optimised",
                 },
-                selected: method == selected,
-            })
+                selected: Some(method) == selected,
+            }))
             .collect()
     }
 }
@@ -74,7 +131,9 @@ struct FormPage {
     date: NaiveDate,
     fields: Vec<FieldRow>,
     leaders: Vec<String>,
-    workers: Vec<WorkerBox>,
+    groups: Vec<AbsentGroup>,
+    /// How many workers are on the week's list.
+    listed: usize,
     absent_count: usize,
     methods: Vec<MethodChoice>,
     day_error: Option<String>,
@@ -112,16 +171,14 @@ impl FormPage {
                 })
                 .collect(),
             leaders,
-            workers: basis
-                .listed
-                .iter()
-                .map(|id| WorkerBox {
-                    id: id.clone(),
-                    absent: false,
-                })
-                .collect(),
+            groups: absent_groups(
+                &basis.listed,
+                &names::worker_names(&state.db).await?,
+                &names::last_teams(&state.db, basis.date).await?,
+            ),
+            listed: basis.listed.len(),
             absent_count: 0,
-            methods: MethodChoice::all(Method::Rr3),
+            methods: MethodChoice::all(None),
             day_error: None,
             absent_error: None,
             method_error: None,
@@ -141,7 +198,7 @@ async fn form_page(
     // The sheet as imported may already need a person (a field in no team, no worker list);
     // a date without estimates says so in the page itself.
     if !basis.fields.is_empty()
-        && let Err(problems) = basis.input(&Edits::new(Method::Rr3))
+        && let Err(problems) = basis.input(&Edits::new(None))
     {
         apply_problems(&mut page, problems);
     }
@@ -189,7 +246,7 @@ async fn generate(
     let date = parse_date(&date).ok_or(WebError::NotFound)?;
     let basis = planner::day_basis(&state.db, date).await?;
     let mut page = FormPage::new(&state, user, &basis).await?;
-    let mut edits = Edits::new(Method::Rr3);
+    let mut edits = Edits::new(None);
     let values: BTreeMap<&str, &str> = form
         .iter()
         .filter(|(name, _)| name != "absent")
@@ -200,10 +257,14 @@ async fn generate(
         .filter(|(name, _)| name == "absent")
         .map(|(_, value)| value.clone())
         .collect();
-    if let Some(text) = values.get("method") {
+    if let Some(text) = values.get("method").filter(|t| t.trim() != FASTEST) {
         match Method::parse(text).filter(|m| METHODS.contains(m)) {
-            Some(method) => edits.method = method,
-            None => page.method_error = Some(format!("Choose RR0, RR1, RR2 or RR3, not '{text}'.")),
+            Some(method) => edits.method = Some(method),
+            None => {
+                page.method_error = Some(format!(
+                    "Choose the lowest execution time, RR0, RR1, RR2, RR3 or OPT, not '{text}'."
+                ))
+            }
         }
     }
     let mut parse_errors = page.method_error.is_some();
@@ -234,19 +295,20 @@ async fn generate(
                 .insert(row.id.clone(), text.trim().to_owned());
         }
     }
-    for worker in &mut page.workers {
+    page.absent_count = 0;
+    for worker in page.groups.iter_mut().flat_map(|g| &mut g.workers) {
         worker.absent = edits.absent.contains(&worker.id);
+        page.absent_count += usize::from(worker.absent);
     }
-    page.absent_count = page.workers.iter().filter(|w| w.absent).count();
     page.methods = MethodChoice::all(edits.method);
     let problems = basis.input(&edits).err().unwrap_or_default();
     if parse_errors || !problems.is_empty() {
         apply_problems(&mut page, problems);
         return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
     }
-    match planner::generate(&state.db, &basis, &edits).await {
+    match planner::generate(&state.db, &basis, &edits, state.config.opt_budget).await {
         Ok(generated) => {
-            tracing::info!(plan_id = generated.plan_id, %date, method = %edits.method, "plan generated");
+            tracing::info!(plan_id = generated.plan_id, %date, method = %generated.plan.method, "plan generated");
             Ok(Redirect::to(&format!("/plans/{}", generated.plan_id)).into_response())
         }
         Err(Error::Invalid(message)) => {
