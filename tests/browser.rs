@@ -180,6 +180,20 @@ db_test! {
         browser.wait_for("document.body.innerText.toLowerCase().includes('published')", 30).await;
         browser.screenshot(&shot("4-published")).await;
 
+        // The manager compares tray transport for the team: self-transport, runners, robots.
+        let team_link = browser.script(&format!(
+            "return [...document.querySelectorAll('article.team')].find(a => a.querySelector('h3').innerText.startsWith({})).querySelector('.runner-split a').getAttribute('href');",
+            serde_json::Value::String(LEADER.into())
+        )).await;
+        browser.goto(&app.url(team_link.as_str().expect("the team's link"))).await;
+        browser.click("#compare-transport").await;
+        browser.wait_for("document.querySelector('#transport-table') !== null", 300).await;
+        let transport_rows = browser.find_all("#transport-table tbody tr").await.len();
+        let best = browser.text("#transport-best").await;
+        assert!(transport_rows >= 3, "self-transport, runners and robots: {transport_rows} rows");
+        assert_eq!(browser.find_all("#transport-chart svg").await.len(), 1, "the chart");
+        assert_lays_out(&browser, &shot("4-transport"), 1366).await;
+
         // The team leader, on a phone, sees their team only.
         browser.click("form.logout button").await;
         browser.set_window(360, 800).await;
@@ -202,6 +216,7 @@ db_test! {
         let picker = browser.text(".picker .who").await;
         let picker_id = browser.text(".picker .who .worker-id").await;
         assert_eq!(picker, format!("{} {picker_id}", names[&picker_id]));
+        assert_eq!(browser.text("#transport-chosen strong").await, best, "the leader sees the chosen transport");
         assert_lays_out(&browser, &shot("5-team-leader"), 360).await;
 
         // Without signal the page opens again from the copy the service worker kept, with
