@@ -276,7 +276,8 @@ db_test! {
         browser.fill("#files", &list.display().to_string()).await;
         browser.click("#encoding option[value='Windows-1250']").await;
         browser.click("#import").await;
-        assert_eq!(browser.text("#report-heading").await, "Report");
+        // The check's report has the same heading element: wait for the import's own.
+        browser.wait_for("document.querySelector('#report-heading') && document.querySelector('#report-heading').innerText === 'Report'", 30).await;
         let name: String = harvest::on_pool!(&test.db, pool => sqlx::query_scalar("SELECT name FROM workers WHERE id = 'W7'").fetch_one(pool).await.expect("name"));
         assert_eq!(name, "Gabriela Wiśniewska");
 

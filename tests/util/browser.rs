@@ -130,6 +130,13 @@ impl Browser {
     }
 
     async fn call(&self, method: &str, path: &str, body: Value) -> Value {
+        self.try_call(method, path, body)
+            .await
+            .unwrap_or_else(|error| panic!("WebDriver {method} {path} failed: {error}"))
+    }
+
+    /// A WebDriver command's value, or its error as `ERROR: MESSAGE`.
+    async fn try_call(&self, method: &str, path: &str, body: Value) -> Result<Value, String> {
         let url = format!("{}{path}", self.session);
         let request = match method {
             "GET" => self.http.get(&url),
@@ -144,12 +151,9 @@ impl Browser {
             .await
             .expect("WebDriver JSON");
         if let Some(error) = answer["value"]["error"].as_str() {
-            panic!(
-                "WebDriver {method} {path} failed: {error}: {}",
-                answer["value"]["message"]
-            );
+            return Err(format!("{error}: {}", answer["value"]["message"]));
         }
-        answer["value"].clone()
+        Ok(answer["value"].clone())
     }
 
     /// Opens `url` and waits for it to load.
@@ -204,10 +208,21 @@ impl Browser {
             .unwrap_or_default()
     }
 
-    /// The visible text of the first element matching `selector`.
+    /// The visible text of the first element matching `selector`, found again when the page
+    /// was replaced between finding it and reading it (a form's answer arriving).
     pub async fn text(&self, selector: &str) -> String {
-        let element = self.find(selector).await;
-        self.text_of(&element).await
+        let deadline = Instant::now() + Duration::from_secs(10);
+        loop {
+            let element = self.find(selector).await;
+            let path = format!("/element/{}/text", element.0);
+            match self.try_call("GET", &path, Value::Null).await {
+                Ok(text) => return text.as_str().unwrap_or_default().to_owned(),
+                Err(error) if error.starts_with("stale element") && Instant::now() < deadline => {
+                    tokio::time::sleep(Duration::from_millis(100)).await;
+                }
+                Err(error) => panic!("WebDriver text of {selector} failed: {error}"),
+            }
+        }
     }
 
     /// The visible text of `element`.
