@@ -41,6 +41,33 @@ pub async fn store(
     Ok(split)
 }
 
+/// The first step of a planned team's background job (its split, its transport comparison):
+/// the team on its largest field. `job` names the job in the log and on the page; a store
+/// failure is logged and the page says so in a sentence.
+pub(crate) async fn load_team(
+    db: &Db,
+    plan_id: i64,
+    position: i32,
+    job: &'static str,
+) -> Result<PlannedTeamField, String> {
+    plans::planned_team_at(db, plan_id, position)
+        .await
+        .map_err(logged(plan_id, position, job))?
+        .ok_or_else(|| "the team has no field with an estimated yield for the day".to_owned())
+}
+
+/// Logs a job's store failure and gives the page's sentence for it.
+pub(crate) fn logged(
+    plan_id: i64,
+    position: i32,
+    job: &'static str,
+) -> impl Fn(crate::error::Error) -> String {
+    move |e| {
+        tracing::error!(plan_id, position, error = %e, "{job} failed");
+        format!("the {job} could not be computed; it has been logged")
+    }
+}
+
 /// The web's job for the team at `position` of plan `plan_id`: the web's seeds and strategy,
 /// progress counted per run. The error is a sentence for the page; a store failure is logged.
 pub async fn run(
@@ -49,20 +76,13 @@ pub async fn run(
     position: i32,
     progress: Arc<Progress>,
 ) -> Result<(), String> {
-    let failed = |e: crate::error::Error| {
-        tracing::error!(plan_id, position, error = %e, "runner split failed");
-        "the split could not be computed; it has been logged".to_owned()
-    };
-    let planned = plans::planned_team_at(&db, plan_id, position)
-        .await
-        .map_err(failed)?
-        .ok_or("the team has no field with an estimated yield for the day")?;
+    let planned = load_team(&db, plan_id, position, "runner split").await?;
     let split = tokio::task::spawn_blocking(move || simulate(&planned, &progress))
         .await
         .map_err(|e| format!("the simulation stopped: {e}"))??;
     runner_splits::store(&db, plan_id, position, &split)
         .await
-        .map_err(failed)
+        .map_err(logged(plan_id, position, "runner split"))
 }
 
 /// The web's sweep of a planned team (every default runner count and past an edge where the

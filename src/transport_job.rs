@@ -6,7 +6,7 @@
 use std::sync::Arc;
 
 use crate::db::runner_splits::{self, Detail};
-use crate::db::{Db, plans, transport};
+use crate::db::{Db, transport};
 use crate::jobs::Progress;
 use crate::runner_split::PlannedTeamField;
 use crate::transport::{CompareOptions, Comparison, compare};
@@ -49,15 +49,10 @@ pub async fn run(
     position: i32,
     progress: Arc<Progress>,
 ) -> Result<(), String> {
-    let failed = |e: crate::error::Error| {
-        tracing::error!(plan_id, position, error = %e, "transport comparison failed");
-        "the comparison could not be computed; it has been logged".to_owned()
-    };
-    let planned = plans::planned_team_at(&db, plan_id, position)
-        .await
-        .map_err(failed)?
-        .ok_or("the team has no field with an estimated yield for the day")?;
-    let options = CompareOptions::web(split_runners(&db, &planned).await.map_err(failed)?);
+    let failed = crate::split_job::logged(plan_id, position, "transport comparison");
+    let planned =
+        crate::split_job::load_team(&db, plan_id, position, "transport comparison").await?;
+    let options = CompareOptions::web(split_runners(&db, &planned).await.map_err(&failed)?);
     progress.set_total(options.total_runs(planned.worker_ids.len()) as u64);
     let (comparison, chart) =
         tokio::task::spawn_blocking(move || compute(&planned, &options, &|| progress.step()))
@@ -65,5 +60,5 @@ pub async fn run(
             .map_err(|e| format!("the comparison stopped: {e}"))??;
     transport::store(&db, plan_id, position, &comparison, &chart)
         .await
-        .map_err(failed)
+        .map_err(&failed)
 }
