@@ -433,7 +433,7 @@ pub async fn move_worker_at_rates(
     let teams = &stored.plan.teams;
     let from = teams
         .iter()
-        .position(|t| t.workers.iter().any(|w| w.worker == worker))
+        .position(|t| t.workers.iter().any(|w| w.worker_id == worker))
         .ok_or_else(|| MoveError::Refused(format!("{worker} is not in plan #{plan_id}")))?;
     let target = teams.get(to_position).ok_or_else(|| {
         MoveError::Refused(format!(
@@ -458,7 +458,7 @@ pub async fn move_worker_at_rates(
         .map(|t| {
             t.workers
                 .iter()
-                .map(|w| w.worker.clone())
+                .map(|w| w.worker_id.clone())
                 .filter(|w| w != worker)
                 .collect()
         })

@@ -48,7 +48,7 @@ db_test! {
     async fn every_change_of_a_plan_or_of_its_parts_bumps_its_version(test: TestDb) {
         let plan_id = season_with_a_draft(&test).await;
         let stored = plans::load(&test.db, plan_id).await.expect("load").expect("the draft");
-        let worker = stored.plan.teams[0].workers[0].worker.clone();
+        let worker = stored.plan.teams[0].workers[0].worker_id.clone();
         let leader = stored.plan.teams[1].team_leader.clone();
         let created = version(&test, plan_id).await;
 
@@ -82,7 +82,7 @@ db_test! {
         let path = format!("/plans/{plan_id}");
         let plan: Value = manager.get(app.url(&format!("/api/v1/plans/{plan_id}"))).send().await
             .expect("GET plan").json().await.expect("JSON");
-        let worker = plan["teams"][0]["workers"][0]["worker"].as_str().expect("a worker").to_owned();
+        let worker = plan["teams"][0]["workers"][0]["worker_id"].as_str().expect("a worker").to_owned();
         let first = plan["teams"][0]["team_leader"].as_str().expect("a leader").to_owned();
         let second = plan["teams"][1]["team_leader"].as_str().expect("a leader").to_owned();
 

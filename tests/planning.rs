@@ -44,8 +44,12 @@ db_test! {
 
         let mut placed: Vec<&str> = first["teams"].as_array().expect("teams").iter()
             .flat_map(|team| team["workers"].as_array().expect("workers"))
-            .map(|worker| worker["worker"].as_str().expect("id"))
+            .map(|worker| worker["worker_id"].as_str().expect("id"))
             .collect();
+        let old_key_kept = first["teams"].as_array().expect("teams").iter()
+            .flat_map(|team| team["workers"].as_array().expect("workers"))
+            .all(|worker| worker["worker"] == worker["worker_id"]);
+        assert!(old_key_kept, "the old `worker` key is still written, for one release");
         let count = placed.len();
         placed.sort_unstable();
         placed.dedup();

@@ -247,7 +247,7 @@ async fn print_plan(db: &Db, stored: &StoredPlan, json: bool) -> Result<()> {
             hours(team.ept_s),
             fields.join(", ")
         );
-        let mut ids: Vec<&str> = team.workers.iter().map(|w| w.worker.as_str()).collect();
+        let mut ids: Vec<&str> = team.workers.iter().map(|w| w.worker_id.as_str()).collect();
         ids.sort_unstable();
         let split = splits
             .iter()

@@ -184,7 +184,7 @@ macro_rules! insert_teams {
                 insert.push_values(chunk, |mut row, worker| {
                     row.push_bind($plan_id)
                         .push_bind(position as i32)
-                        .push_bind(&worker.worker)
+                        .push_bind(&worker.worker_id)
                         .push_bind(i32::from(worker.fruit_level))
                         .push_bind(worker.speed_g_per_s);
                 });
@@ -498,7 +498,7 @@ pub async fn load(db: &Db, plan_id: i64) -> Result<Option<StoredPlan>> {
                 Error::Corrupt(format!("plan #{plan_id}: member {worker} of no team"))
             })?;
         team.workers.push(PlannedWorker {
-            worker,
+            worker_id: worker,
             fruit_level: i8::try_from(fruit_level).unwrap_or(i8::MAX),
             speed_g_per_s,
         });

@@ -92,14 +92,30 @@ pub struct Allocation {
 }
 
 /// One worker in a planned team.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+///
+/// In JSON the id is `worker_id`, as everywhere else; the key `worker` it had before (the
+/// same value) is written too for one release, for the farms' scripts that read it
+/// (README, "The plans API"), and is then dropped.
+#[derive(Clone, Debug, PartialEq)]
 pub struct PlannedWorker {
     /// The worker's id.
-    pub worker: String,
+    pub worker_id: String,
     /// The expertise level at the team's fruit (the lowest when the team picks several).
     pub fruit_level: i8,
     /// The modelled speed at the team's fruit (the mean when the team picks several), g/s.
     pub speed_g_per_s: f64,
+}
+
+impl Serialize for PlannedWorker {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut worker = serializer.serialize_struct("PlannedWorker", 4)?;
+        worker.serialize_field("worker_id", &self.worker_id)?;
+        worker.serialize_field("worker", &self.worker_id)?;
+        worker.serialize_field("fruit_level", &self.fruit_level)?;
+        worker.serialize_field("speed_g_per_s", &self.speed_g_per_s)?;
+        worker.end()
+    }
 }
 
 /// One team of a plan.
@@ -319,7 +335,7 @@ fn scored(
             workers: m
                 .iter()
                 .map(|&w| PlannedWorker {
-                    worker: roster.workers[w].to_owned(),
+                    worker_id: roster.workers[w].to_owned(),
                     fruit_level: roster.team_level(w, team),
                     speed_g_per_s: roster.team_speed(w, team),
                 })

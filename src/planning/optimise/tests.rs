@@ -239,7 +239,7 @@ fn with_no_time_opt_keeps_rr3s_teams_and_says_it_stopped_early() {
     let members = |p: &Plan| -> Vec<Vec<String>> {
         p.teams
             .iter()
-            .map(|t| t.workers.iter().map(|w| w.worker.clone()).collect())
+            .map(|t| t.workers.iter().map(|w| w.worker_id.clone()).collect())
             .collect()
     };
     assert_eq!(members(&opt), members(&rr3));

@@ -381,7 +381,7 @@ proptest! {
         for method in [Method::Rr0, Method::Rr1, Method::Rr2, Method::Rr3] {
             let plan = plan(date(), method, &teams, &workers, &model, &options).unwrap();
             let mut placed: Vec<String> =
-                plan.teams.iter().flat_map(|t| t.workers.iter().map(|w| w.worker.clone())).collect();
+                plan.teams.iter().flat_map(|t| t.workers.iter().map(|w| w.worker_id.clone())).collect();
             placed.sort();
             prop_assert_eq!(&placed, &workers);
             let m = plan.metrics;

@@ -305,7 +305,8 @@ impl PlanPage {
                 let (status, stored) = splits
                     .get(position)
                     .map_or((None, None), |(s, d)| (s.as_ref(), d.as_ref()));
-                let mut ids: Vec<&str> = team.workers.iter().map(|w| w.worker.as_str()).collect();
+                let mut ids: Vec<&str> =
+                    team.workers.iter().map(|w| w.worker_id.as_str()).collect();
                 ids.sort_unstable();
                 let split = SplitLine::new(status, stored, &ids);
                 // Who runs is shown only from a split of the team as it is now.
@@ -336,11 +337,11 @@ impl PlanPage {
                         .workers
                         .iter()
                         .map(|w| MemberView {
-                            id: w.worker.clone(),
-                            name: names.get(&w.worker).map(str::to_owned),
+                            id: w.worker_id.clone(),
+                            name: names.get(&w.worker_id).map(str::to_owned),
                             level: w.fruit_level,
                             speed: format!("{:.2}", w.speed_g_per_s),
-                            runner: runners.contains(&w.worker.as_str()),
+                            runner: runners.contains(&w.worker_id.as_str()),
                         })
                         .collect(),
                     split,
