@@ -8,7 +8,7 @@ use harvest::db::plans;
 use serde_json::Value;
 
 use crate::db_test;
-use crate::util::{TestDb, harvest, import_is_writing, run_ok, write_big_check_ins};
+use crate::util::{TestDb, harvest, import_caught_writing, run_ok, write_big_check_ins};
 
 const SEASON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
 const DATE: &str = "2026-05-07";
@@ -147,19 +147,7 @@ db_test! {
         let big = dir.path().join("big.csv");
         // Big enough that the import is still writing when the backup starts.
         write_big_check_ins(&big, 300_000);
-        let mut import = std::process::Command::new(crate::util::harvest_bin())
-            .args(["import", big.to_str().expect("path")])
-            .env("DATABASE_URL", &test.url)
-            .stdout(std::process::Stdio::null())
-            .stderr(std::process::Stdio::null())
-            .spawn()
-            .expect("spawn harvest import");
-        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
-        while !import_is_writing(&test).await {
-            assert!(std::time::Instant::now() < deadline, "the import never started writing");
-            assert!(import.try_wait().expect("poll").is_none(), "the import finished too soon");
-            tokio::time::sleep(std::time::Duration::from_millis(20)).await;
-        }
+        let mut import = import_caught_writing(&test, &big).await;
         let file = dir.path().join("during.backup");
         let backed_up = json_of(&harvest(&test.url, &["backup", "--out", file.to_str().expect("path"), "--json"]));
         assert!(import.wait().expect("wait").success(), "the import finished");

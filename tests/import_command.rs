@@ -6,7 +6,7 @@ use harvest::db::stats::table_counts;
 use harvest::on_pool;
 
 use crate::db_test;
-use crate::util::{TestDb, harvest, import_is_writing, run_ok, write_big_check_ins};
+use crate::util::{TestDb, harvest, import_caught_writing, run_ok, write_big_check_ins};
 
 const HEADER: &str = "WorkerID,FieldID,Weight,Date,Time\n";
 
@@ -170,21 +170,7 @@ db_test! {
         write_big_check_ins(&path, 600_000);
         let before = table_counts(&test.db).await.expect("counts");
 
-        let mut child = std::process::Command::new(crate::util::harvest_bin())
-            .args(["import", path.to_str().expect("path")])
-            .env("DATABASE_URL", &test.url)
-            .stdout(std::process::Stdio::null())
-            .stderr(std::process::Stdio::null())
-            .spawn()
-            .expect("spawn harvest import");
-        // Kill it once it is writing: SQLite's write-ahead log grows, or PostgreSQL shows the
-        // import's insert running.
-        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
-        while !import_is_writing(&test).await {
-            assert!(std::time::Instant::now() < deadline, "the import never started writing");
-            assert!(child.try_wait().expect("poll child").is_none(), "the import finished before it could be killed");
-            tokio::time::sleep(std::time::Duration::from_millis(20)).await;
-        }
+        let mut child = import_caught_writing(&test, &path).await;
         child.kill().expect("kill the import");
         let status = child.wait().expect("wait for the import");
 

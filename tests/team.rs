@@ -12,29 +12,10 @@ use harvest::on_pool;
 use reqwest::{Client, StatusCode};
 
 use crate::db_test;
-use crate::util::{TestDb, harvest};
+use crate::util::{TestDb, harvest, sample_season_with_a_draft};
 use crate::web::TestApp;
 
-const DATE: &str = "2026-06-06";
-
-/// The sample season imported and the draft plan of 2026-06-06 stored (by `harvest plan`,
-/// which stores `planning::plan` through `db::plans::store_draft`). Returns the plan's id.
-async fn season_with_a_draft(test: &TestDb) -> i64 {
-    let season = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
-    assert_eq!(
-        harvest(&test.url, &["import", season]).status.code(),
-        Some(0)
-    );
-    let plan = harvest(&test.url, &["plan", "--date", DATE]);
-    assert_eq!(
-        plan.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&plan.stderr)
-    );
-    on_pool!(&test.db, pool => sqlx::query_scalar("SELECT id FROM plans WHERE status = 'draft'")
-        .fetch_one(pool).await.expect("the draft"))
-}
+pub(crate) const DATE: &str = "2026-06-06";
 
 /// Publishes the plan as the manager's button does.
 async fn publish(test: &TestDb, plan_id: i64) {
@@ -43,26 +24,26 @@ async fn publish(test: &TestDb, plan_id: i64) {
 }
 
 /// The position of `leader`'s team in the plan.
-async fn position_of(test: &TestDb, plan_id: i64, leader: &str) -> i32 {
+pub(crate) async fn position_of(test: &TestDb, plan_id: i64, leader: &str) -> i32 {
     on_pool!(&test.db, pool => sqlx::query_scalar(
         "SELECT position FROM plan_teams WHERE plan_id = $1 AND team_leader = $2")
         .bind(plan_id).bind(leader).fetch_one(pool).await.expect("the team"))
 }
 
 /// The smallest team of the sample day (5 workers: a split takes well under a second).
-const SMALL_TEAM: &str = "Piotr Ivanova";
+pub(crate) const SMALL_TEAM: &str = "Piotr Ivanova";
 /// The largest team (27 workers).
 const LARGE_TEAM: &str = "Ivana Toth";
 
 /// The draft of the sample day with the positions of its smallest and largest teams.
-struct Day {
-    plan_id: i64,
-    small: i32,
-    large: i32,
+pub(crate) struct Day {
+    pub(crate) plan_id: i64,
+    pub(crate) small: i32,
+    pub(crate) large: i32,
 }
 
-async fn arrange(test: &TestDb) -> Day {
-    let plan_id = season_with_a_draft(test).await;
+pub(crate) async fn arrange(test: &TestDb) -> Day {
+    let plan_id = sample_season_with_a_draft(test, DATE).await;
     Day {
         plan_id,
         small: position_of(test, plan_id, SMALL_TEAM).await,
@@ -132,7 +113,10 @@ db_test! {
         assert!(page.contains("id=\"sweep-chart\""), "{page}");
         assert!(page.contains("<svg"), "{page}");
         assert!(page.contains("id=\"team-plan\""), "{page}");
-        assert!(page.contains("id=\"finish-time\""), "{page}");
+        // The finish as a clock time: the stored seconds after the start, from the default 6:00.
+        let finish_s = split["field_plan"]["finish_s"].as_f64().expect("finish_s");
+        let clock = harvest::format::hours(6.0 * 3600.0 + finish_s);
+        assert!(page.contains(&format!("id=\"finish-time\">{clock}</strong>")), "{clock}: {page}");
         assert_eq!(page.matches("<li class=\"picker\">").count() as i64, 5 - runners, "{page}");
         assert_eq!(page.matches("<li class=\"runner\">").count() as i64, runners, "{page}");
         assert!(page.contains(&format!("<strong>{runners} runners and {} pickers</strong>", 5 - runners)), "{page}");
@@ -220,7 +204,7 @@ db_test! {
 
 db_test! {
     async fn a_manager_on_the_team_page_chooses_among_the_published_teams(test: TestDb) {
-        let plan_id = season_with_a_draft(&test).await;
+        let plan_id = sample_season_with_a_draft(&test, DATE).await;
         let own = position_of(&test, plan_id, SMALL_TEAM).await;
         let app = TestApp::spawn(&test).await;
         let manager = app.manager().await;
@@ -241,7 +225,7 @@ fn cell(row: &[Data], col: usize) -> String {
 
 db_test! {
     async fn the_plan_exports_one_row_per_member_as_csv_and_xlsx_and_prints_every_team(test: TestDb) {
-        let plan_id = season_with_a_draft(&test).await;
+        let plan_id = sample_season_with_a_draft(&test, DATE).await;
         let app = TestApp::spawn(&test).await;
         let manager = app.manager().await;
         let members = app.count("SELECT COUNT(*) FROM plan_members").await as usize;
@@ -290,7 +274,7 @@ db_test! {
 
 db_test! {
     async fn harvest_export_writes_the_published_plan_of_a_date_and_refuses_an_unpublished_one(test: TestDb) {
-        let plan_id = season_with_a_draft(&test).await;
+        let plan_id = sample_season_with_a_draft(&test, DATE).await;
         let members = on_pool!(&test.db, pool => sqlx::query_scalar::<_, i64>("SELECT COUNT(*) FROM plan_members")
             .fetch_one(pool).await.expect("count")) as usize;
         let draft = harvest(&test.url, &["export", "--date", DATE]);

@@ -9,43 +9,9 @@ use harvest::on_pool;
 use reqwest::{Client, StatusCode};
 
 use crate::db_test;
-use crate::util::{TestDb, harvest};
+use crate::team::{DATE, Day, SMALL_TEAM, arrange};
+use crate::util::harvest;
 use crate::web::TestApp;
-
-const DATE: &str = "2026-06-06";
-/// The smallest team of the sample day (5 workers).
-const SMALL_TEAM: &str = "Piotr Ivanova";
-/// Another team, to move a worker from.
-const LARGE_TEAM: &str = "Ivana Toth";
-
-/// The sample season, the day's draft, and the positions of the two teams.
-async fn arrange(test: &TestDb) -> (i64, i32, i32) {
-    let season = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
-    assert_eq!(
-        harvest(&test.url, &["import", season]).status.code(),
-        Some(0)
-    );
-    let plan = harvest(&test.url, &["plan", "--date", DATE]);
-    assert_eq!(
-        plan.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&plan.stderr)
-    );
-    let plan_id: i64 = on_pool!(&test.db, pool => sqlx::query_scalar(
-        "SELECT id FROM plans WHERE status = 'draft'").fetch_one(pool).await.expect("the draft"));
-    let position = |leader: &'static str| async move {
-        let position: i32 = on_pool!(&test.db, pool => sqlx::query_scalar(
-            "SELECT position FROM plan_teams WHERE plan_id = $1 AND team_leader = $2")
-            .bind(plan_id).bind(leader).fetch_one(pool).await.expect("the team"));
-        position
-    };
-    (
-        plan_id,
-        position(SMALL_TEAM).await,
-        position(LARGE_TEAM).await,
-    )
-}
 
 /// Reloads the team page until no comparison is running; returns it.
 async fn wait_for_comparison(app: &TestApp, client: &Client, url: &str) -> String {
@@ -76,7 +42,7 @@ fn table_rows(page: &str) -> Vec<&str> {
 
 db_test! {
     async fn compare_transport_stores_a_table_a_restart_still_shows_and_a_move_puts_out_of_date(test: TestDb) {
-        let (plan_id, small, large) = arrange(&test).await;
+        let Day { plan_id, small, large } = arrange(&test).await;
         let url = format!("/plans/{plan_id}/teams/{small}");
         let app = TestApp::spawn(&test).await;
         let manager = app.manager().await;
@@ -122,7 +88,7 @@ db_test! {
 
 db_test! {
     async fn the_team_leader_sees_the_chosen_transport_or_self_transport_when_none_was_run(test: TestDb) {
-        let (plan_id, small, _) = arrange(&test).await;
+        let Day { plan_id, small, .. } = arrange(&test).await;
         harvest::db::plans::publish(&test.db, plan_id).await.expect("publish");
         let app = TestApp::spawn(&test).await;
         let leader = app.team_leader(SMALL_TEAM).await;

@@ -261,6 +261,51 @@ pub async fn import_is_writing(test: &TestDb) -> bool {
     }
 }
 
+/// Starts `harvest import FILE` into `test` and returns the running process once it is
+/// writing ([`import_is_writing`]), its rows not yet committed.
+pub async fn import_caught_writing(test: &TestDb, file: &Path) -> std::process::Child {
+    let mut import = std::process::Command::new(harvest_bin())
+        .args(["import", file.to_str().expect("UTF-8 path")])
+        .env("DATABASE_URL", &test.url)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("spawn harvest import");
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    while !import_is_writing(test).await {
+        assert!(
+            std::time::Instant::now() < deadline,
+            "the import never started writing"
+        );
+        let finished = import.try_wait().expect("poll the import").is_some();
+        assert!(!finished, "the import finished before it was seen writing");
+        tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+    }
+    import
+}
+
+/// The sample season imported and the draft plan of `date` stored by `harvest plan` (which
+/// stores `planning::plan` through `db::plans::store_draft`); returns the draft's id.
+pub async fn sample_season_with_a_draft(test: &TestDb, date: &str) -> i64 {
+    let season = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
+    let import = harvest(&test.url, &["import", season]);
+    assert_eq!(
+        import.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&import.stderr)
+    );
+    let plan = harvest(&test.url, &["plan", "--date", date]);
+    assert_eq!(
+        plan.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&plan.stderr)
+    );
+    harvest::on_pool!(&test.db, pool => sqlx::query_scalar("SELECT id FROM plans WHERE status = 'draft'")
+        .fetch_one(pool).await.expect("the draft"))
+}
+
 /// Stores `count` finished, empty check-in imports named `checkins_2026-05-DD.csv` (DD from
 /// 01), oldest first, for tests of the import history.
 pub async fn add_empty_imports(db: &Db, count: u32) {
