@@ -251,12 +251,13 @@ impl Stint {
         }
     }
 
-    /// The start as `h:mm` after the start of the day.
+    /// The start as `h:mm`: after the start of picking, or the time of day once
+    /// [`FieldPlan::starting_at`] moved the plan.
     pub fn start_clock(&self) -> String {
         hours(self.start_s)
     }
 
-    /// The finish as `h:mm` after the start of the day.
+    /// The finish as `h:mm`, like [`Stint::start_clock`].
     pub fn finish_clock(&self) -> String {
         hours(self.finish_s)
     }
@@ -308,7 +309,8 @@ pub struct Pickup {
 }
 
 impl Pickup {
-    /// When, as `h:mm` after the start of the day.
+    /// When, as `h:mm`: after the start of picking, or the time of day once
+    /// [`FieldPlan::starting_at`] moved the plan.
     pub fn at_clock(&self) -> String {
         hours(self.at_s)
     }
@@ -436,13 +438,34 @@ impl RunnerPlan {
     }
 }
 
+/// When a farm's picking day starts unless a manager sets it (Settings): 6:00, seconds after
+/// midnight. The sample season's teams start between 5:50 and 6:20.
+pub const DEFAULT_PICKING_START_S: u32 = 6 * 3600;
+
 impl FieldPlan {
+    /// The plan with every time moved from "seconds after the start of picking" to seconds
+    /// after midnight, picking starting `start_s` after midnight: what a team's page shows as
+    /// clock times. The stored plan keeps the times from the start.
+    pub fn starting_at(mut self, start_s: f64) -> FieldPlan {
+        self.finish_s += start_s;
+        self.planned_finish_s += start_s;
+        for patch in self.pickers.iter_mut().flat_map(|p| p.patches.iter_mut()) {
+            patch.start_s += start_s;
+            patch.finish_s += start_s;
+        }
+        for pickup in self.runners.iter_mut().flat_map(|r| r.pickups.iter_mut()) {
+            pickup.at_s += start_s;
+        }
+        self
+    }
+
     /// The worker ids of the runners.
     pub fn runner_ids(&self) -> Vec<&str> {
         self.runners.iter().map(|r| r.worker_id.as_str()).collect()
     }
 
-    /// The expected finish as `h:mm` after the start of the day.
+    /// The expected finish as `h:mm`: after the start of picking, or the time of day once
+    /// [`FieldPlan::starting_at`] moved the plan.
     pub fn finish_clock(&self) -> String {
         hours(self.finish_s)
     }
@@ -834,6 +857,53 @@ mod tests {
         assert_eq!(
             two,
             "Recommended 2 runners : 2 pickers (50 %), expected finish 1:00."
+        );
+    }
+
+    #[test]
+    fn a_plan_moved_to_its_picking_start_reads_in_clock_times_with_the_same_rows() {
+        let patch = |row, start_s, finish_s| PatchTask {
+            row,
+            aisle: None,
+            along_m: 0.0,
+            start_s,
+            finish_s,
+        };
+        let plan = FieldPlan {
+            field_id: "F1".into(),
+            strategy: "SSI_W-OSI".into(),
+            seed: 1,
+            finish_s: 16_200.0,
+            planned_finish_s: 15_000.0,
+            pickers: vec![PickerPlan {
+                worker_id: "W1".into(),
+                patches: vec![patch(3, 0.0, 1_800.0), patch(7, 1_800.0, 16_200.0)],
+            }],
+            runners: vec![RunnerPlan {
+                worker_id: "W2".into(),
+                pickups: vec![Pickup {
+                    picker_id: "W1".into(),
+                    tray: 1,
+                    row: 3,
+                    at_s: 900.0,
+                }],
+            }],
+        };
+
+        let at_six = plan.clone().starting_at(f64::from(DEFAULT_PICKING_START_S));
+
+        assert_eq!(plan.finish_clock(), "4:30");
+        assert_eq!(at_six.finish_clock(), "10:30");
+        assert_eq!(at_six.planned_finish_s, 36_600.0);
+        let stints = at_six.pickers[0].stints();
+        assert_eq!(
+            stints.iter().map(Stint::label).collect::<Vec<_>>(),
+            ["3 6:00", "7 6:30"]
+        );
+        assert_eq!(at_six.runners[0].pickups[0].at_clock(), "6:15");
+        assert_eq!(
+            at_six.pickers[0].stints().len(),
+            plan.pickers[0].stints().len()
         );
     }
 }

@@ -213,6 +213,7 @@ db_test! {
         // The day at a glance first, then the pickers, by name.
         let today = browser.text(".team-today").await;
         assert!(today.contains("expected finish") && today.contains(&browser.text("#finish-time").await), "{today}");
+        assert_eq!(browser.text("#today-start").await, "6:00", "the farm's picking start (the default)");
         let picker = browser.text(".picker .who").await;
         let picker_id = browser.text(".picker .who .worker-id").await;
         assert_eq!(picker, format!("{} {picker_id}", names[&picker_id]));
@@ -238,6 +239,31 @@ db_test! {
         assert_eq!(accent, "rgb(179, 38, 46)", "the copy has its stylesheet");
         browser.goto(&app.url("/team")).await;
         assert!(browser.find_all("#saved-copy:not([hidden])").await.is_empty(), "with signal again the page is fetched anew");
+
+        // A newer publication replaces the copy at the next look with signal: the manager
+        // plans the day again without one of this team's pickers and publishes it.
+        let dropped = browser.text(".picker .who .worker-id").await;
+        let manager = app.manager().await;
+        let replanned = manager.post(app.url(&format!("/plan/{TOMORROW}")))
+            .form(&[("method", "rr3"), ("absent", absent_worker.as_str()), ("absent", dropped.as_str())])
+            .send().await.expect("plan again");
+        let new_plan = replanned.headers().get(reqwest::header::LOCATION).and_then(|l| l.to_str().ok()).unwrap_or_default().to_owned();
+        let published = manager.post(app.url(&format!("{new_plan}/publish"))).send().await.expect("publish again");
+        assert!(new_plan.starts_with("/plans/") && published.status().is_redirection(), "{new_plan}: {}", published.status());
+        let worker_ids = "return [...document.querySelectorAll('.worker-id')].map(e => e.innerText.trim());";
+        browser.goto(&app.url("/team")).await;
+        browser.wait_for("document.querySelector('.member, .picker') !== null", 30).await;
+        let online = browser.script(worker_ids).await;
+        browser.set_offline(true).await;
+        browser.goto(&app.url("/team")).await;
+        let offline_notice = browser.text("#saved-copy").await;
+        let offline = browser.script(worker_ids).await;
+        browser.screenshot(&shot("7-team-leader-offline-after-republishing")).await;
+        browser.set_offline(false).await;
+        let has = |ids: &serde_json::Value, id: &str| ids.as_array().is_some_and(|ids| ids.iter().any(|i| i == id));
+        assert!(!has(&online, &dropped), "the newer publication is shown with signal: {online}");
+        assert!(offline_notice.starts_with("saved at "), "{offline_notice}");
+        assert!(offline.as_array().is_some_and(|ids| ids.len() > 1) && !has(&offline, &dropped), "the copy is the newer publication: {offline}");
         browser.goto(&app.url("/plan")).await;
         assert!(browser.text("body").await.contains("403") || browser.text("h1").await.to_lowercase().contains("forbidden"));
     }

@@ -104,7 +104,7 @@ fn members(team: &Value) -> Vec<String> {
         .as_array()
         .expect("workers")
         .iter()
-        .map(|w| w["worker"].as_str().expect("id").to_owned())
+        .map(|w| w["worker_id"].as_str().expect("id").to_owned())
         .collect()
 }
 
@@ -481,5 +481,26 @@ db_test! {
         assert_eq!(stats["latest_plan"]["plan_id"], first);
         assert_eq!(stats["latest_plan"]["status"], "published");
         assert_eq!(stats["tomorrow"]["plan_id"], Value::Null);
+    }
+}
+
+db_test! {
+    async fn the_date_picker_suggests_the_first_day_after_the_check_ins_with_yields_and_no_published_plan(test: TestDb) {
+        import_season_before_tomorrow(&test);
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let suggested = format!("value=\"{DATE}\"");
+        let tomorrow = (chrono::Utc::now().date_naive() + chrono::Duration::days(1)).to_string();
+
+        let before = page(&app, &manager, "/plan").await;
+        let draft = generate(&app, &manager, &[("method", "rr3")]).await;
+        let with_draft = page(&app, &manager, "/plan").await;
+        manager.post(app.url(&format!("/plans/{draft}/publish"))).send().await.expect("publish");
+        let published = page(&app, &manager, "/plan").await;
+
+        assert!(before.contains(&suggested), "the season's next day with yields is suggested: {before}");
+        assert!(with_draft.contains(&suggested), "a draft leaves the day to plan");
+        assert!(!published.contains(&suggested), "a published day is not suggested again");
+        assert!(published.contains(&format!("value=\"{tomorrow}\"")), "with no day left, tomorrow: {published}");
     }
 }

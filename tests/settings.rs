@@ -119,10 +119,11 @@ db_test! {
         assert!(shown.contains("id=\"minimum_wage_per_h\"") && shown.contains("value=\"11.44\""), "{shown}");
         assert!(shown.contains("value=\"0.80\"") && shown.contains("value=\"2.00\""), "{shown}");
         assert!(shown.contains("href=\"/settings\""), "the navigation links the page");
+        assert!(shown.contains("id=\"picking_start\"") && shown.contains("value=\"6:00\""), "the default start: {shown}");
 
         let bad = manager
             .post(app.url("/settings"))
-            .form(&[("minimum_wage_per_h", "abc"), ("strawberry", "0"), ("raspberry", "-1"), ("blackberry", "0"), ("cherry", "0")])
+            .form(&[("minimum_wage_per_h", "abc"), ("strawberry", "0"), ("raspberry", "-1"), ("blackberry", "0"), ("cherry", "0"), ("picking_start", "25:00")])
             .send()
             .await
             .expect("POST");
@@ -130,11 +131,12 @@ db_test! {
         let bad = bad.text().await.expect("body");
         assert!(bad.contains("is not an amount of pounds") && bad.contains("value=\"abc\""), "{bad}");
         assert!(bad.contains("A piece rate must be £0 per kg or more."), "{bad}");
+        assert!(bad.contains("&#39;25:00&#39; is not a time of day") || bad.contains("'25:00' is not a time of day"), "{bad}");
         assert_eq!(app.count("SELECT COUNT(*) FROM settings").await, 0, "nothing stored");
 
         let saved = manager
             .post(app.url("/settings"))
-            .form(&[("minimum_wage_per_h", "£20"), ("strawberry", "0"), ("raspberry", "0"), ("blackberry", "0.00"), ("cherry", "0")])
+            .form(&[("minimum_wage_per_h", "£20"), ("strawberry", "0"), ("raspberry", "0"), ("blackberry", "0.00"), ("cherry", "0"), ("picking_start", "05:30")])
             .send()
             .await
             .expect("POST");
@@ -145,6 +147,8 @@ db_test! {
         assert!(saved.contains("id=\"saved\"") && saved.contains("value=\"20.00\""), "{saved}");
         let stored = settings::pay_rates(&test.db).await.expect("stored rates");
         assert_eq!(stored, PayRates { minimum_wage_per_h: 20.0, piece_rate_per_kg: [0.0; 4] });
+        assert_eq!(settings::picking_start_s(&test.db).await.expect("stored start"), 5 * 3600 + 30 * 60);
+        assert!(saved.contains("value=\"5:30\""), "{saved}");
 
         // The CLI without flags, the planner the Plan page calls, and the replay.
         assert_whole_wage(plan_cost(&test, &[]), 20.0, "harvest plan at the stored rate");

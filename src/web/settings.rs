@@ -1,6 +1,7 @@
 //! The Settings page (managers only): the farm's pay rates, which the top-up cost of every
-//! plan generated or rescored afterwards, and the Season review, use. `GET /settings` shows
-//! them (the defaults until saved), `POST /settings` checks and stores them.
+//! plan generated or rescored afterwards, and the Season review, use; and when picking
+//! starts, from which the team pages give the field plan's clock times. `GET /settings`
+//! shows them (the defaults until saved), `POST /settings` checks and stores them.
 
 use askama::Template;
 use axum::Router;
@@ -16,6 +17,7 @@ use super::error::WebError;
 use super::{AppState, render};
 use crate::db::settings;
 use crate::db::users::User;
+use crate::format::hours;
 use crate::planning::{PayRates, UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01};
 
 pub(super) fn router() -> Router<AppState> {
@@ -35,18 +37,23 @@ struct Input {
 struct SettingsPage {
     signed_in: Option<User>,
     inputs: Vec<Input>,
+    /// When picking starts, `H:MM`.
+    start: Input,
     default_wage: f64,
     saved: bool,
 }
 
-/// The form as sent: pounds as text, parsed here so a bad one can be shown back.
+/// The form as sent: pounds and the start as text, parsed here so a bad one can be shown
+/// back.
 #[derive(Debug, Deserialize)]
-struct RatesForm {
+struct SettingsForm {
     minimum_wage_per_h: String,
     strawberry: String,
     raspberry: String,
     blackberry: String,
     cherry: String,
+    #[serde(default)]
+    picking_start: String,
 }
 
 #[derive(Debug, Deserialize)]
@@ -71,10 +78,11 @@ fn label(fruit: Option<Fruit>) -> String {
     )
 }
 
-fn page(user: User, inputs: Vec<Input>, saved: bool) -> SettingsPage {
+fn page(user: User, inputs: Vec<Input>, start: Input, saved: bool) -> SettingsPage {
     SettingsPage {
         signed_in: Some(user),
         inputs,
+        start,
         default_wage: UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01,
         saved,
     }
@@ -95,13 +103,45 @@ fn inputs_of(pay: &PayRates) -> Vec<Input> {
         .collect()
 }
 
+fn start_input(value: String, error: Option<String>) -> Input {
+    Input {
+        name: "picking_start",
+        label: "Picking starts at (hours:minutes)".to_owned(),
+        value,
+        error,
+    }
+}
+
+/// Reads a time of day as `H:MM` or `HH:MM` (24-hour): seconds after midnight.
+fn time_of_day(text: &str) -> Result<u32, String> {
+    let text = text.trim();
+    let bad = || format!("'{text}' is not a time of day: write it as hours:minutes, e.g. 6:00");
+    let (h, m) = text.split_once(':').ok_or_else(bad)?;
+    let digits = |part: &str, most: usize| {
+        (1..=most).contains(&part.len()) && part.bytes().all(|b| b.is_ascii_digit())
+    };
+    if !digits(h, 2) || !digits(m, 2) || m.len() != 2 {
+        return Err(bad());
+    }
+    let (h, m): (u32, u32) = (h.parse().map_err(|_| bad())?, m.parse().map_err(|_| bad())?);
+    if h < 24 && m < 60 {
+        Ok(h * 3600 + m * 60)
+    } else {
+        Err(bad())
+    }
+}
+
 async fn show(
     State(state): State<AppState>,
     Manager(user): Manager,
     Query(shown): Query<Shown>,
 ) -> Result<Response, WebError> {
     let pay = settings::pay_rates(&state.db).await?;
-    Ok(render(&page(user, inputs_of(&pay), shown.saved == "1"))?.into_response())
+    let start = start_input(
+        hours(f64::from(settings::picking_start_s(&state.db).await?)),
+        None,
+    );
+    Ok(render(&page(user, inputs_of(&pay), start, shown.saved == "1"))?.into_response())
 }
 
 /// Reads pounds: a number, more than zero for the wage, zero or more for a piece rate.
@@ -122,7 +162,7 @@ fn pounds(text: &str, wage: bool) -> Result<f64, String> {
 async fn save(
     State(state): State<AppState>,
     Manager(user): Manager,
-    Form(form): Form<RatesForm>,
+    Form(form): Form<SettingsForm>,
 ) -> Result<Response, WebError> {
     let sent = [
         &form.minimum_wage_per_h,
@@ -147,10 +187,19 @@ async fn save(
             error: parsed.err(),
         });
     }
-    if inputs.iter().any(|input| input.error.is_some()) {
-        let page = page(user, inputs, false);
-        return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
+    let picking_start = time_of_day(&form.picking_start);
+    let start = start_input(
+        form.picking_start.trim().to_owned(),
+        picking_start.as_ref().err().cloned(),
+    );
+    match picking_start {
+        Ok(picking_start_s) if inputs.iter().all(|input| input.error.is_none()) => {
+            settings::save(&state.db, &pay, picking_start_s).await?;
+            Ok(Redirect::to("/settings?saved=1").into_response())
+        }
+        _ => {
+            let page = page(user, inputs, start, false);
+            Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response())
+        }
     }
-    settings::save_pay_rates(&state.db, &pay).await?;
-    Ok(Redirect::to("/settings?saved=1").into_response())
 }

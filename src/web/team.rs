@@ -23,10 +23,12 @@ use super::{AppState, render};
 use crate::db::names::Names;
 use crate::db::plans::{self, PlanStatus};
 use crate::db::runner_splits::{self, Detail, StoredSplit};
+use crate::db::settings;
 use crate::db::teams::{self, MemberRole, PlanTeam};
 use crate::db::users::{Role, User};
 use crate::error::Error;
 use crate::export;
+use crate::format::hours;
 use crate::jobs::Status;
 use crate::runner_split::{self, FieldPlan};
 use crate::split_job;
@@ -126,7 +128,10 @@ struct SplitView {
     seeds: String,
     computed_at: String,
     sweep_svg: String,
+    /// The field plan in clock times ([`FieldPlan::starting_at`] the farm's picking start).
     plan: FieldPlan,
+    /// When picking starts, `h:mm`.
+    start_clock: String,
     /// Whether the printed page lists the runners' condensed pickup sequences.
     print_sequence: bool,
     /// When the split is at an edge of its sweep: what the manager should know.
@@ -149,9 +154,15 @@ struct TeamView {
     anchor: String,
 }
 
-fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> TeamView {
+fn team_view(
+    team: &PlanTeam,
+    stored: Option<StoredSplit>,
+    anchor: String,
+    picking_start_s: u32,
+) -> TeamView {
+    let start_s = f64::from(picking_start_s);
     let split = stored.map(|s| {
-        let plan = s.field_plan;
+        let plan = s.field_plan.starting_at(start_s);
         let stale = s.members != team.member_ids();
         SplitView {
             print_sequence: room_for_pickup_sequences(&plan),
@@ -165,6 +176,7 @@ fn team_view(team: &PlanTeam, stored: Option<StoredSplit>, anchor: String) -> Te
             computed_at: s.computed_at,
             sweep_svg: s.sweep_svg,
             plan,
+            start_clock: hours(start_s),
         }
     });
     // A fresh split says who runs even when the plan was published before it was computed.
@@ -272,6 +284,10 @@ async fn team_response(
     // A page is kept only while no split job of the team is queued, running or failed: the
     // job's progress is not in the version.
     let key = ("team", plan_id, i64::from(position));
+    // The page shows clock times from the farm's picking start, so the start is part of
+    // what a kept page was rendered from (it is below 86 400).
+    let picking_start_s = settings::picking_start_s(&state.db).await?;
+    let version = version.map(|v| v * 86_400 + i64::from(picking_start_s));
     let job_idle = || {
         matches!(
             state.jobs.status(&split_job::key(plan_id, position)),
@@ -286,7 +302,7 @@ async fn team_response(
     }
     let team = load_team(state, plan_id, position).await?;
     may_see(&user, &team)?;
-    let page = team_plan_page(state, user.clone(), team).await?;
+    let page = team_plan_page(state, user.clone(), team, picking_start_s).await?;
     let html = Bytes::from(render(&page)?.0);
     if let Some(version) = version
         && page.job.running.is_none()
@@ -302,6 +318,7 @@ async fn team_plan_page(
     state: &AppState,
     user: User,
     team: PlanTeam,
+    picking_start_s: u32,
 ) -> Result<TeamPlanPage, WebError> {
     let manager = user.role == Role::Manager;
     let detail = if manager {
@@ -323,7 +340,7 @@ async fn team_plan_page(
     }
     Ok(TeamPlanPage {
         transport: super::transport::view(state, &team, manager).await?,
-        team: team_view(&team, stored, String::new()),
+        team: team_view(&team, stored, String::new(), picking_start_s),
         job: job_view(status),
         manager,
         signed_in: Some(user),
@@ -459,11 +476,17 @@ async fn print_page(
     if positions.is_empty() {
         return Err(WebError::NotFound);
     }
+    let picking_start_s = settings::picking_start_s(&state.db).await?;
     let mut teams = Vec::with_capacity(positions.len());
     for position in positions {
         let team = load_team(&state, plan_id, position).await?;
         let stored = runner_splits::find(&state.db, plan_id, position, Detail::FieldPlan).await?;
-        teams.push(team_view(&team, stored, format!("-{position}")));
+        teams.push(team_view(
+            &team,
+            stored,
+            format!("-{position}"),
+            picking_start_s,
+        ));
     }
     Ok(render(&PrintPage {
         signed_in: Some(user),

@@ -473,6 +473,22 @@ for (const input of document.querySelectorAll('input, select, textarea, button')
     problems.push(`${name(input)} [${box.left}, ${box.right}] is outside the window (${window.innerWidth} px)`);
   }
 }
+// A word broken over lines inside a table cell (a squeezed column under `overflow-wrap:
+// anywhere` sets its letters one under another): more line boxes than the text has words.
+for (const cell of document.querySelectorAll('td, th')) {
+  if (cell.closest('[hidden]')) { continue; }
+  const walker = document.createTreeWalker(cell, NodeFilter.SHOW_TEXT);
+  for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+    const words = node.textContent.trim().split(/[\s\-–—]+/).filter(Boolean);
+    if (words.length === 0) { continue; }
+    const range = document.createRange();
+    range.selectNodeContents(node);
+    const lines = new Set([...range.getClientRects()].filter(r => r.width > 0).map(r => Math.round(r.top)));
+    if (lines.size > words.length) {
+      problems.push(`"${node.textContent.trim().slice(0, 40)}" is broken over ${lines.size} lines in its cell`);
+    }
+  }
+}
 const wide = document.scrollingElement.scrollWidth;
 if (wide > window.innerWidth) {
   problems.push(`the page scrolls sideways: ${wide} px in a ${window.innerWidth} px window`);
