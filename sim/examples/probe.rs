@@ -1,7 +1,9 @@
 //! A quick probe of `sim::robots` on peng-2021 without the CLI: `cargo run --release -p sim
 //! --example probe -- POLICY ROBOTS FR RUNS [HEADLAND FURROW]` (POLICY manual, srpt, bab, msa,
 //! perfect = MSA without prediction error); env VP, VW, PS override the picking speed, walking
-//! speed and fill-time spread. Prints the Monte Carlo means (seed 1).
+//! speed and fill-time spread, UL the robots' unload time Δt_UL (s). Prints the Monte Carlo
+//! means (seed 1) and, with robots, the mean time between two trays a robot carries
+//! ("cycle": robots × block time / carried trays).
 use sim::robots::*;
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -73,18 +75,13 @@ fn main() {
             max: 275.5 + 2.5 * v,
         };
     }
-    let r = monte_carlo(
-        &Block::peng_2021(),
-        &crew,
-        25,
-        &RunSetup::new(p, c),
-        runs,
-        1,
-        &|| {},
-    )
-    .unwrap();
+    let mut setup = RunSetup::new(p, c);
+    if let Ok(v) = std::env::var("UL") {
+        setup.unload_s = v.parse().unwrap();
+    }
+    let r = monte_carlo(&Block::peng_2021(), &crew, 25, &setup, runs, 1, &|| {}).unwrap();
     println!(
-        "{policy} r={robots} fr={fr}: fe {:.1} [{:.1},{:.1}] wait {:.1} eff {:.3} pooled {:.3} trays {:.0} tph {:.1} block {:.0} rej {:.1} D {:.1} ef {:.1} rp {:.4} ({:.2?})",
+        "{policy} r={robots} fr={fr}: fe {:.1} [{:.1},{:.1}] wait {:.1} eff {:.3} pooled {:.3} trays {:.0} tph {:.1} block {:.0} rej {:.1} D {:.1} ef {:.1} rp {:.4} cycle {:.1} ({:.2?})",
         r.nonproductive_s.mean,
         r.nonproductive_s.ci95[0],
         r.nonproductive_s.ci95[1],
@@ -98,6 +95,7 @@ fn main() {
         r.distance_m.mean,
         r.productive_s.mean,
         r.relative_precision,
+        robots as f64 * r.block_time_s.mean / (r.trays.mean * (1.0 - r.rejected_pct.mean / 100.0)),
         t.elapsed()
     );
 }
