@@ -8,6 +8,7 @@ use crate::agents::{Picker, Runner, split_roles};
 use crate::error::SimError;
 use crate::execution::{Execution, ExecutionInput};
 use crate::field::{Field, Point};
+use crate::grid::Cell;
 use crate::metrics::{FieldLayout, Metrics};
 use crate::patches::{Patch, generate_patches};
 use crate::planning::{Plan, PlanInput, plan};
@@ -33,6 +34,15 @@ pub struct Day {
     pub pickers: Vec<Picker>,
     /// Runners, fastest walker first.
     pub runners: Vec<Runner>,
+}
+
+/// What a seed draws whatever the split or strategy: the patches and every worker's start
+/// cell (in team order). A sweep draws it once per seed and shares it across its runs.
+#[derive(Clone, Debug)]
+pub(crate) struct Draw {
+    seed: u64,
+    patches: Vec<Patch>,
+    starts: Vec<Cell>,
 }
 
 /// One run as the CLI reports it (`--json` `runs[]`).
@@ -112,6 +122,11 @@ impl Simulator {
     /// layout is drawn first and each worker's start cell next (in team order), so the same seed
     /// gives the same field and starts whatever the split or strategy (common random numbers).
     pub fn day(&self, runners: usize, seed: u64) -> Result<Day, SimError> {
+        self.day_on(&self.draw(seed)?, runners)
+    }
+
+    /// The patches and start cells drawn from `seed` ([`Simulator::day`]).
+    pub(crate) fn draw(&self, seed: u64) -> Result<Draw, SimError> {
         let s = &self.scenario;
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let patches = generate_patches(
@@ -127,6 +142,17 @@ impl Simulator {
             .iter()
             .map(|_| cells[rng.gen_range(0..cells.len())])
             .collect();
+        Ok(Draw {
+            seed,
+            patches,
+            starts,
+        })
+    }
+
+    /// The day of `draw` with `runners` of the slowest pickers as runners.
+    pub(crate) fn day_on(&self, draw: &Draw, runners: usize) -> Result<Day, SimError> {
+        let s = &self.scenario;
+        let starts = &draw.starts;
         let (picker_ids, runner_ids) = split_roles(&s.workers, runners)?;
         let pickers = picker_ids
             .iter()
@@ -151,8 +177,8 @@ impl Simulator {
             })
             .collect();
         Ok(Day {
-            seed,
-            patches,
+            seed: draw.seed,
+            patches: draw.patches.clone(),
             pickers,
             runners,
         })
@@ -191,7 +217,18 @@ impl Simulator {
 
     /// Plans and executes one day and measures it.
     pub fn run(&self, runners: usize, strategy: Strategy, seed: u64) -> Result<Outcome, SimError> {
-        let day = self.day(runners, seed)?;
+        self.run_on(&self.draw(seed)?, runners, strategy)
+    }
+
+    /// [`Simulator::run`] on the patches and starts of `draw`.
+    pub(crate) fn run_on(
+        &self,
+        draw: &Draw,
+        runners: usize,
+        strategy: Strategy,
+    ) -> Result<Outcome, SimError> {
+        let day = self.day_on(draw, runners)?;
+        let seed = day.seed;
         let plan = self.plan(&day, strategy);
         let metrics = self.execution(&day, &plan, strategy).run()?;
         let record = RunRecord {

@@ -264,17 +264,23 @@ fn run_all(
             "a sweep needs at least one split, strategy and seed".into(),
         ));
     }
+    // The patches and starts of a seed are the same for every split and strategy (common
+    // random numbers): drawn once per seed, like the field and its paths once per sweep.
+    let draws = seeds
+        .par_iter()
+        .map(|&seed| sim.draw(seed))
+        .collect::<Result<Vec<_>, _>>()?;
     let mut jobs = Vec::with_capacity(strategies.len() * runner_counts.len() * seeds.len());
     for &strategy in strategies {
         for &runners in runner_counts {
-            for &seed in seeds {
-                jobs.push((strategy, runners, seed));
+            for draw in &draws {
+                jobs.push((strategy, runners, draw));
             }
         }
     }
     jobs.par_iter()
-        .map(|&(strategy, runners, seed)| {
-            let record = sim.run(runners, strategy, seed).map(|o| o.record);
+        .map(|&(strategy, runners, draw)| {
+            let record = sim.run_on(draw, runners, strategy).map(|o| o.record);
             on_run();
             record
         })
