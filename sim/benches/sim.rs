@@ -2,7 +2,7 @@
 //! one day (< 200 ms), a full sweep of 14 shares × 20 seeds (< 10 s on two cores), and the
 //! paper's nine strategy combinations × 14 shares × 10 seeds (< 1 min).
 //!
-//! `cargo bench -p sim -- day` runs the quick ones; the sweeps take ten samples each, so a full
+//! `cargo bench -p sim -- day` runs the quick ones (`-- ssi_repricing` the auction alone); the sweeps take ten samples each, so a full
 //! `cargo bench -p sim` takes several minutes.
 
 use std::hint::black_box;
@@ -31,6 +31,25 @@ fn day(c: &mut Criterion) {
             black_box(sim.run(RUNNERS, Strategy::PAPER_BEST, 1))
         })
     });
+    group.finish();
+}
+
+/// SSI's auction alone (plan, no execution) on the large field, where a sweep spends most of
+/// its time (issue 14): with 10 runners every assigned tray changes the waits of almost every
+/// bid, and the auction re-prices bids again and again; with 31 the waits rarely bind and
+/// the time goes to re-bounding the winner's bids after each task.
+fn ssi_repricing(c: &mut Criterion) {
+    let sim = Simulator::new(Scenario::large_field()).expect("built-in scenario");
+    let mut group = c.benchmark_group("ssi_repricing");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(10));
+    for runners in [10, RUNNERS] {
+        let day = sim.day(runners, 1).expect("a valid split");
+        group.bench_function(format!("large_field_plan_{runners}_runners"), |b| {
+            b.iter(|| black_box(sim.plan(&day, Strategy::PAPER_BEST)))
+        });
+    }
     group.finish();
 }
 
@@ -104,5 +123,5 @@ fn robot_decisions(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, day, sweeps, robot_decisions);
+criterion_group!(benches, day, ssi_repricing, sweeps, robot_decisions);
 criterion_main!(benches);
