@@ -58,18 +58,21 @@ echo "bench-leader-password" | h user add --login bench-leader --role team_leade
     --team-leader "$leader" --password-stdin > /dev/null
 token="$(h user token --login bench-manager --name nightly 2> /dev/null)"
 
-# Port 0: the server says where it listens on its first line. Started without the `h`
-# function, so that $! is the server itself (a subshell's pid would leave it running).
-"$harvest" --database-url "$db" serve --bind 127.0.0.1:0 > "$work/serve.log" 2> "$work/serve.err" &
-server_pid=$!
-base=""
-for _ in $(seq 1 100); do
-    base="$(grep -o 'http://127\.0\.0\.1:[0-9]*' "$work/serve.log" || true)"
-    [ -n "$base" ] && curl -fs "$base/healthz" > /dev/null && break
-    kill -0 "$server_pid" 2> /dev/null || { echo "FAIL: the server stopped: $(cat "$work/serve.err")" >&2; exit 1; }
-    sleep 0.1
-done
-[ -n "$base" ] || { echo "FAIL: the server did not start" >&2; exit 1; }
+start_server() { # SERVE-OPTIONS... -> sets server_pid and base
+    # Port 0: the server says where it listens on its first line. Started without the `h`
+    # function, so that $! is the server itself (a subshell's pid would leave it running).
+    "$harvest" --database-url "$db" serve --bind 127.0.0.1:0 "$@" > "$work/serve.log" 2>> "$work/serve.err" &
+    server_pid=$!
+    base=""
+    for _ in $(seq 1 100); do
+        base="$(grep -o 'http://127\.0\.0\.1:[0-9]*' "$work/serve.log" || true)"
+        [ -n "$base" ] && curl -fs "$base/healthz" > /dev/null && break
+        kill -0 "$server_pid" 2> /dev/null || { echo "FAIL: the server stopped: $(cat "$work/serve.err")" >&2; exit 1; }
+        sleep 0.1
+    done
+    [ -n "$base" ] || { echo "FAIL: the server did not start" >&2; exit 1; }
+}
+start_server
 
 session() { # LOGIN PASSWORD -> "harvest_session=TOKEN"
     curl -fs -o /dev/null -c - -H "Origin: $base" --data-urlencode "login=$1" \
@@ -126,5 +129,13 @@ load "plan page + imports" "/plans/$plan_id" "$manager_cookie" "${nightly[@]:2:4
 load "team-leader page /team/$plan_date" "/team/$plan_date" "$leader_cookie"
 load "team-leader page + imports" "/team/$plan_date" "$leader_cookie" "${nightly[@]:6:4}"
 echo "== one nightly file at a time on the idle server again (rows s): $(push "${nightly[10]}"), $(push "${nightly[11]}")"
+# The price of asking the database for the session on every request (what two servers on one
+# database would need for a logout to be seen at once): the same server, same sessions,
+# with --session-cache-s 0 instead of the default 5 s.
+kill "$server_pid"; wait "$server_pid" 2> /dev/null || true
+start_server --session-cache-s 0
+echo "== the same pages, the session asked of the database on every request (--session-cache-s 0)"
+load "plan page, no session cache" "/plans/$plan_id" "$manager_cookie"
+load "team-leader page, no session cache" "/team/$plan_date" "$leader_cookie"
 errors="$(grep -c -i 'error\|panic' "$work/serve.err" || true)"
 echo "== server log: $errors error lines; $(uptime)"

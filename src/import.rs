@@ -23,6 +23,8 @@ pub struct ImportOptions {
     /// Read and check everything, report the counts and how the files were read (header
     /// row, encoding, date forms, weight unit), store nothing.
     pub dry_run: bool,
+    /// Who imports, for the audit trail: a user's login, or `cli:OSUSER`.
+    pub actor: String,
 }
 
 /// Why a file was not imported at all. Nothing of it was stored.
@@ -176,6 +178,7 @@ async fn store(
         sha256,
         kind: rows.kind().as_str(),
         replace: options.replace,
+        actor: options.actor.clone(),
     };
     let mut writer = ImportWriter::begin(db, new).await.map_err(fail)?;
     for (read, row) in (1u64..).zip(rows.by_ref()) {

@@ -252,20 +252,23 @@ pub async fn generate(
     basis: &DayBasis,
     edits: &Edits,
     opt_budget: Duration,
+    actor: &str,
 ) -> Result<Generated> {
     let pay = settings::pay_rates(db).await?;
-    generate_at_rates(db, basis, edits, pay, opt_budget).await
+    generate_at_rates(db, basis, edits, pay, opt_budget, actor).await
 }
 
 /// Plans `date` with `edits` (checked by [`DayBasis::input`] first) by every method, the
 /// top-up cost at `pay`, `opt` searching for at most `opt_budget`, and stores the chosen
-/// method's plan as the date's draft, with what it was planned from.
+/// method's plan as the date's draft, with what it was planned from; the audit trail says
+/// `actor` planned it.
 pub async fn generate_at_rates(
     db: &Db,
     basis: &DayBasis,
     edits: &Edits,
     pay: PayRates,
     opt_budget: Duration,
+    actor: &str,
 ) -> Result<Generated> {
     let (teams, workers) = basis.input(edits).map_err(|problems| {
         let messages: Vec<String> = problems.into_iter().map(|p| p.message).collect();
@@ -308,6 +311,7 @@ pub async fn generate_at_rates(
             absent: &absent,
             comparison: &comparison,
         },
+        actor,
     )
     .await?;
     Ok(Generated {
@@ -409,20 +413,23 @@ pub async fn move_worker(
     plan_id: i64,
     worker: &str,
     to_position: usize,
+    actor: &str,
 ) -> std::result::Result<StoredPlan, MoveError> {
     let pay = settings::pay_rates(db).await?;
-    move_worker_at_rates(db, plan_id, worker, to_position, pay).await
+    move_worker_at_rates(db, plan_id, worker, to_position, pay, actor).await
 }
 
 /// Moves `worker` of draft `plan_id` to the team at `to_position`, rescores the edited
 /// allocation (metrics and lower bound, the top-up cost at `pay`) with the live model and
-/// stores it, keeping the metrics from before. Returns the plan as now stored.
+/// stores it, keeping the metrics from before, recorded as done by `actor`. Returns the plan
+/// as now stored.
 pub async fn move_worker_at_rates(
     db: &Db,
     plan_id: i64,
     worker: &str,
     to_position: usize,
     pay: PayRates,
+    actor: &str,
 ) -> std::result::Result<StoredPlan, MoveError> {
     let stored = plans::load(db, plan_id)
         .await?
@@ -492,8 +499,15 @@ pub async fn move_worker_at_rates(
         "{worker} from {} to {}",
         teams[from].team_leader, target.team_leader
     );
-    if !plans::replace_draft_teams(db, plan_id, &rescored, &stored.plan.metrics, &description)
-        .await?
+    if !plans::replace_draft_teams(
+        db,
+        plan_id,
+        &rescored,
+        &stored.plan.metrics,
+        &description,
+        actor,
+    )
+    .await?
     {
         // Published (or replaced) between the read and the write.
         return Err(MoveError::Refused(format!(

@@ -12,7 +12,7 @@ use crate::util::harvest;
 use crate::web::TestApp;
 
 /// Every page only a manager may open (GET).
-const MANAGER_PAGES: [&str; 13] = [
+const MANAGER_PAGES: [&str; 14] = [
     "/",
     "/imports",
     "/imports/1",
@@ -26,12 +26,16 @@ const MANAGER_PAGES: [&str; 13] = [
     "/workers/W001",
     "/review",
     "/settings",
+    "/people",
 ];
 
 /// Every manager form other than the upload (POST, with a form body).
-const MANAGER_FORMS: [&str; 10] = [
-    "/imports/tokens",
-    "/imports/tokens/1/revoke",
+const MANAGER_FORMS: [&str; 13] = [
+    "/people",
+    "/people/tokens",
+    "/people/tokens/1/revoke",
+    "/people/leader/team",
+    "/people/leader/disable",
     "/plan/2026-06-06",
     "/plans/1/move",
     "/plans/1/publish",

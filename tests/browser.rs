@@ -320,3 +320,36 @@ db_test! {
         assert!(report_overflow.as_i64().is_some_and(|px| px <= 0), "the report scrolls sideways by {report_overflow} px at 360 px");
     }
 }
+
+db_test! {
+    async fn a_manager_adds_a_team_leader_on_the_people_page_who_then_logs_in_and_sees_their_team(test: TestDb) {
+        let app = TestApp::spawn(&test).await;
+        let manager_password = app.add_user("mira", Role::Manager, None).await;
+        let shot = |name: &str| format!("people-{name}-{}", test.backend());
+        let browser = Browser::start(1366, 1000).await;
+        log_in(&browser, &app, "mira", &manager_password).await;
+
+        browser.click("header nav a[href='/people']").await;
+        browser.wait_for("location.pathname === '/people'", 10).await;
+        assert_lays_out(&browser, &shot("page"), 1366).await;
+        browser.fill("#login", "gabi").await;
+        browser.fill("#team_leader", LEADER).await;
+        browser.click("#add").await;
+        browser.wait_for("document.querySelector('#created-password') !== null", 10).await;
+        let password = browser.text("#created-password").await;
+        assert_lays_out(&browser, &shot("added"), 1366).await;
+        browser.click("form.logout button").await;
+        browser.wait_for("location.pathname === '/login'", 10).await;
+        log_in(&browser, &app, "gabi", &password).await;
+        let landed = browser.url().await;
+        let team = browser.text("main h1").await;
+        browser.screenshot(&shot("leader-team")).await;
+        browser.goto(&app.url("/people")).await;
+        let refused = browser.text("main").await;
+
+        assert_eq!(password.chars().count(), 20, "{password:?}");
+        assert!(landed.ends_with("/team"), "{landed}");
+        assert!(team.contains(LEADER), "{team}");
+        assert!(refused.contains("This is for managers"), "{refused}");
+    }
+}

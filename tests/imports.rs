@@ -30,6 +30,7 @@ fn new_import(name: &str, replace: bool) -> NewImport {
         sha256: format!("sha-of-{name}"),
         kind: "check_ins",
         replace,
+        actor: "test".into(),
     }
 }
 

@@ -453,7 +453,7 @@ db_test! {
         assert_ne!(earlier, live);
 
         // An override set after the last rebuild makes the store stale: the model is built.
-        worker_model::set_override(&test.db, "W004", importers::Fruit::Cherry, 0).await.expect("override");
+        worker_model::store_override(&test.db, "W004", importers::Fruit::Cherry, Some(0), "test").await.expect("override");
         let with_override = worker_model::for_plan_date(&test.db, tomorrow).await.expect("serve");
         assert_eq!(with_override, worker_model::build(&test.db, &params, Some(tomorrow)).await.expect("build"));
         assert_ne!(with_override, stored);
@@ -481,5 +481,53 @@ db_test! {
         assert_eq!(stats["latest_plan"]["plan_id"], first);
         assert_eq!(stats["latest_plan"]["status"], "published");
         assert_eq!(stats["tomorrow"]["plan_id"], Value::Null);
+    }
+}
+
+db_test! {
+    async fn the_audit_trail_says_who_imported_planned_moved_published_and_changed_a_level(test: TestDb) {
+        import_season_before_tomorrow(&test);
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let id = generate(&app, &manager, &[("method", "rr3")]).await;
+        let worker = members(&plan_json(&app, &manager, id).await["teams"][0])[0].clone();
+        let post = |path: String, form: Vec<(&'static str, String)>| manager.post(app.url(&path)).form(&form).send();
+        let move_form = || vec![("worker", worker.clone()), ("to", "1".to_owned())];
+
+        let moved = post(format!("/plans/{id}/move"), move_form()).await.expect("POST move");
+        let refused = post(format!("/plans/{id}/move"), move_form()).await.expect("POST move");
+        let published = post(format!("/plans/{id}/publish"), Vec::new()).await.expect("POST publish");
+        let again = post(format!("/plans/{id}/publish"), Vec::new()).await.expect("POST publish");
+        let level = post(format!("/workers/{worker}/levels"), vec![("fruit", "strawberry".into()), ("level", "0".into())]).await.expect("POST level");
+
+        assert_eq!(moved.status(), StatusCode::SEE_OTHER);
+        assert_eq!(refused.status(), StatusCode::BAD_REQUEST);
+        assert_eq!(published.status(), StatusCode::SEE_OTHER);
+        assert_eq!(again.status(), StatusCode::SEE_OTHER);
+        assert_eq!(level.status(), StatusCode::SEE_OTHER);
+        let shown = page(&app, &manager, &format!("/plans/{id}")).await;
+        assert!(shown.contains(&format!("<strong>boss</strong> · Planned: planned {DATE} with")), "{shown}");
+        assert!(shown.contains(&format!("<strong>boss</strong> · Moved: moved {worker} from ")), "{shown}");
+        assert!(shown.contains(&format!("<strong>boss</strong> · Published: published plan #{id} of {DATE}")), "{shown}");
+        let (for_plan, levels, imports, imported_by_cli): (i64, i64, i64, i64) = on_pool!(&test.db, pool => {
+            sqlx::query_as(
+                "SELECT (SELECT COUNT(*) FROM audit_events WHERE subject = $1),
+                        (SELECT COUNT(*) FROM audit_events WHERE action = 'level' AND login = 'boss' AND subject = $2),
+                        (SELECT COUNT(*) FROM imports),
+                        (SELECT COUNT(*) FROM audit_events WHERE action = 'import' AND login LIKE 'cli%')",
+            )
+            .bind(format!("plan:{id}"))
+            .bind(format!("worker:{worker}"))
+            .fetch_one(pool)
+            .await
+            .expect("counts")
+        });
+        assert_eq!(for_plan, 3, "a refused move or a second publish was recorded");
+        assert_eq!(levels, 1);
+        assert_eq!(imported_by_cli, imports, "an import without its event");
+        let import = page(&app, &manager, "/imports/1").await;
+        assert!(import.contains("</strong> · Imported: "), "{import}");
+        let people = page(&app, &manager, "/people").await;
+        assert!(people.contains(&format!("Changed a level: set {worker}&#39;s level at strawberry to 0")), "{people}");
     }
 }

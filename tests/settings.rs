@@ -149,7 +149,7 @@ db_test! {
         // The CLI without flags, the planner the Plan page calls, and the replay.
         assert_whole_wage(plan_cost(&test, &[]), 20.0, "harvest plan at the stored rate");
         let basis = planner::day_basis(&test.db, DATE.parse().expect("date")).await.expect("day");
-        let generated = planner::generate(&test.db, &basis, &Edits::new(Some(Method::Rr3)), harvest::planning::DEFAULT_BUDGET).await.expect("plan");
+        let generated = planner::generate(&test.db, &basis, &Edits::new(Some(Method::Rr3)), harvest::planning::DEFAULT_BUDGET, "test").await.expect("plan");
         let metrics = generated.plan.metrics;
         assert_whole_wage((metrics.topup_cost, metrics.staff_time_s), 20.0, "the Plan page's generation");
         assert_whole_wage(replay_cost(&test, &[]), 20.0, "harvest evaluate at the stored rate");

@@ -123,7 +123,7 @@ db_test! {
 db_test! {
     async fn the_team_leader_sees_the_chosen_transport_or_self_transport_when_none_was_run(test: TestDb) {
         let (plan_id, small, _) = arrange(&test).await;
-        harvest::db::plans::publish(&test.db, plan_id).await.expect("publish");
+        harvest::db::plans::publish(&test.db, plan_id, "test").await.expect("publish");
         let app = TestApp::spawn(&test).await;
         let leader = app.team_leader(SMALL_TEAM).await;
         let url = format!("/plans/{plan_id}/teams/{small}");

@@ -27,15 +27,20 @@ impl TestApp {
 
     /// Serves the app with the given settings.
     pub async fn spawn_with(test: &TestDb, config: WebConfig) -> TestApp {
+        TestApp::spawn_on(test.db.clone(), config).await
+    }
+
+    /// Serves the app on `db` (e.g. a second server's own pool) with the given settings.
+    pub async fn spawn_on(db: Db, config: WebConfig) -> TestApp {
         let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
             .await
             .expect("bind port 0");
         let address = listener.local_addr().expect("local address");
-        let state = AppState::with_config(test.db.clone(), config);
+        let state = AppState::with_config(db.clone(), config);
         tokio::spawn(async move { axum::serve(listener, app(state)).await });
         TestApp {
             base: format!("http://{address}"),
-            db: test.db.clone(),
+            db,
         }
     }
 
@@ -69,6 +74,7 @@ impl TestApp {
             team_leader,
             &hash,
             harvest::db::now().unix_s(),
+            "test",
         )
         .await
         .expect("create user");
@@ -118,7 +124,7 @@ impl TestApp {
             .await
             .expect("find user")
             .expect("the user exists");
-        users::create_api_token(&self.db, user.id, "tests", harvest::db::now().unix_s())
+        users::create_api_token(&self.db, &user, "tests", harvest::db::now().unix_s(), "test")
             .await
             .expect("token")
     }

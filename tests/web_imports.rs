@@ -262,44 +262,6 @@ db_test! {
 }
 
 db_test! {
-    async fn a_manager_makes_a_token_on_the_page_sees_it_once_and_can_revoke_it(test: TestDb) {
-        let app = TestApp::spawn(&test).await;
-        let manager = app.manager().await;
-
-        let made = manager.post(app.url("/imports/tokens")).form(&[("name", "packhouse")]).send().await.expect("POST");
-        assert_eq!(made.status(), StatusCode::OK);
-        let page = made.text().await.expect("body");
-        let token = page
-            .split("<code>")
-            .filter_map(|part| part.split("</code>").next())
-            .find(|code| code.starts_with("hvt_"))
-            .expect("the new token is shown")
-            .to_owned();
-        let push = Client::new()
-            .post(app.url("/api/v1/imports?name=day.csv"))
-            .bearer_auth(&token)
-            .body(DAY)
-            .send()
-            .await
-            .expect("POST");
-        assert_eq!(push.status(), StatusCode::OK);
-        let later = manager.get(app.url("/imports")).send().await.expect("GET").text().await.expect("body");
-        assert!(later.contains("<td>packhouse</td><td>boss</td>"), "{later}");
-        assert!(!later.contains(&token), "the token is shown again");
-
-        let twice = manager.post(app.url("/imports/tokens")).form(&[("name", "packhouse")]).send().await.expect("POST");
-        assert_eq!(twice.status(), StatusCode::BAD_REQUEST);
-        assert!(twice.text().await.expect("body").contains("id=\"token-error\">This user already has a token named"));
-
-        let id = app.count("SELECT MAX(id) FROM api_tokens").await;
-        let revoked = manager.post(app.url(&format!("/imports/tokens/{id}/revoke"))).send().await.expect("POST");
-        assert_eq!(revoked.status(), StatusCode::SEE_OTHER);
-        let refused = Client::new().get(app.url("/api/v1/imports")).bearer_auth(&token).send().await.expect("GET");
-        assert_eq!(refused.status(), StatusCode::UNAUTHORIZED);
-    }
-}
-
-db_test! {
     async fn markup_in_a_rejected_row_is_shown_as_text(test: TestDb) {
         let app = TestApp::spawn(&test).await;
         let manager = app.manager().await;

@@ -155,7 +155,7 @@ db_test! {
             .expect("a worker above level 0")
             .clone();
 
-        worker_model::set_override(&test.db, &detail.worker_id, detail.fruit, 0).await.expect("override");
+        worker_model::store_override(&test.db, &detail.worker_id, detail.fruit, Some(0), "test").await.expect("override");
         worker_model::rebuild(&test.db).await.expect("rebuild");
         let after = worker_model::build(&test.db, &WorkerModelParams::new(), None).await.expect("model");
 

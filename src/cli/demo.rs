@@ -94,7 +94,10 @@ async fn load_sample_season(db: &Db) -> Result<()> {
     let dir = sample_season_dir().ok_or_else(|| {
         Error::Invalid("the sample season (sample_data/season) is missing; run `harvest sample-data --out sample_data/season`".into())
     })?;
-    let options = ImportOptions::default();
+    let options = ImportOptions {
+        actor: super::cli_actor(),
+        ..ImportOptions::default()
+    };
     let all = data_files_in(&dir, &options.read)?;
     let tomorrow = last_yield_date(&all);
     let (files, held_back): (Vec<PathBuf>, Vec<PathBuf>) = all.into_iter().partition(|path| {

@@ -93,6 +93,7 @@ pub(super) async fn run(database_url: &str, args: ImportArgs) -> Result<ExitCode
         },
         replace: args.replace,
         dry_run: args.dry_run,
+        actor: super::cli_actor(),
     };
     let mut files = Vec::new();
     for path in &args.paths {

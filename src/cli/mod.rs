@@ -104,6 +104,17 @@ pub struct ServeArgs {
         default_value_t = 200
     )]
     pub opt_budget_ms: u64,
+    /// How long a session lasts after logging in, in hours, however busy it is.
+    #[arg(long, value_name = "HOURS", env = "HARVEST_SESSION_LIFETIME_H", default_value_t = 168, value_parser = clap::value_parser!(u32).range(1..))]
+    pub session_lifetime_h: u32,
+    /// How long a session may go unused before it ends, in hours.
+    #[arg(long, value_name = "HOURS", env = "HARVEST_SESSION_IDLE_H", default_value_t = 12, value_parser = clap::value_parser!(u32).range(1..))]
+    pub session_idle_h: u32,
+    /// How long this server trusts a session it checked without asking the database again,
+    /// in seconds: the most a logout or a disabled login on another server (or from the
+    /// command line) is still let in here. 0 asks the database on every request.
+    #[arg(long, value_name = "SECONDS", env = "HARVEST_SESSION_CACHE_S", default_value_t = 5)]
+    pub session_cache_s: u64,
 }
 
 impl ServeArgs {
@@ -113,6 +124,11 @@ impl ServeArgs {
             max_upload_bytes: self.max_upload_mb.saturating_mul(1 << 20),
             secure_cookies: self.secure_cookies,
             opt_budget: std::time::Duration::from_millis(self.opt_budget_ms),
+            session_limits: crate::db::users::SessionLimits {
+                lifetime_s: i64::from(self.session_lifetime_h) * 3600,
+                idle_s: i64::from(self.session_idle_h) * 3600,
+            },
+            session_cache_life: std::time::Duration::from_secs(self.session_cache_s),
             ..crate::web::WebConfig::default()
         }
     }
@@ -190,6 +206,17 @@ async fn run(cli: Cli) -> Result<ExitCode> {
         Command::Backup(args) => backup::backup(&cli.database_url, &args).await,
         Command::Restore(args) => backup::restore(&cli.database_url, &args).await,
     }
+}
+
+/// Who the audit trail says made a change from the command line: `cli:` and the operating
+/// system's user (`$USER`, else `$LOGNAME`), or `cli` alone when neither is set. The command
+/// line has no login of its own: whoever can run it can reach the database anyway.
+pub(crate) fn cli_actor() -> String {
+    std::env::var("USER")
+        .or_else(|_| std::env::var("LOGNAME"))
+        .ok()
+        .filter(|user| !user.trim().is_empty())
+        .map_or_else(|| "cli".to_owned(), |user| format!("cli:{}", user.trim()))
 }
 
 /// Connects to the database named on the command line, applying migrations.

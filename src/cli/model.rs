@@ -83,11 +83,12 @@ pub(super) async fn run(database_url: &str, args: ModelArgs) -> Result<ExitCode>
         .default_factor(args.default_factor)
         .seed(args.seed);
     let db = super::connect(database_url).await?;
+    let actor = super::cli_actor();
     for (worker, fruit, level) in &args.set_level {
-        worker_model::change_override(&db, worker, *fruit, Some(*level)).await?;
+        worker_model::change_override(&db, worker, *fruit, Some(*level), &actor).await?;
     }
     for (worker, fruit) in &args.clear_level {
-        worker_model::change_override(&db, worker, *fruit, None).await?;
+        worker_model::change_override(&db, worker, *fruit, None, &actor).await?;
     }
     let model = worker_model::build(&db, &params, args.as_of).await?;
     db.close().await;

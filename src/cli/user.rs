@@ -24,8 +24,39 @@ pub enum UserCommand {
     Add(AddArgs),
     /// Create an API token for a user (for `Authorization: Bearer`); printed once.
     Token(TokenArgs),
-    /// List the users.
+    /// List the users, with their last sign-in and whether they are disabled.
     List(ListArgs),
+    /// Set a user's password and end all their sessions; without --password-stdin a password
+    /// is generated and printed once.
+    Password(PasswordArgs),
+    /// Disable a login: it can no longer log in, its sessions end and its API tokens are
+    /// revoked.
+    Disable(DisableArgs),
+}
+
+/// Options of `user password`.
+#[derive(Debug, Args)]
+pub struct PasswordArgs {
+    /// The user whose password to set.
+    #[arg(long)]
+    pub login: String,
+    /// Read the new password from the first line of standard input instead of generating one.
+    #[arg(long)]
+    pub password_stdin: bool,
+    /// Print one JSON document instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Options of `user disable`.
+#[derive(Debug, Args)]
+pub struct DisableArgs {
+    /// The login to disable.
+    #[arg(long)]
+    pub login: String,
+    /// Print one JSON document instead of text.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Options of `user add`.
@@ -103,6 +134,59 @@ pub(super) async fn run(database_url: &str, args: UserArgs) -> Result<ExitCode> 
             );
             outln!("{}", token?);
         }
+        UserCommand::Password(args) => {
+            let login = Login::parse(&args.login)?;
+            let password = if args.password_stdin {
+                let password = read_password_line()?;
+                users::check_password_strength(&password)?;
+                Some(password)
+            } else {
+                None
+            };
+            let db = super::connect(database_url).await?;
+            let changed = set_password(&db, &login, password).await;
+            db.close().await;
+            let (ended, generated) = changed?;
+            if args.json {
+                outln!(
+                    "{}",
+                    serde_json::json!({
+                        "login": login.as_str(),
+                        "sessions_ended": ended,
+                        "password": generated,
+                    })
+                );
+            } else {
+                outln!(
+                    "Changed the password of {}; {ended} session(s) ended.",
+                    login.as_str()
+                );
+                if let Some(password) = generated {
+                    outln!("Password (shown once): {password}");
+                }
+            }
+        }
+        UserCommand::Disable(args) => {
+            let login = Login::parse(&args.login)?;
+            let db = super::connect(database_url).await?;
+            let disabled = users::disable_user(
+                &db,
+                &login,
+                crate::db::now().unix_s(),
+                &super::cli_actor(),
+            )
+            .await;
+            db.close().await;
+            let user = disabled?;
+            if args.json {
+                outln!("{}", serde_json::json!({ "login": user.login, "disabled": true }));
+            } else {
+                outln!(
+                    "Disabled {}: logged out everywhere, API tokens revoked.",
+                    user.login
+                );
+            }
+        }
         UserCommand::List(args) => {
             let db = super::connect(database_url).await?;
             let listing = users::list_users(&db).await;
@@ -119,8 +203,17 @@ pub(super) async fn run(database_url: &str, args: UserArgs) -> Result<ExitCode> 
                         .team_leader
                         .map(|name| format!(" ({name})"))
                         .unwrap_or_default();
+                    let last = entry.last_login_at.map_or_else(
+                        || "never signed in".to_owned(),
+                        |at| format!("last signed in {}", crate::format::unix_instant(at)),
+                    );
+                    let disabled = if entry.disabled_at.is_some() {
+                        "  DISABLED"
+                    } else {
+                        ""
+                    };
                     outln!(
-                        "{}  {}{team}  {} API tokens",
+                        "{}  {}{team}  {} API tokens  {last}{disabled}",
                         entry.user.login,
                         entry.user.role.as_str(),
                         entry.api_tokens
@@ -155,6 +248,7 @@ pub(super) async fn add(
         team_leader,
         &hash,
         crate::db::now().unix_s(),
+        &super::cli_actor(),
     )
     .await?;
     Ok((user, generated.then_some(password)))
@@ -174,10 +268,26 @@ pub(super) fn print_created(user: &User, generated_password: Option<&str>) {
 }
 
 async fn token(db: &Db, login: &Login, name: &str) -> Result<String> {
-    let (user, _) = users::find_user(db, login)
-        .await?
-        .ok_or_else(|| Error::Invalid(format!("there is no user {}", login.as_str())))?;
-    users::create_api_token(db, user.id, name, crate::db::now().unix_s()).await
+    let (user, _) = users::find_user(db, login).await?.ok_or_else(|| {
+        Error::Invalid(format!("there is no user {} (or it is disabled)", login.as_str()))
+    })?;
+    let now = crate::db::now().unix_s();
+    users::create_api_token(db, &user, name, now, &super::cli_actor()).await
+}
+
+/// Sets the password of `login` to `password`, or to a generated one, which is returned,
+/// ending every session of theirs. Returns how many sessions ended.
+async fn set_password(
+    db: &Db,
+    login: &Login,
+    password: Option<String>,
+) -> Result<(u64, Option<String>)> {
+    let generated = password.is_none();
+    let password = password.unwrap_or_else(users::generate_password);
+    let hash = users::hash_password(&password)?;
+    let (_, ended) =
+        users::change_password(db, login, &hash, None, &super::cli_actor()).await?;
+    Ok((ended, generated.then_some(password)))
 }
 
 fn read_password_line() -> Result<String> {

@@ -13,6 +13,7 @@ use importers::{CheckIn, FieldRecord, ReadAs, WorkerListEntry, YieldEstimate};
 use serde::Serialize;
 use sqlx::QueryBuilder;
 
+use crate::db::audit::{self, Action, NewEvent};
 use crate::db::{Db, Tx};
 use crate::error::Result;
 use crate::{on_pool, on_tx};
@@ -32,6 +33,8 @@ pub struct NewImport {
     pub kind: &'static str,
     /// Whether the file replaces the stored rows of the dates it covers.
     pub replace: bool,
+    /// Who imports it, for the audit trail.
+    pub actor: String,
 }
 
 /// A row that could not be read, with the reason shown to the user.
@@ -201,6 +204,7 @@ pub struct ImportWriter {
     tx: Tx,
     import_id: i64,
     replace: bool,
+    actor: String,
     summary: ImportSummary,
     known_workers: HashSet<String>,
     known_fields: HashSet<String>,
@@ -231,6 +235,7 @@ impl ImportWriter {
             tx,
             import_id,
             replace: new.replace,
+            actor: new.actor,
             summary: ImportSummary {
                 file: new.file_name,
                 kind: new.kind.to_owned(),
@@ -570,6 +575,32 @@ impl ImportWriter {
             .execute(conn)
             .await?;
         });
+        if !dry_run {
+            let replaced = if self.replace {
+                format!(", {} stored rows replaced", summary.replaced)
+            } else {
+                String::new()
+            };
+            let event = NewEvent {
+                login: &self.actor,
+                action: if self.replace {
+                    Action::Replace
+                } else {
+                    Action::Import
+                },
+                subject: audit::import_subject(import_id),
+                detail: format!(
+                    "{} ({}): {} rows read, {} stored, {} duplicates, {} rejected{replaced}",
+                    summary.file,
+                    summary.kind,
+                    summary.rows_read,
+                    summary.accepted,
+                    summary.duplicates,
+                    summary.rejected
+                ),
+            };
+            audit::record_in(&mut self.tx, &event).await?;
+        }
         let mut summary = self.summary;
         if dry_run {
             self.tx.rollback().await?;

@@ -10,6 +10,7 @@ use importers::Fruit;
 use serde::{Deserialize, Serialize};
 use sqlx::QueryBuilder;
 
+use crate::db::audit::{self, Action, NewEvent};
 use crate::db::{Db, join_list, parse_stations, split_list};
 use crate::error::{Error, Result};
 use crate::planning::{
@@ -195,9 +196,10 @@ macro_rules! insert_teams {
 }
 
 /// Stores `plan` as the draft of its date, replacing an earlier draft of that date (a
-/// published plan stays), with what it was planned from. Returns the new plan's id.
+/// published plan stays), with what it was planned from, recording that `actor` planned it.
+/// Returns the new plan's id.
 #[tracing::instrument(skip(db, plan, basis), fields(date = %plan.date, method = %plan.method))]
-pub async fn store_draft(db: &Db, plan: &Plan, basis: PlanBasis<'_>) -> Result<i64> {
+pub async fn store_draft(db: &Db, plan: &Plan, basis: PlanBasis<'_>, actor: &str) -> Result<i64> {
     let metrics = json_text(&plan.metrics)?;
     let comparison = json_text(basis.comparison)?;
     let created_at = super::now().text();
@@ -228,13 +230,28 @@ pub async fn store_draft(db: &Db, plan: &Plan, basis: PlanBasis<'_>) -> Result<i
         }
         plan_id
     });
+    let workers: usize = plan.teams.iter().map(|team| team.workers.len()).sum();
+    let event = NewEvent {
+        login: actor,
+        action: Action::Plan,
+        subject: audit::plan_subject(plan_id),
+        detail: format!(
+            "planned {} with {}: {} teams, {workers} workers, {} absent",
+            plan.date,
+            plan.method,
+            plan.teams.len(),
+            basis.absent.len()
+        ),
+    };
+    audit::record_in(&mut tx, &event).await?;
     tx.commit().await?;
     Ok(plan_id)
 }
 
 /// Replaces the teams of draft `plan_id` with `plan` (the same fields, workers moved by hand,
 /// rescored), keeping `previous` as the metrics before the move and `last_move` as what it
-/// was. Returns false, changing nothing, when the plan is not a draft (or does not exist).
+/// was, recorded as done by `actor`. Returns false, changing nothing, when the plan is not a
+/// draft (or does not exist).
 #[tracing::instrument(skip(db, plan, previous))]
 pub async fn replace_draft_teams(
     db: &Db,
@@ -242,6 +259,7 @@ pub async fn replace_draft_teams(
     plan: &Plan,
     previous: &Metrics,
     last_move: &str,
+    actor: &str,
 ) -> Result<bool> {
     let metrics = json_text(&plan.metrics)?;
     let previous = json_text(previous)?;
@@ -272,6 +290,13 @@ pub async fn replace_draft_teams(
         updated == 1
     });
     if updated {
+        let event = NewEvent {
+            login: actor,
+            action: Action::Move,
+            subject: audit::plan_subject(plan_id),
+            detail: format!("moved {last_move}"),
+        };
+        audit::record_in(&mut tx, &event).await?;
         tx.commit().await?;
     } else {
         tx.rollback().await?;
@@ -281,9 +306,10 @@ pub async fn replace_draft_teams(
 
 /// Makes `plan_id` its date's published plan; the date's plan published before becomes
 /// superseded. A published plan stays as it is; a superseded one cannot be published again
-/// (generate a new draft instead). `None` when there is no such plan.
+/// (generate a new draft instead). `None` when there is no such plan. Recorded as done by
+/// `actor` (unless it was published already).
 #[tracing::instrument(skip(db))]
-pub async fn publish(db: &Db, plan_id: i64) -> Result<Option<Publication>> {
+pub async fn publish(db: &Db, plan_id: i64, actor: &str) -> Result<Option<Publication>> {
     let published_at = super::now().text();
     let mut tx = db.begin().await?;
     let outcome = on_tx!(&mut tx, conn => {
@@ -295,7 +321,7 @@ pub async fn publish(db: &Db, plan_id: i64) -> Result<Option<Publication>> {
         match found {
             None => None,
             Some((date, status)) => match PlanStatus::parse(&status)? {
-                PlanStatus::Published => Some(Publication { plan_id, superseded: None, already: true }),
+                PlanStatus::Published => Some((date, Publication { plan_id, superseded: None, already: true })),
                 PlanStatus::Superseded => {
                     return Err(Error::Conflict(format!(
                         "plan #{plan_id} was superseded by a later plan of {date} and stays read-only; \
@@ -315,11 +341,28 @@ pub async fn publish(db: &Db, plan_id: i64) -> Result<Option<Publication>> {
                         .bind(&published_at)
                         .execute(&mut *conn)
                         .await?;
-                    Some(Publication { plan_id, superseded, already: false })
+                    Some((date, Publication { plan_id, superseded, already: false }))
                 }
             },
         }
     });
+    let outcome = match outcome {
+        Some((_, publication)) if publication.already => Some(publication),
+        Some((date, publication)) => {
+            let superseded = publication
+                .superseded
+                .map_or_else(String::new, |old| format!("; plan #{old} superseded"));
+            let event = NewEvent {
+                login: actor,
+                action: Action::Publish,
+                subject: audit::plan_subject(plan_id),
+                detail: format!("published plan #{plan_id} of {date}{superseded}"),
+            };
+            audit::record_in(&mut tx, &event).await?;
+            Some(publication)
+        }
+        None => None,
+    };
     tx.commit().await?;
     Ok(outcome)
 }

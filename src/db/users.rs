@@ -13,13 +13,42 @@ use rand::{Rng, RngCore};
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 
+use crate::db::audit::{self, Action, NewEvent};
 use crate::db::{Db, SqlError, unique_or};
 use crate::error::{Error, Result};
-use crate::on_pool;
+use crate::{on_pool, on_tx};
 
-/// How long a session lasts after logging in: a week, so that a team leader's phone stays
-/// logged in through the working days without the password being typed in the field.
+/// How long a session lasts after logging in, by default: a week, so that a team leader's
+/// phone stays logged in through the working days without the password being typed in the
+/// field.
 pub const SESSION_LIFETIME_S: i64 = 7 * 24 * 3600;
+
+/// How long a session may go unused before it ends, by default: 12 hours, so that a phone
+/// used every working day stays in while one left in a shed over the weekend does not.
+pub const SESSION_IDLE_S: i64 = 12 * 3600;
+
+/// A session's last use is stored when it is older than this: the idle timeout is kept to
+/// the minute, and a busy session writes once a minute rather than on every page.
+pub const LAST_SEEN_RESOLUTION_S: i64 = 60;
+
+/// How long sessions last: both limits apply, whichever ends the session first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SessionLimits {
+    /// Seconds from logging in to the session's end, however busy it is.
+    pub lifetime_s: i64,
+    /// Seconds without a request after which the session ends.
+    pub idle_s: i64,
+}
+
+impl Default for SessionLimits {
+    /// [`SESSION_LIFETIME_S`] and [`SESSION_IDLE_S`].
+    fn default() -> Self {
+        SessionLimits {
+            lifetime_s: SESSION_LIFETIME_S,
+            idle_s: SESSION_IDLE_S,
+        }
+    }
+}
 
 /// Failed logins in a row that are let through before the login is locked.
 pub const FREE_FAILURES: i64 = 5;
@@ -101,7 +130,7 @@ pub struct User {
     pub team_leader: Option<String>,
 }
 
-/// One line of `harvest user list`.
+/// One line of `harvest user list` and of the People page.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct UserListing {
     /// The user.
@@ -109,6 +138,10 @@ pub struct UserListing {
     pub user: User,
     /// How many API tokens they hold.
     pub api_tokens: i64,
+    /// When they last logged in (seconds since the epoch), if ever.
+    pub last_login_at: Option<i64>,
+    /// When the login was disabled, if it was: it can no longer log in.
+    pub disabled_at: Option<i64>,
 }
 
 #[derive(sqlx::FromRow)]
@@ -187,8 +220,8 @@ fn hex(bytes: &[u8]) -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
-/// Creates a user with an already hashed password. A team leader must have a team-leader
-/// name and a manager must not.
+/// Creates a user with an already hashed password, recording that `actor` did. A team
+/// leader must have a team-leader name and a manager must not.
 #[tracing::instrument(skip(db, password_hash))]
 pub async fn create_user(
     db: &Db,
@@ -197,6 +230,7 @@ pub async fn create_user(
     team_leader: Option<&str>,
     password_hash: &str,
     now: i64,
+    actor: &str,
 ) -> Result<User> {
     let team_leader = team_leader.map(str::trim).filter(|name| !name.is_empty());
     match (role, team_leader) {
@@ -214,7 +248,8 @@ pub async fn create_user(
     }
     // The unique key on login decides, not a look first: two adding the same login at once
     // cannot both succeed.
-    let inserted: std::result::Result<i64, SqlError> = on_pool!(db, pool => {
+    let mut tx = db.begin().await?;
+    let inserted: std::result::Result<i64, SqlError> = on_tx!(&mut tx, conn => {
         sqlx::query_scalar(
             "INSERT INTO users (login, password_hash, role, team_leader, created_at)
              VALUES ($1, $2, $3, $4, $5) RETURNING id",
@@ -224,12 +259,21 @@ pub async fn create_user(
         .bind(role.as_str())
         .bind(team_leader)
         .bind(now)
-        .fetch_one(pool)
+        .fetch_one(&mut *conn)
         .await
     });
     let id = unique_or(inserted, || {
         format!("there is already a user {}", login.as_str())
     })?;
+    let team = team_leader.map_or_else(String::new, |name| format!(" for the team of {name}"));
+    let event = NewEvent {
+        login: actor,
+        action: Action::UserAdd,
+        subject: user_subject(login.as_str()),
+        detail: format!("added {} {}{team}", role.as_str(), login.as_str()),
+    };
+    audit::record_in(&mut tx, &event).await?;
+    tx.commit().await?;
     Ok(User {
         id,
         login: login.as_str().to_owned(),
@@ -238,7 +282,12 @@ pub async fn create_user(
     })
 }
 
-/// The user with this login and their password hash.
+/// The subject of audit events about the login `login`.
+pub fn user_subject(login: &str) -> String {
+    format!("user:{login}")
+}
+
+/// The user with this login and their password hash, unless the login is disabled.
 #[tracing::instrument(skip(db))]
 pub async fn find_user(db: &Db, login: &Login) -> Result<Option<(User, String)>> {
     #[derive(sqlx::FromRow)]
@@ -249,7 +298,8 @@ pub async fn find_user(db: &Db, login: &Login) -> Result<Option<(User, String)>>
     }
     let row: Option<Row> = on_pool!(db, pool => {
         sqlx::query_as(
-            "SELECT id, login, role, team_leader, password_hash FROM users WHERE login = $1",
+            "SELECT id, login, role, team_leader, password_hash FROM users
+             WHERE login = $1 AND disabled_at IS NULL",
         )
         .bind(login.as_str())
         .fetch_optional(pool)
@@ -267,10 +317,12 @@ pub async fn list_users(db: &Db) -> Result<Vec<UserListing>> {
         #[sqlx(flatten)]
         user: UserRow,
         api_tokens: i64,
+        last_login_at: Option<i64>,
+        disabled_at: Option<i64>,
     }
     let rows: Vec<Row> = on_pool!(db, pool => {
         sqlx::query_as(
-            "SELECT u.id, u.login, u.role, u.team_leader,
+            "SELECT u.id, u.login, u.role, u.team_leader, u.last_login_at, u.disabled_at,
                     (SELECT COUNT(*) FROM api_tokens t WHERE t.user_id = u.id) AS api_tokens
              FROM users u ORDER BY u.login",
         )
@@ -282,15 +334,18 @@ pub async fn list_users(db: &Db) -> Result<Vec<UserListing>> {
             Ok(UserListing {
                 user: row.user.into_user()?,
                 api_tokens: row.api_tokens,
+                last_login_at: row.last_login_at,
+                disabled_at: row.disabled_at,
             })
         })
         .collect()
 }
 
-/// Starts a session for `user_id` and returns its token (the only copy: only its hash is
-/// stored). Sessions that have expired are removed on the way.
+/// Starts a session for `user_id` lasting `lifetime_s` at most and returns its token (the
+/// only copy: only its hash is stored); records the sign-in as the user's last. Sessions
+/// that have expired are removed on the way.
 #[tracing::instrument(skip(db))]
-pub async fn create_session(db: &Db, user_id: i64, now: i64) -> Result<String> {
+pub async fn create_session(db: &Db, user_id: i64, now: i64, lifetime_s: i64) -> Result<String> {
     let token = new_token();
     on_pool!(db, pool => {
         sqlx::query("DELETE FROM sessions WHERE expires_at <= $1")
@@ -298,42 +353,68 @@ pub async fn create_session(db: &Db, user_id: i64, now: i64) -> Result<String> {
             .execute(pool)
             .await?;
         sqlx::query(
-            "INSERT INTO sessions (token_sha256, user_id, created_at, expires_at)
-             VALUES ($1, $2, $3, $4)",
+            "INSERT INTO sessions (token_sha256, user_id, created_at, expires_at, last_seen_at)
+             VALUES ($1, $2, $3, $4, $3)",
         )
         .bind(token_hash(&token))
         .bind(user_id)
         .bind(now)
-        .bind(now + SESSION_LIFETIME_S)
+        .bind(now + lifetime_s)
         .execute(pool)
         .await?;
+        sqlx::query("UPDATE users SET last_login_at = $2 WHERE id = $1")
+            .bind(user_id)
+            .bind(now)
+            .execute(pool)
+            .await?;
     });
     Ok(token)
 }
 
 /// The user a session token belongs to and when the session expires (Unix seconds), if the
-/// session exists and has not expired.
+/// session exists, has not expired, was used within the last `idle_s` seconds and its login
+/// is not disabled. Marks the session used at `now` (to [`LAST_SEEN_RESOLUTION_S`]).
 #[tracing::instrument(skip_all)]
-pub async fn session_user(db: &Db, token: &str, now: i64) -> Result<Option<(User, i64)>> {
+pub async fn session_user(
+    db: &Db,
+    token: &str,
+    now: i64,
+    idle_s: i64,
+) -> Result<Option<(User, i64)>> {
     #[derive(sqlx::FromRow)]
     struct Row {
         #[sqlx(flatten)]
         user: UserRow,
         expires_at: i64,
+        last_seen_at: i64,
     }
+    let hash = token_hash(token);
     let row: Option<Row> = on_pool!(db, pool => {
         sqlx::query_as(
-            "SELECT u.id, u.login, u.role, u.team_leader, s.expires_at
+            "SELECT u.id, u.login, u.role, u.team_leader, s.expires_at, s.last_seen_at
              FROM sessions s JOIN users u ON u.id = s.user_id
-             WHERE s.token_sha256 = $1 AND s.expires_at > $2",
+             WHERE s.token_sha256 = $1 AND s.expires_at > $2 AND s.last_seen_at > $3
+               AND u.disabled_at IS NULL",
         )
-        .bind(token_hash(token))
+        .bind(&hash)
         .bind(now)
+        .bind(now - idle_s)
         .fetch_optional(pool)
         .await?
     });
-    row.map(|row| Ok((row.user.into_user()?, row.expires_at)))
-        .transpose()
+    let Some(row) = row else {
+        return Ok(None);
+    };
+    if row.last_seen_at <= now - LAST_SEEN_RESOLUTION_S {
+        on_pool!(db, pool => {
+            sqlx::query("UPDATE sessions SET last_seen_at = $2 WHERE token_sha256 = $1")
+                .bind(&hash)
+                .bind(now)
+                .execute(pool)
+                .await?;
+        });
+    }
+    Ok(Some((row.user.into_user()?, row.expires_at)))
 }
 
 /// Ends a session (logging out). Unknown tokens are ignored.
@@ -348,32 +429,192 @@ pub async fn delete_session(db: &Db, token: &str) -> Result<()> {
     Ok(())
 }
 
-/// Creates an API token named `name` for `user_id` and returns it (the only copy). Names are
-/// unique per user.
+/// A login as a command or the People page names it, disabled or not.
+async fn user_by_login(db: &Db, login: &Login) -> Result<User> {
+    let row: Option<UserRow> = on_pool!(db, pool => {
+        sqlx::query_as("SELECT id, login, role, team_leader FROM users WHERE login = $1")
+            .bind(login.as_str())
+            .fetch_optional(pool)
+            .await?
+    });
+    row.ok_or_else(|| Error::Invalid(format!("there is no user {}", login.as_str())))?
+        .into_user()
+}
+
+/// Sets the password of `login` to `password_hash` and ends the login's sessions but
+/// `keep_session` (the session of the person changing their own password), recording that
+/// `actor` did. Returns the user and how many sessions were ended.
+#[tracing::instrument(skip(db, password_hash, keep_session))]
+pub async fn change_password(
+    db: &Db,
+    login: &Login,
+    password_hash: &str,
+    keep_session: Option<&str>,
+    actor: &str,
+) -> Result<(User, u64)> {
+    let user = user_by_login(db, login).await?;
+    let kept = keep_session.map(token_hash).unwrap_or_default();
+    let mut tx = db.begin().await?;
+    let ended = on_tx!(&mut tx, conn => {
+        sqlx::query("UPDATE users SET password_hash = $2 WHERE id = $1")
+            .bind(user.id)
+            .bind(password_hash)
+            .execute(&mut *conn)
+            .await?;
+        sqlx::query("DELETE FROM sessions WHERE user_id = $1 AND token_sha256 <> $2")
+            .bind(user.id)
+            .bind(&kept)
+            .execute(&mut *conn)
+            .await?
+            .rows_affected()
+    });
+    let event = NewEvent {
+        login: actor,
+        action: Action::UserPassword,
+        subject: user_subject(&user.login),
+        detail: format!(
+            "changed the password of {}; {ended} other session(s) ended",
+            user.login
+        ),
+    };
+    audit::record_in(&mut tx, &event).await?;
+    tx.commit().await?;
+    Ok((user, ended))
+}
+
+/// Disables `login` at `now`: it can no longer log in, its sessions end and its API tokens
+/// are revoked; recorded as done by `actor`. Disabling a disabled login changes nothing.
+/// Returns the user.
 #[tracing::instrument(skip(db))]
-pub async fn create_api_token(db: &Db, user_id: i64, name: &str, now: i64) -> Result<String> {
+pub async fn disable_user(db: &Db, login: &Login, now: i64, actor: &str) -> Result<User> {
+    let user = user_by_login(db, login).await?;
+    let mut tx = db.begin().await?;
+    let (disabled, sessions, tokens) = on_tx!(&mut tx, conn => {
+        let disabled = sqlx::query(
+            "UPDATE users SET disabled_at = $2 WHERE id = $1 AND disabled_at IS NULL",
+        )
+        .bind(user.id)
+        .bind(now)
+        .execute(&mut *conn)
+        .await?
+        .rows_affected();
+        let sessions = sqlx::query("DELETE FROM sessions WHERE user_id = $1")
+            .bind(user.id)
+            .execute(&mut *conn)
+            .await?
+            .rows_affected();
+        let tokens = sqlx::query("DELETE FROM api_tokens WHERE user_id = $1")
+            .bind(user.id)
+            .execute(&mut *conn)
+            .await?
+            .rows_affected();
+        (disabled, sessions, tokens)
+    });
+    if disabled == 1 {
+        let event = NewEvent {
+            login: actor,
+            action: Action::UserDisable,
+            subject: user_subject(&user.login),
+            detail: format!(
+                "disabled {}; {sessions} session(s) ended, {tokens} API token(s) revoked",
+                user.login
+            ),
+        };
+        audit::record_in(&mut tx, &event).await?;
+    }
+    tx.commit().await?;
+    Ok(user)
+}
+
+/// Links the team leader `login` to the team-leader name `team_leader` (as the farm's files
+/// and the plans write it), recorded as done by `actor`. A manager has no team.
+#[tracing::instrument(skip(db))]
+pub async fn set_team_leader(
+    db: &Db,
+    login: &Login,
+    team_leader: &str,
+    actor: &str,
+) -> Result<User> {
+    let user = user_by_login(db, login).await?;
+    let name = team_leader.trim();
+    if user.role != Role::TeamLeader {
+        return Err(Error::Invalid(format!(
+            "{} is a manager, who sees every team; only a team leader is linked to a team",
+            user.login
+        )));
+    }
+    if name.is_empty() {
+        return Err(Error::Invalid(
+            "enter the team leader's name as the farm's files write it".into(),
+        ));
+    }
+    let mut tx = db.begin().await?;
+    on_tx!(&mut tx, conn => {
+        sqlx::query("UPDATE users SET team_leader = $2 WHERE id = $1")
+            .bind(user.id)
+            .bind(name)
+            .execute(&mut *conn)
+            .await?;
+    });
+    let event = NewEvent {
+        login: actor,
+        action: Action::UserTeam,
+        subject: user_subject(&user.login),
+        detail: format!(
+            "linked {} to the team of {name} (was {})",
+            user.login,
+            user.team_leader.as_deref().unwrap_or("none")
+        ),
+    };
+    audit::record_in(&mut tx, &event).await?;
+    tx.commit().await?;
+    Ok(User {
+        team_leader: Some(name.to_owned()),
+        ..user
+    })
+}
+
+/// Creates an API token named `name` for `user` and returns it (the only copy), recording
+/// that `actor` made it. Names are unique per user.
+#[tracing::instrument(skip(db))]
+pub async fn create_api_token(
+    db: &Db,
+    user: &User,
+    name: &str,
+    now: i64,
+    actor: &str,
+) -> Result<String> {
     let name = name.trim();
     if name.is_empty() {
         return Err(Error::Invalid("give the token a name".into()));
     }
     // The prefix makes a leaked token recognisable in logs and secret scanners.
     let token = format!("hvt_{}", new_token());
-    let inserted = on_pool!(db, pool => {
+    let mut tx = db.begin().await?;
+    let inserted = on_tx!(&mut tx, conn => {
         sqlx::query(
             "INSERT INTO api_tokens (token_sha256, name, user_id, created_at)
              VALUES ($1, $2, $3, $4)",
         )
         .bind(token_hash(&token))
         .bind(name)
-        .bind(user_id)
+        .bind(user.id)
         .bind(now)
-        .execute(pool)
+        .execute(&mut *conn)
         .await
         .map(|_| ())
     });
     unique_or(inserted, || {
         format!("this user already has a token named {name:?}")
     })?;
+    let event = NewEvent {
+        login: actor,
+        action: Action::TokenAdd,
+        subject: user_subject(&user.login),
+        detail: format!("made the API token {name:?} for {}", user.login),
+    };
+    audit::record_in(&mut tx, &event).await?;
+    tx.commit().await?;
     Ok(token)
 }
 
@@ -385,7 +626,7 @@ pub async fn api_token_user(db: &Db, token: &str, now: i64) -> Result<Option<Use
         sqlx::query_as(
             "SELECT u.id, u.login, u.role, u.team_leader
              FROM api_tokens t JOIN users u ON u.id = t.user_id
-             WHERE t.token_sha256 = $1",
+             WHERE t.token_sha256 = $1 AND u.disabled_at IS NULL",
         )
         .bind(&hash)
         .fetch_optional(pool)
@@ -401,6 +642,22 @@ pub async fn api_token_user(db: &Db, token: &str, now: i64) -> Result<Option<Use
         });
     }
     row.map(UserRow::into_user).transpose()
+}
+
+/// The team-leader names the farm's data knows (plans, yield estimates, fields), sorted:
+/// what a team leader's login can be linked to.
+#[tracing::instrument(skip(db))]
+pub async fn known_team_leaders(db: &Db) -> Result<Vec<String>> {
+    Ok(on_pool!(db, pool => {
+        sqlx::query_scalar(
+            "SELECT team_leader FROM plan_teams
+             UNION SELECT team_leader FROM yield_estimates WHERE team_leader IS NOT NULL
+             UNION SELECT team_leader FROM fields WHERE team_leader IS NOT NULL
+             ORDER BY 1",
+        )
+        .fetch_all(pool)
+        .await?
+    }))
 }
 
 /// An API token as a manager's page lists it (never the token itself).
@@ -431,17 +688,36 @@ pub async fn list_api_tokens(db: &Db) -> Result<Vec<ApiTokenListing>> {
     }))
 }
 
-/// Revokes an API token; false when there was none with this id.
+/// Revokes an API token, recording that `actor` did; false when there was none with this id.
 #[tracing::instrument(skip(db))]
-pub async fn revoke_api_token(db: &Db, id: i64) -> Result<bool> {
-    let deleted = on_pool!(db, pool => {
+pub async fn revoke_api_token(db: &Db, id: i64, actor: &str) -> Result<bool> {
+    let mut tx = db.begin().await?;
+    let deleted: Option<(String, String)> = on_tx!(&mut tx, conn => {
+        let found: Option<(String, String)> = sqlx::query_as(
+            "SELECT t.name, u.login FROM api_tokens t JOIN users u ON u.id = t.user_id
+             WHERE t.id = $1",
+        )
+        .bind(id)
+        .fetch_optional(&mut *conn)
+        .await?;
         sqlx::query("DELETE FROM api_tokens WHERE id = $1")
             .bind(id)
-            .execute(pool)
-            .await?
-            .rows_affected()
+            .execute(&mut *conn)
+            .await?;
+        found
     });
-    Ok(deleted == 1)
+    let Some((name, login)) = deleted else {
+        return Ok(false);
+    };
+    let event = NewEvent {
+        login: actor,
+        action: Action::TokenRevoke,
+        subject: user_subject(&login),
+        detail: format!("revoked the API token {name:?} of {login}"),
+    };
+    audit::record_in(&mut tx, &event).await?;
+    tx.commit().await?;
+    Ok(true)
 }
 
 /// The failed logins recorded for one login name.

@@ -7,6 +7,7 @@ use linfa::ParamGuard as _;
 use sqlx::QueryBuilder;
 
 use crate::db::Db;
+use crate::db::audit::{self, Action, NewEvent};
 use crate::db::picking_days::picking_days;
 use crate::error::{Error, Result};
 use crate::workforce::{
@@ -173,36 +174,50 @@ pub async fn overrides(db: &Db) -> Result<Vec<LevelOverride>> {
         .collect()
 }
 
-/// Sets (or replaces) a manager's override of one worker's level at one fruit.
+/// Sets (`Some`) or clears (`None`) a manager's override of one worker's level at one fruit,
+/// recorded as done by `actor` in the same transaction. The stored model is not rebuilt:
+/// [`change_override`] checks the level and rebuilds.
 #[tracing::instrument(skip(db))]
-pub async fn set_override(db: &Db, worker_id: &str, fruit: Fruit, level: i8) -> Result<()> {
+pub async fn store_override(
+    db: &Db,
+    worker_id: &str,
+    fruit: Fruit,
+    level: Option<i8>,
+    actor: &str,
+) -> Result<()> {
     let set_at = super::now().text();
-    on_pool!(db, pool => {
-        sqlx::query(
-            "INSERT INTO expertise_overrides (worker_id, fruit, level, set_at) VALUES ($1, $2, $3, $4)
-             ON CONFLICT (worker_id, fruit) DO UPDATE SET level = excluded.level, set_at = excluded.set_at",
-        )
-        .bind(worker_id)
-        .bind(fruit.as_str())
-        .bind(i32::from(level))
-        .bind(set_at)
-        .execute(pool)
-        .await?;
-    });
-    Ok(())
-}
-
-/// Removes a manager's override of one worker's level at one fruit (the data decides again).
-#[tracing::instrument(skip(db))]
-pub async fn clear_override(db: &Db, worker_id: &str, fruit: Fruit) -> Result<()> {
-    on_pool!(db, pool => {
-        sqlx::query("DELETE FROM expertise_overrides WHERE worker_id = $1 AND fruit = $2")
+    let mut tx = db.begin().await?;
+    on_tx!(&mut tx, conn => {
+        match level {
+            Some(level) => sqlx::query(
+                "INSERT INTO expertise_overrides (worker_id, fruit, level, set_at) VALUES ($1, $2, $3, $4)
+                 ON CONFLICT (worker_id, fruit) DO UPDATE SET level = excluded.level, set_at = excluded.set_at",
+            )
             .bind(worker_id)
             .bind(fruit.as_str())
-            .execute(pool)
-            .await?;
+            .bind(i32::from(level))
+            .bind(&set_at)
+            .execute(&mut *conn)
+            .await?,
+            None => sqlx::query("DELETE FROM expertise_overrides WHERE worker_id = $1 AND fruit = $2")
+                .bind(worker_id)
+                .bind(fruit.as_str())
+                .execute(&mut *conn)
+                .await?,
+        };
     });
-    Ok(())
+    let detail = match level {
+        Some(level) => format!("set {worker_id}'s level at {fruit} to {level}"),
+        None => format!("cleared {worker_id}'s level at {fruit}: the data decides again"),
+    };
+    let event = NewEvent {
+        login: actor,
+        action: Action::Level,
+        subject: format!("worker:{worker_id}"),
+        detail,
+    };
+    audit::record_in(&mut tx, &event).await?;
+    tx.commit().await
 }
 
 /// The highest level a manager may set: the top level of the stored model.
@@ -214,14 +229,16 @@ pub fn highest_level() -> i8 {
 }
 
 /// Sets (`Some(level)`, 0 up to [`highest_level`]) or clears (`None`) a manager's override of
-/// a known worker's level at a fruit, then rebuilds the stored model so that it shows at once.
-/// An unknown worker or a level out of range is [`Error::Invalid`] and changes nothing.
+/// a known worker's level at a fruit, recorded as done by `actor`, then rebuilds the stored
+/// model so that it shows at once. An unknown worker or a level out of range is
+/// [`Error::Invalid`] and changes nothing.
 #[tracing::instrument(skip(db))]
 pub async fn change_override(
     db: &Db,
     worker_id: &str,
     fruit: Fruit,
     level: Option<i8>,
+    actor: &str,
 ) -> Result<WorkerModel> {
     let known: Option<String> = on_pool!(db, pool => {
         sqlx::query_scalar("SELECT id FROM workers WHERE id = $1")
@@ -232,16 +249,15 @@ pub async fn change_override(
     if known.is_none() {
         return Err(Error::Invalid(format!("there is no worker {worker_id:?}")));
     }
-    match level {
-        Some(level) if !(0..=highest_level()).contains(&level) => {
-            return Err(Error::Invalid(format!(
-                "level {level} is not between 0 and {}",
-                highest_level()
-            )));
-        }
-        Some(level) => set_override(db, worker_id, fruit, level).await?,
-        None => clear_override(db, worker_id, fruit).await?,
+    if let Some(level) = level
+        && !(0..=highest_level()).contains(&level)
+    {
+        return Err(Error::Invalid(format!(
+            "level {level} is not between 0 and {}",
+            highest_level()
+        )));
     }
+    store_override(db, worker_id, fruit, level, actor).await?;
     rebuild(db).await
 }
 

@@ -20,7 +20,7 @@ use tower_http::csrf::CsrfLayer;
 
 use super::AppState;
 use super::error::{ApiError, WebError};
-use crate::db::users::{self, Role, SESSION_LIFETIME_S, User};
+use crate::db::users::{self, Role, User};
 
 /// The name of the session cookie.
 pub const SESSION_COOKIE: &str = "harvest_session";
@@ -88,7 +88,7 @@ fn require_manager(user: User) -> Result<User, WebError> {
 }
 
 /// The user of the session the request's cookie names, if it is valid: from the
-/// [`SessionCache`] when it holds the session, else from the database.
+/// [`SessionCache`] when it checked the session recently, else from the database.
 pub async fn session_user(headers: &HeaderMap, state: &AppState) -> Result<Option<User>, WebError> {
     let Some(token) = session_token(headers) else {
         return Ok(None);
@@ -97,28 +97,56 @@ pub async fn session_user(headers: &HeaderMap, state: &AppState) -> Result<Optio
     if let Some(user) = state.sessions.get(token, now) {
         return Ok(Some(user));
     }
-    let found = users::session_user(&state.db, token, now).await?;
-    Ok(found.map(|(user, expires_at)| {
-        state.sessions.insert(token, user.clone(), expires_at);
-        user
-    }))
+    let idle_s = state.config.session_limits.idle_s;
+    let found = users::session_user(&state.db, token, now, idle_s).await?;
+    Ok(match found {
+        Some((user, expires_at)) => {
+            state.sessions.insert(token, user.clone(), expires_at);
+            Some(user)
+        }
+        None => {
+            state.sessions.forget(token);
+            None
+        }
+    })
 }
 
-/// Sessions seen recently, so that a page view costs no session query: a session ends only
-/// by logging out (which [`SessionCache::forget`]s it in the same process) or by expiring
-/// (checked here against its stored expiry), and users and roles are never changed in place,
-/// so a kept session is the database's answer. Kept entries are capped; when full the cache
-/// starts afresh.
-#[derive(Clone, Debug, Default)]
+/// Sessions checked against the database recently, so that most page views cost no session
+/// query. An entry is trusted for the cache's life only (a few seconds, [`WebConfig`]'s
+/// `session_cache_life`), then the database is asked again: a session ended elsewhere —
+/// logging out on another server behind the same proxy, `harvest user disable` or
+/// `harvest user password` — is refused everywhere within that life, and the idle timeout
+/// sees every session's use. In this process, logging out, a password change and disabling
+/// forget the sessions at once. Kept entries are capped; when full the cache starts afresh.
+///
+/// [`WebConfig`]: super::WebConfig
+#[derive(Clone, Debug)]
 pub struct SessionCache {
-    entries: std::sync::Arc<std::sync::Mutex<std::collections::HashMap<String, (User, i64)>>>,
+    life: std::time::Duration,
+    entries: std::sync::Arc<std::sync::Mutex<std::collections::HashMap<String, Kept>>>,
+}
+
+/// A kept session: its user, its stored expiry and when the database last vouched for it.
+#[derive(Clone, Debug)]
+struct Kept {
+    user: User,
+    expires_at: i64,
+    checked: std::time::Instant,
 }
 
 /// Sessions kept at most.
 const SESSIONS_KEPT: usize = 10_000;
 
 impl SessionCache {
-    fn lock(&self) -> std::sync::MutexGuard<'_, std::collections::HashMap<String, (User, i64)>> {
+    /// A cache whose entries are trusted for `life` (zero: every request asks the database).
+    pub fn new(life: std::time::Duration) -> SessionCache {
+        SessionCache {
+            life,
+            entries: std::sync::Arc::default(),
+        }
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, std::collections::HashMap<String, Kept>> {
         self.entries
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner)
@@ -127,7 +155,9 @@ impl SessionCache {
     fn get(&self, token: &str, now: i64) -> Option<User> {
         let mut entries = self.lock();
         match entries.get(token) {
-            Some((user, expires_at)) if *expires_at > now => Some(user.clone()),
+            Some(kept) if kept.expires_at > now && kept.checked.elapsed() < self.life => {
+                Some(kept.user.clone())
+            }
             Some(_) => {
                 entries.remove(token);
                 None
@@ -137,16 +167,30 @@ impl SessionCache {
     }
 
     fn insert(&self, token: &str, user: User, expires_at: i64) {
+        if self.life.is_zero() {
+            return;
+        }
         let mut entries = self.lock();
         if entries.len() >= SESSIONS_KEPT {
             entries.clear();
         }
-        entries.insert(token.to_owned(), (user, expires_at));
+        let kept = Kept {
+            user,
+            expires_at,
+            checked: std::time::Instant::now(),
+        };
+        entries.insert(token.to_owned(), kept);
     }
 
     /// Drops a session (on logging out).
     pub fn forget(&self, token: &str) {
         self.lock().remove(token);
+    }
+
+    /// Drops every session of user `user_id` (their password changed, or they were
+    /// disabled).
+    pub fn forget_user(&self, user_id: i64) {
+        self.lock().retain(|_, kept| kept.user.id != user_id);
     }
 }
 
@@ -172,11 +216,11 @@ fn bearer_token(headers: &HeaderMap) -> Option<&str> {
         .filter(|token| !token.is_empty())
 }
 
-/// The `Set-Cookie` value that stores a new session token.
-pub fn session_cookie(token: &str, secure: bool) -> String {
+/// The `Set-Cookie` value that stores a new session token for `lifetime_s` seconds.
+pub fn session_cookie(token: &str, lifetime_s: i64, secure: bool) -> String {
     let secure = if secure { "; Secure" } else { "" };
     format!(
-        "{SESSION_COOKIE}={token}; HttpOnly; SameSite=Strict; Path=/; Max-Age={SESSION_LIFETIME_S}{secure}"
+        "{SESSION_COOKIE}={token}; HttpOnly; SameSite=Strict; Path=/; Max-Age={lifetime_s}{secure}"
     )
 }
 

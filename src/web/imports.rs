@@ -12,9 +12,9 @@
 use askama::Template;
 use axum::body::Bytes;
 use axum::extract::multipart::MultipartError;
-use axum::extract::{Form, FromRequest, Multipart, Path, Query, Request, State};
+use axum::extract::{FromRequest, Multipart, Path, Query, Request, State};
 use axum::http::{HeaderMap, StatusCode, header};
-use axum::response::{IntoResponse, Redirect, Response};
+use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
 use importers::{Kind, ReadOptions, TextEncoding};
@@ -25,7 +25,7 @@ use super::error::{ApiError, WebError, capitalise};
 use super::{AppState, render};
 use crate::db::Db;
 use crate::db::imports::{self, ImportRecord, ImportSummary, StoredReject};
-use crate::db::users::{self, ApiTokenListing, User};
+use crate::db::users::User;
 use crate::error::Error;
 use crate::import::{FileReport, ImportOptions, import_bytes, read_as_lines, rebuild_model_after};
 
@@ -46,8 +46,6 @@ pub(super) fn router() -> Router<AppState> {
     Router::new()
         .route("/imports", get(page))
         .route("/imports/{id}", get(import_page))
-        .route("/imports/tokens", post(create_token))
-        .route("/imports/tokens/{id}/revoke", post(revoke_token))
         .route("/api/v1/imports", get(api_history))
 }
 
@@ -111,7 +109,7 @@ impl Upload {
         self.kind_error.as_ref().or(self.encoding_error.as_ref())
     }
 
-    fn options(&self) -> ImportOptions {
+    fn options(&self, actor: &str) -> ImportOptions {
         ImportOptions {
             read: ReadOptions {
                 kind: self.kind,
@@ -120,6 +118,7 @@ impl Upload {
             },
             replace: self.replace,
             dry_run: self.dry_run,
+            actor: actor.to_owned(),
         }
     }
 }
@@ -363,10 +362,6 @@ struct ImportsPage {
     dry_run: bool,
     history: HistoryPage,
     limit_mb: usize,
-    tokens: Vec<TokenView>,
-    token_name: String,
-    token_error: Option<String>,
-    new_token: Option<String>,
 }
 
 impl ImportsPage {
@@ -392,14 +387,6 @@ impl ImportsPage {
             dry_run: false,
             history: HistoryPage::read(&state.db, before).await?,
             limit_mb: state.config.max_upload_bytes.div_ceil(1 << 20),
-            tokens: users::list_api_tokens(&state.db)
-                .await?
-                .into_iter()
-                .map(TokenView::from)
-                .collect(),
-            token_name: String::new(),
-            token_error: None,
-            new_token: None,
         })
     }
 }
@@ -442,7 +429,7 @@ async fn upload(
             dry_run,
             "upload"
         );
-        let options = upload.options();
+        let options = upload.options(&user.login);
         reports = import_all(&state, upload.files, options).await?;
     }
     let page = ImportsPage {
@@ -462,77 +449,13 @@ async fn upload(
     Ok((status, render(&page)?).into_response())
 }
 
-/// An API token as the page lists it.
-struct TokenView {
-    id: i64,
-    name: String,
-    login: String,
-    created: String,
-    last_used: String,
-}
-
-impl From<ApiTokenListing> for TokenView {
-    fn from(token: ApiTokenListing) -> Self {
-        TokenView {
-            id: token.id,
-            name: token.name,
-            login: token.login,
-            created: crate::format::unix_instant(token.created_at),
-            last_used: token
-                .last_used_at
-                .map_or_else(|| "never".to_owned(), crate::format::unix_instant),
-        }
-    }
-}
-
-#[derive(Debug, Default, Deserialize)]
-#[serde(default)]
-struct TokenForm {
-    name: String,
-}
-
-/// Creates an API token for the manager and shows it once.
-async fn create_token(
-    State(state): State<AppState>,
-    Manager(user): Manager,
-    Form(form): Form<TokenForm>,
-) -> Result<Response, WebError> {
-    let created =
-        users::create_api_token(&state.db, user.id, &form.name, crate::db::now().unix_s()).await;
-    // The page is read after the token is made, so that its list holds it.
-    let mut page = ImportsPage::new(&state, user).await?;
-    match created {
-        Ok(token) => {
-            page.new_token = Some(token);
-            Ok(render(&page)?.into_response())
-        }
-        Err(Error::Invalid(message)) => {
-            page.token_name = form.name;
-            page.token_error = Some(capitalise(&message));
-            Ok((StatusCode::BAD_REQUEST, render(&page)?).into_response())
-        }
-        Err(other) => Err(other.into()),
-    }
-}
-
-async fn revoke_token(
-    State(state): State<AppState>,
-    Manager(_): Manager,
-    Path(id): Path<i64>,
-) -> Result<Response, WebError> {
-    if users::revoke_api_token(&state.db, id).await? {
-        Ok(Redirect::to("/imports#api-tokens").into_response())
-    } else {
-        Err(WebError::NotFound)
-    }
-}
-
 #[derive(Template)]
 #[template(path = "import.html")]
 struct ImportPage {
     signed_in: Option<User>,
     import: ImportRecord,
     rejects: Vec<StoredReject>,
+    events: Vec<super::people::EventView>,
 }
 
 async fn import_page(
@@ -544,10 +467,12 @@ async fn import_page(
         .await?
         .ok_or(WebError::NotFound)?;
     let rejects = imports::rejects_of(&state.db, id, REJECTS_ON_PAGE).await?;
+    let subject = crate::db::audit::import_subject(id);
     let page = ImportPage {
         signed_in: Some(user),
         import,
         rejects,
+        events: super::people::events_of(&state.db, &subject).await?,
     };
     Ok(render(&page)?.into_response())
 }
@@ -635,7 +560,7 @@ async fn api_import(
         return Err(WebError::App(Error::Invalid("the request holds no file".into())).into());
     }
     tracing::info!(files = upload.files.len(), login = user.login, "API import");
-    let options = upload.options();
+    let options = upload.options(&user.login);
     let reports = import_all(&state, upload.files, options).await?;
     let failed = reports
         .iter()

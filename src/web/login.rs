@@ -1,4 +1,4 @@
-//! Logging in and out.
+//! Logging in and out, and changing one's own password (`/password`, any signed-in user).
 //!
 //! A failed login is recorded per login name (known or not); after
 //! [`users::FREE_FAILURES`] in a row the login is locked for a doubling time
@@ -13,7 +13,9 @@ use axum::response::{IntoResponse, Redirect, Response};
 use axum::routing::{get, post};
 use serde::Deserialize;
 
-use super::auth::{cleared_session_cookie, session_cookie, session_token, session_user};
+use super::auth::{
+    SignedIn, cleared_session_cookie, session_cookie, session_token, session_user,
+};
 use super::error::{WebError, capitalise};
 use super::{AppState, render};
 use crate::db::users::{self, Login, Role, User};
@@ -22,6 +24,7 @@ pub(super) fn router() -> Router<AppState> {
     Router::new()
         .route("/login", get(login_page).post(log_in))
         .route("/logout", post(log_out))
+        .route("/password", get(password_page).post(change_password))
 }
 
 #[derive(Template)]
@@ -130,9 +133,10 @@ async fn log_in(
         return page.answer(StatusCode::UNAUTHORIZED);
     };
     users::clear_login_failures(&state.db, login.as_str()).await?;
-    let token = users::create_session(&state.db, user.id, now).await?;
+    let lifetime_s = state.config.session_limits.lifetime_s;
+    let token = users::create_session(&state.db, user.id, now, lifetime_s).await?;
     tracing::info!(login = user.login, "logged in");
-    let cookie = session_cookie(&token, state.config.secure_cookies);
+    let cookie = session_cookie(&token, lifetime_s, state.config.secure_cookies);
     Ok((
         [(SET_COOKIE, cookie)],
         Redirect::to(&landing(&form.next, user.role)),
@@ -147,6 +151,83 @@ async fn log_out(State(state): State<AppState>, headers: HeaderMap) -> Result<Re
     }
     let cookie = cleared_session_cookie(state.config.secure_cookies);
     Ok(([(SET_COOKIE, cookie)], Redirect::to("/login")).into_response())
+}
+
+#[derive(Template)]
+#[template(path = "password.html")]
+struct PasswordPage {
+    signed_in: Option<User>,
+    current_error: Option<String>,
+    new_error: Option<String>,
+    repeat_error: Option<String>,
+    changed: Option<u64>,
+}
+
+impl PasswordPage {
+    fn new(user: User) -> PasswordPage {
+        PasswordPage {
+            signed_in: Some(user),
+            current_error: None,
+            new_error: None,
+            repeat_error: None,
+            changed: None,
+        }
+    }
+}
+
+/// The password form's fields; missing ones are empty.
+#[derive(Debug, Default, Deserialize)]
+#[serde(default)]
+struct PasswordForm {
+    current: String,
+    new: String,
+    repeat: String,
+}
+
+async fn password_page(SignedIn(user): SignedIn) -> Result<Response, WebError> {
+    Ok(render(&PasswordPage::new(user))?.into_response())
+}
+
+/// Changes the signed-in user's password: the current one, then the new one twice. Every
+/// other session of theirs ends (a phone left logged in elsewhere is logged out); this one
+/// stays.
+async fn change_password(
+    State(state): State<AppState>,
+    SignedIn(user): SignedIn,
+    headers: HeaderMap,
+    Form(form): Form<PasswordForm>,
+) -> Result<Response, WebError> {
+    let login = Login::parse(&user.login)?;
+    let mut page = PasswordPage::new(user.clone());
+    if let Err(error) = users::check_password_strength(&form.new) {
+        page.new_error = Some(capitalise(&error.to_string()));
+    } else if form.new != form.repeat {
+        page.repeat_error = Some("The two new passwords differ; type it again.".into());
+    }
+    let stored = users::find_user(&state.db, &login).await?;
+    let current = form.current;
+    let new = form.new;
+    let checked_new = page.new_error.is_none() && page.repeat_error.is_none();
+    // Both argon2 steps off the async workers, as at login.
+    let (matches, hash) = tokio::task::spawn_blocking(move || {
+        let matches = stored.is_some_and(|(_, hash)| users::verify_password(&hash, &current));
+        let hash = (matches && checked_new).then(|| users::hash_password(&new));
+        (matches, hash)
+    })
+    .await?;
+    if !matches {
+        page.current_error = Some("This is not your current password.".into());
+    }
+    let Some(hash) = hash else {
+        return Ok((StatusCode::BAD_REQUEST, render(&page)?).into_response());
+    };
+    let token = session_token(&headers);
+    let (_, ended) =
+        users::change_password(&state.db, &login, &hash?, token, &user.login).await?;
+    state.sessions.forget_user(user.id);
+    tracing::info!(login = user.login, ended, "password changed");
+    page.changed = Some(ended);
+    Ok(render(&page)?.into_response())
 }
 
 /// Where to go after logging in: `next` when it is a path on this site, else the role's

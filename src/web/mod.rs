@@ -31,6 +31,7 @@ mod imports;
 mod login;
 mod overview;
 mod page_cache;
+mod people;
 mod plan;
 mod review;
 mod settings;
@@ -43,6 +44,9 @@ pub use error::{ApiError, WebError};
 
 /// The largest body of a request that is not an upload (a form, a JSON document).
 pub const SMALL_BODY_BYTES: usize = 64 * 1024;
+
+/// How long a session checked against the database is trusted, by default.
+pub const DEFAULT_SESSION_CACHE_LIFE: Duration = Duration::from_secs(5);
 
 /// How the server treats requests.
 #[derive(Clone, Debug)]
@@ -57,11 +61,18 @@ pub struct WebConfig {
     pub secure_cookies: bool,
     /// How long `opt` may search when a plan is generated.
     pub opt_budget: Duration,
+    /// How long a session lasts and how long it may go unused.
+    pub session_limits: crate::db::users::SessionLimits,
+    /// How long a session checked against the database is trusted without asking again
+    /// (see [`auth::SessionCache`]): the most a session ended on another server, or from the
+    /// command line, is still honoured here.
+    pub session_cache_life: Duration,
 }
 
 impl Default for WebConfig {
     /// 50 MB uploads, 30 s per request, 10 minutes per upload, 200 ms for `opt`'s search,
-    /// cookies without `Secure` (the app serves plain HTTP on loopback by default).
+    /// cookies without `Secure` (the app serves plain HTTP on loopback by default), sessions
+    /// of a week that end after 12 hours unused, checked against the database every 5 s.
     fn default() -> Self {
         WebConfig {
             max_upload_bytes: 50 * 1024 * 1024,
@@ -69,6 +80,8 @@ impl Default for WebConfig {
             upload_timeout: Duration::from_secs(600),
             secure_cookies: false,
             opt_budget: crate::planning::DEFAULT_BUDGET,
+            session_limits: crate::db::users::SessionLimits::default(),
+            session_cache_life: DEFAULT_SESSION_CACHE_LIFE,
         }
     }
 }
@@ -103,6 +116,7 @@ impl AppState {
 
     /// The state for `db` with the given limits.
     pub fn with_config(db: Db, config: WebConfig) -> AppState {
+        let sessions = auth::SessionCache::new(config.session_cache_life);
         AppState {
             db,
             config: Arc::new(config),
@@ -111,7 +125,7 @@ impl AppState {
             reviews: review::Reviews::default(),
             split_facts: split_facts::SplitFacts::default(),
             pages: page_cache::PageCache::default(),
-            sessions: auth::SessionCache::default(),
+            sessions,
         }
     }
 }
@@ -129,6 +143,7 @@ pub fn app(state: AppState) -> Router {
         .merge(team::router())
         .merge(settings::router())
         .merge(transport::router())
+        .merge(people::router())
         .route("/healthz", get(|| async { "ok" }))
         .route("/static/app.css", get(stylesheet))
         .route(

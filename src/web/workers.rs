@@ -534,7 +534,7 @@ async fn set_level(
             {
                 return Err(WebError::NotFound);
             }
-            worker_model::change_override(&state.db, &worker_id, fruit, level).await?;
+            worker_model::change_override(&state.db, &worker_id, fruit, level, &user.login).await?;
             let target = format!("/workers/{}#levels", percent_path(&worker_id));
             Ok(Redirect::to(&target).into_response())
         }

@@ -103,6 +103,11 @@ impl TestDb {
         }
     }
 
+    /// A second connection pool on the same database, as a second server process opens.
+    pub async fn another_pool(&self) -> Db {
+        Db::open(&self.url).await.expect("a second pool on the test database")
+    }
+
     async fn migrated(self) -> TestDb {
         self.db.migrate().await.expect("migrations apply");
         self
@@ -270,6 +275,7 @@ pub async fn add_empty_imports(db: &Db, count: u32) {
             sha256: format!("sha-{day}"),
             kind: "check_ins",
             replace: false,
+            actor: "test".into(),
         };
         harvest::db::imports::ImportWriter::begin(db, new)
             .await

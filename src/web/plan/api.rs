@@ -56,11 +56,11 @@ async fn api_plan(
 /// `POST /api/v1/plans/{id}/publish`: publishes the plan, superseding the date's earlier one.
 async fn api_publish(
     State(state): State<AppState>,
-    ApiManager(_): ApiManager,
+    ApiManager(user): ApiManager,
     Path(id): Path<i64>,
 ) -> Result<Json<Publication>, ApiError> {
     Ok(Json(
-        plans::publish(&state.db, id)
+        plans::publish(&state.db, id, &user.login)
             .await?
             .ok_or(WebError::NotFound)?,
     ))

@@ -245,6 +245,7 @@ async fn generate(
 ) -> Result<Response, WebError> {
     let date = parse_date(&date).ok_or(WebError::NotFound)?;
     let basis = planner::day_basis(&state.db, date).await?;
+    let actor = user.login.clone();
     let mut page = FormPage::new(&state, user, &basis).await?;
     let mut edits = Edits::new(None);
     let values: BTreeMap<&str, &str> = form
@@ -306,7 +307,7 @@ async fn generate(
         apply_problems(&mut page, problems);
         return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
     }
-    match planner::generate(&state.db, &basis, &edits, state.config.opt_budget).await {
+    match planner::generate(&state.db, &basis, &edits, state.config.opt_budget, &actor).await {
         Ok(generated) => {
             tracing::info!(plan_id = generated.plan_id, %date, method = %generated.plan.method, "plan generated");
             Ok(Redirect::to(&format!("/plans/{}", generated.plan_id)).into_response())

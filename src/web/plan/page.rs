@@ -11,6 +11,7 @@ use chrono::NaiveDate;
 use serde::Deserialize;
 
 use super::status_word;
+use crate::db::audit;
 use crate::db::names::{self, Names};
 use crate::db::plans::{self, PlanStatus, StoredPlan};
 use crate::db::runner_splits;
@@ -24,6 +25,7 @@ use crate::runner_split::{self, SplitSummary};
 use crate::split_job;
 use crate::web::auth::Manager;
 use crate::web::error::{WebError, capitalise};
+use crate::web::people::{EventView, events_of};
 use crate::web::split_facts::PlanFacts;
 use crate::web::{AppState, render};
 
@@ -249,6 +251,8 @@ struct PlanPage {
     error: Option<String>,
     /// A team's split job is queued or running: the page refreshes itself.
     refreshing: bool,
+    /// The audit trail of this plan: who planned, moved and published it.
+    events: Vec<EventView>,
 }
 
 impl PlanPage {
@@ -376,6 +380,7 @@ impl PlanPage {
                 .map(|id| (names.get(id).map(str::to_owned), id.clone()))
                 .collect(),
             error: None,
+            events: Vec::new(),
         })
     }
 }
@@ -409,7 +414,9 @@ async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, We
         splits.push((status, stored));
     }
     let names = names::worker_names(&state.db).await?;
-    Ok(PlanPage::new(user, stored, splits, &names).map_err(Error::from)?)
+    let mut page = PlanPage::new(user, stored, splits, &names).map_err(Error::from)?;
+    page.events = events_of(&state.db, &audit::plan_subject(id)).await?;
+    Ok(page)
 }
 
 async fn plan_page(
@@ -452,7 +459,7 @@ async fn move_worker(
     let invalid = |message: &str| WebError::App(Error::Invalid(capitalise(message)));
     let refusal = match form.to.trim().parse::<usize>() {
         Err(_) => invalid("Choose the team to move to."),
-        Ok(to) => match planner::move_worker(&state.db, id, form.worker.trim(), to).await {
+        Ok(to) => match planner::move_worker(&state.db, id, form.worker.trim(), to, &user.login).await {
             Ok(_) => return Ok(Redirect::to(&format!("/plans/{id}#metrics")).into_response()),
             Err(MoveError::NoPlan(_)) => return Err(WebError::NotFound),
             Err(error @ MoveError::ReadOnly(..)) => {
@@ -489,7 +496,7 @@ async fn publish(
     Manager(user): Manager,
     Path(id): Path<i64>,
 ) -> Result<Response, WebError> {
-    match plans::publish(&state.db, id).await {
+    match plans::publish(&state.db, id, &user.login).await {
         Ok(Some(publication)) => {
             tracing::info!(plan_id = id, superseded = ?publication.superseded, "plan published");
             Ok(Redirect::to(&format!("/plans/{id}")).into_response())
