@@ -127,7 +127,7 @@ db_test! {
         assert!(page.contains("value=\"mira\""), "the login typed is kept: {page}");
         assert_eq!(bad_login.status(), StatusCode::BAD_REQUEST);
         assert_eq!(app.count("SELECT COUNT(*) FROM users").await, 1);
-        assert_eq!(app.count("SELECT COUNT(*) FROM audit_events").await, 0, "a refused add is not recorded");
+        assert_eq!(app.count("SELECT COUNT(*) FROM audit_events").await, 1, "a refused add was recorded: only adding boss is");
     }
 }
 
