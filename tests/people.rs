@@ -74,7 +74,11 @@ fn harvest_as_farmhand(test: &TestDb, args: &[&str], stdin: &str) -> std::proces
 async fn signed_in(app: &TestApp, login: &str, password: &str) -> Client {
     let client = app.browser();
     let response = app.log_in(&client, login, password).await;
-    assert_eq!(response.status(), StatusCode::SEE_OTHER, "logging in as {login}");
+    assert_eq!(
+        response.status(),
+        StatusCode::SEE_OTHER,
+        "logging in as {login}"
+    );
     client
 }
 
@@ -362,4 +366,3 @@ db_test! {
         assert!(imports.contains("href=\"/people#api-tokens\""), "the imports page does not say where tokens are: {imports}");
     }
 }
-

@@ -38,7 +38,9 @@ async fn season_with_a_draft(test: &TestDb) -> i64 {
 
 /// Publishes the plan as the manager's button does.
 async fn publish(test: &TestDb, plan_id: i64) {
-    let publication = plans::publish(&test.db, plan_id, "test").await.expect("publish");
+    let publication = plans::publish(&test.db, plan_id, "test")
+        .await
+        .expect("publish");
     assert!(publication.is_some(), "no plan #{plan_id} to publish");
 }
 

@@ -43,13 +43,12 @@ async fn a_logout_on_one_server_is_refused_on_the_other() {
         .to_owned();
     // The proxy sends the same cookie to either server.
     let client = one.browser();
-    let get = |app: &TestApp, path: &str| {
-        client
-            .get(app.url(path))
-            .header(COOKIE, &cookie)
-            .send()
-    };
-    assert_eq!(get(&other, "/").await.expect("GET").status(), StatusCode::OK, "the other server keeps the session now");
+    let get = |app: &TestApp, path: &str| client.get(app.url(path)).header(COOKIE, &cookie).send();
+    assert_eq!(
+        get(&other, "/").await.expect("GET").status(),
+        StatusCode::OK,
+        "the other server keeps the session now"
+    );
     assert_eq!(get(&one, "/").await.expect("GET").status(), StatusCode::OK);
 
     let logout = client
@@ -61,11 +60,21 @@ async fn a_logout_on_one_server_is_refused_on_the_other() {
     tokio::time::sleep(CACHE_LIFE + Duration::from_millis(100)).await;
 
     assert_eq!(logout.status(), StatusCode::SEE_OTHER);
-    assert_eq!(get(&one, "/").await.expect("GET").status(), StatusCode::SEE_OTHER);
-    let refused = get(&other, "/").await.expect("GET");
-    assert_eq!(refused.status(), StatusCode::SEE_OTHER, "the other server still lets the cookie in");
     assert_eq!(
-        refused.headers().get(reqwest::header::LOCATION).and_then(|v| v.to_str().ok()),
+        get(&one, "/").await.expect("GET").status(),
+        StatusCode::SEE_OTHER
+    );
+    let refused = get(&other, "/").await.expect("GET");
+    assert_eq!(
+        refused.status(),
+        StatusCode::SEE_OTHER,
+        "the other server still lets the cookie in"
+    );
+    assert_eq!(
+        refused
+            .headers()
+            .get(reqwest::header::LOCATION)
+            .and_then(|v| v.to_str().ok()),
         Some("/login?next=/")
     );
 }

@@ -124,9 +124,15 @@ impl TestApp {
             .await
             .expect("find user")
             .expect("the user exists");
-        users::create_api_token(&self.db, &user, "tests", harvest::db::now().unix_s(), "test")
-            .await
-            .expect("token")
+        users::create_api_token(
+            &self.db,
+            &user,
+            "tests",
+            harvest::db::now().unix_s(),
+            "test",
+        )
+        .await
+        .expect("token")
     }
 
     /// One number from the database.

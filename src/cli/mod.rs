@@ -113,7 +113,12 @@ pub struct ServeArgs {
     /// How long this server trusts a session it checked without asking the database again,
     /// in seconds: the most a logout or a disabled login on another server (or from the
     /// command line) is still let in here. 0 asks the database on every request.
-    #[arg(long, value_name = "SECONDS", env = "HARVEST_SESSION_CACHE_S", default_value_t = 5)]
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        env = "HARVEST_SESSION_CACHE_S",
+        default_value_t = 5
+    )]
     pub session_cache_s: u64,
 }
 

@@ -144,12 +144,19 @@ async fn dispatch(db: &Db, args: &PlanArgs) -> Result<()> {
                     leaders.join(", ")
                 ))
             })?;
-        stored = planner::move_worker_at_rates(db, id, worker, position, pay.clone(), &super::cli_actor())
-            .await
-            .map_err(|e| match e {
-                MoveError::App(error) => error,
-                other => Error::Invalid(format!("--move {worker}={leader}: {other}")),
-            })?;
+        stored = planner::move_worker_at_rates(
+            db,
+            id,
+            worker,
+            position,
+            pay.clone(),
+            &super::cli_actor(),
+        )
+        .await
+        .map_err(|e| match e {
+            MoveError::App(error) => error,
+            other => Error::Invalid(format!("--move {worker}={leader}: {other}")),
+        })?;
     }
     if args.publish {
         plans::publish(db, id, &super::cli_actor())
@@ -172,7 +179,8 @@ async fn generate(db: &Db, date: NaiveDate, args: &PlanArgs) -> Result<()> {
     let basis = planner::day_basis(db, date).await?;
     let pay = args.pay.read(db).await?;
     let budget = std::time::Duration::from_millis(args.opt_budget_ms);
-    let generated = planner::generate_at_rates(db, &basis, &edits, pay, budget, &super::cli_actor()).await?;
+    let generated =
+        planner::generate_at_rates(db, &basis, &edits, pay, budget, &super::cli_actor()).await?;
     let stored = plans::load(db, generated.plan_id)
         .await?
         .ok_or_else(|| Error::Invalid(format!("plan #{} vanished", generated.plan_id)))?;

@@ -169,17 +169,16 @@ pub(super) async fn run(database_url: &str, args: UserArgs) -> Result<ExitCode> 
         UserCommand::Disable(args) => {
             let login = Login::parse(&args.login)?;
             let db = super::connect(database_url).await?;
-            let disabled = users::disable_user(
-                &db,
-                &login,
-                crate::db::now().unix_s(),
-                &super::cli_actor(),
-            )
-            .await;
+            let disabled =
+                users::disable_user(&db, &login, crate::db::now().unix_s(), &super::cli_actor())
+                    .await;
             db.close().await;
             let user = disabled?;
             if args.json {
-                outln!("{}", serde_json::json!({ "login": user.login, "disabled": true }));
+                outln!(
+                    "{}",
+                    serde_json::json!({ "login": user.login, "disabled": true })
+                );
             } else {
                 outln!(
                     "Disabled {}: logged out everywhere, API tokens revoked.",
@@ -269,7 +268,10 @@ pub(super) fn print_created(user: &User, generated_password: Option<&str>) {
 
 async fn token(db: &Db, login: &Login, name: &str) -> Result<String> {
     let (user, _) = users::find_user(db, login).await?.ok_or_else(|| {
-        Error::Invalid(format!("there is no user {} (or it is disabled)", login.as_str()))
+        Error::Invalid(format!(
+            "there is no user {} (or it is disabled)",
+            login.as_str()
+        ))
     })?;
     let now = crate::db::now().unix_s();
     users::create_api_token(db, &user, name, now, &super::cli_actor()).await
@@ -285,8 +287,7 @@ async fn set_password(
     let generated = password.is_none();
     let password = password.unwrap_or_else(users::generate_password);
     let hash = users::hash_password(&password)?;
-    let (_, ended) =
-        users::change_password(db, login, &hash, None, &super::cli_actor()).await?;
+    let (_, ended) = users::change_password(db, login, &hash, None, &super::cli_actor()).await?;
     Ok((ended, generated.then_some(password)))
 }
 

@@ -13,9 +13,7 @@ use axum::response::{IntoResponse, Redirect, Response};
 use axum::routing::{get, post};
 use serde::Deserialize;
 
-use super::auth::{
-    SignedIn, cleared_session_cookie, session_cookie, session_token, session_user,
-};
+use super::auth::{SignedIn, cleared_session_cookie, session_cookie, session_token, session_user};
 use super::error::{WebError, capitalise};
 use super::{AppState, render};
 use crate::db::users::{self, Login, Role, User};
@@ -222,8 +220,7 @@ async fn change_password(
         return Ok((StatusCode::BAD_REQUEST, render(&page)?).into_response());
     };
     let token = session_token(&headers);
-    let (_, ended) =
-        users::change_password(&state.db, &login, &hash?, token, &user.login).await?;
+    let (_, ended) = users::change_password(&state.db, &login, &hash?, token, &user.login).await?;
     state.sessions.forget_user(user.id);
     tracing::info!(login = user.login, ended, "password changed");
     page.changed = Some(ended);

@@ -105,7 +105,9 @@ impl TestDb {
 
     /// A second connection pool on the same database, as a second server process opens.
     pub async fn another_pool(&self) -> Db {
-        Db::open(&self.url).await.expect("a second pool on the test database")
+        Db::open(&self.url)
+            .await
+            .expect("a second pool on the test database")
     }
 
     async fn migrated(self) -> TestDb {

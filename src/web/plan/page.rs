@@ -459,17 +459,19 @@ async fn move_worker(
     let invalid = |message: &str| WebError::App(Error::Invalid(capitalise(message)));
     let refusal = match form.to.trim().parse::<usize>() {
         Err(_) => invalid("Choose the team to move to."),
-        Ok(to) => match planner::move_worker(&state.db, id, form.worker.trim(), to, &user.login).await {
-            Ok(_) => return Ok(Redirect::to(&format!("/plans/{id}#metrics")).into_response()),
-            Err(MoveError::NoPlan(_)) => return Err(WebError::NotFound),
-            Err(error @ MoveError::ReadOnly(..)) => {
-                WebError::Conflict(capitalise(&error.to_string()))
+        Ok(to) => {
+            match planner::move_worker(&state.db, id, form.worker.trim(), to, &user.login).await {
+                Ok(_) => return Ok(Redirect::to(&format!("/plans/{id}#metrics")).into_response()),
+                Err(MoveError::NoPlan(_)) => return Err(WebError::NotFound),
+                Err(error @ MoveError::ReadOnly(..)) => {
+                    WebError::Conflict(capitalise(&error.to_string()))
+                }
+                Err(MoveError::Refused(message) | MoveError::App(Error::Invalid(message))) => {
+                    invalid(&message)
+                }
+                Err(MoveError::App(other)) => return Err(other.into()),
             }
-            Err(MoveError::Refused(message) | MoveError::App(Error::Invalid(message))) => {
-                invalid(&message)
-            }
-            Err(MoveError::App(other)) => return Err(other.into()),
-        },
+        }
     };
     refused(&state, user, id, refusal).await
 }
