@@ -260,7 +260,7 @@ async fn add(
     Form(form): Form<AddForm>,
 ) -> Result<Response, WebError> {
     let actor = user.login.clone();
-    let mut page = PeoplePage::read(&state, user, None).await?;
+    let mut page = PeoplePage::read(&state, user.clone(), None).await?;
     let role = Role::parse(&form.role).unwrap_or(Role::TeamLeader);
     let login = Login::parse(&form.login);
     let team_leader = match role {
@@ -291,8 +291,7 @@ async fn add(
         Ok(created) => {
             tracing::info!(login = created.login, by = actor, "login added");
             // Read again, so that the list and the trail hold the new login.
-            let signed_in = page.signed_in.take().ok_or(WebError::NotFound)?;
-            let mut page = PeoplePage::read(&state, signed_in, None).await?;
+            let mut page = PeoplePage::read(&state, user, None).await?;
             page.created = Some(Created {
                 login: created.login,
                 role: match role {
