@@ -12,7 +12,7 @@ use crate::util::harvest;
 use crate::web::TestApp;
 
 /// Every page only a manager may open (GET).
-const MANAGER_PAGES: [&str; 13] = [
+pub(crate) const MANAGER_PAGES: [&str; 13] = [
     "/",
     "/imports",
     "/imports/1",
@@ -29,7 +29,7 @@ const MANAGER_PAGES: [&str; 13] = [
 ];
 
 /// Every manager form other than the upload (POST, with a form body).
-const MANAGER_FORMS: [&str; 10] = [
+pub(crate) const MANAGER_FORMS: [&str; 10] = [
     "/imports/tokens",
     "/imports/tokens/1/revoke",
     "/plan/2026-06-06",
@@ -43,7 +43,7 @@ const MANAGER_FORMS: [&str; 10] = [
 ];
 
 /// Every API route (GET); `POST /api/v1/imports` is tested on its own.
-const API_READS: [&str; 6] = [
+pub(crate) const API_READS: [&str; 6] = [
     "/api/v1/stats",
     "/api/v1/imports",
     "/api/v1/plans",

@@ -17,6 +17,7 @@ mod plan_pages;
 mod planning;
 mod planning_opt;
 mod sample_data;
+mod serving;
 mod settings;
 mod simulate;
 mod team;

@@ -156,7 +156,13 @@ pub struct SampleDataArgs {
 /// Parses the command line, runs the command and turns the outcome into an exit code.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    init_tracing();
+    // A server logs one line per request (its request id, status and time) unless told
+    // otherwise; the other commands speak for themselves and log only warnings.
+    init_tracing(if matches!(cli.command, Command::Serve(_)) {
+        "info"
+    } else {
+        "warn"
+    });
     let runtime = match tokio::runtime::Runtime::new() {
         Ok(runtime) => runtime,
         Err(error) => {
@@ -204,12 +210,15 @@ pub(crate) async fn connect(database_url: &str) -> Result<Db> {
         })
 }
 
-fn init_tracing() {
+/// Logs to stderr at `HARVEST_LOG`'s levels, else at `default`.
+fn init_tracing(default: &str) {
     use tracing_subscriber::EnvFilter;
-    let filter = EnvFilter::try_from_env("HARVEST_LOG").unwrap_or_else(|_| EnvFilter::new("warn"));
+    let filter = EnvFilter::try_from_env("HARVEST_LOG").unwrap_or_else(|_| EnvFilter::new(default));
     // A second initialisation (in tests) is harmless; ignore it.
+    // Colours only on a terminal: a journal or a log file gets plain `key=value` text.
     let _ = tracing_subscriber::fmt()
         .with_env_filter(filter)
+        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
         .with_writer(std::io::stderr)
         .try_init();
 }

@@ -18,6 +18,7 @@ pub mod backup;
 pub mod days;
 mod edited_foundation;
 pub mod imports;
+pub mod jobs;
 pub mod names;
 pub mod overview;
 pub mod picking_days;
@@ -304,6 +305,18 @@ impl Db {
             Db::Sqlite(_) => Backend::Sqlite,
             Db::Postgres(_) => Backend::Postgres,
         }
+    }
+
+    /// The last migration applied, read from the migrator's table: a query that needs the
+    /// database up and migrated (the health check's).
+    pub async fn migration_level(&self) -> Result<i64> {
+        Ok(on_pool!(self, pool => {
+            sqlx::query_scalar(
+                "SELECT COALESCE(MAX(version), 0) FROM _sqlx_migrations WHERE success",
+            )
+            .fetch_one(pool)
+            .await?
+        }))
     }
 
     /// Closes every connection, waiting for running queries to finish.

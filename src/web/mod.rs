@@ -27,6 +27,8 @@ use crate::jobs::Jobs;
 
 pub mod auth;
 pub mod error;
+pub mod headers;
+mod health;
 mod imports;
 mod login;
 mod overview;
@@ -129,7 +131,7 @@ pub fn app(state: AppState) -> Router {
         .merge(team::router())
         .merge(settings::router())
         .merge(transport::router())
-        .route("/healthz", get(|| async { "ok" }))
+        .route("/healthz", get(health::healthz))
         .route("/static/app.css", get(stylesheet))
         .route(
             "/static/plan-form.js",
@@ -156,6 +158,10 @@ pub fn app(state: AppState) -> Router {
         .merge(uploads)
         .layer(auth::csrf_layer())
         .layer(CatchPanicLayer::custom(error::panic_response))
+        .layer(axum::middleware::map_response_with_state(
+            config.secure_cookies,
+            headers::add,
+        ))
         .layer(PropagateRequestIdLayer::x_request_id())
         .layer(
             TraceLayer::new_for_http()
