@@ -1,20 +1,45 @@
 //! Long work run in the background with visible progress: simulations, season replays.
 //!
-//! A [`Jobs`] registry runs each job as a tokio task, at most `concurrency` at a time (the
-//! rest wait their turn), keyed by a string such as `"runners/12/3"` so that starting a job
-//! that is already queued or running is a no-op. A job reports progress through its
-//! [`Progress`] and keeps its result wherever it likes (usually the database); the registry
-//! keeps only its [`Status`], so a page can show "3 of 14" and then the result. The web layer
-//! polls [`Jobs::status`]; [`Jobs::wait_idle`] lets a graceful shutdown finish the work.
+//! Jobs are keyed by a string such as `"runners/12/3"` and claimed in the database
+//! (`db::jobs`, migration 0012), so that every server on one database sees the same jobs: a
+//! key is claimed by one server process at a time, and starting a key that is queued or
+//! running anywhere is a no-op. The claimant runs the job as a tokio task, at most
+//! `concurrency` at a time per process (the rest wait their turn, queued), and writes its
+//! [`Progress`] to the row at most every [`PROGRESS_EVERY`], and at least every
+//! [`HEARTBEAT_EVERY`] as a sign of life. Pages read a job's [`Status`] from the row, so a page
+//! on either server shows "3 of 14" and then the result, which the job keeps wherever it likes
+//! (usually the database).
+//!
+//! The rule for a server that died with a job: a queued or running job whose heartbeat is
+//! older than [`ABANDONED_AFTER_S`] is shown as failed ("the server running it stopped") and
+//! may be claimed again by any server. Servers' clocks are compared here, which a minute's
+//! margin makes safe for clocks kept by NTP. [`Jobs::wait_idle`] lets a graceful shutdown
+//! finish the work this process claimed.
 
 use std::collections::HashMap;
 use std::future::Future;
+use std::pin::pin;
+use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::{Arc, Mutex, PoisonError};
+use std::time::{Duration, Instant};
 
 use serde::Serialize;
-use tokio::sync::Semaphore;
-use tokio::task::JoinSet;
+use tokio::sync::{Semaphore, watch};
+
+use crate::db::jobs::{self as stored, JobState, StoredJob};
+use crate::db::{Db, now};
+use crate::error::Result;
+
+/// The most often a job's progress is written to its row.
+pub const PROGRESS_EVERY: Duration = Duration::from_millis(250);
+/// The least often a claimant writes its jobs' rows, progress or not (queued jobs too).
+pub const HEARTBEAT_EVERY: Duration = Duration::from_secs(5);
+/// How old a queued or running job's heartbeat must be for the job to count as abandoned:
+/// twelve missed heartbeats.
+pub const ABANDONED_AFTER_S: i64 = 60;
+
+/// What a page says of a job whose claimant stopped beating.
+const ABANDONED: &str = "the server running this job stopped before it finished; start it again";
 
 /// How far a job has come: `done` of `total` steps. Shared with the job, updated from any
 /// thread (a rayon sweep's callback, say).
@@ -85,213 +110,219 @@ impl Status {
             _ => 0,
         }
     }
+
+    /// The status a stored job shows at `now_s` (Unix seconds).
+    fn of(job: StoredJob, now_s: i64) -> Status {
+        let abandoned = job.heartbeat_at < now_s - ABANDONED_AFTER_S;
+        match job.state {
+            JobState::Queued | JobState::Running if abandoned => Status::Failed {
+                message: ABANDONED.to_owned(),
+            },
+            JobState::Queued => Status::Queued,
+            JobState::Running => Status::Running {
+                done: job.done,
+                total: job.total,
+            },
+            JobState::Finished => Status::Finished,
+            JobState::Failed => Status::Failed {
+                message: job.error.unwrap_or_default(),
+            },
+        }
+    }
 }
 
-#[derive(Debug)]
-enum Entry {
-    Queued,
-    Running(Arc<Progress>),
-    Finished,
-    Failed(String),
-}
-
-/// The registry of background jobs. Cloning it shares the registry.
+/// The background jobs as this server process sees them. Cloning it shares it.
 #[derive(Clone, Debug)]
 pub struct Jobs {
-    entries: Arc<Mutex<HashMap<String, Entry>>>,
+    db: Db,
+    /// This process's name in `jobs.claimed_by`.
+    claimant: Arc<str>,
     slots: Arc<Semaphore>,
-    tasks: Arc<tokio::sync::Mutex<JoinSet<()>>>,
+    /// How many jobs this process claimed and has not finished.
+    claimed: Arc<watch::Sender<usize>>,
 }
 
 impl Jobs {
-    /// A registry that runs at most `concurrency` jobs at once (at least one).
-    pub fn new(concurrency: usize) -> Jobs {
+    /// The jobs of `db`, of which this process runs at most `concurrency` at once (at least
+    /// one).
+    pub fn new(db: Db, concurrency: usize) -> Jobs {
         Jobs {
-            entries: Arc::default(),
+            db,
+            claimant: claimant_name().into(),
             slots: Arc::new(Semaphore::new(concurrency.max(1))),
-            tasks: Arc::default(),
+            claimed: Arc::new(watch::Sender::new(0)),
         }
     }
 
-    /// Starts `job` under `key` unless a job of that key is queued or running; returns whether
-    /// it was started. A finished or failed job of the same key is replaced. Must be called
-    /// inside a tokio runtime. CPU-heavy work inside `job` belongs on
-    /// `tokio::task::spawn_blocking` (or rayon), not on the async task itself.
-    pub fn start<F, Fut>(&self, key: impl Into<String>, job: F) -> bool
+    /// This process's name as a claimant (host, process id, a random part).
+    pub fn claimant(&self) -> &str {
+        &self.claimant
+    }
+
+    /// Claims `key` and runs `job` under it unless a job of that key is queued or running on
+    /// any server (and not abandoned); returns whether this call started it. A finished or
+    /// failed job of the same key is replaced. Must be called inside a tokio runtime.
+    /// CPU-heavy work inside `job` belongs on `tokio::task::spawn_blocking` (or rayon), not
+    /// on the async task itself.
+    pub async fn start<F, Fut>(&self, key: impl Into<String>, job: F) -> Result<bool>
     where
         F: FnOnce(Arc<Progress>) -> Fut + Send + 'static,
         Fut: Future<Output = Result<(), String>> + Send + 'static,
     {
         let key = key.into();
-        let progress = Arc::new(Progress::default());
-        {
-            let mut entries = self.lock();
-            if matches!(entries.get(&key), Some(Entry::Queued | Entry::Running(_))) {
-                return false;
-            }
-            entries.insert(key.clone(), Entry::Queued);
+        let at = now();
+        let abandoned_before = at.unix_s() - ABANDONED_AFTER_S;
+        if !stored::claim(&self.db, &key, &self.claimant, at, abandoned_before).await? {
+            return Ok(false);
         }
+        self.claimed.send_modify(|n| *n += 1);
         let jobs = self.clone();
-        let task = async move {
-            let Ok(_slot) = jobs.slots.clone().acquire_owned().await else {
-                return;
-            };
-            jobs.set(&key, Entry::Running(progress.clone()));
-            // A panicking job is reported as failed rather than left "running" for ever.
-            let outcome = tokio::spawn(job(progress)).await;
-            let entry = match outcome {
-                Ok(Ok(())) => Entry::Finished,
-                Ok(Err(message)) => Entry::Failed(message),
-                Err(e) => {
-                    tracing::error!(job = %key, error = %e, "background job panicked");
-                    Entry::Failed("the job stopped unexpectedly; it has been logged".into())
-                }
-            };
-            jobs.set(&key, entry);
-        };
-        let tasks = self.tasks.clone();
         tokio::spawn(async move {
-            let mut tasks = tasks.lock().await;
-            // Reap finished tasks so that the set does not grow for ever.
-            while tasks.try_join_next().is_some() {}
-            tasks.spawn(task);
+            let _claimed = Claimed(jobs.claimed.clone());
+            jobs.run(&key, job).await;
         });
-        true
+        Ok(true)
     }
 
-    /// The status of the job of `key`, if one was started since the server started.
-    pub fn status(&self, key: &str) -> Option<Status> {
-        self.lock().get(key).map(|entry| match entry {
-            Entry::Queued => Status::Queued,
-            Entry::Running(progress) => {
-                let (done, total) = progress.get();
-                Status::Running { done, total }
+    /// Runs a claimed job to its end: waits for a slot (beating), runs it (writing progress),
+    /// and writes how it ended.
+    async fn run<F, Fut>(&self, key: &str, job: F)
+    where
+        F: FnOnce(Arc<Progress>) -> Fut + Send + 'static,
+        Fut: Future<Output = Result<(), String>> + Send + 'static,
+    {
+        let progress = Arc::new(Progress::default());
+        let slot = self.slots.clone().acquire_owned();
+        let Ok(_slot) = self.reporting(key, JobState::Queued, &progress, slot).await else {
+            return;
+        };
+        // A panicking job is reported as failed rather than left "running" until abandoned.
+        let task = tokio::spawn(job(progress.clone()));
+        let outcome = self
+            .reporting(key, JobState::Running, &progress, task)
+            .await;
+        let (state, error) = match outcome {
+            Ok(Ok(())) => (JobState::Finished, None),
+            Ok(Err(message)) => (JobState::Failed, Some(message)),
+            Err(e) => {
+                tracing::error!(job = %key, error = %e, "background job panicked");
+                let message = "the job stopped unexpectedly; it has been logged";
+                (JobState::Failed, Some(message.to_owned()))
             }
-            Entry::Finished => Status::Finished,
-            Entry::Failed(message) => Status::Failed {
-                message: message.clone(),
-            },
-        })
+        };
+        self.write(key, state, progress.get(), error.as_deref())
+            .await;
+    }
+
+    /// Awaits `work` while writing the job's row as `state`: at once, then whenever its
+    /// progress changed (at most every [`PROGRESS_EVERY`]) and at least every
+    /// [`HEARTBEAT_EVERY`].
+    async fn reporting<T>(
+        &self,
+        key: &str,
+        state: JobState,
+        progress: &Progress,
+        work: impl Future<Output = T>,
+    ) -> T {
+        let mut work = pin!(work);
+        let mut ticks = tokio::time::interval(PROGRESS_EVERY);
+        ticks.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        let mut written: Option<((u64, u64), Instant)> = None;
+        loop {
+            tokio::select! {
+                biased;
+                out = &mut work => return out,
+                _ = ticks.tick() => {
+                    let now_progress = progress.get();
+                    let due = written.is_none_or(|(last, at)| {
+                        last != now_progress || at.elapsed() >= HEARTBEAT_EVERY
+                    });
+                    if due {
+                        self.write(key, state, now_progress, None).await;
+                        written = Some((now_progress, Instant::now()));
+                    }
+                }
+            }
+        }
+    }
+
+    /// Writes the job's row; a failure is logged (the job goes on, and its row shows it
+    /// abandoned if the database stays away).
+    async fn write(&self, key: &str, state: JobState, progress: (u64, u64), error: Option<&str>) {
+        match stored::report(&self.db, key, &self.claimant, state, progress, error, now()).await {
+            Ok(true) => {}
+            Ok(false) => tracing::warn!(job = %key, "job claimed by another server meanwhile"),
+            Err(e) => tracing::warn!(job = %key, error = %e, "job progress not written"),
+        }
+    }
+
+    /// The status of the job of `key`, if one was ever claimed.
+    pub async fn status(&self, key: &str) -> Result<Option<Status>> {
+        let now_s = now().unix_s();
+        Ok(stored::find(&self.db, key)
+            .await?
+            .map(|job| Status::of(job, now_s)))
+    }
+
+    /// The status of each job of `keys` that was ever claimed, by key (one query).
+    pub async fn statuses_of(&self, keys: &[String]) -> Result<HashMap<String, Status>> {
+        let now_s = now().unix_s();
+        Ok(stored::find_each(&self.db, keys)
+            .await?
+            .into_iter()
+            .map(|job| (job.key.clone(), Status::of(job, now_s)))
+            .collect())
+    }
+
+    /// The status of every job whose key starts with `prefix`, by key.
+    pub async fn statuses(&self, prefix: &str) -> Result<HashMap<String, Status>> {
+        let now_s = now().unix_s();
+        Ok(stored::with_prefix(&self.db, prefix)
+            .await?
+            .into_iter()
+            .map(|job| (job.key.clone(), Status::of(job, now_s)))
+            .collect())
     }
 
     /// Whether a job whose key starts with `prefix` is queued, running or has failed: a page
-    /// that shows those jobs cannot be kept, for their state lives here, not in the database.
-    pub fn any_unfinished(&self, prefix: &str) -> bool {
-        self.lock()
-            .iter()
-            .any(|(key, entry)| key.starts_with(prefix) && !matches!(entry, Entry::Finished))
-    }
-
-    /// Waits until every job started so far has finished (for a graceful shutdown).
-    pub async fn wait_idle(&self) {
-        loop {
-            let mut tasks = self.tasks.lock().await;
-            if tasks.join_next().await.is_none() {
-                drop(tasks);
-                // A start() may still be handing its task over; give it a moment.
-                tokio::task::yield_now().await;
-                if self.tasks.lock().await.is_empty() && !self.any_active() {
-                    return;
-                }
-            }
-        }
-    }
-
-    fn any_active(&self) -> bool {
-        self.lock()
+    /// that shows those jobs cannot be kept, for their progress is not in a plan's version.
+    pub async fn any_unfinished(&self, prefix: &str) -> Result<bool> {
+        Ok(self
+            .statuses(prefix)
+            .await?
             .values()
-            .any(|entry| matches!(entry, Entry::Queued | Entry::Running(_)))
+            .any(|status| *status != Status::Finished))
     }
 
-    fn set(&self, key: &str, entry: Entry) {
-        self.lock().insert(key.to_owned(), entry);
-    }
-
-    fn lock(&self) -> std::sync::MutexGuard<'_, HashMap<String, Entry>> {
-        self.entries.lock().unwrap_or_else(PoisonError::into_inner)
+    /// Waits until every job this process claimed has ended (for a graceful shutdown).
+    pub async fn wait_idle(&self) {
+        let mut claimed = self.claimed.subscribe();
+        // The sender lives as long as `self`, so this cannot fail.
+        let _ = claimed.wait_for(|n| *n == 0).await;
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
+/// One claimed job of this process, counted until it is dropped (at its end, panic or not).
+struct Claimed(Arc<watch::Sender<usize>>);
 
-    #[tokio::test]
-    async fn a_job_reports_progress_then_finishes() {
-        let jobs = Jobs::new(1);
-        let (go, wait) = tokio::sync::oneshot::channel::<()>();
-        assert!(jobs.start("a", |progress| async move {
-            progress.set_total(4);
-            progress.step();
-            wait.await.ok();
-            Ok(())
-        }));
-        let mut status = jobs.status("a");
-        while status == Some(Status::Queued)
-            || status == Some(Status::Running { done: 0, total: 0 })
-        {
-            tokio::task::yield_now().await;
-            status = jobs.status("a");
-        }
-        assert_eq!(status, Some(Status::Running { done: 1, total: 4 }));
-        assert_eq!(status.unwrap().percent(), 25);
-        assert!(jobs.any_unfinished("a") && !jobs.any_unfinished("b"));
-        go.send(()).unwrap();
-        jobs.wait_idle().await;
-        assert_eq!(jobs.status("a"), Some(Status::Finished));
-        assert!(!jobs.any_unfinished("a"));
+impl Drop for Claimed {
+    fn drop(&mut self) {
+        self.0.send_modify(|n| *n -= 1);
     }
+}
 
-    #[tokio::test]
-    async fn starting_a_running_key_again_does_nothing() {
-        let jobs = Jobs::new(2);
-        let (go, wait) = tokio::sync::oneshot::channel::<()>();
-        assert!(jobs.start("same", |_| async move {
-            wait.await.ok();
-            Ok(())
-        }));
-        assert!(!jobs.start("same", |_| async { Err("must not run".into()) }));
-        go.send(()).unwrap();
-        jobs.wait_idle().await;
-        assert_eq!(jobs.status("same"), Some(Status::Finished));
-        assert!(jobs.start("same", |_| async { Err("bad seed".into()) }));
-        jobs.wait_idle().await;
-        assert_eq!(
-            jobs.status("same"),
-            Some(Status::Failed {
-                message: "bad seed".into()
-            })
-        );
-        assert!(jobs.any_unfinished("sa"), "a failed job is shown, not kept");
-    }
-
-    #[tokio::test]
-    async fn jobs_beyond_the_concurrency_wait_their_turn() {
-        let jobs = Jobs::new(1);
-        let (go, wait) = tokio::sync::oneshot::channel::<()>();
-        jobs.start("first", |_| async move {
-            wait.await.ok();
-            Ok(())
-        });
-        jobs.start("second", |_| async { Ok(()) });
-        while jobs.status("first") == Some(Status::Queued) {
-            tokio::task::yield_now().await;
-        }
-        for _ in 0..100 {
-            tokio::task::yield_now().await;
-        }
-        assert_eq!(jobs.status("second"), Some(Status::Queued));
-        go.send(()).unwrap();
-        jobs.wait_idle().await;
-        assert_eq!(jobs.status("second"), Some(Status::Finished));
-    }
-
-    #[tokio::test]
-    async fn a_panicking_job_is_reported_as_failed() {
-        let jobs = Jobs::new(1);
-        jobs.start("boom", |_| async { panic!("a bug") });
-        jobs.wait_idle().await;
-        assert!(matches!(jobs.status("boom"), Some(Status::Failed { .. })));
-        assert_eq!(jobs.status("never"), None);
-    }
+/// A name for this process among the servers of one database: the host, the process id and
+/// a random part (a process id is reused after a restart, and containers share them).
+fn claimant_name() -> String {
+    let host = std::env::var("HOSTNAME")
+        .ok()
+        .or_else(|| std::fs::read_to_string("/etc/hostname").ok())
+        .map(|h| h.trim().to_owned())
+        .filter(|h| !h.is_empty())
+        .unwrap_or_else(|| "host".to_owned());
+    format!(
+        "{host}/{}/{:08x}",
+        std::process::id(),
+        rand::random::<u32>()
+    )
 }

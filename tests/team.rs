@@ -55,13 +55,13 @@ const SMALL_TEAM: &str = "Piotr Ivanova";
 const LARGE_TEAM: &str = "Ivana Toth";
 
 /// The draft of the sample day with the positions of its smallest and largest teams.
-struct Day {
-    plan_id: i64,
-    small: i32,
-    large: i32,
+pub(crate) struct Day {
+    pub(crate) plan_id: i64,
+    pub(crate) small: i32,
+    pub(crate) large: i32,
 }
 
-async fn arrange(test: &TestDb) -> Day {
+pub(crate) async fn arrange(test: &TestDb) -> Day {
     let plan_id = season_with_a_draft(test).await;
     Day {
         plan_id,
@@ -71,7 +71,7 @@ async fn arrange(test: &TestDb) -> Day {
 }
 
 /// Polls the team's JSON until its job is no longer queued or running; returns the JSON.
-async fn wait_for_split(
+pub(crate) async fn wait_for_split(
     app: &TestApp,
     token: &str,
     plan_id: i64,

@@ -27,15 +27,20 @@ impl TestApp {
 
     /// Serves the app with the given settings.
     pub async fn spawn_with(test: &TestDb, config: WebConfig) -> TestApp {
+        TestApp::serve(test.db.clone(), config).await
+    }
+
+    /// Serves the app on `db` with the given settings (a pool of its own is another server).
+    pub async fn serve(db: Db, config: WebConfig) -> TestApp {
         let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
             .await
             .expect("bind port 0");
         let address = listener.local_addr().expect("local address");
-        let state = AppState::with_config(test.db.clone(), config);
+        let state = AppState::with_config(db.clone(), config);
         tokio::spawn(async move { axum::serve(listener, app(state)).await });
         TestApp {
             base: format!("http://{address}"),
-            db: test.db.clone(),
+            db,
         }
     }
 

@@ -27,7 +27,7 @@ use crate::error::{Error, Result};
 use crate::on_pool;
 
 /// Every stored table, parents before children (the order rows are written and restored in).
-pub const TABLES: [&str; 23] = [
+pub const TABLES: [&str; 24] = [
     "workers",
     "fields",
     "imports",
@@ -51,6 +51,7 @@ pub const TABLES: [&str; 23] = [
     "runner_splits",
     "settings",
     "transport_comparisons",
+    "jobs",
 ];
 
 /// The `format` of the header line.

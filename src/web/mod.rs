@@ -84,8 +84,8 @@ pub struct AppState {
     pub config: Arc<WebConfig>,
     /// Held by the import running now: imports run one at a time.
     import_slot: Arc<tokio::sync::Semaphore>,
-    /// Background work (simulations, replays), one job at a time: the machine's other cores
-    /// serve the pages meanwhile.
+    /// Background work (simulations, replays), claimed in the database, one job at a time in
+    /// this process: the machine's other cores serve the pages meanwhile.
     pub jobs: Jobs,
     /// Finished season reviews, by the data they were computed from.
     reviews: review::Reviews,
@@ -106,10 +106,10 @@ impl AppState {
     /// The state for `db` with the given limits.
     pub fn with_config(db: Db, config: WebConfig) -> AppState {
         AppState {
+            jobs: Jobs::new(db.clone(), 1),
             db,
             config: Arc::new(config),
             import_slot: Arc::new(tokio::sync::Semaphore::new(1)),
-            jobs: Jobs::new(1),
             reviews: review::Reviews::default(),
             split_facts: split_facts::SplitFacts::default(),
             pages: page_cache::PageCache::default(),

@@ -298,7 +298,8 @@ async fn page(
     let Some(range) = range else {
         return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
     };
-    page.shown = match (state.reviews.get(&range.key), state.jobs.status(&range.key)) {
+    let status = state.jobs.status(&range.key).await?;
+    page.shown = match (state.reviews.get(&range.key), status) {
         (Some(review), _) => Shown::Result(review),
         (None, Some(Status::Failed { message })) => Shown::Failed(message),
         (None, Some(Status::Running { done, total })) => Shown::Progress {
@@ -328,7 +329,7 @@ async fn run(
         return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
     };
     if state.reviews.get(&range.key).is_none() {
-        start(&state, range.key, range.from, range.to);
+        start(&state, range.key, range.from, range.to).await?;
     }
     Ok(Redirect::to(&format!(
         "/review?from={}&to={}",
@@ -345,42 +346,52 @@ fn url_text(text: &str) -> String {
         .collect()
 }
 
-/// Starts the replay of both modes over the range as a background job.
-fn start(state: &AppState, key: String, from: Option<NaiveDate>, to: Option<NaiveDate>) {
+/// Starts the replay of both modes over the range as a background job, unless it is
+/// queued or running already.
+async fn start(
+    state: &AppState,
+    key: String,
+    from: Option<NaiveDate>,
+    to: Option<NaiveDate>,
+) -> Result<(), WebError> {
     let db = state.db.clone();
     let reviews = state.reviews.clone();
     let job_key = key.clone();
-    state.jobs.start(job_key, move |progress| async move {
-        let run = async {
-            let request = |mode| ReplayRequest {
-                mode,
-                methods: Method::ALL.to_vec(),
-                from,
-                to,
-                seed: 0,
-                opt_budget: None,
-            };
-            let historic = season::load(&db, &request(DataMode::Historic)).await?;
-            let live = season::load(&db, &request(DataMode::Live)).await?;
-            progress.set_total(historic.steps() + live.steps());
-            let review = tokio::task::spawn_blocking(move || {
-                let step = || progress.step();
-                let replays = [historic.run(&step)?, live.run(&step)?];
-                Ok::<_, Error>(Review {
-                    modes: replays.iter().map(mode_review).collect(),
+    state
+        .jobs
+        .start(job_key, move |progress| async move {
+            let run = async {
+                let request = |mode| ReplayRequest {
+                    mode,
+                    methods: Method::ALL.to_vec(),
+                    from,
+                    to,
+                    seed: 0,
+                    opt_budget: None,
+                };
+                let historic = season::load(&db, &request(DataMode::Historic)).await?;
+                let live = season::load(&db, &request(DataMode::Live)).await?;
+                progress.set_total(historic.steps() + live.steps());
+                let review = tokio::task::spawn_blocking(move || {
+                    let step = || progress.step();
+                    let replays = [historic.run(&step)?, live.run(&step)?];
+                    Ok::<_, Error>(Review {
+                        modes: replays.iter().map(mode_review).collect(),
+                    })
                 })
+                .await
+                .map_err(|e| Error::Invalid(format!("the replay stopped: {e}")))??;
+                reviews.insert(key, review);
+                Ok::<_, Error>(())
+            };
+            run.await.map_err(|e| match e {
+                Error::Invalid(message) => message,
+                other => {
+                    tracing::error!(error = %other, "season review failed");
+                    "the replay failed; it has been logged".to_owned()
+                }
             })
-            .await
-            .map_err(|e| Error::Invalid(format!("the replay stopped: {e}")))??;
-            reviews.insert(key, review);
-            Ok::<_, Error>(())
-        };
-        run.await.map_err(|e| match e {
-            Error::Invalid(message) => message,
-            other => {
-                tracing::error!(error = %other, "season review failed");
-                "the replay failed; it has been logged".to_owned()
-            }
         })
-    });
+        .await?;
+    Ok(())
 }

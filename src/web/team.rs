@@ -80,14 +80,16 @@ pub(super) fn router() -> Router<AppState> {
         .route("/api/v1/plans/{id}/teams/{position}", get(api_team))
 }
 
-/// Starts the split job of a team unless it is already queued or running.
-fn start_job(state: &AppState, plan_id: i64, position: i32) {
+/// Starts the split job of a team unless it is already queued or running (on any server).
+async fn start_job(state: &AppState, plan_id: i64, position: i32) -> Result<(), WebError> {
     let db = state.db.clone();
     state
         .jobs
         .start(split_job::key(plan_id, position), move |progress| {
             split_job::run(db, plan_id, position, progress)
-        });
+        })
+        .await?;
+    Ok(())
 }
 
 /// May `user` see this team? Managers always; a team leader only their own team's
@@ -272,15 +274,9 @@ async fn team_response(
     // A page is kept only while no split job of the team is queued, running or failed: the
     // job's progress is not in the version.
     let key = ("team", plan_id, i64::from(position));
-    let job_idle = || {
-        matches!(
-            state.jobs.status(&split_job::key(plan_id, position)),
-            None | Some(Status::Finished)
-        ) && super::transport::job_idle(state, plan_id, position)
-    };
-    if let Some(html) = version
-        .filter(|_| job_idle())
-        .and_then(|v| state.pages.get(key, &user, v))
+    if version.is_some()
+        && jobs_idle(state, plan_id, position).await?
+        && let Some(html) = version.and_then(|v| state.pages.get(key, &user, v))
     {
         return Ok(Html(html).into_response());
     }
@@ -291,11 +287,21 @@ async fn team_response(
     if let Some(version) = version
         && page.job.running.is_none()
         && page.job.failed.is_none()
-        && job_idle()
+        && jobs_idle(state, plan_id, position).await?
     {
         state.pages.insert(key, &user, version, html.clone());
     }
     Ok(Html(html).into_response())
+}
+
+/// Whether no split or transport job of the team is queued, running or failed (one query).
+async fn jobs_idle(state: &AppState, plan_id: i64, position: i32) -> Result<bool, WebError> {
+    let keys = [
+        split_job::key(plan_id, position),
+        crate::transport_job::key(plan_id, position),
+    ];
+    let statuses = state.jobs.statuses_of(&keys).await?;
+    Ok(statuses.values().all(|status| *status == Status::Finished))
 }
 
 async fn team_plan_page(
@@ -311,15 +317,15 @@ async fn team_plan_page(
     };
     let key = split_job::key(team.plan_id, team.position);
     let mut stored = runner_splits::find(&state.db, team.plan_id, team.position, detail).await?;
-    let mut status = state.jobs.status(&key);
+    let mut status = state.jobs.status(&key).await?;
     if stored.is_none() && status == Some(Status::Finished) {
         // The job stored its split between the two reads (it stores before it finishes).
         stored = runner_splits::find(&state.db, team.plan_id, team.position, detail).await?;
     }
     if !manager && stored.is_none() && !matches!(status, Some(Status::Failed { .. })) {
         // A team leader's first look at a plan whose split nobody ran: prepare it now.
-        start_job(state, team.plan_id, team.position);
-        status = state.jobs.status(&key);
+        start_job(state, team.plan_id, team.position).await?;
+        status = state.jobs.status(&key).await?;
     }
     Ok(TeamPlanPage {
         transport: super::transport::view(state, &team, manager).await?,
@@ -336,7 +342,7 @@ async fn start_split(
     Path((plan_id, position)): Path<(i64, i32)>,
 ) -> Result<Response, WebError> {
     load_team(&state, plan_id, position).await?;
-    start_job(&state, plan_id, position);
+    start_job(&state, plan_id, position).await?;
     Ok(Redirect::to(&format!("/plans/{plan_id}/teams/{position}")).into_response())
 }
 
@@ -350,7 +356,7 @@ async fn start_all_splits(
         return Err(WebError::NotFound);
     }
     for position in positions {
-        start_job(&state, plan_id, position);
+        start_job(&state, plan_id, position).await?;
     }
     Ok(Redirect::to(&format!("/plans/{plan_id}")).into_response())
 }
@@ -565,7 +571,10 @@ async fn api_team(
         None => None,
     };
     Ok(Json(TeamJson {
-        job: state.jobs.status(&split_job::key(plan_id, position)),
+        job: state
+            .jobs
+            .status(&split_job::key(plan_id, position))
+            .await?,
         team,
         split,
     }))

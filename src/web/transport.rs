@@ -56,15 +56,6 @@ pub(super) struct TransportView {
     pub(super) table: Option<TableView>,
 }
 
-/// Whether no comparison job of the team is queued, running or failed (the team page is kept
-/// in memory only then: the job's state is not in the plan's version).
-pub(super) fn job_idle(state: &AppState, plan_id: i64, position: i32) -> bool {
-    matches!(
-        state.jobs.status(&transport_job::key(plan_id, position)),
-        None | Some(Status::Finished)
-    )
-}
-
 /// The comparison part of `team`'s page: the whole table for a manager, the chosen transport
 /// for a team leader.
 pub(super) async fn view(
@@ -73,7 +64,7 @@ pub(super) async fn view(
     manager: bool,
 ) -> Result<TransportView, WebError> {
     let key = transport_job::key(team.plan_id, team.position);
-    let status = state.jobs.status(&key);
+    let status = state.jobs.status(&key).await?;
     let (running, failed) = match status {
         Some(Status::Queued) => (Some("waiting for its turn".to_owned()), None),
         Some(Status::Running { done, total }) => (Some(format!("{done} of {total} runs")), None),
@@ -146,6 +137,7 @@ async fn start(
         .jobs
         .start(transport_job::key(plan_id, position), move |progress| {
             transport_job::run(db, plan_id, position, progress)
-        });
+        })
+        .await?;
     Ok(Redirect::to(&format!("/plans/{plan_id}/teams/{position}")).into_response())
 }

@@ -8,6 +8,7 @@ use std::sync::atomic::{AtomicU32, Ordering};
 use harvest::db::Db;
 
 pub mod browser;
+pub mod servers;
 
 /// Defines one async database test per backend: `NAME::sqlite` always, and `NAME::postgres`
 /// when `TEST_DATABASE_URL` was set at build time (otherwise it is reported as ignored).
@@ -33,6 +34,23 @@ macro_rules! db_test {
             async fn postgres() {
                 body($crate::util::TestDb::postgres().await).await
             }
+        }
+    };
+}
+
+/// Defines one async test that runs only on PostgreSQL (what SQLite cannot be: a database
+/// shared by several server processes), reported as ignored without `TEST_DATABASE_URL` at
+/// build time like the PostgreSQL half of [`db_test!`]. The body receives a fresh, migrated
+/// [`TestDb`] in its own schema.
+#[macro_export]
+macro_rules! postgres_test {
+    ($(#[$meta:meta])* async fn $name:ident($db:ident: TestDb) $body:block) => {
+        #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+        #[cfg_attr(not(postgres_tests), ignore = "set TEST_DATABASE_URL to run on PostgreSQL")]
+        $(#[$meta])*
+        async fn $name() {
+            let $db = $crate::util::TestDb::postgres().await;
+            $body
         }
     };
 }

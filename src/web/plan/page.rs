@@ -386,10 +386,11 @@ async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, We
         .ok_or(WebError::NotFound)?;
     // Statuses before the stored splits: a job stores its split before it finishes, so a
     // split missed here is one whose job is still shown as running (and refreshing).
+    let mut jobs = state.jobs.statuses(&split_job::plan_prefix(id)).await?;
     let statuses: Vec<Option<Status>> = (0..stored.plan.teams.len())
         .map(|position| {
             let position = i32::try_from(position).unwrap_or(i32::MAX);
-            state.jobs.status(&split_job::key(id, position))
+            jobs.remove(&split_job::key(id, position))
         })
         .collect();
     let mut summaries = runner_splits::summaries(&state.db, id)
@@ -419,7 +420,10 @@ async fn plan_page(
 ) -> Result<Response, WebError> {
     // The version is read before the plan (see `page_cache`). While a split job of the plan
     // is queued, running or failed the page shows its state from memory: not kept then.
-    let showing_jobs = state.jobs.any_unfinished(&split_job::plan_prefix(id));
+    let showing_jobs = state
+        .jobs
+        .any_unfinished(&split_job::plan_prefix(id))
+        .await?;
     let version = plans::version(&state.db, id)
         .await?
         .filter(|_| !showing_jobs);
