@@ -266,22 +266,12 @@ impl Jobs {
 
     /// The status of each job of `keys` that was ever claimed, by key (one query).
     pub async fn statuses_of(&self, keys: &[String]) -> Result<HashMap<String, Status>> {
-        let now_s = now().unix_s();
-        Ok(stored::find_each(&self.db, keys)
-            .await?
-            .into_iter()
-            .map(|job| (job.key.clone(), Status::of(job, now_s)))
-            .collect())
+        Ok(by_key(stored::find_each(&self.db, keys).await?))
     }
 
     /// The status of every job whose key starts with `prefix`, by key.
     pub async fn statuses(&self, prefix: &str) -> Result<HashMap<String, Status>> {
-        let now_s = now().unix_s();
-        Ok(stored::with_prefix(&self.db, prefix)
-            .await?
-            .into_iter()
-            .map(|job| (job.key.clone(), Status::of(job, now_s)))
-            .collect())
+        Ok(by_key(stored::with_prefix(&self.db, prefix).await?))
     }
 
     /// Whether a job whose key starts with `prefix` is queued, running or has failed: a page
@@ -300,6 +290,14 @@ impl Jobs {
         // The sender lives as long as `self`, so this cannot fail.
         let _ = claimed.wait_for(|n| *n == 0).await;
     }
+}
+
+/// Stored jobs' statuses now, by key.
+fn by_key(jobs: Vec<StoredJob>) -> HashMap<String, Status> {
+    let now_s = now().unix_s();
+    jobs.into_iter()
+        .map(|job| (job.key.clone(), Status::of(job, now_s)))
+        .collect()
 }
 
 /// One claimed job of this process, counted until it is dropped (at its end, panic or not).

@@ -177,26 +177,7 @@ db_test! {
 
 db_test! {
     async fn harvest_serve_logs_one_info_line_per_request_with_its_id(test: TestDb) {
-        let mut server = std::process::Command::new(crate::util::harvest_bin())
-            .args(["serve", "--bind", "127.0.0.1:0"])
-            .env("DATABASE_URL", &test.url)
-            .env_remove("HARVEST_LOG")
-            .stdout(std::process::Stdio::piped())
-            .stderr(std::process::Stdio::piped())
-            .spawn()
-            .expect("spawn harvest serve");
-        let mut banner = String::new();
-        std::io::BufRead::read_line(
-            &mut std::io::BufReader::new(server.stdout.take().expect("stdout")),
-            &mut banner,
-        )
-        .expect("the serving line");
-        let base = banner
-            .split_whitespace()
-            .find(|word| word.starts_with("http://"))
-            .unwrap_or_else(|| panic!("no address in {banner:?}"))
-            .trim_end_matches('/')
-            .to_owned();
+        let (server, base) = crate::util::servers::harvest_serve(&test.url, std::process::Stdio::piped());
 
         let given = Client::new().get(format!("{base}/healthz")).header("x-request-id", "nightly-check-42").send().await.expect("GET /healthz");
         let missing = Client::new().get(format!("{base}/no/such/page")).send().await.expect("GET");

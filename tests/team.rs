@@ -70,6 +70,24 @@ pub(crate) async fn arrange(test: &TestDb) -> Day {
     }
 }
 
+/// The team's JSON (`GET /api/v1/plans/ID/teams/POSITION`): its members, split and job.
+pub(crate) async fn team_json(
+    app: &TestApp,
+    token: &str,
+    plan_id: i64,
+    position: i32,
+) -> serde_json::Value {
+    Client::new()
+        .get(app.url(&format!("/api/v1/plans/{plan_id}/teams/{position}")))
+        .bearer_auth(token)
+        .send()
+        .await
+        .expect("GET team JSON")
+        .json()
+        .await
+        .expect("JSON")
+}
+
 /// Polls the team's JSON until its job is no longer queued or running; returns the JSON.
 pub(crate) async fn wait_for_split(
     app: &TestApp,
@@ -77,17 +95,8 @@ pub(crate) async fn wait_for_split(
     plan_id: i64,
     position: i32,
 ) -> serde_json::Value {
-    let url = app.url(&format!("/api/v1/plans/{plan_id}/teams/{position}"));
     for _ in 0..1200 {
-        let json: serde_json::Value = Client::new()
-            .get(&url)
-            .bearer_auth(token)
-            .send()
-            .await
-            .expect("GET team JSON")
-            .json()
-            .await
-            .expect("JSON");
+        let json = team_json(app, token, plan_id, position).await;
         match json["job"]["state"].as_str() {
             Some("queued" | "running") => tokio::time::sleep(Duration::from_millis(100)).await,
             _ => return json,

@@ -4,24 +4,16 @@
 use harvest::db::Db;
 use harvest::db::users::Role;
 use harvest::on_pool;
-use reqwest::{Client, StatusCode};
+use reqwest::StatusCode;
 
 use crate::postgres_test;
-use crate::team::{Day, arrange, wait_for_split};
+use crate::team::{Day, arrange, team_json, wait_for_split};
 use crate::util::servers::two_servers;
 use crate::web::TestApp;
 
-/// The team's split job as both servers' JSON shows it.
+/// The team's split job's state as `app` shows it.
 async fn job_state(app: &TestApp, token: &str, plan_id: i64, position: i32) -> String {
-    let json: serde_json::Value = Client::new()
-        .get(app.url(&format!("/api/v1/plans/{plan_id}/teams/{position}")))
-        .bearer_auth(token)
-        .send()
-        .await
-        .expect("GET team JSON")
-        .json()
-        .await
-        .expect("JSON");
+    let json = team_json(app, token, plan_id, position).await;
     json["job"]["state"].as_str().unwrap_or("none").to_owned()
 }
 

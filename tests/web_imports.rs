@@ -323,25 +323,7 @@ db_test! {
             let app = TestApp::spawn(&test).await;
             app.api_token(Role::Manager).await
         };
-        let mut server = std::process::Command::new(crate::util::harvest_bin())
-            .args(["serve", "--bind", "127.0.0.1:0"])
-            .env("DATABASE_URL", &test.url)
-            .stdout(std::process::Stdio::piped())
-            .stderr(std::process::Stdio::null())
-            .spawn()
-            .expect("spawn harvest serve");
-        let mut banner = String::new();
-        std::io::BufRead::read_line(
-            &mut std::io::BufReader::new(server.stdout.take().expect("stdout")),
-            &mut banner,
-        )
-        .expect("the serving line");
-        let base = banner
-            .split_whitespace()
-            .find(|word| word.starts_with("http://"))
-            .unwrap_or_else(|| panic!("no address in {banner:?}"))
-            .trim_end_matches('/')
-            .to_owned();
+        let (mut server, base) = crate::util::servers::harvest_serve(&test.url, std::process::Stdio::null());
 
         let upload = tokio::spawn(
             Client::new()
