@@ -12,7 +12,7 @@ use crate::util::harvest;
 use crate::web::TestApp;
 
 /// Every page only a manager may open (GET).
-const MANAGER_PAGES: [&str; 14] = [
+pub(crate) const MANAGER_PAGES: [&str; 14] = [
     "/",
     "/imports",
     "/imports/1",
@@ -30,7 +30,7 @@ const MANAGER_PAGES: [&str; 14] = [
 ];
 
 /// Every manager form other than the upload (POST, with a form body).
-const MANAGER_FORMS: [&str; 13] = [
+pub(crate) const MANAGER_FORMS: [&str; 13] = [
     "/people",
     "/people/tokens",
     "/people/tokens/1/revoke",
@@ -47,7 +47,7 @@ const MANAGER_FORMS: [&str; 13] = [
 ];
 
 /// Every API route (GET); `POST /api/v1/imports` is tested on its own.
-const API_READS: [&str; 6] = [
+pub(crate) const API_READS: [&str; 6] = [
     "/api/v1/stats",
     "/api/v1/imports",
     "/api/v1/plans",

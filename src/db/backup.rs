@@ -27,7 +27,7 @@ use crate::error::{Error, Result};
 use crate::on_pool;
 
 /// Every stored table, parents before children (the order rows are written and restored in).
-pub const TABLES: [&str; 24] = [
+pub const TABLES: [&str; 25] = [
     "workers",
     "fields",
     "imports",
@@ -52,6 +52,7 @@ pub const TABLES: [&str; 24] = [
     "settings",
     "transport_comparisons",
     "audit_events",
+    "jobs",
 ];
 
 /// The `format` of the header line.

@@ -27,6 +27,8 @@ use crate::jobs::Jobs;
 
 pub mod auth;
 pub mod error;
+pub mod headers;
+mod health;
 mod imports;
 mod login;
 mod overview;
@@ -95,8 +97,8 @@ pub struct AppState {
     pub config: Arc<WebConfig>,
     /// Held by the import running now: imports run one at a time.
     import_slot: Arc<tokio::sync::Semaphore>,
-    /// Background work (simulations, replays), one job at a time: the machine's other cores
-    /// serve the pages meanwhile.
+    /// Background work (simulations, replays), claimed in the database, one job at a time in
+    /// this process: the machine's other cores serve the pages meanwhile.
     pub jobs: Jobs,
     /// Finished season reviews, by the data they were computed from.
     reviews: review::Reviews,
@@ -118,10 +120,10 @@ impl AppState {
     pub fn with_config(db: Db, config: WebConfig) -> AppState {
         let sessions = auth::SessionCache::new(config.session_cache_life);
         AppState {
+            jobs: Jobs::new(db.clone(), 1),
             db,
             config: Arc::new(config),
             import_slot: Arc::new(tokio::sync::Semaphore::new(1)),
-            jobs: Jobs::new(1),
             reviews: review::Reviews::default(),
             split_facts: split_facts::SplitFacts::default(),
             pages: page_cache::PageCache::default(),
@@ -144,7 +146,7 @@ pub fn app(state: AppState) -> Router {
         .merge(settings::router())
         .merge(transport::router())
         .merge(people::router())
-        .route("/healthz", get(|| async { "ok" }))
+        .route("/healthz", get(health::healthz))
         .route("/static/app.css", get(stylesheet))
         .route(
             "/static/plan-form.js",
@@ -171,6 +173,10 @@ pub fn app(state: AppState) -> Router {
         .merge(uploads)
         .layer(auth::csrf_layer())
         .layer(CatchPanicLayer::custom(error::panic_response))
+        .layer(axum::middleware::map_response_with_state(
+            config.secure_cookies,
+            headers::add,
+        ))
         .layer(PropagateRequestIdLayer::x_request_id())
         .layer(
             TraceLayer::new_for_http()
