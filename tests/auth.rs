@@ -8,7 +8,7 @@ use reqwest::multipart::{Form, Part};
 use reqwest::{Client, StatusCode};
 
 use crate::db_test;
-use crate::util::harvest;
+use crate::util::{harvest, harvest_with_stdin};
 use crate::web::TestApp;
 
 /// Every page only a manager may open (GET).
@@ -402,27 +402,6 @@ db_test! {
     }
 }
 
-/// Runs `harvest` with `stdin` as its standard input.
-fn harvest_with_stdin(database_url: &str, args: &[&str], stdin: &str) -> std::process::Output {
-    use std::io::Write;
-    let mut child = std::process::Command::new(crate::util::harvest_bin())
-        .args(args)
-        .env("DATABASE_URL", database_url)
-        .env_remove("HARVEST_LOG")
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("run harvest");
-    child
-        .stdin
-        .take()
-        .expect("stdin")
-        .write_all(stdin.as_bytes())
-        .expect("write stdin");
-    child.wait_with_output().expect("harvest finishes")
-}
-
 db_test! {
     async fn a_user_added_from_the_command_line_logs_in_with_the_password_printed_once(test: TestDb) {
         let app = TestApp::spawn(&test).await;
@@ -450,8 +429,8 @@ db_test! {
         let app = TestApp::spawn(&test).await;
         let args = ["user", "add", "--login", "ivana", "--role", "team_leader", "--team-leader", "Ivana", "--password-stdin"];
 
-        let weak = harvest_with_stdin(&test.url, &args, "short\n");
-        let strong = harvest_with_stdin(&test.url, &args, "a long enough password\n");
+        let weak = harvest_with_stdin(&test.url, &[], &args, "short\n");
+        let strong = harvest_with_stdin(&test.url, &[], &args, "a long enough password\n");
 
         assert_eq!(weak.status.code(), Some(1));
         assert!(String::from_utf8_lossy(&weak.stderr).contains("at least 10 characters"));

@@ -11,7 +11,7 @@ use reqwest::header::LOCATION;
 use reqwest::{Client, StatusCode};
 
 use crate::db_test;
-use crate::util::{TestDb, harvest_bin};
+use crate::util::{TestDb, harvest_with_stdin};
 use crate::web::TestApp;
 
 const DAY: &str = "WorkerID,FieldID,Weight,Date,Time\n001,F0,4000,2026-05-04,07:00:00\n";
@@ -43,24 +43,7 @@ async fn status_of(app: &TestApp, client: &Client, path: &str) -> StatusCode {
 /// Runs `harvest` on the app's database with `stdin`, as the operating system's user
 /// `farmhand`.
 fn harvest_as_farmhand(test: &TestDb, args: &[&str], stdin: &str) -> std::process::Output {
-    use std::io::Write;
-    let mut child = std::process::Command::new(harvest_bin())
-        .args(args)
-        .env("DATABASE_URL", &test.url)
-        .env("USER", "farmhand")
-        .env_remove("HARVEST_LOG")
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("run harvest");
-    child
-        .stdin
-        .take()
-        .expect("stdin")
-        .write_all(stdin.as_bytes())
-        .expect("write stdin");
-    let output = child.wait_with_output().expect("harvest finishes");
+    let output = harvest_with_stdin(&test.url, &[("USER", "farmhand")], args, stdin);
     assert_eq!(
         output.status.code(),
         Some(0),

@@ -286,6 +286,30 @@ pub async fn import_is_writing(test: &TestDb) -> bool {
     }
 }
 
+/// Runs `harvest` on `database_url` with `envs` set and `stdin` as its standard input.
+pub fn harvest_with_stdin(
+    database_url: &str,
+    envs: &[(&str, &str)],
+    args: &[&str],
+    stdin: &str,
+) -> Output {
+    use std::io::Write;
+    let mut child = std::process::Command::new(harvest_bin())
+        .args(args)
+        .env("DATABASE_URL", database_url)
+        .env_remove("HARVEST_LOG")
+        .envs(envs.iter().copied())
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("run harvest");
+    let mut input = child.stdin.take().expect("stdin");
+    input.write_all(stdin.as_bytes()).expect("write stdin");
+    drop(input);
+    child.wait_with_output().expect("harvest finishes")
+}
+
 /// Starts `harvest import FILE` into `test` and returns the running process once it is
 /// writing ([`import_is_writing`]), its rows not yet committed.
 pub async fn import_caught_writing(test: &TestDb, file: &Path) -> std::process::Child {
