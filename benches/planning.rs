@@ -1,6 +1,6 @@
 //! RR3 for 600 workers and 40 fields in 20 teams (issue 4: under 20 ms), and `opt` on the
-//! same day (issue 13: within 1 % of the lower bound in 200 ms), with the curve of its gap
-//! to the bound against its time budget printed first.
+//! same day (issue 13: within 1 % of the lower bound in 200 ms), with the curves of its gap
+//! to the bound against its evaluation budget and against its wall-clock cap printed first.
 
 use std::time::{Duration, Instant};
 
@@ -73,43 +73,65 @@ fn opt(c: &mut Criterion) {
     let (model, workers) = model(&mut rng);
     let teams = teams(&mut rng);
     let date = NaiveDate::from_ymd_opt(2021, 6, 2).unwrap();
-    let with_budget = |ms: u64| PlanOptions {
-        opt_budget: Some(Duration::from_millis(ms)),
+    let budget = |wall_ms: u64, evaluations: Option<u64>| PlanOptions {
+        opt_budget: Some(Duration::from_millis(wall_ms)),
+        opt_evaluations: evaluations,
         ..PlanOptions::default()
     };
-    let rr3 = plan(date, Method::Rr3, &teams, &workers, &model, &with_budget(0)).unwrap();
+    let rr3 = plan(
+        date,
+        Method::Rr3,
+        &teams,
+        &workers,
+        &model,
+        &budget(0, None),
+    )
+    .unwrap();
     let bound = rr3.metrics.lower_bound_s;
     let gap = |s: f64| 100.0 * (s / bound - 1.0);
     eprintln!(
         "opt's gap to the LP bound ({bound:.0} s) against its budget; RR3's gap {:.2} %",
         gap(rr3.metrics.execution_time_s)
     );
-    eprintln!("budget ms | wall ms | gap % | changes | stopped early");
-    for ms in [1, 2, 5, 10, 20, 50, 100, 200, 500, 2000] {
+    let row = |label: String, options: &PlanOptions| {
         let start = Instant::now();
-        let opt = plan(
-            date,
-            Method::Opt,
-            &teams,
-            &workers,
-            &model,
-            &with_budget(ms),
-        )
-        .unwrap();
+        let opt = plan(date, Method::Opt, &teams, &workers, &model, options).unwrap();
         let wall = start.elapsed().as_secs_f64() * 1e3;
         let search = opt.search.unwrap();
         eprintln!(
-            "{ms:>9} | {wall:>7.1} | {:>5.2} | {:>7} | {}",
+            "{label:>14} | {wall:>7.1} | {:>5.2} | {:>11} | {:>7} | {}",
             gap(opt.metrics.execution_time_s),
+            search.evaluations,
             search.changes,
             search.stopped_early
         );
+    };
+    // The deterministic budget, with a wall-clock cap far away.
+    eprintln!("   evaluations | wall ms | gap % | evaluations | changes | stopped early");
+    for evaluations in [
+        10_000,
+        30_000,
+        100_000,
+        300_000,
+        1_000_000,
+        3_000_000,
+        10_000_000,
+        20_000_000,
+        50_000_000,
+        200_000_000,
+    ] {
+        row(evaluations.to_string(), &budget(60_000, Some(evaluations)));
     }
-    let options = with_budget(200);
+    // The wall-clock cap alone (the gap depends on the machine and its load).
+    eprintln!("     budget ms | wall ms | gap % | evaluations | changes | stopped early");
+    for ms in [1, 2, 5, 10, 20, 50, 100, 200, 500, 2000] {
+        row(format!("{ms} ms"), &budget(ms, Some(u64::MAX)));
+    }
+    let options = PlanOptions::default();
     let mut group = c.benchmark_group("planning");
     group.sample_size(10);
     group.bench_function(
-        "opt allocate, 600 workers, 40 fields, 20 teams, 200 ms budget",
+        "opt allocate, 600 workers, 40 fields, 20 teams, default budget",
         |b| b.iter(|| allocate(Method::Opt, &teams, &workers, &model, &options).unwrap()),
     );
     group.finish();

@@ -35,7 +35,9 @@ mod stats;
 pub use actual::{ActualTeams, ObservedMetrics, actual_teams};
 pub use input::{DataMode, FieldWork, SpeedModel, TeamWork};
 pub use metrics::{Metrics, PayRates, UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01};
-pub use optimise::{DEFAULT_BUDGET, EXHAUSTIVE_LIMIT, SearchOutcome};
+pub use optimise::{
+    DEFAULT_BUDGET, DEFAULT_EVALUATIONS, EXHAUSTIVE_LIMIT, IDLE_KICKS, SearchOutcome,
+};
 pub use plan::{
     Allocation, Method, Plan, PlanOptions, PlannedTeam, PlannedWorker, allocate, plan, plan_each,
     score,

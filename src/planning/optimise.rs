@@ -1,5 +1,5 @@
-//! `opt`, "RR3, optimised": RR3's teams improved by a search that closes the gap to the
-//! lower bound (issue 13; the paper stops at RR3, §3.2.2).
+//! `opt`, "RR3, optimised": RR3's teams improved by a search that closes the gap to the lower
+//! bound (issue 13; the paper stops at RR3, §3.2.2).
 //!
 //! The objective is the paper's first metric, the execution time (the longest team ept,
 //! §4.2), then the max − min ept. The search keeps two rules of the paper's methods: it never
@@ -7,41 +7,94 @@
 //! never empties a team. (On a tiny day RR3 can leave a team empty, which never finishes; each
 //! such team allows one more worker new to its fruit, so that it can be staffed.)
 //!
-//! Two stages, both deterministic for a given day:
-//! 1. A descent from RR3's teams. Each step looks at the moves of one worker into or out of the
-//!    longest and the shortest team, and, when no move helps, at the swaps of one of their
-//!    workers with a worker of another team; it makes the change that lowers (longest ept,
-//!    max − min ept) the most, compared in that order. It ends when no such change helps.
-//! 2. On a small day (teams^workers at most [`EXHAUSTIVE_LIMIT`]) a branch and bound over
-//!    every allocation, started from the descent's plan, proves the optimum or finds it.
+//! Three stages, all deterministic for a given day:
+//! 1. **The longest ept, by targets.** A min–max objective is flat: most changes leave the
+//!    longest ept where it is, so a descent on it stalls. The search instead sets a target a
+//!    little under the best longest ept found, and descends on the teams' total excess over it
+//!    (Σ max(0, ept − target)): each step makes the move of one worker, or swap of two, into or
+//!    out of the team furthest over the target that lowers the excess most (the next team over
+//!    when that team has none). A step may push another team over the target if it takes more
+//!    off the first, so chains of moves through several teams, which no single change shows,
+//!    happen step by step. Every step lowers the excess, so a descent ends. When it reaches the
+//!    target, the plan is the new best and the next target is lower; when it sticks, the target
+//!    is raised towards the best (halving the step, from 1 % down to 0.01 %), and past that the
+//!    search restarts from the best plan shaken by a few random moves and swaps (a seeded
+//!    generator). It ends after [`IDLE_KICKS`] restarts in a row find nothing better.
+//! 2. **The spread.** With the longest ept held as a hard ceiling, the same descent lifts the
+//!    shortest teams towards a floor (Σ max(0, floor − ept)), raising the floor while it is
+//!    reached: the max − min ept falls, the execution time does not move.
+//! 3. On a small day (teams^workers at most [`EXHAUSTIVE_LIMIT`]) a branch and bound over
+//!    every allocation, started from the search's plan, proves the optimum or finds it.
 //!
-//! The time budget only cuts the search short: the result is the best plan found so far and
-//! [`SearchOutcome::stopped_early`] says so. Without the cut the result does not depend on time.
+//! **Budget and determinism.** The search counts its work in *evaluations* (one candidate move
+//! or swap scored, or one node of the branch and bound) and stops at
+//! [`DEFAULT_EVALUATIONS`] or the given count; that count, the seed and the order of the scans
+//! fix the result, whatever the machine. The wall-clock budget ([`DEFAULT_BUDGET`]) is only a
+//! safety cap for a slow or overloaded machine: when it cuts, the result depends on how far
+//! the search got. Either cut gives the best plan found so far and sets
+//! [`SearchOutcome::stopped_early`]. Each change is scored in O(1): only the two teams it
+//! touches change, and a team's ept is Eq. 1 over its (at most four) fruits' summed speeds.
 
 use std::time::{Duration, Instant};
 
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-use super::roster::{PerFruit, Roster};
+use super::roster::{PerFruit, Roster, field_time_s};
 use super::smoothing::gap;
 
-/// The time budget when none is given: what the plan page can wait for.
+/// The wall-clock cap when none is given: what the plan page can wait for.
 pub const DEFAULT_BUDGET: Duration = Duration::from_millis(200);
+
+/// The evaluations the search may make when no count is given: about 100 ms of the 600-worker,
+/// 20-team day on the development machine (BENCHMARKS.md), so that the wall-clock cap rarely
+/// cuts and the result is reproducible.
+pub const DEFAULT_EVALUATIONS: u64 = 20_000_000;
 
 /// The largest number of allocations (teams^workers) searched exhaustively: 3^13 (1.6 M),
 /// which the branch and bound prunes to well under a second even unoptimised; 13 workers in
 /// three teams, or 20 in two.
 pub const EXHAUSTIVE_LIMIT: u64 = 1_594_323;
 
+/// Restarts in a row from the best plan that find nothing better, after which stage 1 ends.
+pub const IDLE_KICKS: u32 = 30;
+
+/// The first target of stage 1 is this fraction under the best longest ept.
+const FIRST_STEP: f64 = 0.01;
+/// The smallest step: gains under 0.01 % of the execution time are not chased further.
+const LAST_STEP: f64 = 1e-4;
+/// The step after a restart.
+const KICK_STEP: f64 = 1e-3;
+/// The generator's seed for the restarts' shakes.
+const SEED: u64 = 13;
+/// The cost of a team that never finishes (no one with a speed at one of its fruits): more
+/// than any real excess, finite so that differences stay numbers.
+const UNFINISHED_S: f64 = 1e15;
+
 /// What the search did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct SearchOutcome {
-    /// Moves and swaps the descent made from RR3's teams.
+    /// Workers the plan has in another team than RR3 put them in.
     pub changes: usize,
     /// Every allocation was searched: none is better than this one.
     pub proved_optimal: bool,
-    /// The time budget ended the search before it finished; another run may find a better plan.
+    /// The budget (evaluations or the wall-clock cap) ended the search before it finished;
+    /// another run with more may find a better plan.
     pub stopped_early: bool,
+    /// Candidate changes scored and branch-and-bound nodes visited (absent in plans stored
+    /// before it was counted).
+    #[serde(default)]
+    pub evaluations: u64,
+}
+
+/// What the search may spend.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) struct Budget {
+    /// The safety cap on wall time.
+    pub wall: Duration,
+    /// The work, in evaluations: what makes the result reproducible.
+    pub evaluations: u64,
 }
 
 /// A plan's objective: lower is better, the longest ept first.
@@ -90,61 +143,72 @@ pub(super) fn optimise(
     roster: &Roster,
     members: &mut [Vec<usize>],
     unskilled_limit: usize,
-    budget: Duration,
+    budget: Budget,
 ) -> SearchOutcome {
-    let mut clock = Clock::new(budget);
-    let mut search = Descent::new(roster, members, unskilled_limit);
+    let mut meter = Meter::new(budget);
+    let rr3 = team_of(roster.workers.len(), members);
+    let mut search = Search::new(roster, members, unskilled_limit);
+    let finished = search.lower_longest(&mut meter) && search.lower_spread(&mut meter);
+    search.write(members);
     let mut outcome = SearchOutcome {
         changes: 0,
         proved_optimal: false,
-        stopped_early: false,
+        stopped_early: !finished,
+        evaluations: 0,
     };
-    loop {
-        if clock.out_of_time() {
-            outcome.stopped_early = true;
-            break;
-        }
-        match search.best_change() {
-            Some(change) => {
-                search.apply(change);
-                outcome.changes += 1;
-            }
-            None => break,
-        }
-    }
-    search.write(members);
     let teams = roster.teams.len() as u32;
     let small = (teams as u64).checked_pow(roster.workers.len() as u32);
-    if !outcome.stopped_early && small.is_some_and(|n| n <= EXHAUSTIVE_LIMIT) {
-        let mut exhaustive = Exhaustive::new(roster, members, unskilled_limit, &mut clock);
+    if finished && small.is_some_and(|n| n <= EXHAUSTIVE_LIMIT) {
+        let mut exhaustive = Exhaustive::new(roster, members, unskilled_limit, &mut meter);
         let finished = exhaustive.run();
         exhaustive.write(members);
         outcome.proved_optimal = finished;
         outcome.stopped_early = !finished;
     }
+    let now = team_of(roster.workers.len(), members);
+    outcome.changes = rr3.iter().zip(&now).filter(|(a, b)| a != b).count();
+    outcome.evaluations = meter.spent;
     outcome
 }
 
-/// The budget, checked cheaply.
-struct Clock {
-    start: Instant,
-    budget: Duration,
+/// Each worker's team.
+fn team_of(workers: usize, members: &[Vec<usize>]) -> Vec<usize> {
+    let mut team_of = vec![0; workers];
+    for (team, m) in members.iter().enumerate() {
+        for &w in m {
+            team_of[w] = team;
+        }
+    }
+    team_of
 }
 
-impl Clock {
-    fn new(budget: Duration) -> Clock {
-        Clock {
+/// The budget as it is spent.
+struct Meter {
+    start: Instant,
+    budget: Budget,
+    spent: u64,
+}
+
+impl Meter {
+    fn new(budget: Budget) -> Meter {
+        Meter {
             start: Instant::now(),
             budget,
+            spent: 0,
         }
     }
 
-    fn out_of_time(&self) -> bool {
-        self.start.elapsed() >= self.budget
+    fn spend(&mut self, evaluations: u64) {
+        self.spent += evaluations;
+    }
+
+    /// Whether the search must stop: its evaluations are spent or the wall-clock cap is past.
+    fn exhausted(&self) -> bool {
+        self.spent >= self.budget.evaluations || self.start.elapsed() >= self.budget.wall
     }
 }
 
-/// One change of the descent.
+/// One change of the search.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Change {
     /// A worker to another team.
@@ -153,9 +217,57 @@ enum Change {
     Swap { one: usize, other: usize },
 }
 
-/// The descent's state: who is where, and each team's speed sums and ept.
-struct Descent<'r, 'a> {
+/// The epts a descent aims for: every team at most `high` and at least `low`.
+#[derive(Clone, Copy, Debug)]
+struct Targets {
+    high: f64,
+    low: f64,
+    /// `high` is a ceiling no change may cross, rather than a cost.
+    ceiling: bool,
+}
+
+impl Targets {
+    /// How far an ept is outside the targets, in seconds; `None` past a ceiling.
+    fn cost(&self, ept: f64) -> Option<f64> {
+        if !ept.is_finite() {
+            return if self.ceiling {
+                None
+            } else {
+                Some(UNFINISHED_S)
+            };
+        }
+        if self.ceiling && ept > self.high {
+            return None;
+        }
+        Some((ept - self.high).max(0.0) + (self.low - ept).max(0.0))
+    }
+
+    /// Changes in cost smaller than this are rounding.
+    fn tolerance(&self) -> f64 {
+        let scale = [self.high, self.low]
+            .into_iter()
+            .find(|t| t.is_finite() && t.abs() < f64::MAX)
+            .unwrap_or(1.0);
+        1e-9 * scale.abs().max(1.0)
+    }
+}
+
+/// How a descent ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Reached {
+    /// Every team is within the targets.
+    Yes,
+    /// No move or swap lowers the cost.
+    Stuck,
+    /// The budget ran out.
+    OutOfBudget,
+}
+
+/// The search's state: who is where, and each team's speed sums and ept.
+struct Search<'r, 'a> {
     roster: &'r Roster<'a>,
+    /// Per team, Eq. 1's terms: each of its fruits' index and yield in grams.
+    work: Vec<Vec<(usize, f64)>>,
     team_of: Vec<usize>,
     members: Vec<Vec<usize>>,
     sums: Vec<PerFruit<f64>>,
@@ -166,149 +278,327 @@ struct Descent<'r, 'a> {
     unskilled_limit: usize,
 }
 
-impl<'r, 'a> Descent<'r, 'a> {
+impl<'r, 'a> Search<'r, 'a> {
     fn new(roster: &'r Roster<'a>, members: &[Vec<usize>], unskilled_limit: usize) -> Self {
         let teams = members.len();
         let workers = roster.workers.len();
-        let mut team_of = vec![0; workers];
-        for (team, m) in members.iter().enumerate() {
-            for &w in m {
-                team_of[w] = team;
-            }
-        }
+        let work = (0..teams)
+            .map(|t| {
+                roster
+                    .team_fruits(t)
+                    .iter()
+                    .map(|&f| (f.index(), roster.yield_g(t, f)))
+                    .collect()
+            })
+            .collect();
         let skilled: Vec<bool> = (0..workers)
             .flat_map(|w| (0..teams).map(move |t| (w, t)))
             .map(|(w, t)| roster.skilled(w, t))
             .collect();
-        let unskilled = (0..workers)
-            .filter(|&w| !skilled[w * teams + team_of[w]])
-            .count();
-        let sums: Vec<PerFruit<f64>> = members.iter().map(|m| roster.speed_sums(m)).collect();
-        let epts = (0..teams).map(|t| roster.ept_s(t, &sums[t])).collect();
-        Descent {
+        let mut search = Search {
             roster,
-            team_of,
-            members: members.to_vec(),
-            sums,
-            epts,
+            work,
+            team_of: Vec::new(),
+            members: Vec::new(),
+            sums: Vec::new(),
+            epts: Vec::new(),
             skilled,
-            unskilled,
+            unskilled: 0,
             unskilled_limit,
-        }
+        };
+        search.restore(&team_of(workers, members));
+        search
     }
 
     fn teams(&self) -> usize {
         self.members.len()
     }
 
+    fn workers(&self) -> usize {
+        self.team_of.len()
+    }
+
+    /// Puts every worker in the team `team_of` gives, and recomputes the sums from scratch.
+    fn restore(&mut self, team_of: &[usize]) {
+        let teams = self.roster.teams.len();
+        self.team_of = team_of.to_vec();
+        self.members = vec![Vec::new(); teams];
+        for (worker, &team) in team_of.iter().enumerate() {
+            self.members[team].push(worker);
+        }
+        self.unskilled = (0..team_of.len())
+            .filter(|&w| !self.skilled[w * teams + team_of[w]])
+            .count();
+        self.sums = self
+            .members
+            .iter()
+            .map(|m| self.roster.speed_sums(m))
+            .collect();
+        self.epts = (0..teams).map(|t| self.ept(t, &self.sums[t])).collect();
+    }
+
+    fn longest(&self) -> f64 {
+        self.epts.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    fn shortest(&self) -> f64 {
+        self.epts.iter().copied().fold(f64::INFINITY, f64::min)
+    }
+
+    /// Eq. 1 over the team's fruits for the summed speeds `sums`.
+    fn ept(&self, team: usize, sums: &PerFruit<f64>) -> f64 {
+        self.work[team]
+            .iter()
+            .map(|&(fruit, yield_g)| field_time_s(yield_g, sums[fruit]))
+            .sum()
+    }
+
+    /// Team `team`'s ept with `out` leaving and `inn` joining, in O(its fruits).
+    fn ept_with(&self, team: usize, out: Option<usize>, inn: Option<usize>) -> f64 {
+        let sums = &self.sums[team];
+        self.work[team]
+            .iter()
+            .map(|&(fruit, yield_g)| {
+                let mut sum = sums[fruit];
+                if let Some(w) = out {
+                    sum -= self.roster.speeds(w)[fruit];
+                }
+                if let Some(w) = inn {
+                    sum += self.roster.speeds(w)[fruit];
+                }
+                field_time_s(yield_g, sum)
+            })
+            .sum()
+    }
+
     fn is_skilled(&self, worker: usize, team: usize) -> usize {
         usize::from(self.skilled[worker * self.teams() + team])
     }
 
-    /// Team `team`'s sums with `out` leaving and `inn` joining.
-    fn sums_with(&self, team: usize, out: Option<usize>, inn: Option<usize>) -> PerFruit<f64> {
-        let mut sums = self.sums[team];
-        for fruit in self.roster.team_fruits(team) {
-            let i = fruit.index();
-            if let Some(w) = out {
-                sums[i] -= self.roster.speed(w, *fruit);
-            }
-            if let Some(w) = inn {
-                sums[i] += self.roster.speed(w, *fruit);
-            }
-        }
-        sums
+    /// Whether `worker` may go to `to`: its team keeps someone, and the unskilled count stays
+    /// within the limit.
+    fn may_move(&self, worker: usize, to: usize) -> bool {
+        let from = self.team_of[worker];
+        from != to
+            && self.members[from].len() > 1
+            && self.unskilled + self.is_skilled(worker, from) - self.is_skilled(worker, to)
+                <= self.unskilled_limit
     }
 
-    /// The change that improves the plan's key the most, if any.
-    fn best_change(&self) -> Option<Change> {
-        let teams = self.teams();
-        let mut order: Vec<usize> = (0..teams).collect();
-        order.sort_by(|&a, &b| self.epts[b].total_cmp(&self.epts[a]).then(a.cmp(&b)));
-        let others = Others::new(&order, &self.epts);
-        let current = Key::of(&self.epts);
-        let mut focus = vec![order[0]];
-        if order[teams - 1] != order[0] {
-            focus.push(order[teams - 1]);
+    /// Whether `one` and `other`, of different teams, may trade places.
+    fn may_swap(&self, one: usize, other: usize) -> bool {
+        let (a, b) = (self.team_of[one], self.team_of[other]);
+        a != b
+            && self.unskilled + self.is_skilled(one, a) + self.is_skilled(other, b)
+                - self.is_skilled(one, b)
+                - self.is_skilled(other, a)
+                <= self.unskilled_limit
+    }
+
+    /// Stage 1: lowers the longest ept by descents to ever lower targets (see the module
+    /// docs). Ends at the best plan found; false when the budget ran out first.
+    fn lower_longest(&mut self, meter: &mut Meter) -> bool {
+        let mut best = self.team_of.clone();
+        let mut best_longest = self.longest();
+        if best_longest <= 0.0 {
+            return true;
         }
-        let mut best: Option<(Key, Change)> = None;
-        let consider = |best: &mut Option<(Key, Change)>, key: Key, change: Change| {
-            let reference = best.as_ref().map_or(&current, |(k, _)| k);
-            if key.better_than(reference) {
-                *best = Some((key, change));
+        let mut rng = ChaCha8Rng::seed_from_u64(SEED);
+        let mut step = FIRST_STEP;
+        let mut idle = 0;
+        loop {
+            let high = if best_longest.is_finite() {
+                best_longest * (1.0 - step)
+            } else {
+                // A team that never finishes: any plan where every team finishes is better.
+                f64::MAX
+            };
+            let targets = Targets {
+                high,
+                low: f64::NEG_INFINITY,
+                ceiling: false,
+            };
+            match self.descend(targets, meter) {
+                Reached::OutOfBudget => {
+                    self.restore(&best);
+                    return false;
+                }
+                Reached::Yes => {
+                    best.clone_from(&self.team_of);
+                    best_longest = self.longest();
+                    idle = 0;
+                    step = (step * 2.0).min(FIRST_STEP);
+                }
+                Reached::Stuck if step > LAST_STEP => step /= 2.0,
+                Reached::Stuck => {
+                    idle += 1;
+                    self.restore(&best);
+                    if idle > IDLE_KICKS {
+                        return true;
+                    }
+                    self.shake(&mut rng, 1 + idle as usize % 3);
+                    step = KICK_STEP;
+                }
+            }
+        }
+    }
+
+    /// Stage 2: with the longest ept as a ceiling, lifts the shortest teams towards ever
+    /// higher floors. Ends at the best plan found; false when the budget ran out first.
+    fn lower_spread(&mut self, meter: &mut Meter) -> bool {
+        let high = self.longest();
+        if !high.is_finite() {
+            return true;
+        }
+        let mut best = self.team_of.clone();
+        let mut step = 0.5;
+        while step > 1e-3 {
+            let shortest = self.shortest();
+            if high - shortest <= 1e-9 * high {
+                break;
+            }
+            let targets = Targets {
+                high,
+                low: shortest + step * (high - shortest),
+                ceiling: true,
+            };
+            match self.descend(targets, meter) {
+                Reached::OutOfBudget => {
+                    self.restore(&best);
+                    return false;
+                }
+                Reached::Yes => best.clone_from(&self.team_of),
+                Reached::Stuck => {
+                    self.restore(&best);
+                    step /= 2.0;
+                }
+            }
+        }
+        true
+    }
+
+    /// Applies `count` random allowed changes (half moves, half swaps on average).
+    fn shake(&mut self, rng: &mut ChaCha8Rng, count: usize) {
+        let (workers, teams) = (self.workers(), self.teams());
+        let mut done = 0;
+        // Tries are bounded: on a tiny or constrained day few changes may be allowed.
+        for _ in 0..100 * count {
+            if done == count {
+                break;
+            }
+            let one = rng.gen_range(0..workers);
+            let change = if rng.gen_bool(0.5) {
+                let to = rng.gen_range(0..teams);
+                self.may_move(one, to)
+                    .then_some(Change::Move { worker: one, to })
+            } else {
+                let other = rng.gen_range(0..workers);
+                self.may_swap(one, other)
+                    .then_some(Change::Swap { one, other })
+            };
+            if let Some(change) = change {
+                self.apply(change);
+                done += 1;
+            }
+        }
+    }
+
+    /// Descends on the teams' total cost against `targets` until it is zero, no change lowers
+    /// it, or the budget runs out. Each step takes the best change into or out of the team
+    /// furthest off target that has one.
+    fn descend(&mut self, targets: Targets, meter: &mut Meter) -> Reached {
+        loop {
+            if meter.exhausted() {
+                return Reached::OutOfBudget;
+            }
+            let mut off: Vec<(f64, usize)> = (0..self.teams())
+                .map(|t| (targets.cost(self.epts[t]).unwrap_or(UNFINISHED_S), t))
+                .filter(|&(cost, _)| cost > 0.0)
+                .collect();
+            if off.is_empty() {
+                return Reached::Yes;
+            }
+            off.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+            let change = off
+                .iter()
+                .find_map(|&(_, team)| self.best_change_at(team, targets, meter))
+                .map(|(_, change)| change);
+            match change {
+                Some(change) => self.apply(change),
+                None => return Reached::Stuck,
+            }
+        }
+    }
+
+    /// The change into or out of `team` that lowers the cost against `targets` most, and by
+    /// how much (negative).
+    fn best_change_at(
+        &self,
+        team: usize,
+        targets: Targets,
+        meter: &mut Meter,
+    ) -> Option<(f64, Change)> {
+        let teams = self.teams();
+        let now: Vec<f64> = self
+            .epts
+            .iter()
+            .map(|&e| targets.cost(e).unwrap_or(UNFINISHED_S))
+            .collect();
+        let tolerance = targets.tolerance();
+        let mut best: Option<(f64, Change)> = None;
+        let mut evaluations = 0u64;
+        let mut consider = |a: usize, a_ept: f64, b: usize, b_ept: f64, change: Change| {
+            let (Some(a_cost), Some(b_cost)) = (targets.cost(a_ept), targets.cost(b_ept)) else {
+                return;
+            };
+            let delta = a_cost + b_cost - now[a] - now[b];
+            if delta < -tolerance && best.as_ref().is_none_or(|(d, _)| delta < *d) {
+                best = Some((delta, change));
             }
         };
-        for &team in &focus {
-            for worker in 0..self.team_of.len() {
-                let from = self.team_of[worker];
-                if from == team {
-                    for to in (0..teams).filter(|&to| to != team) {
-                        if let Some(key) = self.move_key(worker, to, &others) {
-                            consider(&mut best, key, Change::Move { worker, to });
-                        }
-                    }
-                } else if let Some(key) = self.move_key(worker, team, &others) {
-                    consider(&mut best, key, Change::Move { worker, to: team });
+        // Moves out of the team.
+        for &worker in &self.members[team] {
+            let out = self.ept_with(team, Some(worker), None);
+            for to in 0..teams {
+                if self.may_move(worker, to) {
+                    evaluations += 1;
+                    let inn = self.ept_with(to, None, Some(worker));
+                    consider(team, out, to, inn, Change::Move { worker, to });
                 }
             }
         }
-        if best.is_some() {
-            return best.map(|(_, change)| change);
-        }
-        for &team in &focus {
-            for &one in &self.members[team] {
-                for other in 0..self.team_of.len() {
-                    if self.team_of[other] == team {
-                        continue;
-                    }
-                    if let Some(key) = self.swap_key(one, other, &others) {
-                        consider(&mut best, key, Change::Swap { one, other });
-                    }
+        // Moves into the team, and swaps with its members.
+        for worker in 0..self.workers() {
+            let from = self.team_of[worker];
+            if from == team {
+                continue;
+            }
+            if self.may_move(worker, team) {
+                evaluations += 1;
+                let inn = self.ept_with(team, None, Some(worker));
+                let out = self.ept_with(from, Some(worker), None);
+                consider(team, inn, from, out, Change::Move { worker, to: team });
+            }
+            for &member in &self.members[team] {
+                if self.may_swap(member, worker) {
+                    evaluations += 1;
+                    let here = self.ept_with(team, Some(member), Some(worker));
+                    let there = self.ept_with(from, Some(worker), Some(member));
+                    consider(
+                        team,
+                        here,
+                        from,
+                        there,
+                        Change::Swap {
+                            one: member,
+                            other: worker,
+                        },
+                    );
                 }
             }
         }
-        best.map(|(_, change)| change)
-    }
-
-    /// The key after moving `worker` to `to`, if the move is allowed.
-    fn move_key(&self, worker: usize, to: usize, others: &Others) -> Option<Key> {
-        let from = self.team_of[worker];
-        if self.members[from].len() <= 1 {
-            return None;
-        }
-        if self.unskilled_after(worker, from, to) > self.unskilled_limit {
-            return None;
-        }
-        let from_ept = self
-            .roster
-            .ept_s(from, &self.sums_with(from, Some(worker), None));
-        let to_ept = self
-            .roster
-            .ept_s(to, &self.sums_with(to, None, Some(worker)));
-        Some(others.key(from, to, from_ept, to_ept))
-    }
-
-    /// The unskilled count after `worker` goes from `from` to `to`.
-    fn unskilled_after(&self, worker: usize, from: usize, to: usize) -> usize {
-        self.unskilled + self.is_skilled(worker, from) - self.is_skilled(worker, to)
-    }
-
-    /// The key after swapping `one` and `other`, if the swap is allowed.
-    fn swap_key(&self, one: usize, other: usize, others: &Others) -> Option<Key> {
-        let (a, b) = (self.team_of[one], self.team_of[other]);
-        let unskilled = self.unskilled + self.is_skilled(one, a) + self.is_skilled(other, b)
-            - self.is_skilled(one, b)
-            - self.is_skilled(other, a);
-        if unskilled > self.unskilled_limit {
-            return None;
-        }
-        let a_ept = self
-            .roster
-            .ept_s(a, &self.sums_with(a, Some(one), Some(other)));
-        let b_ept = self
-            .roster
-            .ept_s(b, &self.sums_with(b, Some(other), Some(one)));
-        Some(others.key(a, b, a_ept, b_ept))
+        meter.spend(evaluations);
+        best
     }
 
     fn apply(&mut self, change: Change) {
@@ -324,14 +614,15 @@ impl<'r, 'a> Descent<'r, 'a> {
 
     fn relocate(&mut self, worker: usize, to: usize) {
         let from = self.team_of[worker];
-        self.unskilled = self.unskilled_after(worker, from, to);
+        self.unskilled =
+            self.unskilled + self.is_skilled(worker, from) - self.is_skilled(worker, to);
         self.members[from].retain(|&w| w != worker);
         self.members[to].push(worker);
         self.team_of[worker] = to;
         // Sums are recomputed rather than updated, so that rounding does not accumulate.
         for team in [from, to] {
             self.sums[team] = self.roster.speed_sums(&self.members[team]);
-            self.epts[team] = self.roster.ept_s(team, &self.sums[team]);
+            self.epts[team] = self.ept(team, &self.sums[team]);
         }
     }
 
@@ -343,49 +634,10 @@ impl<'r, 'a> Descent<'r, 'a> {
     }
 }
 
-/// The longest and shortest epts of the teams a change does not touch, from the three
-/// longest and three shortest teams.
-struct Others {
-    longest: Vec<(usize, f64)>,
-    shortest: Vec<(usize, f64)>,
-}
-
-impl Others {
-    /// `order`: the teams, longest ept first.
-    fn new(order: &[usize], epts: &[f64]) -> Others {
-        let pick = |teams: &mut dyn Iterator<Item = &usize>| -> Vec<(usize, f64)> {
-            teams.take(3).map(|&t| (t, epts[t])).collect()
-        };
-        Others {
-            longest: pick(&mut order.iter()),
-            shortest: pick(&mut order.iter().rev()),
-        }
-    }
-
-    /// The plan's key when teams `a` and `b` get the epts `a_ept` and `b_ept`.
-    fn key(&self, a: usize, b: usize, a_ept: f64, b_ept: f64) -> Key {
-        let untouched = |list: &[(usize, f64)], none: f64| {
-            list.iter()
-                .find(|(t, _)| *t != a && *t != b)
-                .map_or(none, |&(_, ept)| ept)
-        };
-        let longest = a_ept
-            .max(b_ept)
-            .max(untouched(&self.longest, f64::NEG_INFINITY));
-        let shortest = a_ept
-            .min(b_ept)
-            .min(untouched(&self.shortest, f64::INFINITY));
-        Key {
-            longest_s: longest,
-            spread_s: gap(longest, shortest),
-        }
-    }
-}
-
 /// A branch and bound over every allocation of a small day.
 struct Exhaustive<'r, 'a, 'c> {
     roster: &'r Roster<'a>,
-    clock: &'c mut Clock,
+    meter: &'c mut Meter,
     /// Workers in the order they are placed: the fastest first, so the bound bites early.
     order: Vec<usize>,
     /// `remaining[i]`: the summed speeds of `order[i..]`.
@@ -406,7 +658,7 @@ impl<'r, 'a, 'c> Exhaustive<'r, 'a, 'c> {
         roster: &'r Roster<'a>,
         members: &[Vec<usize>],
         unskilled_limit: usize,
-        clock: &'c mut Clock,
+        meter: &'c mut Meter,
     ) -> Self {
         let workers = roster.workers.len();
         let teams = members.len();
@@ -433,7 +685,7 @@ impl<'r, 'a, 'c> Exhaustive<'r, 'a, 'c> {
             .collect();
         Exhaustive {
             roster,
-            clock,
+            meter,
             skilled: (0..workers)
                 .map(|w| (0..teams).map(|t| roster.skilled(w, t)).collect())
                 .collect(),
@@ -454,13 +706,17 @@ impl<'r, 'a, 'c> Exhaustive<'r, 'a, 'c> {
         let sums = vec![[0.0; 4]; teams];
         let sizes = vec![0; teams];
         self.branch(&sums, &sizes, 0);
+        self.meter.spend(self.nodes % 4096);
         !self.out_of_time
     }
 
     fn branch(&mut self, sums: &[PerFruit<f64>], sizes: &[usize], unskilled: usize) {
         self.nodes += 1;
-        if self.nodes.is_multiple_of(4096) && self.clock.out_of_time() {
-            self.out_of_time = true;
+        if self.nodes.is_multiple_of(4096) {
+            self.meter.spend(4096);
+            if self.meter.exhausted() {
+                self.out_of_time = true;
+            }
         }
         if self.out_of_time {
             return;

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::lower_bound::lower_bound_s;
 use super::metrics::{Metrics, PayRates, metrics};
-use super::optimise::{DEFAULT_BUDGET, SearchOutcome, optimise};
+use super::optimise::{Budget, DEFAULT_BUDGET, DEFAULT_EVALUATIONS, SearchOutcome, optimise};
 use super::roster::Roster;
 use super::round_robin::{Preference, deal};
 use super::smoothing::{CandidateRule, smooth};
@@ -79,9 +79,13 @@ pub struct PlanOptions {
     /// The most workers smoothing may move; `None` means workers × teams, enough for every
     /// worker to change team once per other team.
     pub max_moves: Option<usize>,
-    /// How long `opt` may search; `None` means 200 ms. The budget only cuts the search short
-    /// (the plan then says it stopped early); a search that finishes is the same every run.
+    /// How long `opt` may search; `None` means 200 ms. A safety cap: it cuts the search short
+    /// (the plan then says it stopped early) only on a slow or overloaded machine.
     pub opt_budget: Option<Duration>,
+    /// How many evaluations `opt` may make; `None` means [`DEFAULT_EVALUATIONS`]. The search
+    /// stops there at the latest (and says it stopped early), so the plan is the same every
+    /// run unless the wall-clock cap cut it first.
+    pub opt_evaluations: Option<u64>,
 }
 
 /// Who is in which team: `members[i]` are the workers of the day's `teams[i]`.
@@ -260,7 +264,10 @@ fn allocate_on(
                 // worker new to its fruit, so each such team allows one more.
                 let empty = members.iter().filter(|m| m.is_empty()).count();
                 let unskilled = unskilled_count(roster, &members) + empty;
-                let budget = options.opt_budget.unwrap_or(DEFAULT_BUDGET);
+                let budget = Budget {
+                    wall: options.opt_budget.unwrap_or(DEFAULT_BUDGET),
+                    evaluations: options.opt_evaluations.unwrap_or(DEFAULT_EVALUATIONS),
+                };
                 let search = optimise(roster, &mut members, unskilled, budget);
                 return Ok((members, Some(search)));
             }

@@ -112,6 +112,11 @@ impl<'a> Roster<'a> {
         self.speed[worker][fruit.index()]
     }
 
+    /// The worker's speeds at every fruit, indexed by [`Fruit::index`], in g/s.
+    pub fn speeds(&self, worker: usize) -> &PerFruit<f64> {
+        &self.speed[worker]
+    }
+
     /// The worker's speed at a team's work: the mean over the team's fruits (§3.2.2.2 and
     /// §3.2.2.3 compare one speed per worker and team; for the usual single-fruit team it is
     /// simply the speed at that fruit).

@@ -244,3 +244,34 @@ fn with_no_time_opt_keeps_rr3s_teams_and_says_it_stopped_early() {
     };
     assert_eq!(members(&opt), members(&rr3));
 }
+
+#[test]
+fn an_evaluation_budget_cuts_the_search_the_same_way_every_run() {
+    let day = day(11, 5, 70);
+    let rr3 = planned(Method::Rr3, &day);
+    let finished = planned(Method::Opt, &day);
+    let total = finished.search.expect("search").evaluations;
+    assert!(total > 0);
+    // A third of the work the finished search did, with all the time in the world: the cut
+    // falls at the same evaluation in every run, so the plans are equal.
+    let cut = PlanOptions {
+        opt_evaluations: Some(total / 3),
+        ..options()
+    };
+    let first = plan(date(), Method::Opt, &day.0, &day.2, &day.1, &cut).unwrap();
+    let second = plan(date(), Method::Opt, &day.0, &day.2, &day.1, &cut).unwrap();
+    assert_eq!(first, second);
+    let search = first.search.expect("search");
+    assert!(search.stopped_early && !search.proved_optimal, "{search:?}");
+    assert!(search.evaluations >= total / 3, "{search:?}");
+    assert!(first.metrics.execution_time_s <= rr3.metrics.execution_time_s);
+    assert!(finished.metrics.execution_time_s <= first.metrics.execution_time_s);
+
+    let none = PlanOptions {
+        opt_evaluations: Some(0),
+        ..options()
+    };
+    let unsearched = plan(date(), Method::Opt, &day.0, &day.2, &day.1, &none).unwrap();
+    assert_eq!(unsearched.teams, rr3.teams);
+    assert_eq!(unsearched.search.expect("search").changes, 0);
+}
