@@ -376,13 +376,13 @@ pub fn method_note(method: Method, comparison: &[MethodMetrics]) -> Option<Strin
     if let Some(search) = own.search {
         note.push(' ');
         note.push_str(&if search.stopped_early {
-            "The search stopped at its time budget: a longer budget may find a faster plan."
+            "The search stopped at its budget (evaluations or time): a larger budget may find a faster plan."
                 .to_owned()
         } else if search.proved_optimal {
             "Every allocation was searched: no plan of these workers is faster.".to_owned()
         } else {
             format!(
-                "The search made {} moves and swaps from RR3's teams, until none helped.",
+                "The search moved {} workers from RR3's teams, until no change helped.",
                 search.changes
             )
         });
