@@ -577,6 +577,13 @@ async fn api_team(
     Path((plan_id, position)): Path<(i64, i32)>,
 ) -> Result<Json<TeamJson>, ApiError> {
     let team = load_team(&state, plan_id, position).await?;
+    // The job's state before its split: a job stores its split before it finishes, so a
+    // finished job's split is always found (read the other way round, a split stored between
+    // the two reads would be missing beside "finished").
+    let job = state
+        .jobs
+        .status(&split_job::key(plan_id, position))
+        .await?;
     let stored = runner_splits::find(&state.db, plan_id, position, Detail::Full).await?;
     let split = match stored {
         Some(s) => Some(SplitJson {
@@ -593,12 +600,5 @@ async fn api_team(
         }),
         None => None,
     };
-    Ok(Json(TeamJson {
-        job: state
-            .jobs
-            .status(&split_job::key(plan_id, position))
-            .await?,
-        team,
-        split,
-    }))
+    Ok(Json(TeamJson { job, team, split }))
 }
