@@ -30,12 +30,14 @@ pub(crate) const MANAGER_PAGES: [&str; 14] = [
 ];
 
 /// Every manager form other than the upload (POST, with a form body).
-pub(crate) const MANAGER_FORMS: [&str; 13] = [
+pub(crate) const MANAGER_FORMS: [&str; 15] = [
     "/people",
     "/people/tokens",
     "/people/tokens/1/revoke",
     "/people/leader/team",
     "/people/leader/disable",
+    "/people/leader/enable",
+    "/people/leader/password",
     "/plan/2026-06-06",
     "/plans/1/move",
     "/plans/1/publish",

@@ -1,5 +1,5 @@
-//! The People page, changing one's own password, `harvest user password` and
-//! `harvest user disable`, session limits and the audit trail of user management, over real
+//! The People page, changing one's own password, `harvest user password`,
+//! `harvest user disable` and `harvest user enable`, session limits and the audit trail of user management, over real
 //! HTTP on both backends.
 
 use std::time::Duration;
@@ -166,6 +166,73 @@ db_test! {
         assert!(page.contains("disabled leader; 1 session(s) ended, 0 API token(s) revoked"), "{page}");
         assert!(page.contains("disabled script; 0 session(s) ended, 1 API token(s) revoked"), "{page}");
         assert!(!page.contains("action=\"/people/leader/disable\""), "a disabled login is offered for disabling");
+    }
+}
+
+db_test! {
+    async fn a_disabled_login_is_enabled_again_with_a_new_password_shown_once(test: TestDb) {
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let _ = app.team_leader("Ivana").await;
+        let not_disabled = manager.post(app.url("/people/leader/enable")).send().await.expect("POST");
+        manager.post(app.url("/people/leader/disable")).send().await.expect("POST");
+
+        let enabled = manager.post(app.url("/people/leader/enable")).send().await.expect("POST");
+
+        assert_eq!(not_disabled.status(), StatusCode::BAD_REQUEST);
+        assert!(not_disabled.text().await.expect("body").contains("Leader is not disabled"));
+        assert_eq!(enabled.status(), StatusCode::OK);
+        let page = enabled.text().await.expect("body");
+        assert!(page.contains("Enabled again: team leader <strong id=\"created-login\">leader</strong>"), "{page}");
+        let password = text_of(&page, "created-password").expect("the new password is shown");
+        assert!(page.contains("action=\"/people/leader/disable\""), "the enabled login is not offered for disabling: {page}");
+        let old = app.log_in(&app.browser(), "leader", "leader-secret-password").await;
+        assert_eq!(old.status(), StatusCode::UNAUTHORIZED, "the old password still works");
+        signed_in(&app, "leader", &password).await;
+        let later = manager.get(app.url("/people")).send().await.expect("GET").text().await.expect("body");
+        assert!(!later.contains(&password), "the password is shown again");
+        assert!(later.contains("Enabled a login again: enabled leader again, with a new password"), "{later}");
+    }
+}
+
+db_test! {
+    async fn a_manager_gives_a_team_leader_who_forgot_theirs_a_new_password_and_ends_their_sessions(test: TestDb) {
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let phone = app.team_leader("Ivana").await;
+        assert_eq!(status_of(&app, &phone, "/team").await, StatusCode::OK, "the session is kept now");
+
+        let reset = manager.post(app.url("/people/leader/password")).send().await.expect("POST");
+        let own = manager.post(app.url("/people/boss/password")).send().await.expect("POST");
+
+        assert_eq!(reset.status(), StatusCode::OK);
+        let page = reset.text().await.expect("body");
+        let password = text_of(&page, "created-password").expect("the new password is shown");
+        assert_eq!(status_of(&app, &phone, "/team").await, StatusCode::SEE_OTHER, "the kept session still lets them in");
+        signed_in(&app, "leader", &password).await;
+        assert_eq!(own.status(), StatusCode::SEE_OTHER);
+        assert_eq!(location(&own), "/password", "one's own password is changed with the old one");
+        let trail = manager.get(app.url("/people")).send().await.expect("GET").text().await.expect("body");
+        assert!(trail.contains("changed the password of leader; 1 other session(s) ended"), "{trail}");
+    }
+}
+
+db_test! {
+    async fn the_command_line_enables_a_disabled_login_with_the_password_given(test: TestDb) {
+        let app = TestApp::spawn(&test).await;
+        let _ = app.team_leader("Ivana").await;
+        harvest_as_farmhand(&test, &["user", "disable", "--login", "leader"], "");
+
+        let enabled = harvest_as_farmhand(&test, &["user", "enable", "--login", "leader", "--password-stdin", "--json"], "a-brand-new-password\n");
+
+        let enabled: serde_json::Value = serde_json::from_slice(&enabled.stdout).expect("JSON");
+        assert_eq!(enabled["login"], "leader");
+        assert_eq!(enabled["disabled"], false);
+        assert!(enabled["password"].is_null(), "a given password is printed");
+        signed_in(&app, "leader", "a-brand-new-password").await;
+        let again = harvest_with_stdin(&test.url, &[], &["user", "enable", "--login", "leader"], "");
+        assert_eq!(again.status.code(), Some(1));
+        assert!(String::from_utf8_lossy(&again.stderr).contains("leader is not disabled"));
     }
 }
 

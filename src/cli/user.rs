@@ -32,9 +32,12 @@ pub enum UserCommand {
     /// Disable a login: it can no longer log in, its sessions end and its API tokens are
     /// revoked.
     Disable(DisableArgs),
+    /// Enable a disabled login again, with a new password (generated and printed once
+    /// without --password-stdin); its old sessions and API tokens stay ended.
+    Enable(PasswordArgs),
 }
 
-/// Options of `user password`.
+/// Options of `user password` and `user enable`.
 #[derive(Debug, Args)]
 pub struct PasswordArgs {
     /// The user whose password to set.
@@ -136,13 +139,7 @@ pub(super) async fn run(database_url: &str, args: UserArgs) -> Result<ExitCode> 
         }
         UserCommand::Password(args) => {
             let login = Login::parse(&args.login)?;
-            let password = if args.password_stdin {
-                let password = read_password_line()?;
-                users::check_password_strength(&password)?;
-                Some(password)
-            } else {
-                None
-            };
+            let password = password_arg(&args)?;
             let db = super::connect(database_url).await?;
             let changed = set_password(&db, &login, password).await;
             db.close().await;
@@ -184,6 +181,29 @@ pub(super) async fn run(database_url: &str, args: UserArgs) -> Result<ExitCode> 
                     "Disabled {}: logged out everywhere, API tokens revoked.",
                     user.login
                 );
+            }
+        }
+        UserCommand::Enable(args) => {
+            let login = Login::parse(&args.login)?;
+            let password = password_arg(&args)?;
+            let generated = password.is_none();
+            let password = password.unwrap_or_else(users::generate_password);
+            let hash = users::hash_password(&password)?;
+            let db = super::connect(database_url).await?;
+            let enabled = users::enable_user(&db, &login, &hash, &super::cli_actor()).await;
+            db.close().await;
+            let user = enabled?;
+            let generated = generated.then_some(password);
+            if args.json {
+                outln!(
+                    "{}",
+                    serde_json::json!({ "login": user.login, "disabled": false, "password": generated })
+                );
+            } else {
+                outln!("Enabled {} again, with a new password.", user.login);
+                if let Some(password) = generated {
+                    outln!("Password (shown once): {password}");
+                }
             }
         }
         UserCommand::List(args) => {
@@ -289,6 +309,16 @@ async fn set_password(
     let hash = users::hash_password(&password)?;
     let (_, ended) = users::change_password(db, login, &hash, None, &super::cli_actor()).await?;
     Ok((ended, generated.then_some(password)))
+}
+
+/// The password given on standard input (checked), if `--password-stdin` asks for it.
+fn password_arg(args: &PasswordArgs) -> Result<Option<String>> {
+    if !args.password_stdin {
+        return Ok(None);
+    }
+    let password = read_password_line()?;
+    users::check_password_strength(&password)?;
+    Ok(Some(password))
 }
 
 fn read_password_line() -> Result<String> {

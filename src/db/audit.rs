@@ -29,6 +29,8 @@ pub enum Action {
     UserAdd,
     /// A login was disabled.
     UserDisable,
+    /// A disabled login was enabled again (with a new password).
+    UserEnable,
     /// A password was changed (by its owner or from the command line).
     UserPassword,
     /// A team leader's login was linked to another team's name.
@@ -40,7 +42,7 @@ pub enum Action {
 }
 
 impl Action {
-    const ALL: [Action; 12] = [
+    const ALL: [Action; 13] = [
         Action::Import,
         Action::Replace,
         Action::Plan,
@@ -49,6 +51,7 @@ impl Action {
         Action::Level,
         Action::UserAdd,
         Action::UserDisable,
+        Action::UserEnable,
         Action::UserPassword,
         Action::UserTeam,
         Action::TokenAdd,
@@ -66,6 +69,7 @@ impl Action {
             Action::Level => "level",
             Action::UserAdd => "user_add",
             Action::UserDisable => "user_disable",
+            Action::UserEnable => "user_enable",
             Action::UserPassword => "user_password",
             Action::UserTeam => "user_team",
             Action::TokenAdd => "token_add",

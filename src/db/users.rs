@@ -526,6 +526,39 @@ pub async fn disable_user(db: &Db, login: &Login, now: i64, actor: &str) -> Resu
     Ok(user)
 }
 
+/// Enables the disabled `login` again with the new password `password_hash` (a new one:
+/// whatever got the login disabled may have been its old password), recorded as done by
+/// `actor`. Its sessions and API tokens stay ended. Enabling a login that is not disabled is
+/// refused, so that the People page's stale button cannot reset someone's password.
+#[tracing::instrument(skip(db, password_hash))]
+pub async fn enable_user(db: &Db, login: &Login, password_hash: &str, actor: &str) -> Result<User> {
+    let user = user_by_login(db, login).await?;
+    let mut tx = db.begin().await?;
+    let enabled = on_tx!(&mut tx, conn => {
+        sqlx::query(
+            "UPDATE users SET disabled_at = NULL, password_hash = $2
+             WHERE id = $1 AND disabled_at IS NOT NULL",
+        )
+        .bind(user.id)
+        .bind(password_hash)
+        .execute(&mut *conn)
+        .await?
+        .rows_affected()
+    });
+    if enabled != 1 {
+        return Err(Error::Invalid(format!("{} is not disabled", user.login)));
+    }
+    let event = NewEvent {
+        login: actor,
+        action: Action::UserEnable,
+        subject: user_subject(&user.login),
+        detail: format!("enabled {} again, with a new password", user.login),
+    };
+    audit::record_in(&mut tx, &event).await?;
+    tx.commit().await?;
+    Ok(user)
+}
+
 /// Links the team leader `login` to the team-leader name `team_leader` (as the farm's files
 /// and the plans write it), recorded as done by `actor`. A manager has no team.
 #[tracing::instrument(skip(db))]

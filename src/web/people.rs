@@ -1,11 +1,14 @@
 //! The People page (managers only): the logins with their last sign-in, adding a team leader
 //! or a manager (a generated password shown once), linking a team leader to their team's
-//! name, disabling a login, the API tokens (made and revoked here, a new one shown once),
+//! name, disabling a login and enabling it again, a new password for someone who forgot
+//! theirs, the API tokens (made and revoked here, a new one shown once),
 //! and the audit trail, latest first.
 //!
 //! `GET /people` (`?before=ID` pages the audit trail back), `POST /people` adds a login,
 //! `POST /people/{login}/team` links, `POST /people/{login}/disable` disables,
-//! `POST /people/tokens` and `POST /people/tokens/{id}/revoke`.
+//! `POST /people/{login}/enable` enables a disabled login again and
+//! `POST /people/{login}/password` gives another login a new password (both generated and
+//! shown once), `POST /people/tokens` and `POST /people/tokens/{id}/revoke`.
 
 use askama::Template;
 use axum::Router;
@@ -36,6 +39,8 @@ pub(super) fn router() -> Router<AppState> {
         .route("/people/tokens/{id}/revoke", post(revoke_token))
         .route("/people/{login}/team", post(link_team))
         .route("/people/{login}/disable", post(disable))
+        .route("/people/{login}/enable", post(enable))
+        .route("/people/{login}/password", post(new_password))
 }
 
 /// An audit event as a page shows it.
@@ -67,6 +72,7 @@ fn action_label(action: Action) -> &'static str {
         Action::Level => "Changed a level",
         Action::UserAdd => "Added a login",
         Action::UserDisable => "Disabled a login",
+        Action::UserEnable => "Enabled a login again",
         Action::UserPassword => "Changed a password",
         Action::UserTeam => "Linked a team",
         Action::TokenAdd => "Made an API token",
@@ -135,10 +141,12 @@ impl From<ApiTokenListing> for TokenView {
     }
 }
 
-/// A login just added, with its password: the only time it is shown.
+/// A login just added, enabled again or given a new password, with that password: the only
+/// time it is shown.
 struct Created {
+    /// What was done, as the sentence before the login: "Added team leader".
+    done: String,
     login: String,
-    role: &'static str,
     password: String,
 }
 
@@ -280,24 +288,16 @@ async fn add(
             return page.answer(StatusCode::BAD_REQUEST);
         }
     };
-    let (password, hash) = tokio::task::spawn_blocking(|| {
-        let password = users::generate_password();
-        let hash = users::hash_password(&password);
-        (password, hash)
-    })
-    .await?;
+    let (password, hash) = generated_password().await?;
     let now = crate::db::now().unix_s();
-    match users::create_user(&state.db, &login, role, team_leader, &hash?, now, &actor).await {
+    match users::create_user(&state.db, &login, role, team_leader, &hash, now, &actor).await {
         Ok(created) => {
             tracing::info!(login = created.login, by = actor, "login added");
             // Read again, so that the list and the trail hold the new login.
             let mut page = PeoplePage::read(&state, user, None).await?;
             page.created = Some(Created {
+                done: format!("Added {}", role_noun(role)),
                 login: created.login,
-                role: match role {
-                    Role::Manager => "manager",
-                    Role::TeamLeader => "team leader",
-                },
                 password,
             });
             page.answer(StatusCode::OK)
@@ -360,6 +360,96 @@ async fn disable(
             state.sessions.forget_user(disabled.id);
             tracing::info!(login = disabled.login, by = user.login, "login disabled");
             Ok(Redirect::to(&format!("/people?done=disabled:{}", disabled.login)).into_response())
+        }
+        Err(Error::Invalid(_)) => Err(WebError::NotFound),
+        Err(other) => Err(other.into()),
+    }
+}
+
+fn role_noun(role: Role) -> &'static str {
+    match role {
+        Role::Manager => "manager",
+        Role::TeamLeader => "team leader",
+    }
+}
+
+/// A new password and its hash (hashing is slow: off the async threads).
+async fn generated_password() -> Result<(String, String), WebError> {
+    let (password, hash) = tokio::task::spawn_blocking(|| {
+        let password = users::generate_password();
+        let hash = users::hash_password(&password);
+        (password, hash)
+    })
+    .await?;
+    Ok((password, hash?))
+}
+
+/// The page with `user`'s new password for `login` shown once, under `done`.
+async fn show_password(
+    state: &AppState,
+    user: User,
+    done: String,
+    login: String,
+    password: String,
+) -> Result<Response, WebError> {
+    let mut page = PeoplePage::read(state, user, None).await?;
+    page.created = Some(Created {
+        done,
+        login,
+        password,
+    });
+    page.answer(StatusCode::OK)
+}
+
+/// Enables a disabled login again, with a new password shown once.
+async fn enable(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Path(login): Path<String>,
+) -> Result<Response, WebError> {
+    let login = Login::parse(&login).map_err(|_| WebError::NotFound)?;
+    let (password, hash) = generated_password().await?;
+    match users::enable_user(&state.db, &login, &hash, &user.login).await {
+        Ok(enabled) => {
+            tracing::info!(
+                login = enabled.login,
+                by = user.login,
+                "login enabled again"
+            );
+            let done = format!("Enabled again: {}", role_noun(enabled.role));
+            show_password(&state, user, done, enabled.login, password).await
+        }
+        Err(Error::Invalid(message)) => {
+            let mut page = PeoplePage::read(&state, user, None).await?;
+            page.notice = Some(capitalise(&message));
+            page.answer(StatusCode::BAD_REQUEST)
+        }
+        Err(other) => Err(other.into()),
+    }
+}
+
+/// Gives another login a new password (they forgot theirs), shown once; their sessions end.
+/// A manager's own password is changed on the "change my password" page, which asks for the
+/// old one.
+async fn new_password(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Path(login): Path<String>,
+) -> Result<Response, WebError> {
+    let login = Login::parse(&login).map_err(|_| WebError::NotFound)?;
+    if login.as_str() == user.login {
+        return Ok(Redirect::to("/password").into_response());
+    }
+    let (password, hash) = generated_password().await?;
+    match users::change_password(&state.db, &login, &hash, None, &user.login).await {
+        Ok((changed, _)) => {
+            state.sessions.forget_user(changed.id);
+            tracing::info!(login = changed.login, by = user.login, "password set");
+            let done = format!(
+                "Logged out everywhere, with a new password: {}",
+                role_noun(changed.role)
+            );
+            show_password(&state, user, done, changed.login, password).await
         }
         Err(Error::Invalid(_)) => Err(WebError::NotFound),
         Err(other) => Err(other.into()),
