@@ -6,7 +6,9 @@ use std::time::{Duration, Instant};
 
 use chrono::NaiveDate;
 use criterion::{Criterion, criterion_group, criterion_main};
-use harvest::planning::{FieldWork, Method, PlanOptions, TeamWork, allocate, plan};
+use harvest::planning::{
+    FieldWork, Method, PlanOptions, TeamWork, allocate, plan, relaxed_bound_s,
+};
 use harvest::workforce::{PickingDay, WorkerModel, WorkerModelParams};
 use importers::Fruit;
 use rand::{Rng, SeedableRng};
@@ -92,6 +94,13 @@ fn opt(c: &mut Criterion) {
     eprintln!(
         "opt's gap to the LP bound ({bound:.0} s) against its budget; RR3's gap {:.2} %",
         gap(rr3.metrics.execution_time_s)
+    );
+    let start = Instant::now();
+    let relaxed = relaxed_bound_s(&teams, &workers, &model).unwrap();
+    eprintln!(
+        "the relaxation that keeps workers in teams: {relaxed:.0} s, {:.2} % above the LP bound ({:.0} ms)",
+        gap(relaxed),
+        start.elapsed().as_secs_f64() * 1e3
     );
     let row = |label: String, options: &PlanOptions| {
         let start = Instant::now();

@@ -7,7 +7,13 @@
 //! never empties a team. (On a tiny day RR3 can leave a team empty, which never finishes; each
 //! such team allows one more worker new to its fruit, so that it can be staffed.)
 //!
-//! Three stages, all deterministic for a given day:
+//! The search runs from two starts and keeps the better plan: the rounded optimum of the
+//! day's linear relaxation (`relaxed`: workers split freely between teams; on days of up to
+//! [`relaxed::MOST_PAIRS`] worker × team pairs) and RR3's teams. From RR3 alone the descent
+//! stalls on multi-fruit days about 1 % above the optimum (the demo's 2026-06-06: 14,610 s
+//! against the 14,453 s an exact solver found, issue 13); from the relaxation it reaches
+//! 14,451 s. Stages 1 and 2 run from each start, stage 3 once on the better plan; all are
+//! deterministic for a given day:
 //! 1. **The longest ept, by targets.** A min–max objective is flat: most changes leave the
 //!    longest ept where it is, so a descent on it stalls. The search instead sets a target a
 //!    little under the best longest ept found, and descends on the teams' total excess over it
@@ -43,6 +49,9 @@ use serde::{Deserialize, Serialize};
 
 use super::roster::{PerFruit, Roster, field_time_s};
 use super::smoothing::gap;
+use super::{PlanError, SpeedModel, TeamWork};
+
+mod relaxed;
 
 /// The wall-clock cap when none is given: what the plan page can wait for.
 pub const DEFAULT_BUDGET: Duration = Duration::from_millis(200);
@@ -137,6 +146,21 @@ impl Key {
     }
 }
 
+/// The lower bound on a day's execution time of the relaxation that keeps workers in teams
+/// (each worker's time split freely between them, `relaxed`), for any plan. On days of teams
+/// with several fruits it can lie well above the paper's LP bound, which lets every worker
+/// pick only their best fruits; BENCHMARKS.md reports both on the 600-worker day. Solving it
+/// takes about a second at 600 workers in 20 teams: it is a measurement, not part of a plan.
+pub fn relaxed_bound_s<M: SpeedModel + ?Sized>(
+    teams: &[TeamWork],
+    workers: &[String],
+    model: &M,
+) -> Result<f64, PlanError> {
+    let roster = Roster::new(teams, workers.iter().map(String::as_str), model)?;
+    relaxed::relaxed_bound_s(&roster, None)
+        .ok_or_else(|| PlanError::LowerBound("the relaxation has no solution".into()))
+}
+
 /// Improves `members` (RR3's teams) in place; `unskilled_limit` is the most workers the plan
 /// may have on a team whose fruits they have no data for (RR3's count).
 pub(super) fn optimise(
@@ -147,9 +171,26 @@ pub(super) fn optimise(
 ) -> SearchOutcome {
     let mut meter = Meter::new(budget);
     let rr3 = team_of(roster.workers.len(), members);
-    let mut search = Search::new(roster, members, unskilled_limit);
-    let finished = search.lower_longest(&mut meter) && search.lower_spread(&mut meter);
-    search.write(members);
+    // RR3's plan unsearched is the floor: a search cut short never returns worse. The
+    // relaxation is solved only while there is budget (it costs no evaluations).
+    let mut best = Search::new(roster, &rr3, unskilled_limit);
+    let relaxed = if meter.exhausted() {
+        None
+    } else {
+        relaxed::relaxed_start(roster, unskilled_limit)
+    };
+    let mut finished = true;
+    for start in [relaxed, Some(rr3.clone())].into_iter().flatten() {
+        let mut search = Search::new(roster, &start, unskilled_limit);
+        finished = search.lower_longest(&mut meter) && search.lower_spread(&mut meter);
+        if Key::of(&search.epts).better_than(&Key::of(&best.epts)) {
+            best = search;
+        }
+        if !finished {
+            break;
+        }
+    }
+    best.write(members);
     let mut outcome = SearchOutcome {
         changes: 0,
         proved_optimal: false,
@@ -279,8 +320,8 @@ struct Search<'r, 'a> {
 }
 
 impl<'r, 'a> Search<'r, 'a> {
-    fn new(roster: &'r Roster<'a>, members: &[Vec<usize>], unskilled_limit: usize) -> Self {
-        let teams = members.len();
+    fn new(roster: &'r Roster<'a>, start: &[usize], unskilled_limit: usize) -> Self {
+        let teams = roster.teams.len();
         let workers = roster.workers.len();
         let work = (0..teams)
             .map(|t| {
@@ -306,7 +347,7 @@ impl<'r, 'a> Search<'r, 'a> {
             unskilled: 0,
             unskilled_limit,
         };
-        search.restore(&team_of(workers, members));
+        search.restore(start);
         search
     }
 

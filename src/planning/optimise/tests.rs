@@ -275,3 +275,83 @@ fn an_evaluation_budget_cuts_the_search_the_same_way_every_run() {
     assert_eq!(unsearched.teams, rr3.teams);
     assert_eq!(unsearched.search.expect("search").changes, 0);
 }
+
+#[test]
+fn the_relaxed_start_keeps_the_rules_and_is_left_out_on_days_too_large() {
+    use super::super::roster::Roster;
+    use super::relaxed::{MOST_PAIRS, relaxed_start};
+
+    let mut relaxed = 0;
+    for seed in 0..20 {
+        let teams = 2 + seed as usize % 6;
+        let day = day(300 + seed, teams, 6 * teams + seed as usize);
+        let roster = Roster::new(&day.0, day.2.iter().map(String::as_str), &day.1).unwrap();
+        // The search's limit (RR3's count, see `allocate_on`), and a looser one.
+        let rr3 = planned(Method::Rr3, &day);
+        let empty = rr3.teams.iter().filter(|t| t.workers.is_empty()).count();
+        let rr3_limit = unskilled_count(&rr3) + empty;
+        for limit in [rr3_limit, rr3_limit + 5] {
+            let Some(start) = relaxed_start(&roster, limit) else {
+                continue;
+            };
+            relaxed += 1;
+            assert_eq!(start.len(), day.2.len(), "seed {seed}: a team per worker");
+            for team in 0..teams {
+                assert!(start.contains(&team), "seed {seed}: team {team} is empty");
+            }
+            let new_to_fruit = (0..start.len())
+                .filter(|&w| !roster.skilled(w, start[w]))
+                .count();
+            assert!(
+                new_to_fruit <= limit,
+                "seed {seed}: {new_to_fruit} > {limit}"
+            );
+            assert_eq!(
+                relaxed_start(&roster, limit),
+                Some(start),
+                "seed {seed}: the same start"
+            );
+        }
+    }
+    // Rounding can break a rule (then the search starts from RR3 alone); the repair kept
+    // them on every one of these days.
+    assert_eq!(relaxed, 40, "starts given");
+
+    let large = day(7, 10, MOST_PAIRS / 10 + 1);
+    let roster = Roster::new(&large.0, large.2.iter().map(String::as_str), &large.1).unwrap();
+    assert_eq!(relaxed_start(&roster, 1_000), None);
+}
+
+#[test]
+fn the_relaxed_bound_is_the_lp_bound_on_single_fruit_days_and_below_every_plan() {
+    use super::super::roster::Roster;
+    use super::relaxed::relaxed_bound_s;
+
+    for seed in 0..8 {
+        // Small enough for the exhaustive stage: the optimum is known.
+        let teams = 2 + seed as usize % 2;
+        let mut day = day(500 + seed, teams, 4 * teams);
+        let roster = Roster::new(&day.0, day.2.iter().map(String::as_str), &day.1).unwrap();
+        let relaxed = relaxed_bound_s(&roster, None).expect("a bound");
+        // No plan does better than the relaxation: the exhaustive optimum is above it.
+        let opt = planned(Method::Opt, &day);
+        assert!(opt.search.expect("search").proved_optimal, "seed {seed}");
+        assert!(
+            relaxed <= opt.metrics.execution_time_s * (1.0 + 1e-9),
+            "seed {seed}: {relaxed} > {}",
+            opt.metrics.execution_time_s
+        );
+
+        // Each team on one field: the two relaxations are the same programme.
+        for team in &mut day.0 {
+            team.fields.truncate(1);
+        }
+        let roster = Roster::new(&day.0, day.2.iter().map(String::as_str), &day.1).unwrap();
+        let relaxed = relaxed_bound_s(&roster, None).expect("a bound");
+        let paper = planned(Method::Rr3, &day).metrics.lower_bound_s;
+        assert!(
+            (relaxed - paper).abs() <= 1e-6 * paper,
+            "seed {seed}: {relaxed} against {paper}"
+        );
+    }
+}
