@@ -158,6 +158,48 @@ impl Transport {
         }
     }
 
+    /// The kind as stored (`transport_choices.kind`, migration 0016) and in forms:
+    /// `self_transport`, `runners` or `robots`.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Transport::SelfTransport => "self_transport",
+            Transport::Runners(_) => "runners",
+            Transport::Robots(_) => "robots",
+        }
+    }
+
+    /// How many runners or robots carry; 0 for self-transport.
+    pub fn carrier_count(&self) -> usize {
+        match *self {
+            Transport::SelfTransport => 0,
+            Transport::Runners(count) | Transport::Robots(count) => count,
+        }
+    }
+
+    /// The transport of a stored or posted [`Transport::kind`] and count; `None` when they do
+    /// not make one (an unknown kind, runners or robots without a count, self-transport with
+    /// one).
+    pub fn from_kind(kind: &str, carriers: usize) -> Option<Transport> {
+        match (kind, carriers) {
+            ("self_transport", 0) => Some(Transport::SelfTransport),
+            ("runners", count) if count > 0 => Some(Transport::Runners(count)),
+            ("robots", count) if count > 0 => Some(Transport::Robots(count)),
+            _ => None,
+        }
+    }
+
+    /// Whether every member of the team picks with this transport.
+    ///
+    /// This is the rule of the team pages (the team leader's, the manager's, the print page):
+    /// with **runners** chosen — or with no comparison run, when the runner split is the plan —
+    /// the page is the runner split's: its runners run the trays and have pickups, the others
+    /// pick. With **robots** or **self-transport** chosen nobody runs: every member is a
+    /// picker, the page names no runners and shows no pickups, and says "N robots carry the
+    /// trays" or "each picker carries their own trays".
+    pub fn every_member_picks(&self) -> bool {
+        !matches!(self, Transport::Runners(_))
+    }
+
     fn carriers(&self) -> Carriers {
         match *self {
             Transport::SelfTransport => Carriers::None,

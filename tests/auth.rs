@@ -30,7 +30,7 @@ pub(crate) const MANAGER_PAGES: [&str; 14] = [
 ];
 
 /// Every manager form other than the upload (POST, with a form body).
-pub(crate) const MANAGER_FORMS: [&str; 13] = [
+pub(crate) const MANAGER_FORMS: [&str; 14] = [
     "/people",
     "/people/tokens",
     "/people/tokens/1/revoke",
@@ -42,6 +42,7 @@ pub(crate) const MANAGER_FORMS: [&str; 13] = [
     "/plans/1/runners",
     "/plans/1/teams/0/split",
     "/plans/1/teams/0/transport",
+    "/plans/1/teams/0/transport/choice",
     "/workers/W001/levels",
     "/settings",
 ];

@@ -180,7 +180,8 @@ db_test! {
         browser.wait_for("document.body.innerText.toLowerCase().includes('published')", 30).await;
         browser.screenshot(&shot("4-published")).await;
 
-        // The manager compares tray transport for the team: self-transport, runners, robots.
+        // The manager compares tray transport for the team: self-transport, runners, robots,
+        // and puts robots in use.
         let team_link = browser.script(&format!(
             "return [...document.querySelectorAll('article.team')].find(a => a.querySelector('h3').innerText.startsWith({})).querySelector('.runner-split a').getAttribute('href');",
             serde_json::Value::String(LEADER.into())
@@ -193,6 +194,15 @@ db_test! {
         assert!(transport_rows >= 3, "self-transport, runners and robots: {transport_rows} rows");
         assert_eq!(browser.find_all("#transport-chart svg").await.len(), 1, "the chart");
         assert_lays_out(&browser, &shot("4-transport"), 1366).await;
+        // The manager puts robots in use with a row's "Use this" (one the fastest is not).
+        let use_robots = browser.script("return [...document.querySelectorAll('#transport-table button[id^=use-robots-]')].map(b => b.id).pop() || null;").await;
+        let use_robots = use_robots.as_str().expect("a robots row to use").to_owned();
+        let robots: usize = use_robots.trim_start_matches("use-robots-").parse().expect("a robot count");
+        browser.click(&format!("#{use_robots}")).await;
+        browser.wait_for(&format!("document.querySelector('#transport-in-use') !== null && document.querySelector('#transport-in-use').innerText === '{robots} robots'"), 30).await;
+        let chosen = browser.text("#transport-in-use").await;
+        assert_eq!(browser.find_all(&format!("#{use_robots}")).await.len(), 0, "the row in use has no button");
+        assert_lays_out(&browser, &shot("4-transport-robots-chosen"), 1366).await;
 
         // The team leader, on a phone, sees their team only.
         browser.click("form.logout button").await;
@@ -217,7 +227,12 @@ db_test! {
         let picker = browser.text(".picker .who").await;
         let picker_id = browser.text(".picker .who .worker-id").await;
         assert_eq!(picker, format!("{} {picker_id}", names[&picker_id]));
-        assert_eq!(browser.text("#transport-chosen strong").await, best, "the leader sees the chosen transport");
+        assert_eq!(browser.text("#transport-chosen strong").await, chosen, "the leader sees the transport in use, not the fastest ({best})");
+        // With robots in use everyone picks: no runners, no pickups; the robots are named.
+        assert!(today.contains(&format!("{robots} robots carry the trays")), "{today}");
+        assert!(!page.contains("Runs the trays"), "{page}");
+        assert!(browser.find_all(".runner").await.is_empty(), "no runners' pickups with robots");
+        assert!(!browser.find_all("#all-pick-note").await.is_empty(), "the field plan says what it is");
         assert_lays_out(&browser, &shot("5-team-leader"), 360).await;
 
         // Without signal the page opens again from the copy the service worker kept, with

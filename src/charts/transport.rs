@@ -1,5 +1,12 @@
 //! Mean non-productive time per tray against the number of robots (Peng 2021 Ch. 2 Fig. 14):
-//! one line per policy and fill ratio with its 95 % band, all-manual as a level line.
+//! one line per policy and fill ratio with its 95 % intervals as error bars, all-manual as a
+//! level line.
+//!
+//! The robot axis is labelled in whole robots. The intervals are error bars with caps wider
+//! than the markers: at 100 runs they span 1–3 s of a 150 s axis, and a shaded band that thin
+//! could not be seen. The legend sits in the upper right, above every line: the lines fall as
+//! robots are added, and the value axis is raised until the right part of the chart, the
+//! all-manual line included, stays below the legend's box ([`LEGEND_CLEARANCE`]).
 
 use plotters::prelude::*;
 
@@ -7,6 +14,18 @@ use super::ChartError;
 
 const SIZE_PX: (u32, u32) = (800, 480);
 const MANUAL: RGBColor = RGBColor(40, 40, 40);
+
+/// The value axis reaches this many times the highest value in the right part of the chart
+/// (the all-manual line and the points of the right [`LEGEND_WIDTH`] of the robot axis), so
+/// that the legend's box in the upper right (≈ 30 % of the plot's height for five entries)
+/// covers no line.
+pub const LEGEND_CLEARANCE: f64 = 1.6;
+
+/// The share of the robot axis the legend's box may cover, from the right.
+const LEGEND_WIDTH: f64 = 0.45;
+
+/// Half the width of an error bar's caps, in robots.
+const CAP_HALF_WIDTH: f64 = 0.2;
 
 /// One line of the chart: its label and (robots, mean s, 95 % interval) points.
 #[derive(Clone, Debug, PartialEq)]
@@ -35,6 +54,15 @@ pub fn transport_svg(
         return Err(ChartError::Empty("no rows with robots"));
     }
     let x_range = (x_lo as f64 - 0.5)..(x_hi as f64 + 0.5);
+    // The part of the chart under the legend: the right of the robot axis and the manual line.
+    let right_from = x_hi as f64 - LEGEND_WIDTH * (x_range.end - x_range.start);
+    let right_hi = lines
+        .iter()
+        .flat_map(|l| l.points.iter())
+        .filter(|p| p.0 as f64 >= right_from)
+        .map(|p| p.2[1])
+        .fold(manual.unwrap_or(0.0), f64::max);
+    let y_top = (y_hi * 1.08).max(right_hi * LEGEND_CLEARANCE).max(1.0);
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, SIZE_PX).into_drawing_area();
@@ -44,25 +72,25 @@ pub fn transport_svg(
             .margin(12)
             .x_label_area_size(40)
             .y_label_area_size(60)
-            .build_cartesian_2d(x_range.clone(), 0.0..(y_hi * 1.08).max(1.0))?;
+            .build_cartesian_2d(x_range.clone(), 0.0..y_top)?;
+        let whole = |x: &f64| {
+            if (x - x.round()).abs() < 1e-6 {
+                format!("{}", x.round())
+            } else {
+                String::new()
+            }
+        };
         chart
             .configure_mesh()
+            .x_labels(x_hi - x_lo + 2)
+            .x_label_formatter(&whole)
             .x_desc("robots")
-            .y_desc("mean non-productive time per tray (s)")
+            .y_desc("mean non-productive time per tray (s), bars: 95 % interval")
             .draw()?;
         for (i, line) in lines.iter().enumerate() {
             let colour = Palette99::pick(i).to_rgba();
             let mut pts = line.points.clone();
             pts.sort_by_key(|p| p.0);
-            let band: Vec<(f64, f64)> = pts
-                .iter()
-                .map(|p| (p.0 as f64, p.2[1]))
-                .chain(pts.iter().rev().map(|p| (p.0 as f64, p.2[0])))
-                .collect();
-            chart.draw_series(std::iter::once(Polygon::new(
-                band,
-                colour.mix(0.2).filled(),
-            )))?;
             chart
                 .draw_series(LineSeries::new(
                     pts.iter().map(|p| (p.0 as f64, p.1)),
@@ -70,9 +98,19 @@ pub fn transport_svg(
                 ))?
                 .label(line.label.clone())
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], colour));
+            // Each 95 % interval as a bar with caps: up, and across at either end.
+            chart.draw_series(pts.iter().flat_map(|&(robots, _, [lo, hi])| {
+                let x = robots as f64;
+                let style = colour.stroke_width(2);
+                [
+                    PathElement::new([(x, lo), (x, hi)], style),
+                    PathElement::new([(x - CAP_HALF_WIDTH, lo), (x + CAP_HALF_WIDTH, lo)], style),
+                    PathElement::new([(x - CAP_HALF_WIDTH, hi), (x + CAP_HALF_WIDTH, hi)], style),
+                ]
+            }))?;
             chart.draw_series(
                 pts.iter()
-                    .map(|p| Circle::new((p.0 as f64, p.1), 3, colour.filled())),
+                    .map(|p| Circle::new((p.0 as f64, p.1), 2, colour.filled())),
             )?;
         }
         if let Some(level) = manual {
@@ -92,6 +130,7 @@ pub fn transport_svg(
         }
         chart
             .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .draw()?;

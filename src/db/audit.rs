@@ -37,10 +37,12 @@ pub enum Action {
     TokenAdd,
     /// An API token was revoked.
     TokenRevoke,
+    /// A manager chose a planned team's tray transport.
+    Transport,
 }
 
 impl Action {
-    const ALL: [Action; 12] = [
+    const ALL: [Action; 13] = [
         Action::Import,
         Action::Replace,
         Action::Plan,
@@ -53,6 +55,7 @@ impl Action {
         Action::UserTeam,
         Action::TokenAdd,
         Action::TokenRevoke,
+        Action::Transport,
     ];
 
     /// The name stored in `audit_events.action`.
@@ -70,6 +73,7 @@ impl Action {
             Action::UserTeam => "user_team",
             Action::TokenAdd => "token_add",
             Action::TokenRevoke => "token_revoke",
+            Action::Transport => "transport",
         }
     }
 

@@ -27,7 +27,7 @@ use crate::error::{Error, Result};
 use crate::on_pool;
 
 /// Every stored table, parents before children (the order rows are written and restored in).
-pub const TABLES: [&str; 25] = [
+pub const TABLES: [&str; 26] = [
     "workers",
     "fields",
     "imports",
@@ -51,6 +51,7 @@ pub const TABLES: [&str; 25] = [
     "runner_splits",
     "settings",
     "transport_comparisons",
+    "transport_choices",
     "audit_events",
     "jobs",
 ];

@@ -71,6 +71,7 @@ fn action_label(action: Action) -> &'static str {
         Action::UserTeam => "Linked a team",
         Action::TokenAdd => "Made an API token",
         Action::TokenRevoke => "Revoked an API token",
+        Action::Transport => "Chose tray transport",
     }
 }
 

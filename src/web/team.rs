@@ -2,10 +2,16 @@
 //! background, shown as progress and then as the sweep chart and the field plan), the team
 //! leader's phone page, the printable plan and the exports.
 //!
-//! GET handlers only read: the stored split (`runner_splits`) and the job's status. The
-//! split is computed by a job of [`crate::jobs::Jobs`] keyed `runners/PLAN/POSITION`, its CPU
-//! work on a blocking thread; when it finishes for a draft, the team's members get their
-//! roles, so that publishing carries who runs.
+//! GET handlers only read: the stored split (`runner_splits`), the transport in use
+//! (`db::transport`) and the jobs' status. The split is computed by a job of
+//! [`crate::jobs::Jobs`] keyed `runners/PLAN/POSITION`, its CPU work on a blocking thread;
+//! when it finishes for a draft, the team's members get their roles, so that publishing
+//! carries who runs.
+//!
+//! Every team page follows the transport in use
+//! ([`crate::transport::Transport::every_member_picks`]): with runners (or no comparison)
+//! it is the runner split's day; with robots or self-transport every member picks, and the
+//! page shows no runners, no pickups and the roles of everyone as pickers ([`AllPickView`]).
 
 use askama::Template;
 use axum::body::Bytes;
@@ -25,6 +31,7 @@ use crate::db::plans::{self, PlanStatus};
 use crate::db::runner_splits::{self, Detail, StoredSplit};
 use crate::db::settings;
 use crate::db::teams::{self, MemberRole, PlanTeam};
+use crate::db::transport::{self, ChosenTransport};
 use crate::db::users::{Role, User};
 use crate::error::Error;
 use crate::export;
@@ -140,6 +147,61 @@ struct SplitView {
     advice: Option<&'static str>,
 }
 
+/// The team's day when every member picks (robots or self-transport in use).
+///
+/// The field plan shown is then the runner split's pickers' rows without its runners' part:
+/// the auction simulator that makes field plans always plans with at least one runner (its
+/// pickers never carry their own trays, `sim::agents::split_roles`), so an every-member-picks
+/// plan would need a new mode of that simulator, and the robots' furrow model keeps no
+/// per-picker rows. The page says so, names the split's runners as pickers with no rows
+/// planned ([`AllPickView::unplanned`]), and takes the expected finish from the transport
+/// comparison's block time for the option in use (the robots model), not from the split.
+struct AllPickView {
+    /// "8 robots carry the trays", "Each picker carries their own trays".
+    carrying: String,
+    /// When picking starts, `h:mm`.
+    start_clock: String,
+    /// The start plus the comparison's block time for the option in use, `h:mm`.
+    finish_clock: Option<String>,
+    /// Members without rows in the split's field plan (its runners, or members added since).
+    unplanned: Vec<String>,
+}
+
+impl AllPickView {
+    fn of(
+        chosen: &ChosenTransport,
+        team: &PlanTeam,
+        plan: Option<&FieldPlan>,
+        start_s: f64,
+    ) -> Self {
+        let carrying = match chosen.transport {
+            crate::transport::Transport::Robots(1) => "1 robot carries the trays".to_owned(),
+            crate::transport::Transport::Robots(r) => format!("{r} robots carry the trays"),
+            _ => "Each picker carries their own trays".to_owned(),
+        };
+        let planned: Vec<&str> = plan
+            .map(|p| p.pickers.iter().map(|p| p.worker_id.as_str()).collect())
+            .unwrap_or_default();
+        AllPickView {
+            carrying,
+            start_clock: hours(start_s),
+            finish_clock: chosen
+                .row
+                .as_ref()
+                .map(|row| hours(start_s + row.block_time_s)),
+            unplanned: match plan {
+                Some(_) => team
+                    .members
+                    .iter()
+                    .filter(|m| !planned.contains(&m.worker_id.as_str()))
+                    .map(|m| m.worker_id.clone())
+                    .collect(),
+                None => Vec::new(),
+            },
+        }
+    }
+}
+
 /// A team with what is known of its split, for the templates.
 struct TeamView {
     plan_id: i64,
@@ -152,6 +214,8 @@ struct TeamView {
     /// The members' display names, for the field plan's pickers and runners.
     names: Names,
     split: Option<SplitView>,
+    /// Robots or self-transport in use: every member picks.
+    all_pick: Option<AllPickView>,
     /// Appended to element ids: empty on a one-team page, `-POSITION` on the print page.
     anchor: String,
 }
@@ -159,6 +223,7 @@ struct TeamView {
 fn team_view(
     team: &PlanTeam,
     stored: Option<StoredSplit>,
+    chosen: Option<&ChosenTransport>,
     anchor: String,
     picking_start_s: u32,
 ) -> TeamView {
@@ -181,11 +246,19 @@ fn team_view(
             start_clock: hours(start_s),
         }
     });
-    // A fresh split says who runs even when the plan was published before it was computed.
-    let runners: Option<Vec<&str>> = split
-        .as_ref()
-        .filter(|s| !s.stale)
-        .map(|s| s.plan.runner_ids());
+    let all_pick = chosen
+        .filter(|c| c.transport.every_member_picks())
+        .map(|c| AllPickView::of(c, team, split.as_ref().map(|s| &s.plan), start_s));
+    // A fresh split says who runs even when the plan was published before it was computed;
+    // with robots or self-transport in use nobody runs.
+    let runners: Option<Vec<&str>> = if all_pick.is_some() {
+        Some(Vec::new())
+    } else {
+        split
+            .as_ref()
+            .filter(|s| !s.stale)
+            .map(|s| s.plan.runner_ids())
+    };
     let members = team
         .members
         .iter()
@@ -215,6 +288,7 @@ fn team_view(
             .filter_map(|m| Some((m.worker_id.clone(), m.name.clone()?)))
             .collect(),
         split,
+        all_pick,
         anchor,
     }
 }
@@ -344,9 +418,16 @@ async fn team_plan_page(
         start_job(state, team.plan_id, team.position).await?;
         status = state.jobs.status(&key).await?;
     }
+    let transport = super::transport::view(state, &team, manager).await?;
     Ok(TeamPlanPage {
-        transport: super::transport::view(state, &team, manager).await?,
-        team: team_view(&team, stored, String::new(), picking_start_s),
+        team: team_view(
+            &team,
+            stored,
+            transport.chosen.as_ref(),
+            String::new(),
+            picking_start_s,
+        ),
+        transport,
         job: job_view(status),
         manager,
         signed_in: Some(user),
@@ -487,9 +568,11 @@ async fn print_page(
     for position in positions {
         let team = load_team(&state, plan_id, position).await?;
         let stored = runner_splits::find(&state.db, plan_id, position, Detail::FieldPlan).await?;
+        let chosen = transport::chosen(&state.db, plan_id, position).await?;
         teams.push(team_view(
             &team,
             stored,
+            chosen.as_ref(),
             format!("-{position}"),
             picking_start_s,
         ));
@@ -556,6 +639,26 @@ struct TeamJson {
     team: PlanTeam,
     job: Option<Status>,
     split: Option<SplitJson>,
+    /// The transport in use; `null` when none was compared (the split is the plan).
+    transport: Option<TransportJson>,
+}
+
+/// The transport in use, as the API gives it.
+#[derive(Serialize)]
+struct TransportJson {
+    /// `self_transport`, `runners` or `robots`.
+    kind: &'static str,
+    /// Runners or robots; 0 for self-transport.
+    carriers: usize,
+    /// `8 robots`.
+    label: String,
+    /// A manager chose it; otherwise it is the comparison's fastest option.
+    chosen_by_manager: bool,
+    /// Whether every member picks (robots or self-transport): the members' roles are then
+    /// all `picker`, though the stored split still has its runners.
+    every_member_picks: bool,
+    /// The team changed since the comparison was computed.
+    stale: bool,
 }
 
 #[derive(Serialize)]
@@ -576,7 +679,7 @@ async fn api_team(
     ApiManager(_): ApiManager,
     Path((plan_id, position)): Path<(i64, i32)>,
 ) -> Result<Json<TeamJson>, ApiError> {
-    let team = load_team(&state, plan_id, position).await?;
+    let mut team = load_team(&state, plan_id, position).await?;
     // The job's state before its split: a job stores its split before it finishes, so a
     // finished job's split is always found (read the other way round, a split stored between
     // the two reads would be missing beside "finished").
@@ -600,5 +703,24 @@ async fn api_team(
         }),
         None => None,
     };
-    Ok(Json(TeamJson { job, team, split }))
+    let chosen = transport::chosen(&state.db, plan_id, position).await?;
+    let transport = chosen.map(|c| TransportJson {
+        kind: c.transport.kind(),
+        carriers: c.transport.carrier_count(),
+        label: c.transport.label(),
+        chosen_by_manager: c.by_manager,
+        every_member_picks: c.transport.every_member_picks(),
+        stale: c.members != team.member_ids(),
+    });
+    if transport.as_ref().is_some_and(|t| t.every_member_picks) {
+        for member in &mut team.members {
+            member.role = MemberRole::Picker;
+        }
+    }
+    Ok(Json(TeamJson {
+        job,
+        team,
+        split,
+        transport,
+    }))
 }

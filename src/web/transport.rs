@@ -2,24 +2,35 @@
 //! starts a job of [`crate::jobs::Jobs`] keyed `transport/PLAN/POSITION` ([`transport_job`]);
 //! the page reads only the stored comparison (a table of self-transport, the runner split and
 //! each robot count, with its chart, "out of date" after the team changed) and the job's
-//! status; the team leader's page shows the chosen transport in one line.
+//! status. Each row has a "Use this" (`POST …/transport/choice`, managers only): the transport
+//! in use is the manager's choice, else the comparison's fastest, and the team pages follow
+//! it ([`crate::transport::Transport::every_member_picks`]); the team leader's page says it in
+//! one line.
 
+use axum::Form;
 use axum::Router;
 use axum::extract::{Path, State};
 use axum::response::{IntoResponse, Redirect, Response};
 use axum::routing::post;
+use serde::Deserialize;
 
 use super::AppState;
 use super::auth::Manager;
 use super::error::WebError;
 use crate::db::teams::{self, PlanTeam};
-use crate::db::transport;
+use crate::db::transport::{self, ChosenTransport};
 use crate::format::{hours, instant};
 use crate::jobs::Status;
+use crate::transport::Transport;
 use crate::transport_job;
 
 pub(super) fn router() -> Router<AppState> {
-    Router::new().route("/plans/{id}/teams/{position}/transport", post(start))
+    Router::new()
+        .route("/plans/{id}/teams/{position}/transport", post(start))
+        .route(
+            "/plans/{id}/teams/{position}/transport/choice",
+            post(choose),
+        )
 }
 
 /// One option as shown.
@@ -30,7 +41,13 @@ pub(super) struct RowView {
     pub(super) block_time: String,
     pub(super) nonproductive_s: String,
     pub(super) wait_s: String,
+    /// The fastest option.
     pub(super) best: bool,
+    /// The transport in use (the manager's choice, else the fastest).
+    pub(super) in_use: bool,
+    /// The option as the "Use this" form posts it: [`Transport::kind`] and its count.
+    pub(super) kind: &'static str,
+    pub(super) carriers: usize,
 }
 
 /// The stored comparison as a manager sees it.
@@ -40,6 +57,10 @@ pub(super) struct TableView {
     pub(super) runs: usize,
     pub(super) computed_at: String,
     pub(super) chart_svg: String,
+    /// The fastest option, e.g. "4 robots".
+    pub(super) best: String,
+    /// "chosen by ana on …" when a manager chose; `None` while the fastest is in use.
+    pub(super) chosen_by: Option<String>,
 }
 
 /// What the team page shows of the comparison.
@@ -48,15 +69,16 @@ pub(super) struct TransportView {
     pub(super) running: Option<String>,
     /// The last job failed with this.
     pub(super) failed: Option<String>,
-    /// The chosen transport (the comparison's best), or "self-transport" when none was run.
-    pub(super) chosen: String,
+    /// The transport in use (the manager's choice, else the comparison's fastest), or `None`
+    /// when no comparison was run (the runner split is then the plan).
+    pub(super) chosen: Option<ChosenTransport>,
     /// Whether the team changed since it was computed.
     pub(super) stale: bool,
     /// For a manager: the table and chart.
     pub(super) table: Option<TableView>,
 }
 
-/// The comparison part of `team`'s page: the whole table for a manager, the chosen transport
+/// The comparison part of `team`'s page: the whole table for a manager, the transport in use
 /// for a team leader.
 pub(super) async fn view(
     state: &AppState,
@@ -78,7 +100,7 @@ pub(super) async fn view(
             running,
             failed,
             stale: chosen.as_ref().is_some_and(|c| c.members != members),
-            chosen: chosen.map_or_else(|| "self-transport".to_owned(), |c| c.best),
+            chosen,
             table: None,
         });
     }
@@ -87,12 +109,14 @@ pub(super) async fn view(
             running,
             failed,
             stale: false,
-            chosen: "self-transport".to_owned(),
+            chosen: None,
             table: None,
         });
     };
+    let chosen = stored.chosen();
     let comparison = &stored.comparison;
     let best = comparison.best().map(|row| row.transport);
+    let in_use = chosen.as_ref().map(|c| c.transport);
     let rows = comparison
         .rows
         .iter()
@@ -107,19 +131,27 @@ pub(super) async fn view(
             nonproductive_s: format!("{:.0}", row.mean_nonproductive_s),
             wait_s: format!("{:.0}", row.mean_wait_s),
             best: Some(row.transport) == best,
+            in_use: Some(row.transport) == in_use,
+            kind: row.transport.kind(),
+            carriers: row.transport.carrier_count(),
         })
         .collect();
     Ok(TransportView {
         running,
         failed,
         stale: comparison.members != members,
-        chosen: stored.best.clone(),
+        chosen,
         table: Some(TableView {
             rows,
             runners_from_split: comparison.runners_from_split,
             runs: comparison.runs,
             computed_at: instant(&stored.computed_at),
-            chart_svg: stored.chart_svg,
+            chart_svg: stored.chart_svg.clone(),
+            best: best.map(|t| t.label()).unwrap_or_default(),
+            chosen_by: stored
+                .choice
+                .as_ref()
+                .map(|c| format!("chosen by {} on {}", c.chosen_by, instant(&c.chosen_at))),
         }),
     })
 }
@@ -140,4 +172,32 @@ async fn start(
         })
         .await?;
     Ok(Redirect::to(&format!("/plans/{plan_id}/teams/{position}")).into_response())
+}
+
+/// A row's "Use this": the option's kind and count.
+#[derive(Deserialize)]
+struct ChoiceForm {
+    kind: String,
+    carriers: usize,
+}
+
+/// `POST /plans/{id}/teams/{position}/transport/choice`: the manager chooses one of the
+/// compared options (400 for one that is not in the stored comparison).
+async fn choose(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Path((plan_id, position)): Path<(i64, i32)>,
+    Form(form): Form<ChoiceForm>,
+) -> Result<Response, WebError> {
+    teams::plan_team(&state.db, plan_id, position)
+        .await?
+        .ok_or(WebError::NotFound)?;
+    let transport = Transport::from_kind(&form.kind, form.carriers).ok_or_else(|| {
+        crate::error::Error::Invalid(format!(
+            "{} {:?} is not a transport",
+            form.carriers, form.kind
+        ))
+    })?;
+    transport::choose(&state.db, plan_id, position, transport, &user.login).await?;
+    Ok(Redirect::to(&format!("/plans/{plan_id}/teams/{position}#transport")).into_response())
 }
