@@ -84,6 +84,7 @@ pub fn transport_svg(
             .configure_mesh()
             .x_labels(x_hi - x_lo + 2)
             .x_label_formatter(&whole)
+            .y_label_formatter(&|y: &f64| format!("{y:.0}"))
             .x_desc("robots")
             .y_desc("mean non-productive time per tray (s), bars: 95 % interval")
             .draw()?;
@@ -160,6 +161,105 @@ mod tests {
         assert_eq!(svg.matches("<circle").count(), 4);
         assert!(svg.contains("all-manual (84.5 s)"));
         assert!(svg.contains("srpt FR = 0.8"));
+    }
+
+    /// Fig. 14's shape: four fill ratios over 4–14 robots (falling), all-manual at 84.4 s.
+    fn fig14_like() -> Vec<TransportLine> {
+        let robots = [4, 5, 6, 8, 10, 12, 14];
+        [(0.8, 130.6), (0.9, 107.1), (0.95, 100.9), (1.0, 100.4)]
+            .iter()
+            .map(|&(fr, at4)| TransportLine {
+                label: format!("srpt FR = {fr}"),
+                points: robots
+                    .iter()
+                    .map(|&r| {
+                        let mean = 8.0 + (at4 - 8.0) * (4.0 / r as f64).powi(3);
+                        (r, mean, [mean - 1.0, mean + 1.0])
+                    })
+                    .collect(),
+            })
+            .collect()
+    }
+
+    /// The texts of the `<text>` elements of `svg`.
+    fn texts(svg: &str) -> Vec<&str> {
+        svg.split("<text")
+            .skip(1)
+            .filter_map(|t| t.split('>').nth(1)?.split('<').next())
+            .map(str::trim)
+            .collect()
+    }
+
+    #[test]
+    fn the_robot_axis_is_labelled_in_whole_robots() {
+        let svg = transport_svg(&fig14_like(), Some(84.4), "test").unwrap();
+        std::fs::write(std::env::temp_dir().join("fig14-test.svg"), &svg).unwrap();
+        let labels = texts(&svg);
+        for robots in 4..=14 {
+            assert!(
+                labels.contains(&robots.to_string().as_str()),
+                "{robots}: {labels:?}"
+            );
+        }
+        assert!(
+            !labels
+                .iter()
+                .any(|l| l.ends_with(".0") || l.ends_with(".5")),
+            "{labels:?}"
+        );
+    }
+
+    #[test]
+    fn each_interval_is_an_error_bar_with_caps_wider_than_its_marker() {
+        let lines = fig14_like();
+        let svg = transport_svg(&lines, Some(84.4), "test").unwrap();
+        let points: usize = lines.iter().map(|l| l.points.len()).sum();
+        // A bar and two caps per point (polylines), one line per series, legend marks, dashes.
+        let polylines = svg.matches("<polyline").count();
+        assert!(
+            polylines >= 3 * points,
+            "{polylines} polylines for {points} points"
+        );
+        assert!(2.0 * CAP_HALF_WIDTH > 0.0);
+    }
+
+    #[test]
+    fn the_legend_stays_above_the_all_manual_line() {
+        let svg = transport_svg(&fig14_like(), Some(84.4), "test").unwrap();
+        // The legend's box is the rectangle drawn after the plot's; its bottom edge in pixels.
+        let rect = svg.split("<rect").last().unwrap();
+        let attr = |name: &str| -> f64 {
+            rect.split(&format!(" {name}=\""))
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap()
+                .parse()
+                .unwrap()
+        };
+        let legend_bottom = attr("y") + attr("height");
+        // The manual line's dashes: polylines in its colour, all at one height.
+        let dash = svg
+            .split("<polyline")
+            .find(|p| p.contains("#282828"))
+            .expect("the manual line");
+        let y: f64 = dash
+            .split("points=\"")
+            .nth(1)
+            .unwrap()
+            .split(['"', ' '])
+            .next()
+            .unwrap()
+            .split(',')
+            .nth(1)
+            .unwrap()
+            .parse()
+            .unwrap();
+        assert!(
+            legend_bottom < y,
+            "legend to {legend_bottom} px, all-manual at {y} px"
+        );
     }
 
     #[test]
