@@ -193,7 +193,6 @@ mod tests {
     #[test]
     fn the_robot_axis_is_labelled_in_whole_robots() {
         let svg = transport_svg(&fig14_like(), Some(84.4), "test").unwrap();
-        std::fs::write(std::env::temp_dir().join("fig14-test.svg"), &svg).unwrap();
         let labels = texts(&svg);
         for robots in 4..=14 {
             assert!(
@@ -214,13 +213,38 @@ mod tests {
         let lines = fig14_like();
         let svg = transport_svg(&lines, Some(84.4), "test").unwrap();
         let points: usize = lines.iter().map(|l| l.points.len()).sum();
-        // A bar and two caps per point (polylines), one line per series, legend marks, dashes.
-        let polylines = svg.matches("<polyline").count();
-        assert!(
-            polylines >= 3 * points,
-            "{polylines} polylines for {points} points"
-        );
-        assert!(2.0 * CAP_HALF_WIDTH > 0.0);
+        // Two-point polylines: (x0, y0, x1, y1) in pixels.
+        let segments: Vec<[f64; 4]> = svg
+            .split("<polyline")
+            .skip(1)
+            .filter_map(|p| {
+                let coords: Vec<f64> = p
+                    .split("points=\"")
+                    .nth(1)?
+                    .split('"')
+                    .next()?
+                    .split([' ', ','])
+                    .filter_map(|n| n.parse().ok())
+                    .collect();
+                <[f64; 4]>::try_from(coords).ok()
+            })
+            .collect();
+        // Caps: level segments wider than the legend's marks (18 px), so wider than a marker
+        // (4 px), as (centre, height).
+        let caps: Vec<(f64, f64)> = segments
+            .iter()
+            .filter(|s| s[1] == s[3] && (s[2] - s[0]).abs() > 20.0 && (s[2] - s[0]).abs() < 40.0)
+            .map(|s| (f64::midpoint(s[0], s[2]), s[1]))
+            .collect();
+        // Bars: upright segments from one cap to another.
+        let bars = segments
+            .iter()
+            .filter(|s| {
+                s[0] == s[2] && caps.contains(&(s[0], s[1])) && caps.contains(&(s[0], s[3]))
+            })
+            .count();
+        assert_eq!(caps.len(), 2 * points, "{segments:?}");
+        assert_eq!(bars, points, "{segments:?}");
     }
 
     #[test]
