@@ -276,6 +276,16 @@ db_test! {
         assert!(managers.contains("id=\"transport-in-use\">2 robots</strong>"), "{managers}");
         assert!(managers.contains("id=\"use-robots-4\""), "a Use this on the other rows: {managers}");
         assert!(!managers.contains("id=\"use-robots-2\""), "none on the row in use: {managers}");
+        let events = harvest::db::audit::of_subject(&test.db, &format!("plan:{plan_id}"), 10).await.expect("events");
+        assert!(events.iter().any(|e| e.action == harvest::db::audit::Action::Transport && e.detail.contains("2 robots")), "{events:?}");
+
+        // After a move the choice still holds, marked as worked out for the team before.
+        let moved = &members[0];
+        on_pool!(&test.db, pool => { sqlx::query("DELETE FROM plan_members WHERE plan_id = $1 AND worker_id = $2")
+            .bind(plan_id).bind(moved).execute(pool).await.expect("take a member out"); });
+        let stale = page(&leader).await;
+        assert!(stale.contains("(chosen by the manager), worked out before the team changed."), "{stale}");
+        assert!(stale.contains("<strong>2 robots carry the trays</strong>"), "{stale}");
     }
 }
 
