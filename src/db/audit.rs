@@ -39,10 +39,12 @@ pub enum Action {
     TokenAdd,
     /// An API token was revoked.
     TokenRevoke,
+    /// A manager chose a planned team's tray transport.
+    Transport,
 }
 
 impl Action {
-    const ALL: [Action; 13] = [
+    const ALL: [Action; 14] = [
         Action::Import,
         Action::Replace,
         Action::Plan,
@@ -56,6 +58,7 @@ impl Action {
         Action::UserTeam,
         Action::TokenAdd,
         Action::TokenRevoke,
+        Action::Transport,
     ];
 
     /// The name stored in `audit_events.action`.
@@ -74,6 +77,7 @@ impl Action {
             Action::UserTeam => "user_team",
             Action::TokenAdd => "token_add",
             Action::TokenRevoke => "token_revoke",
+            Action::Transport => "transport",
         }
     }
 
