@@ -223,12 +223,15 @@ db_test! {
         let chose_runners = choose(&manager, "runners", k).await.expect("POST");
         let with_runners = page(&leader).await;
         let runners_json = team_json(&app, &token, plan_id, small).await;
+        let export = format!("/plans/{plan_id}/export.csv");
+        let runners_csv = page_text(&app, &manager, &export).await;
         let not_an_option = choose(&manager, "robots", 8).await.expect("POST");
         let chose_robots = choose(&manager, "robots", 2).await.expect("POST");
         let with_robots = page(&leader).await;
         let managers = page(&manager).await;
         let robots_json = team_json(&app, &token, plan_id, small).await;
         let print = page_text(&app, &manager, &format!("/plans/{plan_id}/print")).await;
+        let robots_csv = page_text(&app, &manager, &export).await;
 
         assert!(!runners.is_empty() && runners.len() == k, "{split}");
         assert!(fastest.contains("<strong>4 robots carry the trays</strong>: everyone picks"), "{fastest}");
@@ -270,6 +273,16 @@ db_test! {
         let mut split_runners = runners.clone();
         split_runners.sort();
         assert_eq!(json_runners, split_runners, "{runners_json}");
+
+        // The export follows the transport in use too.
+        let csv_runners = |csv: &str| -> Vec<String> {
+            csv.lines().filter(|line| line.contains(",runner,"))
+                .filter_map(|line| runners.iter().find(|r| line.contains(&format!(",{r},"))).cloned())
+                .collect()
+        };
+        assert_eq!(csv_runners(&runners_csv).len(), k, "{runners_csv}");
+        assert!(csv_runners(&robots_csv).is_empty(), "{robots_csv}");
+        assert!(runners.iter().all(|r| robots_csv.contains(&format!(",{r},"))), "the split's runners are still exported: {robots_csv}");
 
         assert_eq!(not_an_option.status(), StatusCode::BAD_REQUEST);
         assert_eq!(chose_robots.status(), StatusCode::SEE_OTHER);

@@ -305,6 +305,7 @@ pub struct ExportRow {
 #[derive(sqlx::FromRow)]
 struct ExportDbRow {
     date: NaiveDate,
+    team_position: i32,
     team_leader: String,
     fields: String,
     #[sqlx(flatten)]
@@ -312,7 +313,9 @@ struct ExportDbRow {
 }
 
 /// Every member of every team of a plan, by team then runners first then worker id; `None`
-/// for an unknown plan.
+/// for an unknown plan. A team whose transport in use lets every member pick (robots or
+/// self-transport, [`crate::transport::Transport::every_member_picks`]) has no runners here,
+/// as on its pages, whatever its runner split marked.
 #[tracing::instrument(skip(db))]
 pub async fn export_rows(db: &Db, plan_id: i64) -> Result<Option<Vec<ExportRow>>> {
     let (exists, rows): (Option<i64>, Vec<ExportDbRow>) = on_pool!(db, pool => {
@@ -321,7 +324,8 @@ pub async fn export_rows(db: &Db, plan_id: i64) -> Result<Option<Vec<ExportRow>>
             .fetch_optional(pool)
             .await?;
         let rows = sqlx::query_as(
-            "SELECT p.date, t.team_leader, t.fields, m.worker_id, w.name, m.role, m.fruit_level,
+            "SELECT p.date, t.position AS team_position, t.team_leader, t.fields, m.worker_id,
+                    w.name, m.role, m.fruit_level,
                     m.speed_g_per_s
              FROM plans p
              JOIN plan_teams t ON t.plan_id = p.id
@@ -338,20 +342,39 @@ pub async fn export_rows(db: &Db, plan_id: i64) -> Result<Option<Vec<ExportRow>>
     if exists.is_none() {
         return Ok(None);
     }
-    rows.into_iter()
+    let mut all_pick = std::collections::BTreeSet::new();
+    for position in rows.iter().map(|row| row.team_position) {
+        if !all_pick.contains(&position)
+            && crate::db::transport::chosen(db, plan_id, position)
+                .await?
+                .is_some_and(|chosen| chosen.transport.every_member_picks())
+        {
+            all_pick.insert(position);
+        }
+    }
+    let mut rows = rows
+        .into_iter()
         .map(|row| {
-            let member = row.member.member()?;
-            Ok(ExportRow {
-                date: row.date,
-                team_leader: row.team_leader,
-                fields: split_list(&row.fields),
-                worker_id: member.worker_id,
-                worker_name: member.name,
-                role: member.role,
-                level: member.fruit_level,
-                speed_g_per_s: member.speed_g_per_s,
-            })
+            let mut member = row.member.member()?;
+            if all_pick.contains(&row.team_position) {
+                member.role = MemberRole::Picker;
+            }
+            Ok((
+                row.team_position,
+                ExportRow {
+                    date: row.date,
+                    team_leader: row.team_leader,
+                    fields: split_list(&row.fields),
+                    worker_id: member.worker_id,
+                    worker_name: member.name,
+                    role: member.role,
+                    level: member.fruit_level,
+                    speed_g_per_s: member.speed_g_per_s,
+                },
+            ))
         })
-        .collect::<Result<Vec<_>>>()
-        .map(Some)
+        .collect::<Result<Vec<_>>>()?;
+    // Runners first within a team (stable: worker ids stay in order).
+    rows.sort_by_key(|(position, row)| (*position, row.role != MemberRole::Runner));
+    Ok(Some(rows.into_iter().map(|(_, row)| row).collect()))
 }

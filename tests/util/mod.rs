@@ -334,7 +334,9 @@ pub async fn import_caught_writing(test: &TestDb, file: &Path) -> std::process::
 }
 
 /// The sample season imported and the draft plan of `date` stored by `harvest plan` (which
-/// stores `planning::plan` through `db::plans::store_draft`); returns the draft's id.
+/// stores `planning::plan` through `db::plans::store_draft`); returns the draft's id. The plan
+/// is RR3's, so that its teams are the same on a loaded machine: `opt`, the default, stops at
+/// a wall-clock cap, and the tests name teams by their sizes.
 pub async fn sample_season_with_a_draft(test: &TestDb, date: &str) -> i64 {
     let season = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
     let import = harvest(&test.url, &["import", season]);
@@ -344,7 +346,7 @@ pub async fn sample_season_with_a_draft(test: &TestDb, date: &str) -> i64 {
         "{}",
         String::from_utf8_lossy(&import.stderr)
     );
-    let plan = harvest(&test.url, &["plan", "--date", date]);
+    let plan = harvest(&test.url, &["plan", "--date", date, "--method", "rr3"]);
     assert_eq!(
         plan.status.code(),
         Some(0),
