@@ -1,5 +1,6 @@
 //! A season replay from the stored data (`harvest evaluate` and the Season review page): read
-//! the teams' work, check-ins, picking days and weekly lists from the database, then fit the
+//! the teams' work, each worker's trays per field and day (`worker_field_days`), picking days
+//! and weekly lists from the database, then fit the
 //! models and replay every method with `planning::replay`.
 //!
 //! Reading ([`load`]) is async and quick; the replay itself ([`SeasonInput::run`]) is CPU work
@@ -8,14 +9,13 @@
 use std::collections::BTreeMap;
 
 use chrono::NaiveDate;
-use importers::CheckIn;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::db::{Db, days, picking_days::picking_days, settings, worker_model};
+use crate::db::{Db, days, field_days, picking_days::picking_days, settings, worker_model};
 use crate::error::{Error, Result};
 use crate::planning::{
-    DataMode, Method, PayRates, PlanOptions, Replay, ReplayDay, TeamWork, replay,
+    DataMode, FieldDay, Method, PayRates, PlanOptions, Replay, ReplayDay, TeamWork, replay,
 };
 use crate::workforce::{LevelOverride, PickingDay, WorkerModel, WorkerModelParams};
 
@@ -41,7 +41,8 @@ pub struct ReplayRequest {
 pub struct SeasonInput {
     request: ReplayRequest,
     teams: BTreeMap<NaiveDate, Vec<TeamWork>>,
-    check_ins: BTreeMap<NaiveDate, Vec<CheckIn>>,
+    /// Per date, each worker's trays on each field (`worker_field_days`): the actual teams.
+    field_days: BTreeMap<NaiveDate, Vec<FieldDay>>,
     picking_days: Vec<PickingDay>,
     overrides: Vec<LevelOverride>,
     /// The workers the methods allocate, per date of `teams`.
@@ -79,25 +80,33 @@ pub async fn load(db: &Db, request: &ReplayRequest) -> Result<SeasonInput> {
             "no yield estimates in that range: nothing to replay".into(),
         ));
     };
-    let check_ins = days::check_ins(db, first, last).await?;
+    let field_days = field_days::field_days(db, first, last).await?;
     let picking_days = picking_days(db, None).await?;
     let overrides = worker_model::overrides(db).await?;
     let mut workers = Vec::with_capacity(teams.len());
     for date in teams.keys() {
         workers.push(match request.mode {
-            DataMode::Historic => days::workers_who_came(check_ins.get(date).map_or(&[], |c| c)),
+            DataMode::Historic => workers_who_came(field_days.get(date).map_or(&[], |d| d)),
             DataMode::Live => days::listed_workers(db, *date).await?,
         });
     }
     Ok(SeasonInput {
         request: request.clone(),
         teams,
-        check_ins,
+        field_days,
         picking_days,
         overrides,
         workers,
         pay: settings::pay_rates(db).await?,
     })
+}
+
+/// The workers who checked in at least one tray on `days`' date, sorted: who came.
+fn workers_who_came(days: &[FieldDay]) -> Vec<String> {
+    let mut workers: Vec<String> = days.iter().map(|d| d.worker_id.clone()).collect();
+    workers.sort();
+    workers.dedup();
+    workers
 }
 
 impl SeasonInput {
@@ -125,7 +134,7 @@ impl SeasonInput {
         let SeasonInput {
             request,
             teams,
-            mut check_ins,
+            mut field_days,
             picking_days,
             overrides,
             workers,
@@ -165,7 +174,7 @@ impl SeasonInput {
                 date,
                 teams,
                 workers,
-                check_ins: check_ins.remove(&date).unwrap_or_default(),
+                field_days: field_days.remove(&date).unwrap_or_default(),
                 model: &models[if request.mode == DataMode::Live { i } else { 0 }],
             })
             .collect();

@@ -9,6 +9,7 @@ mod browser;
 mod browser_print;
 mod cli;
 mod db;
+mod field_days;
 mod import_command;
 mod imports;
 mod jobs;

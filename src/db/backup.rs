@@ -27,13 +27,14 @@ use crate::error::{Error, Result};
 use crate::on_pool;
 
 /// Every stored table, parents before children (the order rows are written and restored in).
-pub const TABLES: [&str; 25] = [
+pub const TABLES: [&str; 26] = [
     "workers",
     "fields",
     "imports",
     "import_rejects",
     "import_replacements",
     "check_ins",
+    "worker_field_days",
     "yield_estimates",
     "availability",
     "users",
@@ -54,6 +55,12 @@ pub const TABLES: [&str; 25] = [
     "audit_events",
     "jobs",
 ];
+
+/// The tables of [`TABLES`] derived from others (`worker_field_days`, the check-ins'
+/// aggregate): a backup writes none of their rows and a restore recomputes them from the
+/// restored rows in its transaction, so a restored store's aggregate always matches its
+/// check-ins (and the file stays as it was before the aggregate existed).
+pub const DERIVED: [&str; 1] = ["worker_field_days"];
 
 /// The `format` of the header line.
 const FORMAT: &str = "harvest-backup";
@@ -182,7 +189,12 @@ pub async fn write(db: &Db, out: &mut impl Write, on_row: &dyn Fn()) -> Result<S
     };
     let mut selects = Vec::with_capacity(TABLES.len());
     for table in TABLES {
-        selects.push((table, select_json(db, table).await?));
+        let select = if DERIVED.contains(&table) {
+            None
+        } else {
+            Some(select_json(db, table).await?)
+        };
+        selects.push((table, select));
     }
     let mut hash = Sha256::new();
     let mut line = |out: &mut dyn Write, text: &str| -> Result<()> {
@@ -200,6 +212,10 @@ pub async fn write(db: &Db, out: &mut impl Write, on_row: &dyn Fn()) -> Result<S
     }
     for (table, select) in &selects {
         let mut rows = 0u64;
+        let Some(select) = select else {
+            counts.push(((*table).to_owned(), rows));
+            continue;
+        };
         let sql = sqlx::AssertSqlSafe(select.clone());
         crate::on_tx!(&mut tx, conn => {
             let mut stream = sqlx::query_scalar::<_, String>(sql).fetch(&mut *conn);
@@ -388,7 +404,7 @@ pub async fn restore(
         }
     }
     let mut inserts: BTreeMap<&str, String> = BTreeMap::new();
-    for table in TABLES {
+    for table in TABLES.iter().filter(|t| !DERIVED.contains(t)) {
         inserts.insert(table, insert_json(db, table).await?);
     }
     let mut batch: Vec<String> = Vec::with_capacity(BATCH_ROWS);
@@ -406,6 +422,11 @@ pub async fn restore(
             .copied()
             .find(|t| *t == row.t)
             .ok_or_else(|| refused(name, format!("an unknown table {:?}", row.t)))?;
+        if DERIVED.contains(&table) {
+            // Recomputed below from the restored rows, never taken from the file.
+            on_row();
+            continue;
+        }
         if batch_table != Some(table) || batch.len() == BATCH_ROWS {
             if let Some(previous) = batch_table {
                 insert_batch(&mut tx, &inserts[previous], &batch).await?;
@@ -419,6 +440,7 @@ pub async fn restore(
     if let Some(table) = batch_table {
         insert_batch(&mut tx, &inserts[table], &batch).await?;
     }
+    super::field_days::rebuild_in(&mut tx).await?;
     if let super::Tx::Postgres(transaction) = &mut tx {
         // Serial ids continue after the restored rows.
         let serials: Vec<(String, String)> = sqlx::query_as(

@@ -5,8 +5,13 @@
 //! a re-run changes nothing. With `replace`, the stored rows of every date (or week) the file
 //! covers are deleted before its first row of that date lands, and the deletion is recorded in
 //! `import_replacements`.
+//!
+//! Check-ins also keep `worker_field_days` (`db::field_days`): the worker × field × date keys a
+//! file touched are recomputed in its transaction, so the aggregate never differs from the
+//! check-ins. On PostgreSQL the file's check-ins are first copied (`COPY … FROM STDIN`) into a
+//! temporary staging table and then inserted with one `INSERT … SELECT`.
 
-use std::collections::{BTreeMap, HashSet};
+use std::collections::{BTreeMap, HashMap, HashSet};
 
 use chrono::NaiveDate;
 use importers::{CheckIn, FieldRecord, ReadAs, WorkerListEntry, YieldEstimate};
@@ -14,6 +19,7 @@ use serde::Serialize;
 use sqlx::QueryBuilder;
 
 use crate::db::audit::{self, Action, NewEvent};
+use crate::db::field_days::{self, Key, Sums};
 use crate::db::{Db, Tx};
 use crate::error::Result;
 use crate::{on_pool, on_tx};
@@ -21,6 +27,9 @@ use crate::{on_pool, on_tx};
 /// Rows buffered before one multi-row insert: 1,000 rows × 6 values stays well inside both
 /// backends' limit on bound parameters.
 const BATCH_ROWS: usize = 1000;
+
+/// Check-ins buffered before one `COPY` into the staging table (PostgreSQL).
+const COPY_ROWS: usize = 20_000;
 
 /// What is known of a file before its rows are read.
 #[derive(Clone, Debug)]
@@ -210,6 +219,15 @@ pub struct ImportWriter {
     known_fields: HashSet<String>,
     replaced: BTreeMap<NaiveDate, u64>,
     check_ins: Vec<CheckIn>,
+    /// Rows buffered before a flush: [`BATCH_ROWS`], or [`COPY_ROWS`] on PostgreSQL.
+    batch_rows: usize,
+    /// SQLite: the sums of the check-ins stored by batches without duplicates, per key, added
+    /// to `worker_field_days` at the end …
+    new_sums: HashMap<Key, Sums>,
+    /// … and the keys of batches with duplicates, recomputed from the check-ins instead.
+    touched: HashSet<Key>,
+    /// Check-ins copied into the staging table so far (PostgreSQL; 0 while it does not exist).
+    staged: u64,
 }
 
 impl ImportWriter {
@@ -245,7 +263,14 @@ impl ImportWriter {
             known_workers: HashSet::new(),
             known_fields: HashSet::new(),
             replaced: BTreeMap::new(),
-            check_ins: Vec::with_capacity(BATCH_ROWS),
+            batch_rows: match db {
+                Db::Sqlite(_) => BATCH_ROWS,
+                Db::Postgres(_) => COPY_ROWS,
+            },
+            check_ins: Vec::new(),
+            new_sums: HashMap::new(),
+            touched: HashSet::new(),
+            staged: 0,
         })
     }
 
@@ -273,7 +298,7 @@ impl ImportWriter {
     pub async fn check_in(&mut self, check_in: CheckIn) -> Result<()> {
         self.summary.rows_read += 1;
         self.check_ins.push(check_in);
-        if self.check_ins.len() >= BATCH_ROWS {
+        if self.check_ins.len() >= self.batch_rows {
             self.flush_check_ins().await?;
         }
         Ok(())
@@ -291,13 +316,17 @@ impl ImportWriter {
         self.ensure("INSERT INTO fields (id) ", &new_fields).await?;
         if self.replace {
             for date in batch.iter().map(|c| c.date) {
-                self.replace_date(date, "DELETE FROM check_ins WHERE date = $1")
-                    .await?;
+                if !self.replaced.contains_key(&date) {
+                    self.replace_date(date, "DELETE FROM check_ins WHERE date = $1")
+                        .await?;
+                    field_days::forget_date(&mut self.tx, date).await?;
+                }
             }
         }
         let import_id = self.import_id;
-        let stored = match &mut self.tx {
-            // SQLite: one multi-row VALUES statement, prepared once per batch size.
+        match &mut self.tx {
+            // SQLite: one multi-row VALUES statement, prepared once per batch size (sqlx keeps
+            // it), in the import's one transaction.
             Tx::Sqlite(tx) => {
                 let mut insert = QueryBuilder::new(
                     "INSERT INTO check_ins (worker_id, field_id, date, time_s, weight_g, import_id) ",
@@ -311,38 +340,95 @@ impl ImportWriter {
                         .push_bind(import_id);
                 });
                 insert.push(" ON CONFLICT DO NOTHING");
-                insert.build().execute(&mut **tx).await?.rows_affected()
+                let stored = insert.build().execute(&mut **tx).await?.rows_affected();
+                self.summary.accepted += stored;
+                self.summary.duplicates += batch.len() as u64 - stored;
+                if stored == batch.len() as u64 {
+                    add_sums(&mut self.new_sums, &batch);
+                } else {
+                    // Which rows were skipped is not known: their keys are recomputed.
+                    for check_in in &batch {
+                        self.touched.insert((
+                            check_in.worker_id.clone(),
+                            check_in.field_id.clone(),
+                            check_in.date,
+                        ));
+                    }
+                }
             }
-            // PostgreSQL: five arrays unnested into rows — one small statement a batch, where
-            // thousands of bound values would make the server plan a huge VALUES list.
+            // PostgreSQL: the rows are copied into the staging table (text format), and go
+            // into check_ins at the end in one statement ([`ImportWriter::store_staged`]).
             Tx::Postgres(tx) => {
-                let workers: Vec<&str> = batch.iter().map(|c| c.worker_id.as_str()).collect();
-                let fields: Vec<&str> = batch.iter().map(|c| c.field_id.as_str()).collect();
-                let dates: Vec<NaiveDate> = batch.iter().map(|c| c.date).collect();
-                let times: Vec<i32> = batch.iter().map(|c| c.time_s as i32).collect();
-                let weights: Vec<i64> = batch.iter().map(|c| i64::from(c.weight_g)).collect();
-                sqlx::query(
-                    "INSERT INTO check_ins (worker_id, field_id, date, time_s, weight_g, import_id)
-                     SELECT worker_id, field_id, date, time_s, weight_g, $6
-                     FROM UNNEST($1::text[], $2::text[], $3::date[], $4::int4[], $5::int8[])
-                          AS rows (worker_id, field_id, date, time_s, weight_g)
-                     ON CONFLICT DO NOTHING",
-                )
-                .bind(&workers)
-                .bind(&fields)
-                .bind(&dates)
-                .bind(&times)
-                .bind(&weights)
-                .bind(import_id)
-                .execute(&mut **tx)
-                .await?
-                .rows_affected()
+                if self.staged == 0 {
+                    sqlx::query(
+                        "CREATE TEMP TABLE IF NOT EXISTS staged_check_ins (
+                             worker_id TEXT NOT NULL, field_id TEXT NOT NULL, date DATE NOT NULL,
+                             time_s INTEGER NOT NULL, weight_g BIGINT NOT NULL
+                         ) ON COMMIT DROP",
+                    )
+                    .persistent(false)
+                    .execute(&mut **tx)
+                    .await?;
+                }
+                let mut text = String::with_capacity(batch.len() * 40);
+                for check_in in &batch {
+                    use std::fmt::Write as _;
+                    copy_text(&mut text, &check_in.worker_id);
+                    text.push('\t');
+                    copy_text(&mut text, &check_in.field_id);
+                    let _ = writeln!(
+                        text,
+                        "\t{}\t{}\t{}",
+                        check_in.date, check_in.time_s, check_in.weight_g
+                    );
+                }
+                let mut copy = tx
+                    .copy_in_raw(
+                        "COPY staged_check_ins (worker_id, field_id, date, time_s, weight_g) FROM STDIN",
+                    )
+                    .await?;
+                copy.send(text.into_bytes()).await?;
+                self.staged += copy.finish().await?;
             }
-        };
-        self.summary.accepted += stored;
-        self.summary.duplicates += batch.len() as u64 - stored;
+        }
         self.check_ins = batch;
         self.check_ins.clear();
+        Ok(())
+    }
+
+    /// Moves the staged check-ins (PostgreSQL) into check_ins in one statement and, unless
+    /// `dry_run`, brings `worker_field_days` up to date with them; identical rows (stored
+    /// before, or twice in the file) are counted as duplicates.
+    async fn store_staged(&mut self, dry_run: bool) -> Result<()> {
+        let Tx::Postgres(tx) = &mut self.tx else {
+            return Ok(());
+        };
+        if self.staged == 0 {
+            return Ok(());
+        }
+        let stored = sqlx::query(
+            "INSERT INTO check_ins (worker_id, field_id, date, time_s, weight_g, import_id)
+             SELECT worker_id, field_id, date, time_s, weight_g, $1 FROM staged_check_ins
+             ON CONFLICT DO NOTHING",
+        )
+        .persistent(false)
+        .bind(self.import_id)
+        .execute(&mut **tx)
+        .await?
+        .rows_affected();
+        if !dry_run {
+            field_days::merge_staged(&mut self.tx, stored == self.staged).await?;
+        }
+        let Tx::Postgres(tx) = &mut self.tx else {
+            return Ok(());
+        };
+        sqlx::query("DROP TABLE staged_check_ins")
+            .persistent(false)
+            .execute(&mut **tx)
+            .await?;
+        self.summary.accepted += stored;
+        self.summary.duplicates += self.staged - stored;
+        self.staged = 0;
         Ok(())
     }
 
@@ -548,6 +634,14 @@ impl ImportWriter {
     /// rolls everything back and reports what would have happened.
     pub async fn finish(mut self, dry_run: bool) -> Result<ImportSummary> {
         self.flush_check_ins().await?;
+        self.store_staged(dry_run).await?;
+        if !dry_run {
+            let touched = std::mem::take(&mut self.touched);
+            let mut new_sums = std::mem::take(&mut self.new_sums);
+            new_sums.retain(|key, _| !touched.contains(key));
+            field_days::merge(&mut self.tx, &new_sums).await?;
+            field_days::refresh(&mut self.tx, &touched).await?;
+        }
         let import_id = self.import_id;
         for (date, rows) in &self.replaced {
             on_tx!(&mut self.tx, conn => {
@@ -640,6 +734,44 @@ impl ImportWriter {
             });
         }
         Ok(())
+    }
+}
+
+/// Adds every check-in of `batch` (all of them stored) to the sums of its key; a run of one
+/// key's rows costs one look-up.
+fn add_sums(sums: &mut HashMap<Key, Sums>, batch: &[CheckIn]) {
+    let mut rest = batch;
+    while let Some((first, _)) = rest.split_first() {
+        let run = rest
+            .iter()
+            .take_while(|c| {
+                c.date == first.date
+                    && c.worker_id == first.worker_id
+                    && c.field_id == first.field_id
+            })
+            .count();
+        let key = (first.worker_id.clone(), first.field_id.clone(), first.date);
+        let mut run_sums = Sums::of(first.time_s, first.weight_g);
+        for check_in in &rest[1..run] {
+            run_sums.add(check_in.time_s, check_in.weight_g);
+        }
+        sums.entry(key)
+            .and_modify(|s| s.join(&run_sums))
+            .or_insert(run_sums);
+        rest = &rest[run..];
+    }
+}
+
+/// `text` as a field of `COPY`'s text format (backslash, tab and line breaks escaped).
+fn copy_text(out: &mut String, text: &str) {
+    for c in text.chars() {
+        match c {
+            '\\' => out.push_str("\\\\"),
+            '\t' => out.push_str("\\t"),
+            '\n' => out.push_str("\\n"),
+            '\r' => out.push_str("\\r"),
+            c => out.push(c),
+        }
     }
 }
 

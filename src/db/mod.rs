@@ -18,6 +18,7 @@ pub mod audit;
 pub mod backup;
 pub mod days;
 mod edited_foundation;
+pub mod field_days;
 pub mod imports;
 pub mod jobs;
 pub mod names;

@@ -1,30 +1,30 @@
 //! The worker model's input, aggregated in SQL: per worker, fruit and date, the trays
-//! checked in, the first and last check-in times and the weight after the first tray.
+//! checked in, the first and last check-in times and the weight after the first tray — from
+//! `worker_field_days` (`db::field_days`), about a sixteenth of the rows of `check_ins`.
 
 use chrono::NaiveDate;
 use importers::Fruit;
 
 use crate::db::Db;
+use crate::db::field_days::TIME_KEY;
 use crate::error::{Error, Result};
 use crate::on_pool;
 use crate::workforce::PickingDay;
 
-/// Weights stay below this many grams (the importers reject trays over 50 kg), so
-/// `time_s * TIME_KEY + weight_g` orders trays by time, then weight, and `MIN` of it names
-/// the first tray of a day with its weight — one pass of plain aggregation, no window.
-const TIME_KEY: i64 = 100_000;
-
 /// The first tray of a day is the earliest check-in, the lightest of those sharing the
-/// earliest second (the rule of `workforce::picking_days`, so both give the same days).
-/// Check-ins from fields whose fruit is not known yet are left out until it is set.
+/// earliest second (the rule of `workforce::picking_days`, so both give the same days): the
+/// smallest `first_tray_key` (`time_s * TIME_KEY + weight_g`) of the worker's fields that day.
+/// Read from `worker_field_days` (the check-ins aggregated per worker, field and date, kept by
+/// every import), grouped by the fields' fruit now, so that a field whose fruit is set later
+/// counts from then on; fields whose fruit is not known yet are left out.
 const PICKING_DAYS: &str = "
-    SELECT c.worker_id, f.fruit, c.date, COUNT(*) AS trays,
-           MIN(c.time_s) AS first_time_s, MAX(c.time_s) AS last_time_s,
-           CAST(SUM(c.weight_g) AS BIGINT) AS weight_g,
-           MIN(c.time_s * $2 + c.weight_g) AS first_tray_key
-    FROM check_ins c JOIN fields f ON f.id = c.field_id
-    WHERE f.fruit IS NOT NULL AND c.date < $1
-    GROUP BY c.worker_id, f.fruit, c.date";
+    SELECT d.worker_id, f.fruit, d.date, CAST(SUM(d.trays) AS BIGINT) AS trays,
+           MIN(d.first_time_s) AS first_time_s, MAX(d.last_time_s) AS last_time_s,
+           CAST(SUM(d.weight_g) AS BIGINT) AS weight_g,
+           MIN(d.first_tray_key) AS first_tray_key
+    FROM worker_field_days d JOIN fields f ON f.id = d.field_id
+    WHERE f.fruit IS NOT NULL AND d.date < $1
+    GROUP BY d.worker_id, f.fruit, d.date";
 
 #[derive(sqlx::FromRow)]
 struct Row {
@@ -44,7 +44,7 @@ struct Row {
 pub async fn picking_days(db: &Db, before: Option<NaiveDate>) -> Result<Vec<PickingDay>> {
     let before = before.unwrap_or(crate::db::days::LATEST);
     let rows: Vec<Row> = on_pool!(db, pool => {
-        sqlx::query_as(PICKING_DAYS).bind(before).bind(TIME_KEY).fetch_all(pool).await?
+        sqlx::query_as(PICKING_DAYS).bind(before).fetch_all(pool).await?
     });
     into_days(rows)
 }
@@ -54,11 +54,10 @@ pub async fn picking_days(db: &Db, before: Option<NaiveDate>) -> Result<Vec<Pick
 pub async fn worker_picking_days(db: &Db, worker_id: &str) -> Result<Vec<PickingDay>> {
     // The same aggregate, narrowed to one worker; the id is a bound parameter.
     let sql =
-        sqlx::AssertSqlSafe(PICKING_DAYS.replace("GROUP BY", "AND c.worker_id = $3 GROUP BY"));
+        sqlx::AssertSqlSafe(PICKING_DAYS.replace("GROUP BY", "AND d.worker_id = $2 GROUP BY"));
     let rows: Vec<Row> = on_pool!(db, pool => {
         sqlx::query_as(sql)
             .bind(crate::db::days::LATEST)
-            .bind(TIME_KEY)
             .bind(worker_id)
             .fetch_all(pool)
             .await?

@@ -37,11 +37,54 @@ pub struct ActualTeams {
     pub unmatched_workers: Vec<String>,
 }
 
+/// One worker's check-ins on one field on one date, aggregated: all that the actual teams
+/// need of them (`db::field_days` stores these, so a replay reads no check-in).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FieldDay {
+    /// The worker.
+    pub worker_id: String,
+    /// The field.
+    pub field_id: String,
+    /// Trays the worker checked in on the field that date.
+    pub trays: u32,
+    /// The first check-in's time, seconds since midnight.
+    pub first_time_s: u32,
+    /// The last check-in's time, seconds since midnight.
+    pub last_time_s: u32,
+}
+
+/// The check-ins of `date` aggregated per worker and field, sorted by worker then field
+/// (check-ins of other dates are ignored).
+pub fn field_days(date: NaiveDate, check_ins: &[CheckIn]) -> Vec<FieldDay> {
+    let mut days: BTreeMap<(&str, &str), FieldDay> = BTreeMap::new();
+    for check_in in check_ins.iter().filter(|c| c.date == date) {
+        let day = days
+            .entry((&check_in.worker_id, &check_in.field_id))
+            .or_insert_with(|| FieldDay {
+                worker_id: check_in.worker_id.clone(),
+                field_id: check_in.field_id.clone(),
+                trays: 0,
+                first_time_s: check_in.time_s,
+                last_time_s: check_in.time_s,
+            });
+        day.trays += 1;
+        day.first_time_s = day.first_time_s.min(check_in.time_s);
+        day.last_time_s = day.last_time_s.max(check_in.time_s);
+    }
+    days.into_values().collect()
+}
+
 /// Recovers the day's teams from its check-ins: a worker belongs to the team on whose fields
 /// they checked in the most trays that date (ties: the team of their earliest such check-in,
 /// then the earlier team), since a worker is in one team a day but may help another briefly.
 /// Check-ins of other dates are ignored.
 pub fn actual_teams(date: NaiveDate, teams: &[TeamWork], check_ins: &[CheckIn]) -> ActualTeams {
+    actual_teams_of(teams, &field_days(date, check_ins))
+}
+
+/// [`actual_teams`] from the day's check-ins aggregated per worker and field (`days`, all of
+/// one date): the same teams, without the check-ins themselves.
+pub fn actual_teams_of(teams: &[TeamWork], days: &[FieldDay]) -> ActualTeams {
     let team_of_field: BTreeMap<&str, usize> = teams
         .iter()
         .enumerate()
@@ -51,20 +94,20 @@ pub fn actual_teams(date: NaiveDate, teams: &[TeamWork], check_ins: &[CheckIn]) 
     let mut tallies: BTreeMap<&str, BTreeMap<usize, (usize, u32)>> = BTreeMap::new();
     let mut spans: Vec<Option<(u32, u32)>> = vec![None; teams.len()];
     let mut unmatched: BTreeSet<&str> = BTreeSet::new();
-    for check_in in check_ins.iter().filter(|c| c.date == date) {
-        let Some(&team) = team_of_field.get(check_in.field_id.as_str()) else {
-            unmatched.insert(&check_in.worker_id);
+    for day in days {
+        let Some(&team) = team_of_field.get(day.field_id.as_str()) else {
+            unmatched.insert(&day.worker_id);
             continue;
         };
         let tally = tallies
-            .entry(&check_in.worker_id)
+            .entry(&day.worker_id)
             .or_default()
             .entry(team)
-            .or_insert((0, check_in.time_s));
-        tally.0 += 1;
-        tally.1 = tally.1.min(check_in.time_s);
-        let span = spans[team].get_or_insert((check_in.time_s, check_in.time_s));
-        *span = (span.0.min(check_in.time_s), span.1.max(check_in.time_s));
+            .or_insert((0, day.first_time_s));
+        tally.0 += day.trays as usize;
+        tally.1 = tally.1.min(day.first_time_s);
+        let span = spans[team].get_or_insert((day.first_time_s, day.last_time_s));
+        *span = (span.0.min(day.first_time_s), span.1.max(day.last_time_s));
     }
     let mut members = vec![Vec::new(); teams.len()];
     for (worker, per_team) in &tallies {

@@ -32,7 +32,9 @@ mod round_robin;
 mod smoothing;
 mod stats;
 
-pub use actual::{ActualTeams, ObservedMetrics, actual_teams};
+pub use actual::{
+    ActualTeams, FieldDay, ObservedMetrics, actual_teams, actual_teams_of, field_days,
+};
 pub use input::{DataMode, FieldWork, SpeedModel, TeamWork};
 pub use metrics::{Metrics, PayRates, UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01};
 pub use optimise::{

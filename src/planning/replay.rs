@@ -1,14 +1,13 @@
 //! A season replay: every method on every day, summarised per method and tested (§4.3, §5.1).
 
 use chrono::NaiveDate;
-use importers::CheckIn;
 use rayon::prelude::*;
 use serde::Serialize;
 
 use super::stats::{Quartiles, kruskal_wallis, quartiles};
 use super::{
-    Method, Metrics, ObservedMetrics, Plan, PlanError, PlanOptions, SearchOutcome, SpeedModel,
-    TeamWork, actual_teams, plan_each, score,
+    FieldDay, Method, Metrics, ObservedMetrics, Plan, PlanError, PlanOptions, SearchOutcome,
+    SpeedModel, TeamWork, actual_teams_of, plan_each, score,
 };
 
 /// One day of the season as the replay sees it.
@@ -24,8 +23,9 @@ pub struct ReplayDay<'m, M: SpeedModel + ?Sized> {
     pub teams: Vec<TeamWork>,
     /// The workers the methods allocate.
     pub workers: Vec<String>,
-    /// The day's check-ins, from which the actual teams are recovered.
-    pub check_ins: Vec<CheckIn>,
+    /// The day's check-ins aggregated per worker and field ([`super::field_days`]), from
+    /// which the actual teams are recovered.
+    pub field_days: Vec<FieldDay>,
     /// The model that scores every method of the day.
     pub model: &'m M,
 }
@@ -263,7 +263,7 @@ fn replay_day<M: SpeedModel + ?Sized>(
         .iter()
         .map(|&method| {
             let outcome = if method == Method::Actual {
-                let actual = actual_teams(day.date, &day.teams, &day.check_ins);
+                let actual = actual_teams_of(&day.teams, &day.field_days);
                 score(
                     day.date,
                     method,

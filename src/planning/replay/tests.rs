@@ -1,6 +1,8 @@
+use importers::CheckIn;
 use importers::Fruit::{Raspberry, Strawberry};
 
 use super::*;
+use crate::planning::field_days;
 use crate::planning::testing::{TableModel, ids, team};
 
 fn date(day: u32) -> NaiveDate {
@@ -46,21 +48,21 @@ fn season(model: &TableModel) -> Vec<ReplayDay<'_, TableModel>> {
             date: date(1),
             teams: teams.clone(),
             workers: ids(&["a", "b", "c", "d", "e"]),
-            check_ins: check_ins(1),
+            field_days: field_days(date(1), &check_ins(1)),
             model,
         },
         ReplayDay {
             date: date(2),
             teams: teams.clone(),
             workers: ids(&["a", "b", "c", "d", "e"]),
-            check_ins: check_ins(2),
+            field_days: field_days(date(2), &check_ins(2)),
             model,
         },
         ReplayDay {
             date: date(3),
             teams,
             workers: ids(&["a"]),
-            check_ins: check_ins(3),
+            field_days: field_days(date(3), &check_ins(3)),
             model,
         },
     ]
