@@ -328,13 +328,27 @@ impl ImportWriter {
             // SQLite: one multi-row VALUES statement, prepared once per batch size (sqlx keeps
             // it), in the import's one transaction.
             Tx::Sqlite(tx) => {
+                // A batch holds a few dates: each is written as text once (as sqlx writes a
+                // date, `YYYY-MM-DD`), not once per row.
+                let mut dates: Vec<(NaiveDate, String)> = Vec::new();
+                for check_in in &batch {
+                    if !dates.iter().any(|(d, _)| *d == check_in.date) {
+                        dates.push((check_in.date, check_in.date.format("%F").to_string()));
+                    }
+                }
+                let text_of = |date: NaiveDate| {
+                    dates
+                        .iter()
+                        .find(|(d, _)| *d == date)
+                        .map_or("", |(_, text)| text.as_str())
+                };
                 let mut insert = QueryBuilder::new(
                     "INSERT INTO check_ins (worker_id, field_id, date, time_s, weight_g, import_id) ",
                 );
                 insert.push_values(&batch, |mut row, check_in| {
                     row.push_bind(&check_in.worker_id)
                         .push_bind(&check_in.field_id)
-                        .push_bind(check_in.date)
+                        .push_bind(text_of(check_in.date))
                         .push_bind(check_in.time_s as i32)
                         .push_bind(i64::from(check_in.weight_g))
                         .push_bind(import_id);

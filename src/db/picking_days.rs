@@ -2,6 +2,8 @@
 //! checked in, the first and last check-in times and the weight after the first tray — from
 //! `worker_field_days` (`db::field_days`), about a sixteenth of the rows of `check_ins`.
 
+use std::collections::HashMap;
+
 use chrono::NaiveDate;
 use importers::Fruit;
 
@@ -15,21 +17,19 @@ use crate::workforce::PickingDay;
 /// earliest second (the rule of `workforce::picking_days`, so both give the same days): the
 /// smallest `first_tray_key` (`time_s * TIME_KEY + weight_g`) of the worker's fields that day.
 /// Read from `worker_field_days` (the check-ins aggregated per worker, field and date, kept by
-/// every import), grouped by the fields' fruit now, so that a field whose fruit is set later
-/// counts from then on; fields whose fruit is not known yet are left out.
-const PICKING_DAYS: &str = "
-    SELECT d.worker_id, f.fruit, d.date, CAST(SUM(d.trays) AS BIGINT) AS trays,
-           MIN(d.first_time_s) AS first_time_s, MAX(d.last_time_s) AS last_time_s,
-           CAST(SUM(d.weight_g) AS BIGINT) AS weight_g,
-           MIN(d.first_tray_key) AS first_tray_key
-    FROM worker_field_days d JOIN fields f ON f.id = d.field_id
-    WHERE f.fruit IS NOT NULL AND d.date < $1
-    GROUP BY d.worker_id, f.fruit, d.date";
+/// every import) in its key's order, and summed per fruit here with the fields' fruit as it is
+/// now, so that a field whose fruit is set later counts from then on; fields whose fruit is
+/// not known yet are left out. (Summing here, not in SQL, spares the database a sort.)
+const FIELD_DAYS: &str = "
+    SELECT worker_id, field_id, date, CAST(trays AS BIGINT) AS trays, first_time_s, last_time_s,
+           CAST(weight_g AS BIGINT) AS weight_g, CAST(first_tray_key AS BIGINT) AS first_tray_key
+    FROM worker_field_days WHERE date < $1 AND ($2 = '' OR worker_id = $2)
+    ORDER BY date, worker_id";
 
 #[derive(sqlx::FromRow)]
 struct Row {
     worker_id: String,
-    fruit: String,
+    field_id: String,
     date: NaiveDate,
     trays: i64,
     first_time_s: i32,
@@ -42,47 +42,100 @@ struct Row {
 /// and date.
 #[tracing::instrument(skip(db))]
 pub async fn picking_days(db: &Db, before: Option<NaiveDate>) -> Result<Vec<PickingDay>> {
-    let before = before.unwrap_or(crate::db::days::LATEST);
-    let rows: Vec<Row> = on_pool!(db, pool => {
-        sqlx::query_as(PICKING_DAYS).bind(before).fetch_all(pool).await?
-    });
-    into_days(rows)
+    read(db, before.unwrap_or(crate::db::days::LATEST), "").await
 }
 
 /// One worker's picking days, sorted by fruit and date (for the worker's page).
 #[tracing::instrument(skip(db))]
 pub async fn worker_picking_days(db: &Db, worker_id: &str) -> Result<Vec<PickingDay>> {
-    // The same aggregate, narrowed to one worker; the id is a bound parameter.
-    let sql =
-        sqlx::AssertSqlSafe(PICKING_DAYS.replace("GROUP BY", "AND d.worker_id = $2 GROUP BY"));
-    let rows: Vec<Row> = on_pool!(db, pool => {
-        sqlx::query_as(sql)
-            .bind(crate::db::days::LATEST)
-            .bind(worker_id)
-            .fetch_all(pool)
-            .await?
-    });
-    into_days(rows)
+    read(db, crate::db::days::LATEST, worker_id).await
 }
 
-fn into_days(rows: Vec<Row>) -> Result<Vec<PickingDay>> {
-    let mut days = rows
+/// The picking days before `before`, of one worker (all of them when `worker_id` is empty).
+async fn read(db: &Db, before: NaiveDate, worker_id: &str) -> Result<Vec<PickingDay>> {
+    let (fields, rows): (Vec<(String, String)>, Vec<Row>) = on_pool!(db, pool => {
+        let fields = sqlx::query_as("SELECT id, fruit FROM fields WHERE fruit IS NOT NULL")
+            .fetch_all(pool)
+            .await?;
+        let rows = sqlx::query_as(FIELD_DAYS)
+            .bind(before)
+            .bind(worker_id)
+            .fetch_all(pool)
+            .await?;
+        (fields, rows)
+    });
+    let fruits = fields
         .into_iter()
-        .map(|row| {
-            let fruit = Fruit::parse(&row.fruit)
-                .ok_or_else(|| Error::Corrupt(format!("unknown fruit {:?}", row.fruit)))?;
-            Ok(PickingDay {
-                worker_id: row.worker_id,
-                fruit,
-                date: row.date,
-                trays: row.trays as u32,
-                first_time_s: row.first_time_s as u32,
-                last_time_s: row.last_time_s as u32,
-                weight_after_first_g: (row.weight_g - row.first_tray_key % TIME_KEY) as u64,
-            })
+        .map(|(id, fruit)| {
+            let fruit = Fruit::parse(&fruit)
+                .ok_or_else(|| Error::Corrupt(format!("unknown fruit {fruit:?}")))?;
+            Ok((id, fruit))
         })
-        .collect::<Result<Vec<_>>>()?;
+        .collect::<Result<HashMap<String, Fruit>>>()?;
+    Ok(into_days(rows, &fruits))
+}
+
+/// One worker's day at one fruit, summed over its fields.
+struct Sum {
+    fruit: Fruit,
+    trays: i64,
+    first_time_s: i32,
+    last_time_s: i32,
+    weight_g: i64,
+    first_tray_key: i64,
+}
+
+/// The rows (a worker's fields of a date next to each other) summed per worker, fruit and
+/// date, sorted by worker, fruit and date.
+fn into_days(rows: Vec<Row>, fruits: &HashMap<String, Fruit>) -> Vec<PickingDay> {
+    let mut days = Vec::with_capacity(rows.len());
+    let mut sums: Vec<Sum> = Vec::new();
+    let mut current: Option<(String, NaiveDate)> = None;
+    let flush =
+        |days: &mut Vec<PickingDay>, current: &Option<(String, NaiveDate)>, sums: &mut Vec<Sum>| {
+            if let Some((worker_id, date)) = current {
+                days.extend(sums.drain(..).map(|sum| PickingDay {
+                    worker_id: worker_id.clone(),
+                    fruit: sum.fruit,
+                    date: *date,
+                    trays: sum.trays as u32,
+                    first_time_s: sum.first_time_s as u32,
+                    last_time_s: sum.last_time_s as u32,
+                    weight_after_first_g: (sum.weight_g - sum.first_tray_key % TIME_KEY) as u64,
+                }));
+            }
+        };
+    for row in rows {
+        let Some(&fruit) = fruits.get(&row.field_id) else {
+            continue;
+        };
+        if current
+            .as_ref()
+            .is_none_or(|(worker, date)| *date != row.date || *worker != row.worker_id)
+        {
+            flush(&mut days, &current, &mut sums);
+            current = Some((row.worker_id, row.date));
+        }
+        match sums.iter_mut().find(|s| s.fruit == fruit) {
+            Some(sum) => {
+                sum.trays += row.trays;
+                sum.first_time_s = sum.first_time_s.min(row.first_time_s);
+                sum.last_time_s = sum.last_time_s.max(row.last_time_s);
+                sum.weight_g += row.weight_g;
+                sum.first_tray_key = sum.first_tray_key.min(row.first_tray_key);
+            }
+            None => sums.push(Sum {
+                fruit,
+                trays: row.trays,
+                first_time_s: row.first_time_s,
+                last_time_s: row.last_time_s,
+                weight_g: row.weight_g,
+                first_tray_key: row.first_tray_key,
+            }),
+        }
+    }
+    flush(&mut days, &current, &mut sums);
     // Sorted here, not in SQL: the collation of ids and the order of fruits would differ.
     days.sort_by(|a, b| (&a.worker_id, a.fruit, a.date).cmp(&(&b.worker_id, b.fruit, b.date)));
-    Ok(days)
+    days
 }
