@@ -9,7 +9,7 @@
 //! Check-ins also keep `worker_field_days` (`db::field_days`): the worker × field × date keys a
 //! file touched are recomputed in its transaction, so the aggregate never differs from the
 //! check-ins. On PostgreSQL the file's check-ins are first copied (`COPY … FROM STDIN`) into a
-//! temporary staging table and then inserted with one `INSERT … SELECT`.
+//! temporary staging table and then inserted with one `INSERT … SELECT`, 20,000 rows at a time.
 
 use std::collections::{BTreeMap, HashMap, HashSet};
 
@@ -226,7 +226,9 @@ pub struct ImportWriter {
     new_sums: HashMap<Key, Sums>,
     /// … and the keys of batches with duplicates, recomputed from the check-ins instead.
     touched: HashSet<Key>,
-    /// Check-ins copied into the staging table so far (PostgreSQL; 0 while it does not exist).
+    /// Whether the staging table exists (PostgreSQL) …
+    staging: bool,
+    /// … and the check-ins of the batch copied into it.
     staged: u64,
 }
 
@@ -270,6 +272,7 @@ impl ImportWriter {
             check_ins: Vec::new(),
             new_sums: HashMap::new(),
             touched: HashSet::new(),
+            staging: false,
             staged: 0,
         })
     }
@@ -370,10 +373,11 @@ impl ImportWriter {
                     }
                 }
             }
-            // PostgreSQL: the rows are copied into the staging table (text format), and go
-            // into check_ins at the end in one statement ([`ImportWriter::store_staged`]).
+            // PostgreSQL: the batch is copied into the staging table (text format), then goes
+            // into check_ins in one statement ([`ImportWriter::store_staged`]).
             Tx::Postgres(tx) => {
-                if self.staged == 0 {
+                if !self.staging {
+                    self.staging = true;
                     sqlx::query(
                         "CREATE TEMP TABLE IF NOT EXISTS staged_check_ins (
                              worker_id TEXT NOT NULL, field_id TEXT NOT NULL, date DATE NOT NULL,
@@ -402,7 +406,8 @@ impl ImportWriter {
                     )
                     .await?;
                 copy.send(text.into_bytes()).await?;
-                self.staged += copy.finish().await?;
+                self.staged = copy.finish().await?;
+                self.store_staged().await?;
             }
         }
         self.check_ins = batch;
@@ -410,10 +415,12 @@ impl ImportWriter {
         Ok(())
     }
 
-    /// Moves the staged check-ins (PostgreSQL) into check_ins in one statement and, unless
-    /// `dry_run`, brings `worker_field_days` up to date with them; identical rows (stored
-    /// before, or twice in the file) are counted as duplicates.
-    async fn store_staged(&mut self, dry_run: bool) -> Result<()> {
+    /// Moves the staged batch (PostgreSQL) into check_ins in one statement and brings
+    /// `worker_field_days` up to date with it; identical rows (stored before, or twice in the
+    /// file) are counted as duplicates. A batch at a time, not the whole file at once: each
+    /// row's three foreign-key checks are queued until its statement ends, and a million
+    /// queued checks cost more than a few hundred thousand.
+    async fn store_staged(&mut self) -> Result<()> {
         let Tx::Postgres(tx) = &mut self.tx else {
             return Ok(());
         };
@@ -430,13 +437,11 @@ impl ImportWriter {
         .execute(&mut **tx)
         .await?
         .rows_affected();
-        if !dry_run {
-            field_days::merge_staged(&mut self.tx, stored == self.staged).await?;
-        }
+        field_days::merge_staged(&mut self.tx, stored == self.staged).await?;
         let Tx::Postgres(tx) = &mut self.tx else {
             return Ok(());
         };
-        sqlx::query("DROP TABLE staged_check_ins")
+        sqlx::query("TRUNCATE staged_check_ins")
             .persistent(false)
             .execute(&mut **tx)
             .await?;
@@ -648,7 +653,6 @@ impl ImportWriter {
     /// rolls everything back and reports what would have happened.
     pub async fn finish(mut self, dry_run: bool) -> Result<ImportSummary> {
         self.flush_check_ins().await?;
-        self.store_staged(dry_run).await?;
         if !dry_run {
             let touched = std::mem::take(&mut self.touched);
             let mut new_sums = std::mem::take(&mut self.new_sums);
