@@ -53,7 +53,7 @@ done
 for run in $(seq "$runs"); do
     pgdb harvest_i14_floor
     psql "$pg/harvest_i14_floor" -qc "CREATE TABLE t (worker text, field text, weight text, date text, time text)"
-    timed "psql \\copy (floor) #$run" psql "$pg/harvest_i14_floor" -qc "\\copy t FROM '$work/1m.csv' WITH (FORMAT csv, HEADER true)"
+    timed "psql copy (floor) #$run" psql "$pg/harvest_i14_floor" -qc "\\copy t FROM '$work/1m.csv' WITH (FORMAT csv, HEADER true)"
     for which in before after; do
         bin="${!which}"
         pgdb "harvest_i14_$which"

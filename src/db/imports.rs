@@ -6,9 +6,9 @@
 //! covers are deleted before its first row of that date lands, and the deletion is recorded in
 //! `import_replacements`.
 //!
-//! Check-ins also keep `worker_field_days` (`db::field_days`): the worker × field × date keys a
-//! file touched are recomputed in its transaction, so the aggregate never differs from the
-//! check-ins. On PostgreSQL the file's check-ins are first copied (`COPY … FROM STDIN`) into a
+//! Check-ins also keep `worker_field_days` (`db::field_days`) in the same transaction: the
+//! trays a file stored are added to their worker × field × date rows (a `--replace` first
+//! deletes its dates' rows), so the aggregate never differs from the check-ins. On PostgreSQL the file's check-ins are first copied (`COPY … FROM STDIN`) into a
 //! temporary staging table and then inserted with one `INSERT … SELECT`, 20,000 rows at a time.
 
 use std::collections::{BTreeMap, HashMap, HashSet};
@@ -221,10 +221,11 @@ pub struct ImportWriter {
     check_ins: Vec<CheckIn>,
     /// Rows buffered before a flush: [`BATCH_ROWS`], or [`COPY_ROWS`] on PostgreSQL.
     batch_rows: usize,
-    /// SQLite: the sums of the check-ins stored by batches without duplicates, per key, added
-    /// to `worker_field_days` at the end …
+    /// SQLite: the sums of the check-ins stored, per key, added to `worker_field_days` at the
+    /// end …
     new_sums: HashMap<Key, Sums>,
-    /// … and the keys of batches with duplicates, recomputed from the check-ins instead.
+    /// … but for the keys of a batch whose stored rows could not be told apart from its
+    /// duplicates, recomputed from the check-ins instead.
     touched: HashSet<Key>,
     /// Whether the staging table exists (PostgreSQL) …
     staging: bool,
@@ -357,19 +358,47 @@ impl ImportWriter {
                         .push_bind(import_id);
                 });
                 insert.push(" ON CONFLICT DO NOTHING");
-                let stored = insert.build().execute(&mut **tx).await?.rows_affected();
+                let done = insert.build().execute(&mut **tx).await?;
+                let stored = done.rows_affected();
                 self.summary.accepted += stored;
                 self.summary.duplicates += batch.len() as u64 - stored;
                 if stored == batch.len() as u64 {
                     add_sums(&mut self.new_sums, &batch);
-                } else {
-                    // Which rows were skipped is not known: their keys are recomputed.
-                    for check_in in &batch {
-                        self.touched.insert((
-                            check_in.worker_id.clone(),
-                            check_in.field_id.clone(),
-                            check_in.date,
-                        ));
+                } else if stored > 0 {
+                    // Some rows were duplicates. The stored ones took the rowids after the
+                    // largest stored before (SQLite's rule without AUTOINCREMENT), so they are
+                    // the `stored` ids up to the last insert's: read back and summed. Should
+                    // that range not hold exactly them, their keys are recomputed instead.
+                    let last = done.last_insert_rowid();
+                    let rows: Vec<(String, String, NaiveDate, i32, i64)> = sqlx::query_as(
+                        "SELECT worker_id, field_id, date, time_s, weight_g FROM check_ins
+                         WHERE id > $1 AND id <= $2 AND import_id = $3 ORDER BY id",
+                    )
+                    .bind(last - stored as i64)
+                    .bind(last)
+                    .bind(import_id)
+                    .fetch_all(&mut **tx)
+                    .await?;
+                    if rows.len() as u64 == stored {
+                        let rows: Vec<CheckIn> = rows
+                            .into_iter()
+                            .map(|(worker_id, field_id, date, time_s, weight_g)| CheckIn {
+                                worker_id,
+                                field_id,
+                                date,
+                                time_s: time_s as u32,
+                                weight_g: weight_g as u32,
+                            })
+                            .collect();
+                        add_sums(&mut self.new_sums, &rows);
+                    } else {
+                        for check_in in &batch {
+                            self.touched.insert((
+                                check_in.worker_id.clone(),
+                                check_in.field_id.clone(),
+                                check_in.date,
+                            ));
+                        }
                     }
                 }
             }
