@@ -4,10 +4,14 @@
 //!
 //! The table is derived. Whatever changes `check_ins` brings the keys it touched up to date in
 //! the same transaction, so the table always equals [`rebuild`]'s full aggregate: a `--replace`
-//! deletes its dates' rows ([`forget_date`]) before the file's trays land; new trays are added
-//! to their keys' rows ([`merge`]: counts and sums add, first and last times are a min and a
-//! max, so adding is exact), and keys whose trays were not all new are recomputed from the
-//! check-ins ([`refresh`]); a restore rebuilds the whole table ([`rebuild_in`]).
+//! deletes its dates' rows ([`forget_date`]) before the file's trays land; the trays stored are
+//! added to their keys' rows ([`merge`], [`merge_staged`]: counts and sums add, first and last
+//! times are a min and a max, so adding is exact), and keys whose stored trays cannot be told
+//! from the duplicates skipped are recomputed from the check-ins ([`refresh`]); a restore
+//! rebuilds the whole table ([`rebuild_in`]).
+//!
+//! On PostgreSQL, two imports at once that touch the same key, one of them recomputing it,
+//! may make one of them fail on the key (and store nothing); neither leaves a wrong sum.
 
 use std::collections::{BTreeMap, HashMap, HashSet};
 
