@@ -217,6 +217,18 @@ impl PeoplePage {
     }
 }
 
+/// The page with `notice` above the list, answered with `status`.
+async fn with_notice(
+    state: &AppState,
+    user: User,
+    notice: String,
+    status: StatusCode,
+) -> Result<Response, WebError> {
+    let mut page = PeoplePage::read(state, user, None).await?;
+    page.notice = Some(notice);
+    page.answer(status)
+}
+
 #[derive(Debug, Default, Deserialize)]
 #[serde(default)]
 struct PageQuery {
@@ -334,9 +346,7 @@ async fn link_team(
             Ok(Redirect::to(&format!("/people?done=team:{}", linked.login)).into_response())
         }
         Err(Error::Invalid(message)) => {
-            let mut page = PeoplePage::read(&state, user, None).await?;
-            page.notice = Some(capitalise(&message));
-            page.answer(StatusCode::BAD_REQUEST)
+            with_notice(&state, user, capitalise(&message), StatusCode::BAD_REQUEST).await
         }
         Err(other) => Err(other.into()),
     }
@@ -351,9 +361,8 @@ async fn disable(
 ) -> Result<Response, WebError> {
     let login = Login::parse(&login).map_err(|_| WebError::NotFound)?;
     if login.as_str() == user.login {
-        let mut page = PeoplePage::read(&state, user, None).await?;
-        page.notice = Some("You cannot disable your own login; ask another manager.".into());
-        return page.answer(StatusCode::BAD_REQUEST);
+        let notice = "You cannot disable your own login; ask another manager.".to_owned();
+        return with_notice(&state, user, notice, StatusCode::BAD_REQUEST).await;
     }
     let now = crate::db::now().unix_s();
     match users::disable_user(&state.db, &login, now, &user.login).await {
@@ -421,9 +430,7 @@ async fn enable(
             show_password(&state, user, done, enabled.login, password).await
         }
         Err(Error::Invalid(message)) => {
-            let mut page = PeoplePage::read(&state, user, None).await?;
-            page.notice = Some(capitalise(&message));
-            page.answer(StatusCode::BAD_REQUEST)
+            with_notice(&state, user, capitalise(&message), StatusCode::BAD_REQUEST).await
         }
         Err(other) => Err(other.into()),
     }
