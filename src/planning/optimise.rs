@@ -150,7 +150,7 @@ impl Key {
 /// (each worker's time split freely between them, `relaxed`), for any plan. On days of teams
 /// with several fruits it can lie well above the paper's LP bound, which lets every worker
 /// pick only their best fruits; BENCHMARKS.md reports both on the 600-worker day. Solving it
-/// takes about a second at 600 workers in 20 teams: it is a measurement, not part of a plan.
+/// took 0.7 s at 600 workers in 20 teams: it is a measurement, not part of a plan.
 pub fn relaxed_bound_s<M: SpeedModel + ?Sized>(
     teams: &[TeamWork],
     workers: &[String],

@@ -31,7 +31,7 @@ use super::super::roster::Roster;
 
 /// Days with more worker × team pairs than this are not relaxed for the search: the solver's
 /// time grows faster than the search's budget (tens of milliseconds at 140 workers in 8
-/// teams, about a second at 600 in 20; release build, BENCHMARKS.md).
+/// teams, 0.7–1.1 s at 600 in 20; release build, BENCHMARKS.md).
 pub(super) const MOST_PAIRS: usize = 4_000;
 
 /// Each worker's team in the rounded relaxation, or `None` when the day is too large, the
