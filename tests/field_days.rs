@@ -5,15 +5,13 @@
 
 use std::path::Path;
 
-use chrono::NaiveDate;
 use harvest::db::picking_days::picking_days;
 use harvest::db::{field_days, worker_model};
-use harvest::on_pool;
-use harvest::workforce::{FruitCheckIn, WorkerModelParams};
+use harvest::workforce::WorkerModelParams;
 use importers::Fruit;
 
 use crate::db_test;
-use crate::util::{TestDb, harvest};
+use crate::util::{TestDb, harvest, pure_picking_days};
 
 fn season() -> &'static Path {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season"))
@@ -47,30 +45,6 @@ fn write(dir: &Path, name: &str, header: &str, rows: &[String]) -> String {
     }
     std::fs::write(&path, text).expect("write");
     path.to_str().expect("path").to_owned()
-}
-
-/// The picking days of the raw check-ins, aggregated in Rust (no table involved).
-async fn pure_picking_days(test: &TestDb) -> Vec<harvest::workforce::PickingDay> {
-    let raw: Vec<(String, String, NaiveDate, i32, i64)> = on_pool!(&test.db, pool => {
-        sqlx::query_as(
-            "SELECT c.worker_id, f.fruit, c.date, c.time_s, c.weight_g
-             FROM check_ins c JOIN fields f ON f.id = c.field_id WHERE f.fruit IS NOT NULL",
-        )
-        .fetch_all(pool)
-        .await
-        .expect("raw check-ins")
-    });
-    let check_ins: Vec<FruitCheckIn> = raw
-        .into_iter()
-        .map(|(worker_id, fruit, date, time_s, weight_g)| FruitCheckIn {
-            worker_id,
-            fruit: Fruit::parse(&fruit).expect("fruit"),
-            date,
-            time_s: time_s as u32,
-            weight_g: weight_g as u32,
-        })
-        .collect();
-    harvest::workforce::picking_days(&check_ins)
 }
 
 /// The maintained table, the picking days and the model are exactly what a full rebuild from

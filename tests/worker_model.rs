@@ -4,15 +4,14 @@
 use std::collections::HashMap;
 use std::path::Path;
 
-use chrono::NaiveDate;
 use harvest::db::picking_days::picking_days;
 use harvest::db::worker_model;
 use harvest::on_pool;
-use harvest::workforce::{FruitCheckIn, WorkerModelParams, measure_speeds};
+use harvest::workforce::{WorkerModelParams, measure_speeds};
 use importers::Fruit;
 
 use crate::db_test;
-use crate::util::{TestDb, harvest};
+use crate::util::{TestDb, harvest, pure_picking_days};
 
 /// The committed sample season (seed 1), written by `harvest sample-data`.
 fn season() -> &'static Path {
@@ -37,30 +36,11 @@ fn median(mut values: Vec<f64>) -> f64 {
 db_test! {
     async fn the_sql_aggregate_gives_the_same_days_as_the_pure_one(test: TestDb) {
         import_season(&test).await;
-        let raw: Vec<(String, String, NaiveDate, i32, i64)> = on_pool!(&test.db, pool => {
-            sqlx::query_as(
-                "SELECT c.worker_id, f.fruit, c.date, c.time_s, c.weight_g
-                 FROM check_ins c JOIN fields f ON f.id = c.field_id",
-            )
-            .fetch_all(pool)
-            .await
-            .expect("raw check-ins")
-        });
-        let check_ins: Vec<FruitCheckIn> = raw
-            .into_iter()
-            .map(|(worker_id, fruit, date, time_s, weight_g)| FruitCheckIn {
-                worker_id,
-                fruit: Fruit::parse(&fruit).expect("fruit"),
-                date,
-                time_s: time_s as u32,
-                weight_g: weight_g as u32,
-            })
-            .collect();
 
         let from_sql = picking_days(&test.db, None).await.expect("SQL aggregate");
 
         assert!(from_sql.len() > 1000, "only {} picking days", from_sql.len());
-        let pure = harvest::workforce::picking_days(&check_ins);
+        let pure = pure_picking_days(&test).await;
         assert_eq!(from_sql.len(), pure.len());
         for (sql, pure) in from_sql.iter().zip(&pure) {
             assert_eq!(sql, pure);

@@ -376,3 +376,30 @@ pub async fn add_empty_imports(db: &Db, count: u32) {
             .expect("finish the import");
     }
 }
+
+/// The picking days of the stored check-ins (of fields whose fruit is known), aggregated in
+/// Rust by `workforce::picking_days`: no SQL aggregate and no kept table involved.
+pub async fn pure_picking_days(test: &TestDb) -> Vec<harvest::workforce::PickingDay> {
+    let raw: Vec<(String, String, chrono::NaiveDate, i32, i64)> = harvest::on_pool!(&test.db, pool => {
+        sqlx::query_as(
+            "SELECT c.worker_id, f.fruit, c.date, c.time_s, c.weight_g
+             FROM check_ins c JOIN fields f ON f.id = c.field_id WHERE f.fruit IS NOT NULL",
+        )
+        .fetch_all(pool)
+        .await
+        .expect("raw check-ins")
+    });
+    let check_ins: Vec<harvest::workforce::FruitCheckIn> = raw
+        .into_iter()
+        .map(
+            |(worker_id, fruit, date, time_s, weight_g)| harvest::workforce::FruitCheckIn {
+                worker_id,
+                fruit: importers::Fruit::parse(&fruit).expect("fruit"),
+                date,
+                time_s: time_s as u32,
+                weight_g: weight_g as u32,
+            },
+        )
+        .collect();
+    harvest::workforce::picking_days(&check_ins)
+}
