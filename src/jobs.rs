@@ -274,16 +274,6 @@ impl Jobs {
         Ok(by_key(stored::with_prefix(&self.db, prefix).await?))
     }
 
-    /// Whether a job whose key starts with `prefix` is queued, running or has failed: a page
-    /// that shows those jobs cannot be kept, for their progress is not in a plan's version.
-    pub async fn any_unfinished(&self, prefix: &str) -> Result<bool> {
-        Ok(self
-            .statuses(prefix)
-            .await?
-            .values()
-            .any(|status| *status != Status::Finished))
-    }
-
     /// Waits until every job this process claimed has ended (for a graceful shutdown).
     pub async fn wait_idle(&self) {
         let mut claimed = self.claimed.subscribe();

@@ -14,7 +14,7 @@ use crate::jobs::Progress;
 use crate::runner_split::{self, PlannedTeamField, SplitResult};
 
 /// The start of every split job's key on [`crate::jobs::Jobs`].
-const KEY_PREFIX: &str = "runners/";
+pub const KEY_PREFIX: &str = "runners/";
 
 /// The key of the split job of a plan's team: `runners/PLAN/POSITION`.
 pub fn key(plan_id: i64, position: i32) -> String {

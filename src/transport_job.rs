@@ -11,9 +11,12 @@ use crate::jobs::Progress;
 use crate::runner_split::PlannedTeamField;
 use crate::transport::{CompareOptions, Comparison, compare};
 
+/// The start of every comparison job's key on [`crate::jobs::Jobs`].
+pub const KEY_PREFIX: &str = "transport/";
+
 /// The key of the comparison job of a plan's team: `transport/PLAN/POSITION`.
 pub fn key(plan_id: i64, position: i32) -> String {
-    format!("transport/{plan_id}/{position}")
+    format!("{KEY_PREFIX}{plan_id}/{position}")
 }
 
 /// The runner count of the team's stored split, when it was computed for today's members.

@@ -47,11 +47,9 @@ db_test! {
         // Another process's view of the same database sees the same row.
         let elsewhere = Jobs::new(test.db.clone(), 1);
         assert_eq!(elsewhere.status("a").await.expect("status"), Some(Status::Running { done: 1, total: 4 }));
-        assert!(jobs.any_unfinished("a").await.expect("read") && !jobs.any_unfinished("b").await.expect("read"));
         go.send(()).expect("the job waits");
         jobs.wait_idle().await;
         assert_eq!(elsewhere.status("a").await.expect("status"), Some(Status::Finished));
-        assert!(!jobs.any_unfinished("a").await.expect("read"));
     }
 }
 
@@ -81,7 +79,6 @@ db_test! {
             Some(Status::Failed { message: "bad seed".into() })
         );
         assert_eq!(claims(&test, "same").await, 2);
-        assert!(here.any_unfinished("sa").await.expect("read"), "a failed job is shown, not kept");
     }
 }
 

@@ -4,7 +4,8 @@
 //! backends.
 
 use harvest::db::plans;
-use harvest::on_pool;
+use harvest::jobs::{Jobs, Status};
+use harvest::{on_pool, split_job, transport_job};
 use reqwest::{Client, StatusCode};
 use serde_json::Value;
 
@@ -136,5 +137,94 @@ db_test! {
         assert!(leaders.contains("id=\"finish-time\""), "{leaders}");
         assert_eq!(leaders, leaders_again);
         assert!(after_delete.contains("Not simulated yet."), "a deleted split is still shown: {after_delete}");
+    }
+}
+
+/// Starts `key` on `jobs` as a job that runs until `go` is sent, then ends as `outcome`, and
+/// waits until it shows as running.
+async fn hold_job(
+    jobs: &Jobs,
+    key: &str,
+    outcome: Result<(), String>,
+) -> tokio::sync::oneshot::Sender<()> {
+    let (go, wait) = tokio::sync::oneshot::channel::<()>();
+    assert!(
+        jobs.start(key, |_| async move {
+            wait.await.ok();
+            outcome
+        })
+        .await
+        .expect("claim")
+    );
+    while !matches!(
+        jobs.status(key).await.expect("status"),
+        Some(Status::Running { .. })
+    ) {
+        tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+    }
+    go
+}
+
+db_test! {
+    async fn kept_pages_show_at_once_a_job_another_server_started_and_how_it_ended(test: TestDb) {
+        let plan_id = season_with_a_draft(&test).await;
+        run_ok(&test, &["simulate", "--plan-date", DATE, "--team", SMALL_TEAM, "--seeds", "1", "--store"]);
+        run_ok(&test, &["plan", "--date", DATE, "--publish"]);
+        let position: i32 = on_pool!(&test.db, pool => sqlx::query_scalar(
+            "SELECT position FROM plan_teams WHERE plan_id = $1 AND team_leader = $2")
+            .bind(plan_id).bind(SMALL_TEAM).fetch_one(pool).await.expect("the team"));
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let leader = app.team_leader(SMALL_TEAM).await;
+        let plan_path = format!("/plans/{plan_id}");
+        let team_path = format!("/plans/{plan_id}/teams/{position}");
+        let leader_path = format!("/team/{DATE}");
+        let looks = || async {
+            [
+                page(&app, &manager, &plan_path).await,
+                page(&app, &manager, &team_path).await,
+                page(&app, &leader, &leader_path).await,
+            ]
+        };
+        // Each page is looked at twice, so that the second look is served from memory.
+        let first = looks().await;
+        let kept = looks().await;
+        // Another server on the same database: its jobs are only in the `jobs` table.
+        let elsewhere = Jobs::new(test.db.clone(), 1);
+        let split = split_job::key(plan_id, position);
+        let go = hold_job(&elsewhere, &split, Err("stopped by the test".into())).await;
+        let [plan_running, team_running, leader_running] = looks().await;
+        go.send(()).expect("the job waits");
+        elsewhere.wait_idle().await;
+        let [plan_failed, team_failed, leader_failed] = looks().await;
+        let go = hold_job(&elsewhere, &split, Ok(())).await;
+        go.send(()).expect("the job waits");
+        elsewhere.wait_idle().await;
+        let finished = looks().await;
+        let comparison = transport_job::key(plan_id, position);
+        let go = hold_job(&elsewhere, &comparison, Ok(())).await;
+        let [_, team_comparing, leader_comparing] = looks().await;
+        go.send(()).expect("the job waits");
+        elsewhere.wait_idle().await;
+        let compared = looks().await;
+
+        assert_eq!(first, kept);
+        assert!(!kept[0].contains("Runner split: running."), "{}", kept[0]);
+        assert!(plan_running.contains("Runner split: running."), "{plan_running}");
+        for running in [&team_running, &leader_running] {
+            assert!(running.contains("id=\"split-progress\""), "{running}");
+        }
+        assert!(plan_failed.contains("Runner split failed: stopped by the test"), "{plan_failed}");
+        for failed in [&team_failed, &leader_failed] {
+            assert!(failed.contains("could not be simulated: stopped by the test"), "{failed}");
+        }
+        assert_eq!(finished, first, "a job finished again shows the page as it was");
+        // The leader is not shown the comparison's progress, but their page follows it.
+        assert!(team_comparing.contains("id=\"transport-progress\""), "{team_comparing}");
+        for page in [&team_comparing, &leader_comparing] {
+            assert!(page.contains("http-equiv=\"refresh\""), "{page}");
+        }
+        assert!(!first[2].contains("http-equiv=\"refresh\""), "{}", first[2]);
+        assert_eq!(compared, first);
     }
 }

@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 use sqlx::QueryBuilder;
 
 use crate::db::audit::{self, Action, NewEvent};
+use crate::db::settings;
 use crate::db::{Db, join_list, parse_stations, split_list};
 use crate::error::{Error, Result};
 use crate::planning::{
@@ -457,6 +458,99 @@ pub async fn version(db: &Db, plan_id: i64) -> Result<Option<i64>> {
 /// kept shows the date's yield estimates, which change without a bump.
 pub(crate) fn cacheable_version(version: i64, has_fields: bool) -> Option<i64> {
     has_fields.then_some(version)
+}
+
+/// What a page of a plan kept in memory is checked against on every look, read in one query
+/// (it runs on every request for a kept page: see `web::page_cache`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct KeptState {
+    /// The plan's version as [`version`] reads it (`None`: its pages are not to be kept).
+    pub version: Option<i64>,
+    /// When the farm's picking day starts ([`settings::picking_start_s`]): a team page's clock
+    /// times come from it.
+    pub picking_start_s: u32,
+    /// Whether every job the page shows is finished (or was never started): a queued,
+    /// running or failed job's progress is not in the version, so the page is not kept then.
+    pub jobs_finished: bool,
+}
+
+/// The columns a [`KeptStateRow`] query selects, for plan `p` and (`$…` binds of) the job
+/// keys it names in `jobs`' condition.
+macro_rules! kept_state_columns {
+    ($jobs:literal) => {
+        concat!(
+            "p.version, EXISTS (SELECT 1 FROM plan_fields f WHERE f.plan_id = p.id) AS has_fields,
+             (SELECT s.picking_start_s FROM settings s WHERE s.id = 1) AS picking_start_s,
+             NOT EXISTS (SELECT 1 FROM jobs j WHERE j.state <> 'finished' AND ",
+            $jobs,
+            ") AS jobs_finished"
+        )
+    };
+}
+pub(crate) use kept_state_columns;
+
+/// A [`KeptState`] as its query reads it.
+#[derive(sqlx::FromRow)]
+pub(crate) struct KeptStateRow {
+    version: i64,
+    has_fields: bool,
+    picking_start_s: Option<i32>,
+    jobs_finished: bool,
+}
+
+impl TryFrom<KeptStateRow> for KeptState {
+    type Error = Error;
+
+    fn try_from(row: KeptStateRow) -> Result<KeptState> {
+        Ok(KeptState {
+            version: cacheable_version(row.version, row.has_fields),
+            picking_start_s: settings::picking_start_from(row.picking_start_s)?,
+            jobs_finished: row.jobs_finished,
+        })
+    }
+}
+
+/// Plan `plan_id`'s [`KeptState`] for its plan page, which shows the jobs whose keys are
+/// `{job_kind}{plan_id}/{position}` for any team position (`None`: no such plan).
+#[tracing::instrument(skip(db))]
+pub async fn plan_kept_state(db: &Db, plan_id: i64, job_kind: &str) -> Result<Option<KeptState>> {
+    let row: Option<KeptStateRow> = on_pool!(db, pool => {
+        sqlx::query_as(concat!(
+            "SELECT ",
+            kept_state_columns!("substr(j.key, 1, length($2 || p.id || '/')) = $2 || p.id || '/'"),
+            " FROM plans p WHERE p.id = $1"
+        ))
+        .bind(plan_id)
+        .bind(job_kind)
+        .fetch_optional(pool)
+        .await?
+    });
+    row.map(KeptState::try_from).transpose()
+}
+
+/// The [`KeptState`] of team `position`'s page of plan `plan_id`, which shows the team's jobs
+/// of both `job_kinds`: the jobs keyed `{kind}{plan_id}/{position}` (`None`: no such plan).
+#[tracing::instrument(skip(db))]
+pub async fn team_kept_state(
+    db: &Db,
+    plan_id: i64,
+    position: i32,
+    job_kinds: [&str; 2],
+) -> Result<Option<KeptState>> {
+    let row: Option<KeptStateRow> = on_pool!(db, pool => {
+        sqlx::query_as(concat!(
+            "SELECT ",
+            kept_state_columns!("j.key IN ($3 || p.id || '/' || $2, $4 || p.id || '/' || $2)"),
+            " FROM plans p WHERE p.id = $1"
+        ))
+        .bind(plan_id)
+        .bind(position)
+        .bind(job_kinds[0])
+        .bind(job_kinds[1])
+        .fetch_optional(pool)
+        .await?
+    });
+    row.map(KeptState::try_from).transpose()
 }
 
 /// The stored plan `plan_id` with its teams, members, fields and absences, as stored.

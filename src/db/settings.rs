@@ -40,7 +40,13 @@ pub async fn picking_start_s(db: &Db) -> Result<u32> {
             .fetch_optional(pool)
             .await?
     });
-    match stored.flatten() {
+    picking_start_from(stored.flatten())
+}
+
+/// The picking start that the stored `picking_start_s` column (`NULL`, or no settings row:
+/// `None`) says.
+pub(crate) fn picking_start_from(stored: Option<i32>) -> Result<u32> {
+    match stored {
         None => Ok(DEFAULT_PICKING_START_S),
         Some(s) => u32::try_from(s)
             .ok()

@@ -4,7 +4,7 @@
 use chrono::NaiveDate;
 use serde::Serialize;
 
-use crate::db::plans::{self, PlanStatus};
+use crate::db::plans::{KeptState, KeptStateRow, PlanStatus, kept_state_columns};
 use crate::db::{Db, split_list};
 use crate::error::{Error, Result};
 use crate::on_pool;
@@ -180,63 +180,74 @@ pub struct LeaderPlan {
     pub plan_id: i64,
     /// The leader's team in it.
     pub position: i32,
-    /// The plan's version as [`plans::version`] reads it (`None`: not to be kept).
-    pub version: Option<i64>,
+    /// What the kept page of the team is checked against.
+    pub kept: KeptState,
 }
 
 #[derive(sqlx::FromRow)]
 struct LeaderPlanRow {
     plan_id: i64,
     position: i32,
-    version: i64,
-    has_fields: bool,
+    #[sqlx(flatten)]
+    kept: KeptStateRow,
 }
 
 /// The published plan of `team_leader` to show: on `date` when given; otherwise `today`'s,
-/// else the next upcoming one, else the latest — in one query: it runs on every look at the
-/// page.
+/// else the next upcoming one, else the latest — with its [`KeptState`] (the team's jobs of
+/// both `job_kinds`, as in [`crate::db::plans::team_kept_state`]) in one query: it runs on
+/// every look at the page.
 #[tracing::instrument(skip(db))]
 pub async fn leader_plan(
     db: &Db,
     team_leader: &str,
     date: Option<NaiveDate>,
     today: NaiveDate,
+    job_kinds: [&str; 2],
 ) -> Result<Option<LeaderPlan>> {
     let row: Option<LeaderPlanRow> = on_pool!(db, pool => {
         match date {
-            Some(date) => sqlx::query_as(
-                "SELECT p.id AS plan_id, t.position, p.version,
-                        EXISTS (SELECT 1 FROM plan_fields f WHERE f.plan_id = p.id) AS has_fields
-                 FROM plans p
+            Some(date) => sqlx::query_as(concat!(
+                "SELECT p.id AS plan_id, t.position, ",
+                kept_state_columns!("j.key IN ($3 || p.id || '/' || t.position,
+                                               $4 || p.id || '/' || t.position)"),
+                " FROM plans p
                  JOIN plan_teams t ON t.plan_id = p.id AND t.team_leader = $1
                  WHERE p.status = 'published' AND p.date = $2 ORDER BY p.id DESC LIMIT 1",
-            )
+            ))
             .bind(team_leader)
             .bind(date)
+            .bind(job_kinds[0])
+            .bind(job_kinds[1])
             .fetch_optional(pool)
             .await?,
-            None => sqlx::query_as(
-                "SELECT p.id AS plan_id, t.position, p.version,
-                        EXISTS (SELECT 1 FROM plan_fields f WHERE f.plan_id = p.id) AS has_fields
-                 FROM plans p
+            None => sqlx::query_as(concat!(
+                "SELECT p.id AS plan_id, t.position, ",
+                kept_state_columns!("j.key IN ($3 || p.id || '/' || t.position,
+                                               $4 || p.id || '/' || t.position)"),
+                " FROM plans p
                  JOIN plan_teams t ON t.plan_id = p.id AND t.team_leader = $1
                  WHERE p.status = 'published'
                  ORDER BY CASE WHEN p.date >= $2 THEN 0 ELSE 1 END,
                           CASE WHEN p.date >= $2 THEN p.date END ASC,
                           p.date DESC, p.id DESC
                  LIMIT 1",
-            )
+            ))
             .bind(team_leader)
             .bind(today)
+            .bind(job_kinds[0])
+            .bind(job_kinds[1])
             .fetch_optional(pool)
             .await?,
         }
     });
-    Ok(row.map(|row| LeaderPlan {
-        plan_id: row.plan_id,
-        position: row.position,
-        version: plans::cacheable_version(row.version, row.has_fields),
-    }))
+    row.map(|row| {
+        Ok(LeaderPlan {
+            plan_id: row.plan_id,
+            position: row.position,
+            kept: KeptState::try_from(row.kept)?,
+        })
+    })
+    .transpose()
 }
 
 /// A team of a published plan, for a manager's chooser.

@@ -27,7 +27,7 @@ use super::auth::{ApiManager, Manager, SignedIn};
 use super::error::{ApiError, WebError};
 use super::{AppState, render};
 use crate::db::names::Names;
-use crate::db::plans::{self, PlanStatus};
+use crate::db::plans::{self, KeptState, PlanStatus};
 use crate::db::runner_splits::{self, Detail, StoredSplit};
 use crate::db::settings;
 use crate::db::teams::{self, MemberRole, PlanTeam};
@@ -343,29 +343,35 @@ async fn team_page(
     SignedIn(user): SignedIn,
     Path((plan_id, position)): Path<(i64, i32)>,
 ) -> Result<Response, WebError> {
-    let version = plans::version(&state.db, plan_id).await?;
-    team_response(&state, user, plan_id, position, version).await
+    let kept = plans::team_kept_state(&state.db, plan_id, position, TEAM_JOB_KINDS)
+        .await?
+        .ok_or(WebError::NotFound)?;
+    team_response(&state, user, plan_id, position, kept).await
 }
 
-/// A team's page for `user`, from memory when neither its plan (at `version`, read before
-/// anything else of the plan) nor its split job changed since it was rendered for them (see
+/// The kinds of job a team page shows the progress of: its runner split and its transport
+/// comparison (their keys are `{kind}{plan}/{position}`).
+const TEAM_JOB_KINDS: [&str; 2] = [split_job::KEY_PREFIX, crate::transport_job::KEY_PREFIX];
+
+/// A team's page for `user`, from memory when neither its plan (at the version `kept` read
+/// before anything else of the plan) nor the farm's picking start changed since it was
+/// rendered for them, and no job of the team is queued, running or failed (see
 /// `page_cache`).
 async fn team_response(
     state: &AppState,
     user: User,
     plan_id: i64,
     position: i32,
-    version: Option<i64>,
+    kept: KeptState,
 ) -> Result<Response, WebError> {
-    // A page is kept only while no split job of the team is queued, running or failed: the
-    // job's progress is not in the version.
     let key = ("team", plan_id, i64::from(position));
     // The page shows clock times from the farm's picking start, so the start is part of
     // what a kept page was rendered from (it is below 86 400).
-    let picking_start_s = settings::picking_start_s(&state.db).await?;
-    let version = version.map(|v| v * 86_400 + i64::from(picking_start_s));
-    if version.is_some()
-        && jobs_idle(state, plan_id, position).await?
+    let picking_start_s = kept.picking_start_s;
+    let version = kept
+        .version
+        .map(|v| v * 86_400 + i64::from(picking_start_s));
+    if kept.jobs_finished
         && let Some(html) = version.and_then(|v| state.pages.get(key, &user, v))
     {
         return Ok(Html(html).into_response());
@@ -517,14 +523,15 @@ async fn leader_page(
         (Role::TeamLeader, Some(name)) => name,
     };
     let today = chrono::Local::now().date_naive();
-    let Some(shown) = teams::leader_plan(&state.db, &name, date, today).await? else {
+    let Some(shown) = teams::leader_plan(&state.db, &name, date, today, TEAM_JOB_KINDS).await?
+    else {
         let message = match date {
             Some(date) => format!("No plan for your team has been published for {date}."),
             None => "No plan has been published for your team yet. Check again later.".into(),
         };
         return home(user, message, Vec::new());
     };
-    team_response(state, user, shown.plan_id, shown.position, shown.version).await
+    team_response(state, user, shown.plan_id, shown.position, shown.kept).await
 }
 
 fn home(

@@ -428,13 +428,10 @@ async fn plan_page(
 ) -> Result<Response, WebError> {
     // The version is read before the plan (see `page_cache`). While a split job of the plan
     // is queued, running or failed the page shows its state from memory: not kept then.
-    let showing_jobs = state
-        .jobs
-        .any_unfinished(&split_job::plan_prefix(id))
-        .await?;
-    let version = plans::version(&state.db, id)
+    let version = plans::plan_kept_state(&state.db, id, split_job::KEY_PREFIX)
         .await?
-        .filter(|_| !showing_jobs);
+        .filter(|kept| kept.jobs_finished)
+        .and_then(|kept| kept.version);
     let key = ("plan", id, 0);
     if let Some(html) = version.and_then(|v| state.pages.get(key, &user, v)) {
         return Ok(Html(html).into_response());
