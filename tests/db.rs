@@ -49,6 +49,61 @@ db_test! {
     }
 }
 
+/// One import, workers 001 and 002 and field F0, and one tray of 001's on F0.
+const ONE_TRAY: [&str; 5] = [
+    "INSERT INTO imports (file_name, sha256, kind, started_at) VALUES ('f.csv', 'x', 'check_ins', 'now')",
+    "INSERT INTO workers (id) VALUES ('001'), ('002')",
+    "INSERT INTO fields (id, fruit) VALUES ('F0', 'strawberry')",
+    "INSERT INTO check_ins (worker_id, field_id, date, time_s, weight_g, import_id)
+     VALUES ('001', 'F0', '2020-05-04', 27404, 4000, (SELECT id FROM imports))",
+    "UPDATE workers SET name = 'Ana' WHERE id = '001'",
+];
+
+db_test! {
+    async fn a_check_in_names_a_known_worker_field_and_import_and_they_stay(test: TestDb) {
+        // Every statement that would leave a check-in naming what does not exist, whether
+        // it adds the tray, changes it, or takes away what it names (PostgreSQL checks these
+        // per statement, SQLite per row: the same refusals).
+        let refused = [
+            "INSERT INTO check_ins (worker_id, field_id, date, time_s, weight_g, import_id)
+             VALUES ('001', 'nowhere', '2020-05-04', 27405, 4000, (SELECT id FROM imports))",
+            "INSERT INTO check_ins (worker_id, field_id, date, time_s, weight_g, import_id)
+             VALUES ('001', 'F0', '2020-05-04', 27406, 4000, (SELECT id FROM imports) + 1)",
+            "INSERT INTO check_ins (worker_id, field_id, date, time_s, weight_g, import_id)
+             SELECT id, 'F0', '2020-05-05', 27407, 4000, (SELECT id FROM imports)
+             FROM (SELECT '002' AS id UNION ALL SELECT 'nobody') w",
+            "UPDATE check_ins SET worker_id = 'nobody'",
+            "DELETE FROM workers WHERE id = '001'",
+            "UPDATE workers SET id = '003' WHERE id = '001'",
+            "DELETE FROM fields",
+            "DELETE FROM imports",
+        ];
+        let (errors, trays, workers) = on_pool!(&test.db, pool => {
+            for sql in ONE_TRAY {
+                sqlx::query(sql).execute(pool).await.expect(sql);
+            }
+            let mut errors = Vec::new();
+            for sql in refused {
+                let result = sqlx::query(sql).execute(pool).await;
+                errors.push((sql, result.map(|done| done.rows_affected()).map_err(|e| e.to_string())));
+            }
+            // What is not named may go; a worker's other columns may change.
+            sqlx::query("DELETE FROM workers WHERE id = '002'").execute(pool).await.expect("002 has no tray");
+            let trays: Vec<(String, String)> = sqlx::query_as("SELECT worker_id, field_id FROM check_ins")
+                .fetch_all(pool).await.expect("trays");
+            let workers: Vec<(String, Option<String>)> = sqlx::query_as("SELECT id, name FROM workers")
+                .fetch_all(pool).await.expect("workers");
+            (errors, trays, workers)
+        });
+        for (sql, result) in errors {
+            let message = result.expect_err(sql).to_lowercase();
+            assert!(message.contains("foreign key"), "{sql}: {message}");
+        }
+        assert_eq!(trays, [("001".to_owned(), "F0".to_owned())]);
+        assert_eq!(workers, [("001".to_owned(), Some("Ana".to_owned()))]);
+    }
+}
+
 db_test! {
     async fn the_same_tray_cannot_be_stored_twice(test: TestDb) {
         let second = on_pool!(&test.db, pool => {

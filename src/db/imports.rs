@@ -446,9 +446,8 @@ impl ImportWriter {
 
     /// Moves the staged batch (PostgreSQL) into check_ins in one statement and brings
     /// `worker_field_days` up to date with it; identical rows (stored before, or twice in the
-    /// file) are counted as duplicates. A batch at a time, not the whole file at once: each
-    /// row's three foreign-key checks are queued until its statement ends, and a million
-    /// queued checks cost more than a few hundred thousand.
+    /// file) are counted as duplicates. The statement's trigger checks that the batch's
+    /// workers, fields and import exist, once for the batch (migration 0017).
     async fn store_staged(&mut self) -> Result<()> {
         let Tx::Postgres(tx) = &mut self.tx else {
             return Ok(());
