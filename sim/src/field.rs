@@ -280,6 +280,25 @@ impl Field {
         cells * self.cell_m
     }
 
+    /// A lower bound of [`Field::proxy_distance_m`] from `a` to every cell of `aisle` whose x
+    /// lies within `x0..=x1`, in metres (before rounding: callers allow a little slack). The
+    /// SSI auction uses it to leave far tasks out of a picker's queue until they could matter.
+    pub(crate) fn proxy_lower_bound_m(&self, a: Cell, aisle: usize, x0: i32, x1: i32) -> f64 {
+        let y = 2 * aisle as i32;
+        let dx = (x0 - a.x).max(a.x - x1).max(0);
+        let cells = match self.aisle_of(a) {
+            Some(x) if x == aisle => dx,
+            Some(_) => {
+                let near = a.x + x0 - 2 * (self.head_cells - 1);
+                let far = 2 * (self.head_cells + self.row_cells) - a.x - x1;
+                near.min(far) + (a.y - y).abs()
+            }
+            // Out of the aisles: by way of a row end, at least the straight line.
+            None => dx.max((a.y - y).abs()),
+        };
+        f64::from(cells.max(0)) * self.cell_m
+    }
+
     fn via_ends(&self, f: impl Fn(RowEnd) -> f64) -> f64 {
         f(RowEnd::Near).min(f(RowEnd::Far))
     }

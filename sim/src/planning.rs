@@ -326,11 +326,23 @@ impl<'a> Planner<'a> {
     /// whose bound is below the round's winner. Under W-RR that is not strictly so — the
     /// round-robin turn moves on to another runner, which may be less busy — and this lazy SSI
     /// is then an approximation of SSI.
+    ///
+    /// A picker's queue does not bound every task each time the picker wins one: the tasks
+    /// wait in groups (stretches of an aisle, [`TaskGroups`]) behind a bound of all their bids
+    /// (the picker's finish, the walk to the stretch and each task's picking and handovers),
+    /// and a task's bid is bounded and queued only once its group's bound is no dearer than
+    /// the queue's top ([`Planner::settle`]). The queue's top is then the top a queue of every
+    /// bid would have, so the auction runs the same evaluations and gives the same plan.
     fn ssi(&mut self, order: &[usize]) {
+        let groups = TaskGroups::new(self, order);
         let mut taken = vec![false; order.len()];
         let mut left = order.len();
-        let mut queues: Vec<BinaryHeap<Candidate>> = (0..self.input.pickers.len())
-            .map(|p| self.candidates(p, order, &taken))
+        let mut queues: Vec<LazyQueue> = (0..self.input.pickers.len())
+            .map(|p| {
+                let mut queue = LazyQueue::default();
+                self.rebuild(p, order, &groups, &taken, &mut queue);
+                queue
+            })
             .collect();
         // One entry per picker with tasks left, the key of its queue's top; both heaps are
         // updated in place (a re-evaluated bid is usually still near the top, so sifting it
@@ -339,12 +351,12 @@ impl<'a> Planner<'a> {
         let mut heap: BinaryHeap<Entry> = queues
             .iter()
             .enumerate()
-            .filter_map(|(p, queue)| queue.peek().map(|c| Entry::top(c, p)))
+            .filter_map(|(p, queue)| queue.heap.peek().map(|c| Entry::top(c, p)))
             .collect();
         while let Some(mut entry) = heap.peek_mut() {
             let p = entry.picker;
             let queue = &mut queues[p];
-            let Some(mut top) = queue.peek_mut() else {
+            let Some(mut top) = queue.heap.peek_mut() else {
                 PeekMut::pop(entry);
                 continue;
             };
@@ -360,7 +372,7 @@ impl<'a> Planner<'a> {
                 if left == 0 {
                     break;
                 }
-                *queue = self.candidates(p, order, &taken);
+                self.rebuild(p, order, &groups, &taken, queue);
             } else {
                 *top = Candidate {
                     cost: self.bid(p, order[c.rank], Pass::Evaluate).cost,
@@ -369,7 +381,8 @@ impl<'a> Planner<'a> {
                 };
                 drop(top);
             }
-            match queue.peek() {
+            self.settle(p, order, &groups, &taken, queue);
+            match queue.heap.peek() {
                 Some(c) => *entry = Entry::top(c, p),
                 None => {
                     PeekMut::pop(entry);
@@ -378,21 +391,90 @@ impl<'a> Planner<'a> {
         }
     }
 
-    /// All of picker `p`'s bids on the tasks not yet taken, keyed by their lower bound.
-    fn candidates(&mut self, p: usize, order: &[usize], taken: &[bool]) -> BinaryHeap<Candidate> {
-        let mut all = Vec::with_capacity(order.len());
-        for (rank, &k) in order.iter().enumerate() {
-            if !taken[rank] {
-                let lower = self.lower_bound(p, k);
-                let waits = self.mode == RunnerMode::W && lower.fills > 0;
-                all.push(Candidate {
-                    cost: lower.cost,
-                    rank,
-                    version: if waits { STALE } else { EXACT },
-                });
+    /// Picker `p`'s queue from scratch after it won a task (its bids all changed): no bid
+    /// evaluated yet, each group of tasks waiting behind a lower bound of all its bids, and
+    /// then as many bids as make the top the cheapest of all ([`Planner::settle`]).
+    fn rebuild(
+        &self,
+        p: usize,
+        order: &[usize],
+        groups: &TaskGroups,
+        taken: &[bool],
+        queue: &mut LazyQueue,
+    ) {
+        queue.heap.clear();
+        let mut fronts = std::mem::take(&mut queue.fronts).into_vec();
+        fronts.clear();
+        queue.next.clear();
+        queue
+            .next
+            .extend_from_slice(&groups.starts[..groups.shape.len()]);
+        let st = self.states[p];
+        let speed = self.input.pickers[p].speed_m_per_s;
+        let sorted = &groups.sorted[p];
+        for (g, &(aisle, x0, x1)) in groups.shape.iter().enumerate() {
+            let (mut i, end) = (groups.starts[g], groups.starts[g + 1]);
+            while i < end && taken[sorted[i].1 as usize] {
+                i += 1;
+            }
+            queue.next[g] = i;
+            if i == end {
+                continue;
+            }
+            let near_s = match aisle {
+                Some(a) if speed > 0.0 => {
+                    self.input.field.proxy_lower_bound_m(st.cell, a, x0, x1) / speed
+                }
+                Some(_) => f64::NEG_INFINITY,
+                None => 0.0,
+            };
+            let from_s = st.end_s + near_s;
+            fronts.push(Front {
+                from_s,
+                key: slack(from_s + sorted[i].0),
+                group: g,
+            });
+        }
+        queue.fronts = BinaryHeap::from(fronts);
+        self.settle(p, order, groups, taken, queue);
+    }
+
+    /// Moves bids from picker `p`'s waiting groups into its queue until no waiting bid could
+    /// be cheaper than the queue's top: the top is then what a queue of all the bids would
+    /// have on top (its key is below every waiting bound, and the bound is below the bid).
+    fn settle(
+        &self,
+        p: usize,
+        order: &[usize],
+        groups: &TaskGroups,
+        taken: &[bool],
+        queue: &mut LazyQueue,
+    ) {
+        let sorted = &groups.sorted[p];
+        while let Some(mut front) = queue.fronts.peek_mut() {
+            if queue.heap.peek().is_some_and(|top| front.key > top.cost) {
+                break;
+            }
+            let g = front.group;
+            let rank = sorted[queue.next[g]].1 as usize;
+            let lower = self.lower_bound(p, order[rank]);
+            let waits = self.mode == RunnerMode::W && lower.fills > 0;
+            queue.heap.push(Candidate {
+                cost: lower.cost,
+                rank,
+                version: if waits { STALE } else { EXACT },
+            });
+            let (mut i, end) = (queue.next[g] + 1, groups.starts[g + 1]);
+            while i < end && taken[sorted[i].1 as usize] {
+                i += 1;
+            }
+            queue.next[g] = i;
+            if i == end {
+                PeekMut::pop(front);
+            } else {
+                front.key = slack(front.from_s + sorted[i].0);
             }
         }
-        BinaryHeap::from(all)
     }
 
     /// Mode P: after all picking tasks are allocated, transport tasks are auctioned in order of
@@ -476,6 +558,135 @@ fn fill_points(capacity: u32, held: u32, patch: &Patch) -> impl Iterator<Item = 
         held = 0;
         Some((total_u - u, total_o - o, u + o >= capacity))
     })
+}
+
+/// Tasks grouped by where they lie (a stretch of an aisle), so that a picker's SSI queue need
+/// not bound every task each time it wins: a group's bids are at least the picker's finish,
+/// the walk to the nearest cell of the stretch and each task's own picking (and handovers).
+struct TaskGroups {
+    /// Per group: its aisle (`None`: not in an aisle, bounded by no walk) and the least and
+    /// greatest x of its tasks' pick cells.
+    shape: Vec<(Option<usize>, i32, i32)>,
+    /// Group `g` is `starts[g]..starts[g + 1]` of every picker's `sorted`.
+    starts: Vec<usize>,
+    /// Per picker, each group's tasks as (bound without the walk, rank), cheapest first.
+    sorted: Vec<Vec<(f64, u32)>>,
+}
+
+/// How much of an aisle one [`TaskGroups`] group spans, metres.
+const GROUP_STRETCH_M: f64 = 20.0;
+
+impl TaskGroups {
+    fn new(planner: &Planner<'_>, order: &[usize]) -> Self {
+        let input = planner.input;
+        let field = input.field;
+        let stretch = ((GROUP_STRETCH_M / field.cell_m()).ceil() as i32).max(1);
+        let mut keyed: Vec<(Option<usize>, i32, u32)> = order
+            .iter()
+            .enumerate()
+            .map(|(rank, &k)| {
+                let cell = input.patches[k].pick_cell;
+                match field.aisle_of(cell) {
+                    Some(a) => (Some(a), cell.x.div_euclid(stretch), rank as u32),
+                    None => (None, 0, rank as u32),
+                }
+            })
+            .collect();
+        keyed.sort_unstable();
+        let (mut shape, mut starts) = (Vec::new(), Vec::new());
+        let mut i = 0;
+        while i < keyed.len() {
+            let (aisle, bucket, _) = keyed[i];
+            let mut j = i;
+            let (mut x0, mut x1) = (i32::MAX, i32::MIN);
+            while j < keyed.len() && (keyed[j].0, keyed[j].1) == (aisle, bucket) {
+                let x = input.patches[order[keyed[j].2 as usize]].pick_cell.x;
+                (x0, x1) = (x0.min(x), x1.max(x));
+                j += 1;
+            }
+            shape.push((aisle, x0, x1));
+            starts.push(i);
+            i = j;
+        }
+        starts.push(keyed.len());
+        let waits = planner.mode == RunnerMode::W;
+        // The bound adds no re-entry penalty and only the handovers every fill takes: with a
+        // negative one (a caller's own input; scenarios refuse them) nothing is bounded.
+        let bounded = input.handover_s >= 0.0 && input.reentry_penalty_s >= 0.0;
+        let sorted = input
+            .pickers
+            .iter()
+            .map(|picker| {
+                let mut all: Vec<(f64, u32)> = keyed
+                    .iter()
+                    .map(|&(_, _, rank)| {
+                        let patch = &input.patches[order[rank as usize]];
+                        let mut base = picker.picking_time_s(patch.unoccluded, patch.occluded);
+                        if waits {
+                            base +=
+                                f64::from(patch.ripe() / picker.capacity_fruit) * input.handover_s;
+                        }
+                        (if bounded { base } else { f64::NEG_INFINITY }, rank)
+                    })
+                    .collect();
+                for g in 0..shape.len() {
+                    all[starts[g]..starts[g + 1]]
+                        .sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                }
+                all
+            })
+            .collect();
+        Self {
+            shape,
+            starts,
+            sorted,
+        }
+    }
+}
+
+/// A little below `s`: the bounds are sums in another order than the bids', so they are
+/// lowered by far more than any rounding before they are compared.
+fn slack(s: f64) -> f64 {
+    s - 1e-9 * (1.0 + s.abs())
+}
+
+/// A picker's SSI queue: the bids taken in, keyed by their lower bound or exact cost, and
+/// the groups of tasks still waiting behind a bound of all their bids.
+#[derive(Default)]
+struct LazyQueue {
+    heap: BinaryHeap<Candidate>,
+    fronts: BinaryHeap<Front>,
+    /// Per group, the first of its tasks (in the picker's `sorted`) not yet taken in.
+    next: Vec<usize>,
+}
+
+/// A group of tasks waiting outside a picker's queue: `key` bounds all of its bids from below,
+/// `from_s` is the picker's finish plus the walk to the group.
+#[derive(Clone, Copy, Debug)]
+struct Front {
+    from_s: f64,
+    key: f64,
+    group: usize,
+}
+
+impl PartialEq for Front {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Front {}
+impl PartialOrd for Front {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Front {
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .key
+            .total_cmp(&self.key)
+            .then(other.group.cmp(&self.group))
+    }
 }
 
 /// The key of a picker's cheapest SSI bid in the global queue; the heap pops the cheapest,
@@ -582,7 +793,7 @@ impl Ord for Due {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{RunnerMechanism, Scenario, Simulator};
+    use crate::{Point, RunnerMechanism, Scenario, Simulator};
 
     /// SSI by exhaustion: every round, every remaining (picker, task) bid evaluated exactly
     /// against the runners' schedules of that round, the cheapest winning (ties: task order,
@@ -630,6 +841,45 @@ mod tests {
                     exhaustive_ssi(input, strategy),
                     "{runners} runners, seed {seed}"
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn lazy_ssi_agrees_with_exhaustive_ssi_with_two_stations_and_mixed_walking_speeds() {
+        // Both row ends have a station, runners walk at different speeds and trays are small,
+        // so the runners' bounds, idle gaps and bids with two fills all come into play; SSI
+        // without waits (modes P and E) takes its tasks from the same lazy queues.
+        let mut scenario = Scenario::small_field();
+        scenario.field.stations = vec![Point::new(-1.5, 6.0), Point::new(26.5, 3.0)];
+        scenario.capacity = crate::Capacity::Fruit(14);
+        for (i, worker) in scenario.workers.iter_mut().enumerate() {
+            worker.speed_m_per_s = [0.7, 1.3, 1.0, 1.6, 0.9, 1.2, 0.8][i];
+        }
+        let sim = Simulator::new(scenario).unwrap();
+        let strategies = [
+            Strategy::new(PickerMechanism::Ssi, RunnerMode::W, RunnerMechanism::Osi),
+            Strategy::new(PickerMechanism::Ssi, RunnerMode::P, RunnerMechanism::Osi),
+            Strategy::new(PickerMechanism::Ssi, RunnerMode::E, RunnerMechanism::Rr),
+        ];
+        for strategy in strategies {
+            for runners in 1..=4 {
+                for seed in 1..=2 {
+                    let day = sim.day(runners, seed).unwrap();
+                    let input = PlanInput {
+                        field: sim.field(),
+                        patches: &day.patches,
+                        pickers: &day.pickers,
+                        runners: &day.runners,
+                        handover_s: sim.scenario().handover_s,
+                        reentry_penalty_s: sim.scenario().reentry_penalty_s,
+                    };
+                    assert_eq!(
+                        plan(input, strategy).picker_tasks,
+                        exhaustive_ssi(input, strategy),
+                        "{strategy}, {runners} runners, seed {seed}"
+                    );
+                }
             }
         }
     }
