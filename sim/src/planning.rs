@@ -848,7 +848,7 @@ mod tests {
     #[test]
     fn lazy_ssi_agrees_with_exhaustive_ssi_with_two_stations_and_mixed_walking_speeds() {
         // Both row ends have a station, runners walk at different speeds and trays are small,
-        // so the runners' bounds, idle gaps and bids with two fills all come into play; SSI
+        // so idle gaps in the runners' schedules and bids with two fills come into play; SSI
         // without waits (modes P and E) takes its tasks from the same lazy queues.
         let mut scenario = Scenario::small_field();
         scenario.field.stations = vec![Point::new(-1.5, 6.0), Point::new(26.5, 3.0)];
