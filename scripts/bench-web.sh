@@ -7,15 +7,21 @@
 #   scripts/bench-web.sh                      a fresh SQLite file in a temporary folder
 #   scripts/bench-web.sh postgres://…/DBNAME  an EMPTY PostgreSQL database (createdb DBNAME)
 #
-# BENCH_SECONDS (default 30) sets each wrk run's length. Needs wrk, curl and jq.
+# BENCH_SECONDS (default 30) sets each wrk run's length; HARVEST=PATH measures that binary
+# (another commit's release build, for a before/after pair) instead of building this checkout's.
+# Needs wrk, curl and jq.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 for tool in wrk curl jq; do
     command -v "$tool" > /dev/null || { echo "bench-web: needs $tool (apt-get install $tool)" >&2; exit 2; }
 done
 seconds="${BENCH_SECONDS:-30}"
-cargo build --release --quiet
-harvest="$PWD/target/release/harvest"
+if [ -n "${HARVEST:-}" ]; then
+    harvest="$(realpath "$HARVEST")"
+else
+    cargo build --release --quiet
+    harvest="$PWD/target/release/harvest"
+fi
 work="$(mktemp -d)"
 server_pid=""
 cleanup() {
