@@ -17,7 +17,10 @@ use crate::error::{Error, Result};
 use crate::planning::{
     DataMode, FieldDay, Method, PayRates, PlanOptions, Replay, ReplayDay, TeamWork, replay,
 };
-use crate::workforce::{LevelOverride, PickingDay, WorkerModel, WorkerModelParams};
+use crate::workforce::{
+    LevelOverride, MeasuredSpeed, PickingDay, SpeedTallies, WorkerModel, WorkerModelParams,
+    measure_speeds,
+};
 
 /// What to replay.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -141,24 +144,23 @@ impl SeasonInput {
             pay,
         } = self;
         let params = WorkerModelParams::new().seed(request.seed);
-        let fit = |days: &[PickingDay]| {
+        let fit = |measured: &[MeasuredSpeed]| {
             let model = params
-                .fit(days, &overrides)
+                .fit_measured(measured, &overrides)
                 .map_err(|e| Error::Invalid(e.to_string()));
             step();
             model
         };
         let models: Vec<WorkerModel> = match request.mode {
-            DataMode::Historic => vec![fit(&picking_days)?],
+            DataMode::Historic => vec![fit(&measure_speeds(&picking_days))?],
             DataMode::Live => {
-                // One model a day from the days before it (a prefix of the days in date
-                // order); the fits are independent.
-                let mut by_date = picking_days;
-                by_date.sort_by_key(|d| d.date);
-                let dates: Vec<NaiveDate> = teams.keys().copied().collect();
-                dates
+                // One model a day from the days before it: the speeds measured on a prefix of
+                // the days in date order. The tallies are carried from one date to the next
+                // (each day added once, in the order a fit of the prefix adds them, so the
+                // sums are the same to the bit); the clusterings are independent.
+                live_measured(picking_days, teams.keys().copied())
                     .par_iter()
-                    .map(|date| fit(&by_date[..by_date.partition_point(|d| d.date < *date)]))
+                    .map(|measured| fit(measured))
                     .collect::<Result<_>>()?
             }
         };
@@ -193,5 +195,72 @@ impl SeasonInput {
             days: replay_days.len(),
             replay: result,
         })
+    }
+}
+
+/// For each of `dates` (ascending), the speeds measured on the picking days before it: what
+/// [`measure_speeds`] gives for that prefix of the days in date order, without measuring
+/// every prefix again. The tallies are carried from one date to the next, each day added once
+/// in the order a measure of the prefix adds it, so the sums are the same to the bit.
+fn live_measured(
+    mut days: Vec<PickingDay>,
+    dates: impl IntoIterator<Item = NaiveDate>,
+) -> Vec<Vec<MeasuredSpeed>> {
+    days.sort_by_key(|d| d.date);
+    let mut tallies = SpeedTallies::default();
+    let mut added = days.iter().peekable();
+    dates
+        .into_iter()
+        .map(|date| {
+            while let Some(day) = added.next_if(|d| d.date < date) {
+                tallies.add(day);
+            }
+            tallies.measured()
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use importers::Fruit;
+    use proptest::prelude::*;
+
+    use super::*;
+
+    proptest! {
+        #[test]
+        fn the_carried_tallies_measure_each_prefix_exactly_as_from_scratch(
+            raw in prop::collection::vec(
+                (0u8..6, 0usize..4, 0u32..30, 0u32..12, 0u32..40_000, 0u32..20_000, 0u64..200_000),
+                0..200,
+            ),
+            cuts in prop::collection::btree_set(0u32..32, 0..12),
+        ) {
+            let start = NaiveDate::from_ymd_opt(2026, 5, 1).expect("date");
+            // Sorted by worker, fruit and date, as the database gives them.
+            let mut days: Vec<PickingDay> = raw
+                .iter()
+                .map(|&(worker, fruit, day, trays, first, len, after)| PickingDay {
+                    worker_id: format!("w{worker}"),
+                    fruit: Fruit::ALL[fruit],
+                    date: start + chrono::Duration::days(i64::from(day)),
+                    trays,
+                    first_time_s: first,
+                    last_time_s: first + len,
+                    weight_after_first_g: after,
+                })
+                .collect();
+            days.sort_by(|a, b| (&a.worker_id, a.fruit, a.date).cmp(&(&b.worker_id, b.fruit, b.date)));
+            let dates: Vec<NaiveDate> =
+                cuts.iter().map(|&d| start + chrono::Duration::days(i64::from(d))).collect();
+            let carried = live_measured(days.clone(), dates.iter().copied());
+            let mut by_date = days;
+            by_date.sort_by_key(|d| d.date);
+            for (date, carried) in dates.iter().zip(&carried) {
+                let prefix = &by_date[..by_date.partition_point(|d| d.date < *date)];
+                // PartialEq on f64 is bit-for-bit here (no NaN): the same sums in the same order.
+                prop_assert_eq!(carried, &measure_speeds(prefix));
+            }
+        }
     }
 }

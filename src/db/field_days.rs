@@ -18,7 +18,7 @@ use std::collections::{BTreeMap, HashMap, HashSet};
 use chrono::NaiveDate;
 
 use crate::db::{Db, Tx};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::on_tx;
 use crate::planning::FieldDay;
 
@@ -274,36 +274,195 @@ pub async fn rebuild(db: &Db) -> Result<()> {
     tx.commit().await
 }
 
-/// One stored row: worker, field, date, trays, first and last time.
-type Row = (String, String, NaiveDate, i64, i32, i32);
+/// The rows of `worker_field_days` packed into a few texts per date, so that a season's
+/// 190,000 rows cross the driver as 180 (handing rows over one by one was half of the
+/// model's time, BENCHMARKS.md): per column, the date's values joined by commas, and the ids
+/// joined with nothing between them, cut apart by their lengths in characters (so any
+/// character in an id is safe). Every aggregate of a group takes its rows in the same order,
+/// so the lists line up. Dates from `$1` to `$2` (inclusive) and before `$3` (when not null),
+/// of the worker `$4` (everyone when empty).
+const PACKED: &str = "
+    SELECT date,
+           string_agg(CAST(trays AS TEXT), ','), string_agg(CAST(first_time_s AS TEXT), ','),
+           string_agg(CAST(last_time_s AS TEXT), ','), string_agg(CAST(weight_g AS TEXT), ','),
+           string_agg(CAST(first_tray_key AS TEXT), ','),
+           string_agg(CAST(length(worker_id) AS TEXT), ','),
+           string_agg(CAST(length(field_id) AS TEXT), ','),
+           string_agg(worker_id, ''), string_agg(field_id, '')
+    FROM worker_field_days
+    WHERE date >= $1 AND date <= $2 AND ($3 IS NULL OR date < $3) AND ($4 = '' OR worker_id = $4)
+    GROUP BY date ORDER BY date";
 
-/// Every worker's day on each field from `from` to `to` (inclusive), by date: the farm's
-/// actual teams as the season replay recovers them.
+/// One date's rows as [`PACKED`] gives them: seven lists of numbers (trays, first and last
+/// time, weight, first tray's key, the worker's and the field's id length) and the ids.
+type PackedDate = (
+    NaiveDate,
+    String,
+    String,
+    String,
+    String,
+    String,
+    String,
+    String,
+    String,
+    String,
+);
+
+/// One row of `worker_field_days` as [`packed`] reads it, its ids borrowed from the texts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct PackedRow<'a> {
+    pub(crate) worker_id: &'a str,
+    pub(crate) field_id: &'a str,
+    pub(crate) trays: i64,
+    pub(crate) first_time_s: i64,
+    pub(crate) last_time_s: i64,
+    pub(crate) weight_g: i64,
+    pub(crate) first_tray_key: i64,
+}
+
+/// The dates' packed rows ([`PACKED`]): dates from `from` to `to` (inclusive) and before
+/// `before` (when given), of `worker_id` (everyone when empty), in date order; read them with
+/// [`Packed::rows`].
+pub(crate) async fn packed(
+    db: &Db,
+    from: NaiveDate,
+    to: NaiveDate,
+    before: Option<NaiveDate>,
+    worker_id: &str,
+) -> Result<Vec<Packed>> {
+    let rows: Vec<PackedDate> = crate::on_pool!(db, pool => {
+        sqlx::query_as(PACKED)
+            .bind(from)
+            .bind(to)
+            .bind(before)
+            .bind(worker_id)
+            .fetch_all(pool)
+            .await?
+    });
+    Ok(rows
+        .into_iter()
+        .map(
+            |(date, trays, first, last, weight, key, worker_len, field_len, workers, fields)| {
+                Packed {
+                    date,
+                    numbers: [trays, first, last, weight, key, worker_len, field_len],
+                    workers,
+                    fields,
+                }
+            },
+        )
+        .collect())
+}
+
+/// One date of `worker_field_days`, packed ([`PACKED`]).
+pub(crate) struct Packed {
+    /// The date.
+    pub(crate) date: NaiveDate,
+    /// The comma-separated columns: trays, first and last time, weight, first tray's key,
+    /// and the lengths of the worker's and the field's id.
+    numbers: [String; 7],
+    /// The workers' ids, one after the other.
+    workers: String,
+    /// The fields' ids, one after the other.
+    fields: String,
+}
+
+impl Packed {
+    /// The date's rows, in the order the texts give them.
+    pub(crate) fn rows(&self) -> Result<Vec<PackedRow<'_>>> {
+        let corrupt = || {
+            Error::Corrupt(format!(
+                "the packed rows of worker_field_days on {}",
+                self.date
+            ))
+        };
+        let mut columns = self.numbers.each_ref().map(|text| text.split(','));
+        let (mut workers, mut fields) = (self.workers.as_str(), self.fields.as_str());
+        let mut rows = Vec::new();
+        loop {
+            let mut numbers = [0i64; 7];
+            let mut ended = 0;
+            for (number, column) in numbers.iter_mut().zip(&mut columns) {
+                match column.next() {
+                    Some(text) => *number = text.parse().map_err(|_| corrupt())?,
+                    None => ended += 1,
+                }
+            }
+            match ended {
+                0 => {}
+                7 => break,
+                _ => return Err(corrupt()),
+            }
+            let [
+                trays,
+                first_time_s,
+                last_time_s,
+                weight_g,
+                first_tray_key,
+                worker,
+                field,
+            ] = numbers;
+            let (worker_id, rest) = split_chars(workers, worker).ok_or_else(corrupt)?;
+            let (field_id, rest_fields) = split_chars(fields, field).ok_or_else(corrupt)?;
+            (workers, fields) = (rest, rest_fields);
+            rows.push(PackedRow {
+                worker_id,
+                field_id,
+                trays,
+                first_time_s,
+                last_time_s,
+                weight_g,
+                first_tray_key,
+            });
+        }
+        if !workers.is_empty() || !fields.is_empty() {
+            return Err(corrupt());
+        }
+        Ok(rows)
+    }
+}
+
+/// `text` split after its first `chars` characters; `None` when it is shorter.
+fn split_chars(text: &str, chars: i64) -> Option<(&str, &str)> {
+    let chars = usize::try_from(chars).ok()?;
+    let at = if text.is_char_boundary(chars) && text.as_bytes()[..chars].is_ascii() {
+        chars
+    } else {
+        match text.char_indices().nth(chars) {
+            Some((at, _)) => at,
+            None if text.chars().count() == chars => text.len(),
+            None => return None,
+        }
+    };
+    Some(text.split_at(at))
+}
+
+/// Every worker's day on each field from `from` to `to` (inclusive), by date, sorted by
+/// worker then field: the farm's actual teams as the season replay recovers them.
 #[tracing::instrument(skip(db))]
 pub async fn field_days(
     db: &Db,
     from: NaiveDate,
     to: NaiveDate,
 ) -> Result<BTreeMap<NaiveDate, Vec<FieldDay>>> {
-    let rows: Vec<Row> = crate::on_pool!(db, pool => {
-        sqlx::query_as(
-            "SELECT worker_id, field_id, date, CAST(trays AS BIGINT), first_time_s, last_time_s
-             FROM worker_field_days WHERE date >= $1 AND date <= $2",
-        )
-        .bind(from)
-        .bind(to)
-        .fetch_all(pool)
-        .await?
-    });
-    let mut days: BTreeMap<NaiveDate, Vec<FieldDay>> = BTreeMap::new();
-    for (worker_id, field_id, date, trays, first_time_s, last_time_s) in rows {
-        days.entry(date).or_default().push(FieldDay {
-            worker_id,
-            field_id,
-            trays: trays as u32,
-            first_time_s: first_time_s as u32,
-            last_time_s: last_time_s as u32,
-        });
+    let mut days = BTreeMap::new();
+    for packed in packed(db, from, to, None, "").await? {
+        let date = packed.date;
+        let mut rows = packed.rows()?;
+        // Sorted by worker then field (the table's key order), whatever order the text has.
+        rows.sort_unstable_by(|a, b| (a.worker_id, a.field_id).cmp(&(b.worker_id, b.field_id)));
+        days.insert(
+            date,
+            rows.into_iter()
+                .map(|row| FieldDay {
+                    worker_id: row.worker_id.to_owned(),
+                    field_id: row.field_id.to_owned(),
+                    trays: row.trays as u32,
+                    first_time_s: row.first_time_s as u32,
+                    last_time_s: row.last_time_s as u32,
+                })
+                .collect(),
+        );
     }
     Ok(days)
 }
@@ -329,4 +488,69 @@ pub async fn all_rows(
     });
     rows.sort();
     Ok(rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn packed(numbers: [&str; 7], workers: &str, fields: &str) -> Packed {
+        Packed {
+            date: NaiveDate::from_ymd_opt(2026, 5, 4).expect("date"),
+            numbers: numbers.map(str::to_owned),
+            workers: workers.to_owned(),
+            fields: fields.to_owned(),
+        }
+    }
+
+    #[test]
+    fn packed_rows_come_apart_by_their_ids_lengths_whatever_the_ids_hold() {
+        let date = packed(
+            [
+                "3,1",
+                "100,7",
+                "200,7",
+                "9000,500",
+                "10003000,700500",
+                "4,2",
+                "3,1",
+            ],
+            "wé,1w;",
+            "F;1\u{1F353}",
+        );
+        let rows = date.rows().expect("rows");
+        assert_eq!(
+            rows,
+            vec![
+                PackedRow {
+                    worker_id: "wé,1",
+                    field_id: "F;1",
+                    trays: 3,
+                    first_time_s: 100,
+                    last_time_s: 200,
+                    weight_g: 9000,
+                    first_tray_key: 10_003_000,
+                },
+                PackedRow {
+                    worker_id: "w;",
+                    field_id: "\u{1F353}",
+                    trays: 1,
+                    first_time_s: 7,
+                    last_time_s: 7,
+                    weight_g: 500,
+                    first_tray_key: 700_500,
+                },
+            ]
+        );
+    }
+
+    #[test]
+    fn packed_rows_that_do_not_line_up_are_corrupt() {
+        let short_column = packed(["3,1", "1", "2,2", "9,9", "1,1", "1,1", "1,1"], "ab", "cd");
+        assert!(matches!(short_column.rows(), Err(Error::Corrupt(_))));
+        let ids_left_over = packed(["3", "1", "2", "9", "1", "1", "1"], "ab", "c");
+        assert!(matches!(ids_left_over.rows(), Err(Error::Corrupt(_))));
+        let ids_too_short = packed(["3", "1", "2", "9", "1", "3", "1"], "ab", "c");
+        assert!(matches!(ids_too_short.rows(), Err(Error::Corrupt(_))));
+    }
 }

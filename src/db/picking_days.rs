@@ -8,35 +8,10 @@ use chrono::NaiveDate;
 use importers::Fruit;
 
 use crate::db::Db;
-use crate::db::field_days::TIME_KEY;
+use crate::db::field_days::{self, PackedRow, TIME_KEY};
 use crate::error::{Error, Result};
 use crate::on_pool;
 use crate::workforce::PickingDay;
-
-/// The first tray of a day is the earliest check-in, the lightest of those sharing the
-/// earliest second (the rule of `workforce::picking_days`, so both give the same days): the
-/// smallest `first_tray_key` (`time_s * TIME_KEY + weight_g`) of the worker's fields that day.
-/// Read from `worker_field_days` (the check-ins aggregated per worker, field and date, kept by
-/// every import) in its key's order, and summed per fruit here with the fields' fruit as it is
-/// now, so that a field whose fruit is set later counts from then on; fields whose fruit is
-/// not known yet are left out. (Summing here, not in SQL, spares the database a sort.)
-const FIELD_DAYS: &str = "
-    SELECT worker_id, field_id, date, CAST(trays AS BIGINT) AS trays, first_time_s, last_time_s,
-           CAST(weight_g AS BIGINT) AS weight_g, CAST(first_tray_key AS BIGINT) AS first_tray_key
-    FROM worker_field_days WHERE date < $1 AND ($2 = '' OR worker_id = $2)
-    ORDER BY date, worker_id";
-
-#[derive(sqlx::FromRow)]
-struct Row {
-    worker_id: String,
-    field_id: String,
-    date: NaiveDate,
-    trays: i64,
-    first_time_s: i32,
-    last_time_s: i32,
-    weight_g: i64,
-    first_tray_key: i64,
-}
 
 /// Every picking day before `before` (all of them when `None`), sorted by worker, fruit
 /// and date.
@@ -52,18 +27,29 @@ pub async fn worker_picking_days(db: &Db, worker_id: &str) -> Result<Vec<Picking
 }
 
 /// The picking days before `before`, of one worker (all of them when `worker_id` is empty).
+///
+/// The first tray of a day is the earliest check-in, the lightest of those sharing the
+/// earliest second (the rule of `workforce::picking_days`, so both give the same days): the
+/// smallest `first_tray_key` (`time_s * TIME_KEY + weight_g`) of the worker's fields that day.
+/// Read from `worker_field_days` (the check-ins aggregated per worker, field and date, kept by
+/// every import), packed a few texts per date (`field_days::packed`), and summed per fruit here
+/// with the fields' fruit as it is now, so that a field whose fruit is set later counts from
+/// then on; fields whose fruit is not known yet are left out. (Summing here, not in SQL,
+/// spares the database a sort.)
 async fn read(db: &Db, before: NaiveDate, worker_id: &str) -> Result<Vec<PickingDay>> {
-    let (fields, rows): (Vec<(String, String)>, Vec<Row>) = on_pool!(db, pool => {
-        let fields = sqlx::query_as("SELECT id, fruit FROM fields WHERE fruit IS NOT NULL")
+    let fields: Vec<(String, String)> = on_pool!(db, pool => {
+        sqlx::query_as("SELECT id, fruit FROM fields WHERE fruit IS NOT NULL")
             .fetch_all(pool)
-            .await?;
-        let rows = sqlx::query_as(FIELD_DAYS)
-            .bind(before)
-            .bind(worker_id)
-            .fetch_all(pool)
-            .await?;
-        (fields, rows)
+            .await?
     });
+    let packed = field_days::packed(
+        db,
+        crate::db::days::EARLIEST,
+        crate::db::days::LATEST,
+        Some(before),
+        worker_id,
+    )
+    .await?;
     let fruits = fields
         .into_iter()
         .map(|(id, fruit)| {
@@ -72,49 +58,58 @@ async fn read(db: &Db, before: NaiveDate, worker_id: &str) -> Result<Vec<Picking
             Ok((id, fruit))
         })
         .collect::<Result<HashMap<String, Fruit>>>()?;
-    Ok(into_days(rows, &fruits))
+    let mut days = Vec::new();
+    for packed in &packed {
+        let mut rows = packed.rows()?;
+        // A worker's fields next to each other (the texts give the rows in no set order).
+        rows.sort_by(|a, b| a.worker_id.cmp(b.worker_id));
+        add_days(&mut days, packed.date, &rows, &fruits);
+    }
+    // Sorted here, not in SQL: the collation of ids and the order of fruits would differ.
+    days.sort_by(|a, b| (&a.worker_id, a.fruit, a.date).cmp(&(&b.worker_id, b.fruit, b.date)));
+    Ok(days)
 }
 
 /// One worker's day at one fruit, summed over its fields.
 struct Sum {
     fruit: Fruit,
     trays: i64,
-    first_time_s: i32,
-    last_time_s: i32,
+    first_time_s: i64,
+    last_time_s: i64,
     weight_g: i64,
     first_tray_key: i64,
 }
 
-/// The rows (a worker's fields of a date next to each other) summed per worker, fruit and
-/// date, sorted by worker, fruit and date.
-fn into_days(rows: Vec<Row>, fruits: &HashMap<String, Fruit>) -> Vec<PickingDay> {
-    let mut days = Vec::with_capacity(rows.len());
+/// The rows of `date` (a worker's fields next to each other) summed per worker and fruit,
+/// added to `days`.
+fn add_days(
+    days: &mut Vec<PickingDay>,
+    date: NaiveDate,
+    rows: &[PackedRow<'_>],
+    fruits: &HashMap<String, Fruit>,
+) {
     let mut sums: Vec<Sum> = Vec::new();
-    let mut current: Option<(String, NaiveDate)> = None;
-    let flush =
-        |days: &mut Vec<PickingDay>, current: &Option<(String, NaiveDate)>, sums: &mut Vec<Sum>| {
-            if let Some((worker_id, date)) = current {
-                days.extend(sums.drain(..).map(|sum| PickingDay {
-                    worker_id: worker_id.clone(),
-                    fruit: sum.fruit,
-                    date: *date,
-                    trays: sum.trays as u32,
-                    first_time_s: sum.first_time_s as u32,
-                    last_time_s: sum.last_time_s as u32,
-                    weight_after_first_g: (sum.weight_g - sum.first_tray_key % TIME_KEY) as u64,
-                }));
-            }
-        };
+    let mut current: Option<&str> = None;
+    let flush = |days: &mut Vec<PickingDay>, current: Option<&str>, sums: &mut Vec<Sum>| {
+        if let Some(worker_id) = current {
+            days.extend(sums.drain(..).map(|sum| PickingDay {
+                worker_id: worker_id.to_owned(),
+                fruit: sum.fruit,
+                date,
+                trays: sum.trays as u32,
+                first_time_s: sum.first_time_s as u32,
+                last_time_s: sum.last_time_s as u32,
+                weight_after_first_g: (sum.weight_g - sum.first_tray_key % TIME_KEY) as u64,
+            }));
+        }
+    };
     for row in rows {
-        let Some(&fruit) = fruits.get(&row.field_id) else {
+        let Some(&fruit) = fruits.get(row.field_id) else {
             continue;
         };
-        if current
-            .as_ref()
-            .is_none_or(|(worker, date)| *date != row.date || *worker != row.worker_id)
-        {
-            flush(&mut days, &current, &mut sums);
-            current = Some((row.worker_id, row.date));
+        if current != Some(row.worker_id) {
+            flush(days, current, &mut sums);
+            current = Some(row.worker_id);
         }
         match sums.iter_mut().find(|s| s.fruit == fruit) {
             Some(sum) => {
@@ -134,8 +129,5 @@ fn into_days(rows: Vec<Row>, fruits: &HashMap<String, Fruit>) -> Vec<PickingDay>
             }),
         }
     }
-    flush(&mut days, &current, &mut sums);
-    // Sorted here, not in SQL: the collation of ids and the order of fruits would differ.
-    days.sort_by(|a, b| (&a.worker_id, a.fruit, a.date).cmp(&(&b.worker_id, b.fruit, b.date)));
-    days
+    flush(days, current, &mut sums);
 }

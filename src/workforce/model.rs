@@ -83,6 +83,17 @@ impl WorkerModelValidParams {
         days: &[PickingDay],
         overrides: &[LevelOverride],
     ) -> Result<WorkerModel, ModelError> {
+        self.fit_measured(&measure_speeds(days), overrides)
+    }
+
+    /// [`fit`](Self::fit) from the measured speeds of the days ([`measure_speeds`] or
+    /// [`SpeedTallies::measured`](super::SpeedTallies::measured)), sorted by worker then
+    /// fruit: the clustering and the overrides.
+    pub fn fit_measured(
+        &self,
+        measured: &[MeasuredSpeed],
+        overrides: &[LevelOverride],
+    ) -> Result<WorkerModel, ModelError> {
         let max_level = i8::try_from(self.levels() - 1).unwrap_or(i8::MAX);
         if let Some(bad) = overrides
             .iter()
@@ -95,7 +106,6 @@ impl WorkerModelValidParams {
                 max_level,
             });
         }
-        let measured = measure_speeds(days);
         let mut workers: Vec<WorkerFruitDetail> = measured.iter().map(unclustered).collect();
         let mut fruits = Vec::with_capacity(Fruit::ALL.len());
         for fruit in Fruit::ALL {

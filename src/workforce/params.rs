@@ -2,7 +2,7 @@
 
 use linfa::ParamGuard;
 
-use super::{LevelOverride, ModelError, PickingDay, WorkerModel};
+use super::{LevelOverride, MeasuredSpeed, ModelError, PickingDay, WorkerModel};
 
 /// Checked parameters of the worker model; made by [`WorkerModelParams::check`].
 #[derive(Clone, Debug, PartialEq)]
@@ -78,6 +78,16 @@ impl WorkerModelParams {
         overrides: &[LevelOverride],
     ) -> Result<WorkerModel, ModelError> {
         self.check_ref()?.fit(days, overrides)
+    }
+
+    /// Checks the parameters, then builds the model from measured speeds (see
+    /// [`WorkerModelValidParams::fit_measured`]).
+    pub fn fit_measured(
+        &self,
+        measured: &[MeasuredSpeed],
+        overrides: &[LevelOverride],
+    ) -> Result<WorkerModel, ModelError> {
+        self.check_ref()?.fit_measured(measured, overrides)
     }
 }
 

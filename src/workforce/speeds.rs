@@ -34,20 +34,43 @@ pub struct MeasuredSpeed {
 /// same second, or a malformed aggregate whose last check-in precedes its first) say nothing
 /// about speed and are skipped, as are days with fewer than two trays.
 pub fn measure_speeds(days: &[PickingDay]) -> Vec<MeasuredSpeed> {
-    #[derive(Default)]
-    struct Tally {
-        speed_sum: f64,
-        days_used: u32,
-        trays_used: u32,
-        days_picked: u32,
-    }
-    let mut tallies: BTreeMap<(&str, Fruit), Tally> = BTreeMap::new();
+    let mut tallies = SpeedTallies::default();
     for day in days {
-        let tally = tallies
-            .entry((day.worker_id.as_str(), day.fruit))
-            .or_default();
+        tallies.add(day);
+    }
+    tallies.measured()
+}
+
+/// What [`measure_speeds`] counts per worker and fruit, kept so that days can be added one
+/// at a time: the live season replay adds each date's days and measures again, instead of
+/// measuring every prefix of the season from scratch. Adding days in the order of a slice and
+/// then measuring gives exactly what [`measure_speeds`] of that slice gives (the same sums in
+/// the same order).
+#[derive(Clone, Debug, Default)]
+pub struct SpeedTallies {
+    /// Per worker, one tally per fruit (indexed by [`Fruit::index`]), `None` until a day of
+    /// that fruit is added.
+    workers: BTreeMap<String, [Option<Tally>; Fruit::ALL.len()]>,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct Tally {
+    speed_sum: f64,
+    days_used: u32,
+    trays_used: u32,
+    days_picked: u32,
+}
+
+impl SpeedTallies {
+    /// Counts one more day.
+    pub fn add(&mut self, day: &PickingDay) {
+        let fruits = match self.workers.get_mut(day.worker_id.as_str()) {
+            Some(fruits) => fruits,
+            None => self.workers.entry(day.worker_id.clone()).or_default(),
+        };
+        let tally = fruits[day.fruit.index()].get_or_insert_with(Tally::default);
         if day.trays == 0 {
-            continue;
+            return;
         }
         tally.days_picked += 1;
         if let Some(speed_g_per_s) = day.speed_g_per_s() {
@@ -56,19 +79,29 @@ pub fn measure_speeds(days: &[PickingDay]) -> Vec<MeasuredSpeed> {
             tally.trays_used = tally.trays_used.saturating_add(day.trays);
         }
     }
-    tallies
-        .into_iter()
-        .filter(|(_, tally)| tally.days_picked > 0)
-        .map(|((worker_id, fruit), tally)| MeasuredSpeed {
-            worker_id: worker_id.to_owned(),
-            fruit,
-            speed_g_per_s: (tally.days_used > 0)
-                .then(|| tally.speed_sum / f64::from(tally.days_used)),
-            days_used: tally.days_used,
-            trays_used: tally.trays_used,
-            days_picked: tally.days_picked,
-        })
-        .collect()
+
+    /// One speed per worker and fruit counted so far, sorted by worker then fruit: what
+    /// [`measure_speeds`] gives for the days added.
+    pub fn measured(&self) -> Vec<MeasuredSpeed> {
+        let mut measured = Vec::with_capacity(self.workers.len() * 2);
+        for (worker_id, fruits) in &self.workers {
+            for (fruit, tally) in Fruit::ALL.into_iter().zip(fruits) {
+                let Some(tally) = tally.filter(|tally| tally.days_picked > 0) else {
+                    continue;
+                };
+                measured.push(MeasuredSpeed {
+                    worker_id: worker_id.clone(),
+                    fruit,
+                    speed_g_per_s: (tally.days_used > 0)
+                        .then(|| tally.speed_sum / f64::from(tally.days_used)),
+                    days_used: tally.days_used,
+                    trays_used: tally.trays_used,
+                    days_picked: tally.days_picked,
+                });
+            }
+        }
+        measured
+    }
 }
 
 #[cfg(test)]
