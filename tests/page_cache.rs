@@ -39,6 +39,13 @@ async fn version(test: &TestDb, plan_id: i64) -> i64 {
         .expect("a plan with its fields")
 }
 
+/// The position of [`SMALL_TEAM`] in plan `plan_id`.
+async fn small_team_position(test: &TestDb, plan_id: i64) -> i32 {
+    on_pool!(&test.db, pool => sqlx::query_scalar(
+        "SELECT position FROM plan_teams WHERE plan_id = $1 AND team_leader = $2")
+        .bind(plan_id).bind(SMALL_TEAM).fetch_one(pool).await.expect("the team"))
+}
+
 async fn sql(test: &TestDb, statement: &'static str, plan_id: i64) {
     on_pool!(&test.db, pool => {
         sqlx::query(statement).bind(plan_id).execute(pool).await.expect(statement);
@@ -113,9 +120,7 @@ db_test! {
     async fn team_pages_kept_in_memory_show_a_split_stored_or_deleted_since(test: TestDb) {
         let plan_id = season_with_a_draft(&test).await;
         run_ok(&test, &["plan", "--date", DATE, "--publish"]);
-        let position: i32 = on_pool!(&test.db, pool => sqlx::query_scalar(
-            "SELECT position FROM plan_teams WHERE plan_id = $1 AND team_leader = $2")
-            .bind(plan_id).bind(SMALL_TEAM).fetch_one(pool).await.expect("the team"));
+        let position = small_team_position(&test, plan_id).await;
         let app = TestApp::spawn(&test).await;
         let manager = app.manager().await;
         let leader = app.team_leader(SMALL_TEAM).await;
@@ -170,9 +175,7 @@ db_test! {
         let plan_id = season_with_a_draft(&test).await;
         run_ok(&test, &["simulate", "--plan-date", DATE, "--team", SMALL_TEAM, "--seeds", "1", "--store"]);
         run_ok(&test, &["plan", "--date", DATE, "--publish"]);
-        let position: i32 = on_pool!(&test.db, pool => sqlx::query_scalar(
-            "SELECT position FROM plan_teams WHERE plan_id = $1 AND team_leader = $2")
-            .bind(plan_id).bind(SMALL_TEAM).fetch_one(pool).await.expect("the team"));
+        let position = small_team_position(&test, plan_id).await;
         let app = TestApp::spawn(&test).await;
         let manager = app.manager().await;
         let leader = app.team_leader(SMALL_TEAM).await;
