@@ -8,7 +8,8 @@
 # BEFORE_BIN/AFTER_BIN: release builds of `harvest` (e.g. main's and this branch's).
 # PG_URL: a PostgreSQL server (default postgres://postgres@127.0.0.1:5432); the script makes
 # and drops the databases harvest_i14_*. RUNS: how many times each timing is taken (default 3;
-# every run is printed, BENCHMARKS.md quotes the range).
+# every run is printed, BENCHMARKS.md quotes the range). SKIP_1M=1 leaves out the 1 M-row
+# imports (the floors with them) and times only the season, the nightly file and the model.
 set -euo pipefail
 before="$(realpath "${1:?before binary}")"
 after="$(realpath "${2:?after binary}")"
@@ -37,6 +38,7 @@ nightly_src="$(ls "$work"/season/checkins_*.csv | tail -n 1)"
 echo "nightly file: $(basename "$nightly_src"), $(($(wc -l < "$nightly_src") - 1)) rows"
 load
 
+[ -n "${SKIP_1M:-}" ] || {
 echo "== 1 M check-ins into a fresh database (each run a new one)"
 for run in $(seq "$runs"); do
     rm -f "$work"/floor.db*
@@ -62,6 +64,7 @@ for run in $(seq "$runs"); do
     done
     load
 done
+}
 
 echo "== the full season (1.58 M check-ins), then one nightly file with --replace and the model"
 for which in before after; do

@@ -170,7 +170,8 @@ db_test! {
 
 db_test! {
     async fn every_table_the_migrations_create_is_backed_up(test: TestDb) {
-        let mut listed: Vec<String> = backup::TABLES.iter().map(|t| (*t).to_owned()).collect();
+        let mut listed: Vec<String> =
+            backup::TABLES.iter().chain(&backup::CACHES).map(|t| (*t).to_owned()).collect();
         listed.sort();
         assert_eq!(backup::created_tables(&test.db).await.expect("tables"), listed);
     }

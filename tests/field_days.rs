@@ -6,7 +6,7 @@
 use std::path::Path;
 
 use harvest::db::picking_days::picking_days;
-use harvest::db::{field_days, worker_model};
+use harvest::db::{field_days, speed_tallies, worker_model};
 use harvest::workforce::WorkerModelParams;
 use importers::Fruit;
 
@@ -48,19 +48,41 @@ fn write(dir: &Path, name: &str, header: &str, rows: &[String]) -> String {
 }
 
 /// The maintained table, the picking days and the model are exactly what a full rebuild from
-/// the check-ins gives.
+/// the check-ins gives; so is the model from the kept speed tallies, which the last import's
+/// model rebuild kept up to the latest date.
 async fn assert_exact(test: &TestDb, step: &str) {
     let params = WorkerModelParams::new();
     let kept = field_days::all_rows(&test.db).await.expect("rows");
     let kept_days = picking_days(&test.db, None).await.expect("picking days");
+    let pure_days = pure_picking_days(test).await;
+    assert_eq!(kept_days, pure_days, "{step}: picking days");
+    let latest = pure_days.iter().map(|d| d.date).max().expect("a day");
+    assert_eq!(
+        speed_tallies::kept_through(&test.db)
+            .await
+            .expect("tallies"),
+        Some(latest),
+        "{step}: the tallies of the days before the latest are kept"
+    );
+    let overrides = worker_model::overrides(&test.db).await.expect("overrides");
+    let first = pure_days.iter().map(|d| d.date).min().expect("a day");
+    // Without a date, and live for the latest date (both from the kept tallies), for the day
+    // after it (the tallies and the latest day), and for the first date (read in full).
+    for as_of in [None, Some(latest), latest.succ_opt(), Some(first)] {
+        let model = worker_model::build(&test.db, &params, as_of)
+            .await
+            .expect("model");
+        let days: Vec<_> = pure_days
+            .iter()
+            .filter(|d| as_of.is_none_or(|as_of| d.date < as_of))
+            .cloned()
+            .collect();
+        let fitted = params.fit(&days, &overrides).expect("fit");
+        assert_eq!(model, fitted, "{step}: the model as of {as_of:?}");
+    }
     let kept_model = worker_model::build(&test.db, &params, None)
         .await
         .expect("model");
-    assert_eq!(
-        kept_days,
-        pure_picking_days(test).await,
-        "{step}: picking days"
-    );
 
     field_days::rebuild(&test.db).await.expect("rebuild");
     let rebuilt = field_days::all_rows(&test.db).await.expect("rows");
@@ -79,6 +101,11 @@ async fn assert_exact(test: &TestDb, step: &str) {
         Some(kept_model.details()),
         "{step}: the stored model"
     );
+    // The rebuild above forgot the kept tallies; keep them again, so that the next import
+    // starts from kept tallies as a nightly file does.
+    worker_model::rebuild(&test.db)
+        .await
+        .expect("model rebuild");
 }
 
 db_test! {
@@ -103,6 +130,15 @@ db_test! {
         let file = write(dir.path(), "mixed.csv", &header, &mixed);
         run_ok(&test, &["import", &file]);
         assert_exact(&test, "a day more, with duplicates and added trays").await;
+
+        // Trays added to the first day, before the kept tallies' end: they are forgotten.
+        let (_, first) = day_file("2026-05-04");
+        let late: Vec<String> = first.iter().take(30)
+            .map(|row| row.replace(",2026-05-04,0", ",2026-05-04,1"))
+            .collect();
+        let file = write(dir.path(), "late.csv", &header, &late);
+        run_ok(&test, &["import", &file]);
+        assert_exact(&test, "trays added to an earlier day").await;
 
         // The second day again with --replace, corrected: some weights changed, every tray
         // of two workers gone (their keys vanish), one worker on a field nobody knew (no
@@ -145,6 +181,8 @@ db_test! {
         );
         run_ok(&test, &["import", &map]);
         assert_exact(&test, "a field's fruit set").await;
+        run_ok(&test, &["import", &file]);
+        assert_exact(&test, "the next day").await;
         assert!(
             picking_days(&test.db, None).await.expect("days").iter()
                 .any(|d| d.worker_id == "W900" && d.fruit == Fruit::Cherry),
@@ -156,6 +194,10 @@ db_test! {
         let file = write(dir.path(), "one.csv", &header, &[third[0].clone()]);
         run_ok(&test, &["import", "--replace", &file]);
         assert_exact(&test, "a day replaced by one tray").await;
+        // The latest day too (as a corrected nightly file): the kept tallies stay.
+        let file = write(dir.path(), "latest.csv", &header, &fourth[..2]);
+        run_ok(&test, &["import", "--replace", &file]);
+        assert_exact(&test, "the latest day replaced by two trays").await;
 
         // A restore rebuilds the aggregate from the restored check-ins.
         let backup = dir.path().join("farm.backup");
@@ -166,6 +208,11 @@ db_test! {
             field_days::all_rows(&target.db).await.expect("rows"),
             field_days::all_rows(&test.db).await.expect("rows"),
             "restored"
+        );
+        assert_eq!(
+            worker_model::build(&target.db, &WorkerModelParams::new(), None).await.expect("model"),
+            worker_model::build(&test.db, &WorkerModelParams::new(), None).await.expect("model"),
+            "the restored model"
         );
     }
 }

@@ -12,8 +12,8 @@
 //! Rows are read as JSON by the database itself (`row_to_json` on PostgreSQL, `json_object` on
 //! SQLite, reals printed with 17 significant digits so that they round-trip exactly) and
 //! written back from JSON (`json_populate_recordset` / `json_each`), so the copy needs no
-//! per-table code: [`TABLES`] lists the tables, and a test checks that it lists every table the
-//! migrations create.
+//! per-table code: [`TABLES`] lists the tables, and a test checks that it and [`CACHES`] list
+//! every table the migrations create.
 
 use std::collections::BTreeMap;
 use std::io::{BufRead, Write};
@@ -62,6 +62,11 @@ pub const TABLES: [&str; 27] = [
 /// restored rows in its transaction, so a restored store's aggregate always matches its
 /// check-ins (and the file stays as it was before the aggregate existed).
 pub const DERIVED: [&str; 1] = ["worker_field_days"];
+
+/// The tables left out of a backup altogether: the worker model's kept speed tallies and
+/// their state (`db::speed_tallies`), a cache that a restore forgets (rebuilding the
+/// aggregate tells it to) and the next model rebuild fills again.
+pub const CACHES: [&str; 2] = ["speed_tallies", "speed_tallies_state"];
 
 /// The `format` of the header line.
 const FORMAT: &str = "harvest-backup";
@@ -502,7 +507,8 @@ async fn insert_batch(tx: &mut super::Tx, sql: &str, rows: &[String]) -> Result<
     })
 }
 
-/// The tables the migrations created, by name (for the test that [`TABLES`] lists them all).
+/// The tables the migrations created, by name (for the test that [`TABLES`] and [`CACHES`]
+/// list them all).
 pub async fn created_tables(db: &Db) -> Result<Vec<String>> {
     let mut names: Vec<String> = match db {
         Db::Sqlite(pool) => {

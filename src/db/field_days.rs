@@ -253,7 +253,8 @@ pub(crate) async fn forget_date(tx: &mut Tx, date: NaiveDate) -> Result<()> {
     Ok(())
 }
 
-/// Recomputes the whole table from every stored check-in (a restore; the equality test).
+/// Recomputes the whole table from every stored check-in (a restore; the equality test), and
+/// forgets the speed tallies kept from it.
 pub(crate) async fn rebuild_in(tx: &mut Tx) -> Result<()> {
     let sql =
         format!("{INSERT}{AGGREGATE} FROM check_ins c GROUP BY c.date, c.worker_id, c.field_id");
@@ -261,7 +262,7 @@ pub(crate) async fn rebuild_in(tx: &mut Tx) -> Result<()> {
         sqlx::query("DELETE FROM worker_field_days").execute(&mut *conn).await?;
         sqlx::query(sqlx::AssertSqlSafe(sql)).execute(&mut *conn).await?;
     });
-    Ok(())
+    crate::db::speed_tallies::changed_from(tx, None).await
 }
 
 /// Recomputes the whole table from every stored check-in, in one transaction. The maintained

@@ -20,6 +20,7 @@ use sqlx::QueryBuilder;
 
 use crate::db::audit::{self, Action, NewEvent};
 use crate::db::field_days::{self, Key, Sums};
+use crate::db::speed_tallies;
 use crate::db::{Db, Tx};
 use crate::error::Result;
 use crate::{on_pool, on_tx};
@@ -231,6 +232,11 @@ pub struct ImportWriter {
     staging: bool,
     /// … and the check-ins of the batch copied into it.
     staged: u64,
+    /// The earliest date whose check-ins were written or replaced …
+    earliest_check_in: Option<NaiveDate>,
+    /// … and whether a field's fruit changed: what the kept speed tallies must forget
+    /// (`db::speed_tallies`).
+    fruit_changed: bool,
 }
 
 impl ImportWriter {
@@ -275,6 +281,8 @@ impl ImportWriter {
             touched: HashSet::new(),
             staging: false,
             staged: 0,
+            earliest_check_in: None,
+            fruit_changed: false,
         })
     }
 
@@ -313,6 +321,11 @@ impl ImportWriter {
             return Ok(());
         }
         let batch = std::mem::take(&mut self.check_ins);
+        self.earliest_check_in = batch
+            .iter()
+            .map(|c| c.date)
+            .chain(self.earliest_check_in)
+            .min();
         let new_workers = unseen(&mut self.known_workers, batch.iter().map(|c| &c.worker_id));
         let new_fields = unseen(&mut self.known_fields, batch.iter().map(|c| &c.field_id));
         self.ensure("INSERT INTO workers (id) ", &new_workers)
@@ -653,6 +666,8 @@ impl ImportWriter {
             self.summary.duplicates += 1;
             return Ok(());
         }
+        // A known field's trays count for its new fruit (or for a fruit at last).
+        self.fruit_changed |= existing.is_some_and(|existing| existing.1 != wanted.1);
         on_tx!(&mut self.tx, conn => {
             sqlx::query(
                 "INSERT INTO fields (id, name, fruit, team_leader, rows, row_length_m, row_spacing_m, stations, needs_review)
@@ -687,6 +702,12 @@ impl ImportWriter {
             new_sums.retain(|key, _| !touched.contains(key));
             field_days::merge(&mut self.tx, &new_sums).await?;
             field_days::refresh(&mut self.tx, &touched).await?;
+            let stored = self.summary.accepted + self.summary.replaced > 0;
+            if self.fruit_changed {
+                speed_tallies::changed_from(&mut self.tx, None).await?;
+            } else if let Some(earliest) = self.earliest_check_in.filter(|_| stored) {
+                speed_tallies::changed_from(&mut self.tx, Some(earliest)).await?;
+            }
         }
         let import_id = self.import_id;
         for (date, rows) in &self.replaced {

@@ -27,6 +27,7 @@ pub mod picking_days;
 pub mod plans;
 pub mod runner_splits;
 pub mod settings;
+pub mod speed_tallies;
 pub mod stats;
 pub mod teams;
 pub mod transport;

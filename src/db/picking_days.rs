@@ -17,16 +17,32 @@ use crate::workforce::PickingDay;
 /// and date.
 #[tracing::instrument(skip(db))]
 pub async fn picking_days(db: &Db, before: Option<NaiveDate>) -> Result<Vec<PickingDay>> {
-    read(db, before.unwrap_or(crate::db::days::LATEST), "").await
+    picking_days_from(db, crate::db::days::EARLIEST, before).await
+}
+
+/// Every picking day from `from` on and before `before` (all of them when `None`), sorted by
+/// worker, fruit and date.
+pub(crate) async fn picking_days_from(
+    db: &Db,
+    from: NaiveDate,
+    before: Option<NaiveDate>,
+) -> Result<Vec<PickingDay>> {
+    read(db, from, before.unwrap_or(crate::db::days::LATEST), "").await
 }
 
 /// One worker's picking days, sorted by fruit and date (for the worker's page).
 #[tracing::instrument(skip(db))]
 pub async fn worker_picking_days(db: &Db, worker_id: &str) -> Result<Vec<PickingDay>> {
-    read(db, crate::db::days::LATEST, worker_id).await
+    read(
+        db,
+        crate::db::days::EARLIEST,
+        crate::db::days::LATEST,
+        worker_id,
+    )
+    .await
 }
 
-/// The picking days before `before`, of one worker (all of them when `worker_id` is empty).
+/// The picking days from `from` on and before `before`, of one worker (all of them when `worker_id` is empty).
 ///
 /// The first tray of a day is the earliest check-in, the lightest of those sharing the
 /// earliest second (the rule of `workforce::picking_days`, so both give the same days): the
@@ -36,20 +52,19 @@ pub async fn worker_picking_days(db: &Db, worker_id: &str) -> Result<Vec<Picking
 /// with the fields' fruit as it is now, so that a field whose fruit is set later counts from
 /// then on; fields whose fruit is not known yet are left out. (Summing here, not in SQL,
 /// spares the database a sort.)
-async fn read(db: &Db, before: NaiveDate, worker_id: &str) -> Result<Vec<PickingDay>> {
+async fn read(
+    db: &Db,
+    from: NaiveDate,
+    before: NaiveDate,
+    worker_id: &str,
+) -> Result<Vec<PickingDay>> {
     let fields: Vec<(String, String)> = on_pool!(db, pool => {
         sqlx::query_as("SELECT id, fruit FROM fields WHERE fruit IS NOT NULL")
             .fetch_all(pool)
             .await?
     });
-    let packed = field_days::packed(
-        db,
-        crate::db::days::EARLIEST,
-        crate::db::days::LATEST,
-        Some(before),
-        worker_id,
-    )
-    .await?;
+    let packed =
+        field_days::packed(db, from, crate::db::days::LATEST, Some(before), worker_id).await?;
     let fruits = fields
         .into_iter()
         .map(|(id, fruit)| {

@@ -8,25 +8,30 @@ use sqlx::QueryBuilder;
 
 use crate::db::Db;
 use crate::db::audit::{self, Action, NewEvent};
-use crate::db::picking_days::picking_days;
+use crate::db::speed_tallies;
 use crate::error::{Error, Result};
 use crate::workforce::{
-    FruitClusters, LevelOverride, WorkerFruitDetail, WorkerModel, WorkerModelParams,
+    FruitClusters, LevelOverride, SpeedTallies, WorkerFruitDetail, WorkerModel, WorkerModelParams,
 };
 use crate::{on_pool, on_tx};
 
 /// Builds the model from the check-ins before `as_of` (all of them when `None`) and the
-/// stored overrides.
+/// stored overrides, measuring the speeds from the kept tallies where they serve
+/// (`db::speed_tallies`: exactly what measuring every picking day gives).
 #[tracing::instrument(skip(db, params))]
 pub async fn build(
     db: &Db,
     params: &WorkerModelParams,
     as_of: Option<NaiveDate>,
 ) -> Result<WorkerModel> {
-    let days = picking_days(db, as_of).await?;
+    fit(db, params, &speed_tallies::tallies(db, as_of).await?).await
+}
+
+/// The model of `tallies` and the stored overrides.
+async fn fit(db: &Db, params: &WorkerModelParams, tallies: &SpeedTallies) -> Result<WorkerModel> {
     let overrides = overrides(db).await?;
     params
-        .fit(&days, &overrides)
+        .fit_measured(&tallies.measured(), &overrides)
         .map_err(|e| Error::Invalid(e.to_string()))
 }
 
@@ -147,10 +152,12 @@ pub async fn stored(db: &Db, params: &WorkerModelParams) -> Result<Option<Worker
     Ok(WorkerModel::from_parts(fruits, details))
 }
 
-/// Rebuilds the stored model from every check-in (run after each import).
+/// Rebuilds the stored model from every check-in (run after each import), keeping the
+/// tallies of the days before the latest for the next rebuild.
 #[tracing::instrument(skip(db))]
 pub async fn rebuild(db: &Db) -> Result<WorkerModel> {
-    let model = build(db, &WorkerModelParams::new(), None).await?;
+    let tallies = speed_tallies::tallies_keeping(db).await?;
+    let model = fit(db, &WorkerModelParams::new(), &tallies).await?;
     store(db, &model).await?;
     Ok(model)
 }

@@ -16,7 +16,7 @@ mod speeds;
 pub use days::{FruitCheckIn, PickingDay, picking_days};
 pub use model::{FruitClusters, LevelOverride, WorkerFruitDetail, WorkerModel};
 pub use params::{WorkerModelParams, WorkerModelValidParams};
-pub use speeds::{MeasuredSpeed, SpeedTallies, measure_speeds};
+pub use speeds::{MeasuredSpeed, SpeedTallies, SpeedTally, measure_speeds};
 
 use importers::Fruit;
 

@@ -46,19 +46,29 @@ pub fn measure_speeds(days: &[PickingDay]) -> Vec<MeasuredSpeed> {
 /// measuring every prefix of the season from scratch. Adding days in the order of a slice and
 /// then measuring gives exactly what [`measure_speeds`] of that slice gives (the same sums in
 /// the same order).
-#[derive(Clone, Debug, Default)]
+///
+/// The database keeps the tallies of the days before the latest date (`db::speed_tallies`),
+/// so that a nightly file refits the model from 2,400 tallies and one day's aggregates rather
+/// than from the season; adding the later days to those tallies in date order is exact for
+/// the same reason.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct SpeedTallies {
     /// Per worker, one tally per fruit (indexed by [`Fruit::index`]), `None` until a day of
     /// that fruit is added.
-    workers: BTreeMap<String, [Option<Tally>; Fruit::ALL.len()]>,
+    workers: BTreeMap<String, [Option<SpeedTally>; Fruit::ALL.len()]>,
 }
 
-#[derive(Clone, Copy, Debug, Default)]
-struct Tally {
-    speed_sum: f64,
-    days_used: u32,
-    trays_used: u32,
-    days_picked: u32,
+/// What one worker's days at one fruit add up to.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SpeedTally {
+    /// The sum of the usable days' speeds, added in date order.
+    pub speed_sum: f64,
+    /// Days that gave a speed.
+    pub days_used: u32,
+    /// Trays checked in on the days used.
+    pub trays_used: u32,
+    /// Days with any tray of the fruit.
+    pub days_picked: u32,
 }
 
 impl SpeedTallies {
@@ -68,7 +78,7 @@ impl SpeedTallies {
             Some(fruits) => fruits,
             None => self.workers.entry(day.worker_id.clone()).or_default(),
         };
-        let tally = fruits[day.fruit.index()].get_or_insert_with(Tally::default);
+        let tally = fruits[day.fruit.index()].get_or_insert_with(SpeedTally::default);
         if day.trays == 0 {
             return;
         }
@@ -80,27 +90,40 @@ impl SpeedTallies {
         }
     }
 
+    /// Sets one worker's tally at one fruit (as it was kept).
+    pub fn insert(&mut self, worker_id: String, fruit: Fruit, tally: SpeedTally) {
+        self.workers.entry(worker_id).or_default()[fruit.index()] = Some(tally);
+    }
+
+    /// Every tally with a day picked, by worker then fruit.
+    pub fn iter(&self) -> impl Iterator<Item = (&str, Fruit, &SpeedTally)> {
+        self.workers.iter().flat_map(|(worker_id, fruits)| {
+            Fruit::ALL
+                .into_iter()
+                .zip(fruits)
+                .filter_map(|(fruit, tally)| {
+                    tally
+                        .as_ref()
+                        .filter(|tally| tally.days_picked > 0)
+                        .map(|tally| (worker_id.as_str(), fruit, tally))
+                })
+        })
+    }
+
     /// One speed per worker and fruit counted so far, sorted by worker then fruit: what
     /// [`measure_speeds`] gives for the days added.
     pub fn measured(&self) -> Vec<MeasuredSpeed> {
-        let mut measured = Vec::with_capacity(self.workers.len() * 2);
-        for (worker_id, fruits) in &self.workers {
-            for (fruit, tally) in Fruit::ALL.into_iter().zip(fruits) {
-                let Some(tally) = tally.filter(|tally| tally.days_picked > 0) else {
-                    continue;
-                };
-                measured.push(MeasuredSpeed {
-                    worker_id: worker_id.clone(),
-                    fruit,
-                    speed_g_per_s: (tally.days_used > 0)
-                        .then(|| tally.speed_sum / f64::from(tally.days_used)),
-                    days_used: tally.days_used,
-                    trays_used: tally.trays_used,
-                    days_picked: tally.days_picked,
-                });
-            }
-        }
-        measured
+        self.iter()
+            .map(|(worker_id, fruit, tally)| MeasuredSpeed {
+                worker_id: worker_id.to_owned(),
+                fruit,
+                speed_g_per_s: (tally.days_used > 0)
+                    .then(|| tally.speed_sum / f64::from(tally.days_used)),
+                days_used: tally.days_used,
+                trays_used: tally.trays_used,
+                days_picked: tally.days_picked,
+            })
+            .collect()
     }
 }
 
