@@ -90,9 +90,10 @@ db_test! {
             wait.await.ok();
             Ok(())
         }).await.expect("claim");
-        jobs.start("second", |_| async { Ok(()) }).await.expect("claim");
-
+        // The first runs before the second is asked for (the two spawned tasks could
+        // otherwise take the one slot in either order).
         status_once_past(&jobs, "first", &[Some(Status::Queued)]).await;
+        jobs.start("second", |_| async { Ok(()) }).await.expect("claim");
 
         assert_eq!(jobs.status("second").await.expect("status"), Some(Status::Queued));
         go.send(()).expect("the job waits");
