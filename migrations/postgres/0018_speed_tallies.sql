@@ -1,8 +1,8 @@
 -- The worker model's speed tallies kept between imports (src/db/speed_tallies.rs): per worker
 -- and fruit, what the picking days before `speed_tallies_state.through` add up to (the sum of
 -- the daily speeds in date order, the days and trays used, the days picked). A nightly file
--- then refits the model from these 2,400 rows and the latest day's aggregates instead of from
--- the whole season.
+-- then refits the model from these rows (one per worker and fruit picked) and the latest
+-- day's aggregates instead of from the whole season.
 --
 -- Derived and never edited by hand. `through` is NULL while nothing is kept; every change to
 -- the check-ins or to a field's fruit adds one to `generation` in its own transaction and

@@ -1,7 +1,7 @@
 //! `speed_tallies` (migration 0018): the worker model's speed tallies of the picking days
 //! before a date, kept between imports, so that rebuilding the model after a nightly file
-//! reads 2,400 tallies and the latest day's aggregates instead of the whole season
-//! (BENCHMARKS.md, issue 14).
+//! reads one tally per worker and fruit picked (1,045 in BENCHMARKS.md's season) and the
+//! latest day's aggregates instead of the whole season (BENCHMARKS.md, issue 14).
 //!
 //! Exact, not approximate: the tallies of the days before `through` with the days from
 //! `through` on added in date order are the sums, in the same order, that measuring every day

@@ -48,9 +48,9 @@ pub fn measure_speeds(days: &[PickingDay]) -> Vec<MeasuredSpeed> {
 /// the same order).
 ///
 /// The database keeps the tallies of the days before the latest date (`db::speed_tallies`),
-/// so that a nightly file refits the model from 2,400 tallies and one day's aggregates rather
-/// than from the season; adding the later days to those tallies in date order is exact for
-/// the same reason.
+/// so that a nightly file refits the model from one tally per worker and fruit and one day's
+/// aggregates rather than from the season; adding the later days to those tallies in date
+/// order is exact for the same reason.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SpeedTallies {
     /// Per worker, one tally per fruit (indexed by [`Fruit::index`]), `None` until a day of
