@@ -33,16 +33,12 @@ pub(crate) async fn picking_days_from(
 /// One worker's picking days, sorted by fruit and date (for the worker's page).
 #[tracing::instrument(skip(db))]
 pub async fn worker_picking_days(db: &Db, worker_id: &str) -> Result<Vec<PickingDay>> {
-    read(
-        db,
-        crate::db::days::EARLIEST,
-        crate::db::days::LATEST,
-        worker_id,
-    )
-    .await
+    use crate::db::days::{EARLIEST, LATEST};
+    read(db, EARLIEST, LATEST, worker_id).await
 }
 
-/// The picking days from `from` on and before `before`, of one worker (all of them when `worker_id` is empty).
+/// The picking days from `from` on and before `before`, of one worker (all of them when
+/// `worker_id` is empty).
 ///
 /// The first tray of a day is the earliest check-in, the lightest of those sharing the
 /// earliest second (the rule of `workforce::picking_days`, so both give the same days): the
