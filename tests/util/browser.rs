@@ -1,5 +1,5 @@
 //! A real headless Chromium driven over the W3C WebDriver protocol by `chromedriver` (Debian's
-//! `chromium` and `chromium-driver`; `.ci/run` installs them when missing). The client is the
+//! `chromium` and `chromium-driver`; `scripts/test` installs them when missing). The client is the
 //! few WebDriver calls the browser tests need, over reqwest: no mock, no third-party driver.
 //!
 //! Every [`Browser`] gets its own chromedriver on a free port and a fresh profile folder, and
@@ -49,12 +49,16 @@ impl Browser {
     /// Panics with what to install when Chromium or chromedriver is missing: a browser test
     /// is never skipped.
     pub async fn start(width: u32, height: u32) -> Browser {
-        let driver_path =
-            find_program(&["/usr/bin/chromedriver", "/usr/lib/chromium/chromedriver"]).expect(
-                "chromedriver is missing: apt-get install chromium chromium-driver (.ci/run does)",
-            );
-        let chromium = find_program(&["/usr/bin/chromium", "/usr/lib/chromium/chromium"])
-            .expect("chromium is missing: apt-get install chromium chromium-driver (.ci/run does)");
+        let driver_path = find_program(&[
+            "/usr/bin/chromedriver",
+            "/usr/lib/chromium/chromedriver",
+        ])
+        .expect(
+            "chromedriver is missing: apt-get install chromium chromium-driver (scripts/test does)",
+        );
+        let chromium = find_program(&["/usr/bin/chromium", "/usr/lib/chromium/chromium"]).expect(
+            "chromium is missing: apt-get install chromium chromium-driver (scripts/test does)",
+        );
         let port = free_port();
         let driver = Command::new(driver_path)
             .arg(format!("--port={port}"))
