@@ -4,7 +4,7 @@
 /// problem, for example `checkins.csv: required column Weight is missing (found WorkerID,
 /// FieldID, Date, Time)`. Bad rows are never a `FileError`; they are [`crate::Reject`]s.
 #[derive(Debug, thiserror::Error)]
-#[error("{file}: {problem}")]
+#[error("{}: {}", .file, crate::shown::shown(&.problem.to_string(), crate::shown::MESSAGE_CHARS))]
 pub struct FileError {
     /// The file's name as given (a path's file name, or an upload's name).
     pub file: String,
@@ -88,6 +88,10 @@ pub enum FileProblem {
         /// The headers found.
         found: Vec<String>,
     },
+    /// A workbook that would unpack to more than can be read safely (a zip bomb, or a sheet
+    /// of millions of cells): what is too big.
+    #[error("too big to read: {0}")]
+    TooBig(String),
     /// A `date_format` chrono cannot use.
     #[error("the date format '{0}' is not a valid chrono format")]
     BadDateFormat(String),

@@ -61,6 +61,7 @@ mod options;
 mod read_as;
 mod reader;
 mod records;
+pub mod shown;
 mod source;
 mod value;
 

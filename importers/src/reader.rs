@@ -15,6 +15,7 @@ use crate::kind::Kind;
 use crate::layout::{Layout, weight_unit};
 use crate::options::{ReadOptions, WeightUnit};
 use crate::read_as::{DateForms, ReadAs, UnitSource};
+use crate::shown::{MESSAGE_CHARS, RAW_CHARS, control_character, shown};
 use crate::source::csv::{CsvSource, sniff_delimiter};
 use crate::source::sheet::SheetSource;
 use crate::value::Conventions;
@@ -109,13 +110,15 @@ fn text_source(
     if text.iter().all(u8::is_ascii_whitespace) {
         return Err(FileProblem::Empty);
     }
+    // Control bytes, the NUL among them: a few are a bad cell (its row is rejected, see
+    // `control_in`); more than one in a hundred is binary data.
     let controls = text
         .iter()
         .filter(|&&b| (b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c)) || b == 0x7f)
         .count();
     // Bytes the decoder could not map (U+FFFD): binary data read as UTF-16, say.
     let replaced = text.windows(3).filter(|w| *w == [0xEF, 0xBF, 0xBD]).count();
-    if text.contains(&0) || controls * 100 > text.len() || replaced * 3 * 100 > text.len() {
+    if controls * 100 > text.len() || replaced * 3 * 100 > text.len() {
         return Err(FileProblem::Binary);
     }
     // Spreadsheet programs honour (and some exports write) a first line `sep=;`.
@@ -381,7 +384,7 @@ fn read_header(
     file_name: &str,
 ) -> Result<(Header, Kind, Layout), FileProblem> {
     if let [single] = names.as_slice() {
-        return Err(FileProblem::NotATable(single.clone()));
+        return Err(FileProblem::NotATable(shown(single, MESSAGE_CHARS)));
     }
     let header = Header::resolve(names, &options.column_map)?;
     let kind = options
@@ -469,7 +472,10 @@ struct RowReader<'r> {
 impl RowReader<'_> {
     /// What a row becomes: a record, or a reject with its reason.
     fn judge(self, row: u64, cells: &impl Cells, width: Option<usize>, delimiter: char) -> Row {
-        let result = match width.and_then(|width| wrong_cell_count(cells, width)) {
+        let result = match width
+            .and_then(|width| wrong_cell_count(cells, width))
+            .or_else(|| control_in(cells))
+        {
             Some(reason) => Err(reason),
             None => self.layout.record(cells, self.conventions, self.date_forms),
         };
@@ -477,11 +483,26 @@ impl RowReader<'_> {
             Ok(record) => Row::Accepted { row, record },
             Err(reason) => Row::Rejected(Reject {
                 row,
-                raw: cells.raw(delimiter),
-                reason,
+                raw: shown(&cells.raw(delimiter), RAW_CHARS),
+                reason: shown(&reason, MESSAGE_CHARS),
             }),
         }
     }
+}
+
+/// A row with a control character in a cell (a NUL, a bell): no farm's value has one, and
+/// PostgreSQL's text cannot store a NUL, so the row is rejected saying where.
+fn control_in(cells: &impl Cells) -> Option<String> {
+    (0..cells.len()).find_map(|i| match cells.cell(i) {
+        crate::cell::Cell::Text(text) => control_character(&text).map(|c| {
+            format!(
+                "cell {} holds the control character U+{:04X}, which no value has",
+                i + 1,
+                u32::from(c)
+            )
+        }),
+        _ => None,
+    })
 }
 
 /// A CSV row must have a cell for every header (empty cells after the last are fine):

@@ -184,3 +184,72 @@ fn every_file_error_is_one_line() {
         assert!(message.starts_with(name), "{message}");
     }
 }
+
+#[test]
+fn a_ten_megabyte_cell_is_cut_in_its_rows_reason_and_raw_text() {
+    let mut file = String::from("WorkerID,FieldID,Weight,Date,Time\n");
+    file.push_str(&format!(
+        "W1,F1,{},2021-05-04,07:00\n",
+        "9x".repeat(5_000_000)
+    ));
+    file.push_str("W2,F1,400,2021-05-04,07:01\n");
+    let rows = read("checkins.csv", file).expect("a table");
+
+    let rejects = rejects(&rows);
+    assert_eq!(rejects.len(), 1);
+    assert!(
+        rejects[0].reason.len() < 400,
+        "{} bytes",
+        rejects[0].reason.len()
+    );
+    assert!(
+        rejects[0].raw.len() < 2100,
+        "{} bytes",
+        rejects[0].raw.len()
+    );
+    assert!(
+        rejects[0].raw.contains("characters in all"),
+        "{}",
+        &rejects[0].raw[..100]
+    );
+    assert_eq!(accepted(&rows).len(), 1, "the good row is kept");
+}
+
+#[test]
+fn a_file_problem_repeating_a_huge_cell_is_cut() {
+    let error = file_error("c.csv", format!("{}\n1\n", "A".repeat(1_000_000)));
+    assert!(error.starts_with("c.csv: not a table"), "{}", &error[..80]);
+    assert!(error.len() < 400, "{} bytes", error.len());
+}
+
+#[test]
+fn a_nul_or_other_control_character_in_a_cell_rejects_its_row_saying_where() {
+    // A few bad cells among good rows (a file of them, more than 1 % control bytes, is binary).
+    let mut file = String::from(
+        "WorkerID,Name,Available\nW1,Ana\0Horvat,yes\nW2,Bo\u{7},yes\nW3,Cleo\tTab,yes\n",
+    );
+    for i in 4..40 {
+        file.push_str(&format!("W{i},Worker number {i},yes\n"));
+    }
+    let rows = read("workers_week_2021-W18.csv", file).expect("a table");
+
+    let rejects = rejects(&rows);
+    assert_eq!(
+        rejects
+            .iter()
+            .map(|r| (r.row, r.reason.as_str()))
+            .collect::<Vec<_>>(),
+        [
+            (
+                2,
+                "cell 2 holds the control character U+0000, which no value has"
+            ),
+            (
+                3,
+                "cell 2 holds the control character U+0007, which no value has"
+            ),
+        ]
+    );
+    assert_eq!(rejects[0].raw, "W1,Ana\\u{0}Horvat,yes", "no NUL is kept");
+    assert_eq!(accepted(&rows).len(), 37);
+}

@@ -352,3 +352,88 @@ fn an_xls_workbook_reads_text_number_date_and_time_cells() {
         vec![(3, "weight -400 g is not positive".to_owned())]
     );
 }
+
+/// The workbook with `entry` replaced (or added) by `data`, deflated.
+fn with_entry(bytes: &[u8], entry: &str, write: impl FnOnce(&mut dyn Write)) -> Vec<u8> {
+    use std::io::Read;
+    let mut archive = zip::ZipArchive::new(Cursor::new(bytes)).unwrap();
+    let mut out = zip::ZipWriter::new(Cursor::new(Vec::new()));
+    let options = zip::write::SimpleFileOptions::default().compression_level(Some(1));
+    for index in 0..archive.len() {
+        let mut file = archive.by_index(index).unwrap();
+        let name = file.name().unwrap().into_owned();
+        if name == entry {
+            continue;
+        }
+        let mut data = Vec::new();
+        file.read_to_end(&mut data).unwrap();
+        out.start_file(name, options).unwrap();
+        out.write_all(&data).unwrap();
+    }
+    out.start_file(entry, options).unwrap();
+    write(&mut out);
+    out.finish().unwrap().into_inner()
+}
+
+fn a_check_in_sheet() -> Vec<u8> {
+    xlsx(|sheet| {
+        header(sheet, 0, &["WorkerID", "FieldID", "Weight", "Date", "Time"]);
+        for (col, value) in ["W1", "F1", "400", "2021-05-04", "07:00"]
+            .iter()
+            .enumerate()
+        {
+            sheet.write_string(1, col as u16, *value).unwrap();
+        }
+    })
+}
+
+#[test]
+fn a_workbook_that_unpacks_to_more_than_the_bound_is_refused_unread() {
+    let good = a_check_in_sheet();
+    assert_eq!(accepted(&read("c.xlsx", good.clone()).unwrap()).len(), 1);
+
+    // 257 MiB of zeros, deflated at the fastest level to under 4 MB.
+    let bomb = with_entry(&good, "xl/media/padding.bin", |out| {
+        let zeros = vec![0u8; 1 << 20];
+        for _ in 0..257 {
+            out.write_all(&zeros).unwrap();
+        }
+    });
+    assert!(bomb.len() < 4 << 20, "{} bytes", bomb.len());
+    assert_eq!(
+        file_error("c.xlsx", bomb),
+        "c.xlsx: too big to read: it unpacks to more than 256 MiB (a workbook that large is best sent as CSV)"
+    );
+}
+
+#[test]
+fn a_sheet_spanning_millions_of_cells_is_refused_before_it_is_loaded() {
+    // Two cells, A1 and E2000000: the reader would hold the 10-million-cell rectangle.
+    let far = with_entry(&a_check_in_sheet(), "xl/worksheets/sheet1.xml", |out| {
+        out.write_all(
+            br#"<?xml version="1.0" encoding="UTF-8" standalone="yes"?>
+<worksheet xmlns="http://schemas.openxmlformats.org/spreadsheetml/2006/main"><sheetData><row r="1"><c r="A1" t="inlineStr"><is><t>WorkerID</t></is></c></row><row r="2000000"><c r="E2000000"><v>1</v></c></row></sheetData></worksheet>"#,
+        )
+        .unwrap();
+    });
+    let error = file_error("c.xlsx", far);
+    assert!(
+        error.starts_with(
+            "c.xlsx: too big to read: xl/worksheets/sheet1.xml spans at least 10000000 cells"
+        ),
+        "{error}"
+    );
+
+    // An ODS row of 1,000 valued cells repeated 10,000 times: 10 million cells from a line.
+    let ods_bomb = with_entry(&ods(&[vec![text("WorkerID")]]), "content.xml", |out| {
+        out.write_all(
+            br#"<?xml version="1.0" encoding="UTF-8"?><office:document-content xmlns:office="urn:oasis:names:tc:opendocument:xmlns:office:1.0" xmlns:table="urn:oasis:names:tc:opendocument:xmlns:table:1.0" xmlns:text="urn:oasis:names:tc:opendocument:xmlns:text:1.0" office:version="1.2"><office:body><office:spreadsheet><table:table table:name="Trays"><table:table-row table:number-rows-repeated="10000"><table:table-cell table:number-columns-repeated="1000" office:value-type="float" office:value="1"/></table:table-row></table:table></office:spreadsheet></office:body></office:document-content>"#,
+        )
+        .unwrap();
+    });
+    let error = file_error("c.ods", ods_bomb);
+    assert!(
+        error.starts_with("c.ods: too big to read: content.xml spans at least 10000000 cells"),
+        "{error}"
+    );
+}

@@ -24,12 +24,14 @@ pub(crate) struct SheetSource {
 }
 
 impl SheetSource {
-    /// Opens the named sheet, or the first one, of a workbook in `format`.
+    /// Opens the named sheet, or the first one, of a workbook in `format`, once
+    /// [`super::unpacked::check`] has bounded what it unpacks to.
     pub(crate) fn open(
         bytes: Vec<u8>,
         format: Format,
         sheet: Option<&str>,
     ) -> Result<SheetSource, FileProblem> {
+        super::unpacked::check(&bytes, format)?;
         let cursor = Cursor::new(bytes);
         // Reader messages can span lines; a file error is one line.
         let failed = |message: String| FileProblem::Workbook {
