@@ -8,26 +8,17 @@ use harvest::db::plans;
 use serde_json::Value;
 
 use crate::db_test;
-use crate::util::{TestDb, harvest, import_caught_writing, run_ok, write_big_check_ins};
+use crate::util::{
+    TestDb, harvest, harvest_with_stdin, import_caught_writing, import_three_days, run_ok,
+    write_big_check_ins,
+};
 
-const SEASON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
 const DATE: &str = "2026-05-07";
 
 /// Three days of the sample season, the evening sheet of the fourth, its plan published, and a
 /// manager: a store with rows in most tables.
 fn a_small_season(test: &TestDb) -> i64 {
-    let dir = tempfile::tempdir().expect("temporary folder");
-    for name in [
-        "fields.csv",
-        "workers_week_2026-W19.csv",
-        "checkins_2026-05-04.csv",
-        "checkins_2026-05-05.csv",
-        "checkins_2026-05-06.csv",
-        "yields_2026-05-07.csv",
-    ] {
-        std::fs::copy(Path::new(SEASON).join(name), dir.path().join(name)).expect("copy");
-    }
-    run_ok(test, &["import", dir.path().to_str().expect("path")]);
+    import_three_days(test);
     run_ok(test, &["plan", "--date", DATE]);
     run_ok(test, &["plan", "--date", DATE, "--publish"]);
     let output = std::process::Command::new(crate::util::harvest_bin())
@@ -174,5 +165,66 @@ db_test! {
             backup::TABLES.iter().chain(&backup::CACHES).map(|t| (*t).to_owned()).collect();
         listed.sort();
         assert_eq!(backup::created_tables(&test.db).await.expect("tables"), listed);
+    }
+}
+
+db_test! {
+    async fn a_backup_piped_in_is_restored_whole_and_a_file_that_changes_after_its_check_changes_nothing(test: TestDb) {
+        a_small_season(&test);
+        let dir = tempfile::tempdir().expect("temporary folder");
+        let file = dir.path().join("farm.backup");
+        run_ok(&test, &["backup", "--out", file.to_str().expect("path")]);
+        let whole = std::fs::read_to_string(&file).expect("the backup");
+        let target = TestDb::sqlite().await;
+
+        // `cat farm.backup | harvest restore /dev/stdin`: a pipe cannot be read twice.
+        let piped = harvest_with_stdin(&target.url, &[], &["restore", "/dev/stdin", "--json"], &whole);
+        assert_eq!(piped.status.code(), Some(0), "{}", String::from_utf8_lossy(&piped.stderr));
+        assert_eq!(
+            backup::table_rows(&target.db).await.expect("rows"),
+            backup::table_rows(&test.db).await.expect("rows")
+        );
+        let again = harvest_with_stdin(&target.url, &[], &["restore", "/dev/stdin", "--force"], &whole);
+        assert_eq!(again.status.code(), Some(0), "{}", String::from_utf8_lossy(&again.stderr));
+        assert_eq!(
+            backup::table_rows(&target.db).await.expect("rows"),
+            backup::table_rows(&test.db).await.expect("rows")
+        );
+
+        // The second read is checked too: a load of anything but what was checked (half of
+        // it, nothing, another backup) rolls back, and the store keeps what it had.
+        let checked = backup::verify("farm.backup", whole.as_bytes()).expect("a good backup");
+        let before = backup::table_rows(&target.db).await.expect("rows");
+        let edited = whole.replacen("{\"t\":\"workers\"", "{\"t\": \"workers\"", 1);
+        for (name, second_read) in [("half", &whole[..whole.len() / 2]), ("nothing", ""), ("edited", edited.as_str())] {
+            let error = backup::restore(&target.db, "farm.backup", &checked, second_read.as_bytes(), true, &|| {})
+                .await
+                .expect_err(name);
+            assert!(error.to_string().contains("nothing was restored"), "{name}: {error}");
+            assert_eq!(backup::table_rows(&target.db).await.expect("rows"), before, "{name}");
+        }
+    }
+}
+
+crate::postgres_test! {
+    async fn a_sqlite_store_with_a_nul_in_a_name_is_refused_by_postgres_naming_the_line_and_column(test: TestDb) {
+        let source = TestDb::sqlite().await;
+        a_small_season(&source);
+        harvest::on_pool!(&source.db, pool => {
+            sqlx::query("UPDATE workers SET name = 'Ana' || char(0) || 'Horvat' WHERE rowid = (SELECT MIN(rowid) FROM workers)")
+                .execute(pool)
+                .await
+                .expect("a NUL in a name");
+        });
+        let dir = tempfile::tempdir().expect("temporary folder");
+        let file = dir.path().join("farm.backup");
+        run_ok(&source, &["backup", "--out", file.to_str().expect("path")]);
+
+        let output = harvest(&test.url, &["restore", file.to_str().expect("path")]);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(1), "{stderr}");
+        assert!(stderr.contains("line 2 (workers, column name) holds a NUL character"), "{stderr}");
+        assert!(stderr.contains("nothing was restored"), "{stderr}");
+        assert_eq!(backup::stored_rows(&test.db).await.expect("rows"), 0);
     }
 }

@@ -15,7 +15,8 @@ use crate::error::{Error, Result};
 /// Options of `backup`.
 #[derive(Debug, Args)]
 pub struct BackupArgs {
-    /// The file to write (written beside as FILE.partial, then renamed: never half a file).
+    /// The file to write (written beside as FILE.partial, then renamed: never half a file),
+    /// readable by its owner only.
     #[arg(long)]
     pub out: PathBuf,
     /// Print a JSON summary instead of text.
@@ -82,13 +83,28 @@ fn print(path: &Path, summary: &Summary, json: bool, verb: &str) -> Result<()> {
     Ok(())
 }
 
+/// Creates (or truncates) `path` readable and writable by its owner only (mode 0600 on
+/// Unix), whatever the umask: a cron job's 0644 would let every local user read the hashes.
+fn private_file(path: &Path) -> std::io::Result<File> {
+    let mut options = std::fs::OpenOptions::new();
+    options.write(true).create(true).truncate(true);
+    #[cfg(unix)]
+    std::os::unix::fs::OpenOptionsExt::mode(&mut options, 0o600);
+    let file = options.open(path)?;
+    // A file that already existed keeps its mode through `open`: set it.
+    #[cfg(unix)]
+    std::fs::set_permissions(path, std::os::unix::fs::PermissionsExt::from_mode(0o600))?;
+    Ok(file)
+}
+
 /// Writes the backup.
 pub(super) async fn backup(database_url: &str, args: &BackupArgs) -> Result<ExitCode> {
     let db = super::connect(database_url).await?;
     let mut partial = args.out.clone().into_os_string();
     partial.push(".partial");
     let partial = PathBuf::from(partial);
-    let file = File::create(&partial).map_err(|e| Error::io(&partial, e))?;
+    // Owner-only: a backup holds the password hashes and session tokens' hashes.
+    let file = private_file(&partial).map_err(|e| Error::io(&partial, e))?;
     let mut out = BufWriter::new(file);
     let bar = spinner("backing up");
     let written = backup::write(&db, &mut out, &|| bar.inc(1)).await;
@@ -113,13 +129,30 @@ pub(super) async fn backup(database_url: &str, args: &BackupArgs) -> Result<Exit
     Ok(ExitCode::SUCCESS)
 }
 
-/// Checks the whole file, then restores it in one transaction.
+/// Checks the whole file, then restores it in one transaction. A file that is not a regular
+/// file (a pipe: `restore /dev/stdin`, `restore <(zcat b.gz)`) cannot be read twice, so it is
+/// first copied to a temporary file, which both reads then see.
 pub(super) async fn restore(database_url: &str, args: &RestoreArgs) -> Result<ExitCode> {
     let name = args.file.display().to_string();
+    let regular = std::fs::metadata(&args.file)
+        .map_err(|e| Error::io(&args.file, e))?
+        .is_file();
+    let spooled = if regular {
+        None
+    } else {
+        let mut copy =
+            tempfile::NamedTempFile::new().map_err(|e| Error::io("a temporary file", e))?;
+        let mut input = File::open(&args.file).map_err(|e| Error::io(&args.file, e))?;
+        std::io::copy(&mut input, &mut copy).map_err(|e| Error::io(&args.file, e))?;
+        Some(copy)
+    };
+    let path = spooled
+        .as_ref()
+        .map_or(args.file.as_path(), |copy| copy.path());
     let open = || {
-        File::open(&args.file)
+        File::open(path)
             .map(BufReader::new)
-            .map_err(|e| Error::io(&args.file, e))
+            .map_err(|e| Error::io(path, e))
     };
     let summary = backup::verify(&name, open()?)?;
     let db = super::connect(database_url).await?;

@@ -65,8 +65,10 @@ pub const DERIVED: [&str; 1] = ["worker_field_days"];
 
 /// The tables left out of a backup altogether: the worker model's kept speed tallies and
 /// their state (`db::speed_tallies`), a cache that a restore forgets (rebuilding the
-/// aggregate tells it to) and the next model rebuild fills again.
-pub const CACHES: [&str; 2] = ["speed_tallies", "speed_tallies_state"];
+/// aggregate tells it to) and the next model rebuild fills again; and the Season review's
+/// finished results (`db::reviews`), which a restore deletes (their keys name the data of
+/// the database they were computed on).
+pub const CACHES: [&str; 3] = ["speed_tallies", "speed_tallies_state", "season_reviews"];
 
 /// The `format` of the header line.
 const FORMAT: &str = "harvest-backup";
@@ -261,95 +263,172 @@ fn refused(name: &str, why: impl std::fmt::Display) -> Error {
     Error::Invalid(format!("{name}: {why}; nothing was restored"))
 }
 
-/// Reads a whole backup and checks it — the header, every line's table, the row counts and
-/// the hash — without writing anything. `name` names the file in messages.
-pub fn verify(name: &str, input: impl BufRead) -> Result<Summary> {
-    let mut lines = input.lines();
-    let mut hash = Sha256::new();
-    let next = |lines: &mut std::io::Lines<_>| -> Result<Option<String>> {
-        match lines.next() {
-            None => Ok(None),
-            Some(Ok(text)) => Ok(Some(text)),
-            Some(Err(e)) => Err(refused(name, format!("cannot be read ({e})"))),
-        }
-    };
-    let first = next(&mut lines)?.ok_or_else(|| refused(name, "is empty"))?;
-    let header: Header = serde_json::from_str(&first)
-        .ok()
-        .filter(|h: &Header| h.format == FORMAT)
-        .ok_or_else(|| {
-            refused(
-                name,
-                "is not a harvest backup (its first line is not the header)",
-            )
-        })?;
-    if header.version != VERSION {
-        return Err(refused(
+/// What one line of a backup is, once [`Checker::line`] has checked it.
+enum Line<'a> {
+    /// The header (the first line).
+    Header,
+    /// A row of one of [`TABLES`].
+    Row(&'static str, RowLine<'a>),
+    /// The end line: nothing may follow.
+    End,
+}
+
+/// Checks a backup line by line — the header, every line's table and order, the row counts
+/// and the hash — so that [`verify`] and [`restore`] read a file with the same rules, and a
+/// restore knows that what it loaded is exactly what was checked.
+struct Checker<'n> {
+    name: &'n str,
+    hash: Sha256,
+    header: Option<Header>,
+    counts: BTreeMap<&'static str, u64>,
+    order: usize,
+    line_number: usize,
+    ended: bool,
+}
+
+impl<'n> Checker<'n> {
+    fn new(name: &'n str) -> Checker<'n> {
+        Checker {
             name,
-            format!(
-                "is a backup of layout version {}; this harvest reads version {VERSION}",
-                header.version
-            ),
-        ));
+            hash: Sha256::new(),
+            header: None,
+            counts: TABLES.iter().map(|t| (*t, 0)).collect(),
+            order: 0,
+            line_number: 0,
+            ended: false,
+        }
     }
-    hash.update(first.as_bytes());
-    hash.update(b"\n");
-    let mut counts: BTreeMap<&str, u64> = TABLES.iter().map(|t| (*t, 0)).collect();
-    let mut order = 0usize;
-    let mut line_number = 1usize;
-    while let Some(text) = next(&mut lines)? {
-        line_number += 1;
-        if let Ok(row) = serde_json::from_str::<RowLine<'_>>(&text) {
+
+    /// Checks the next line, `text`.
+    fn line<'a>(&mut self, text: &'a str) -> Result<Line<'a>> {
+        let name = self.name;
+        self.line_number += 1;
+        let line_number = self.line_number;
+        if self.ended {
+            return Err(refused(name, "has lines after its end"));
+        }
+        if self.header.is_none() {
+            let header: Header = serde_json::from_str(text)
+                .ok()
+                .filter(|h: &Header| h.format == FORMAT)
+                .ok_or_else(|| {
+                    refused(
+                        name,
+                        "is not a harvest backup (its first line is not the header)",
+                    )
+                })?;
+            if header.version != VERSION {
+                return Err(refused(
+                    name,
+                    format!(
+                        "is a backup of layout version {}; this harvest reads version {VERSION}",
+                        header.version
+                    ),
+                ));
+            }
+            self.header = Some(header);
+            self.add_to_hash(text);
+            return Ok(Line::Header);
+        }
+        if let Ok(row) = serde_json::from_str::<RowLine<'_>>(text) {
             let Some(position) = TABLES.iter().position(|t| *t == row.t) else {
                 return Err(refused(
                     name,
                     format!("line {line_number} names an unknown table {:?}", row.t),
                 ));
             };
-            if position < order {
+            if position < self.order {
                 return Err(refused(
                     name,
                     format!("line {line_number}: table {} out of order", row.t),
                 ));
             }
-            order = position;
-            *counts.entry(TABLES[position]).or_default() += 1;
-            hash.update(text.as_bytes());
-            hash.update(b"\n");
-            continue;
+            self.order = position;
+            *self.counts.entry(TABLES[position]).or_default() += 1;
+            self.add_to_hash(text);
+            return Ok(Line::Row(TABLES[position], row));
         }
-        let end: EndLine = serde_json::from_str(&text).map_err(|_| {
+        let end: EndLine = serde_json::from_str(text).map_err(|_| {
             refused(
                 name,
                 format!("line {line_number} is neither a row nor the end"),
             )
         })?;
-        if next(&mut lines)?.is_some() {
-            return Err(refused(name, "has lines after its end"));
-        }
-        if end.sha256 != hex(&hash.finalize()) {
+        if end.sha256 != hex(&std::mem::take(&mut self.hash).finalize()) {
             return Err(refused(
                 name,
                 "was changed after it was written (its checksum does not match)",
             ));
         }
-        let read: BTreeMap<String, u64> =
-            counts.iter().map(|(t, n)| ((*t).to_owned(), *n)).collect();
+        let read: BTreeMap<String, u64> = self
+            .counts
+            .iter()
+            .map(|(t, n)| ((*t).to_owned(), *n))
+            .collect();
         if !end.end || end.rows != read {
             return Err(refused(
                 name,
                 "holds other row counts than its end line says",
             ));
         }
-        return Ok(Summary {
+        self.ended = true;
+        Ok(Line::End)
+    }
+
+    fn add_to_hash(&mut self, text: &str) {
+        self.hash.update(text.as_bytes());
+        self.hash.update(b"\n");
+    }
+
+    /// What the file holds, once its end line has been checked.
+    fn finish(self) -> Result<Summary> {
+        let Some(header) = self.header else {
+            return Err(refused(self.name, "is empty"));
+        };
+        if !self.ended {
+            return Err(refused(self.name, "is truncated (it has no end line)"));
+        }
+        Ok(Summary {
             header,
             rows: TABLES
                 .iter()
-                .map(|t| ((*t).to_owned(), counts[t]))
+                .map(|t| ((*t).to_owned(), self.counts[t]))
                 .collect(),
-        });
+        })
     }
-    Err(refused(name, "is truncated (it has no end line)"))
+}
+
+/// The first column of `row` whose text holds a NUL character, if any.
+fn column_with_nul(row: &RowLine<'_>) -> Option<String> {
+    if !row.r.get().contains("\\u0000") {
+        return None;
+    }
+    let columns: serde_json::Map<String, serde_json::Value> =
+        serde_json::from_str(row.r.get()).ok()?;
+    columns
+        .into_iter()
+        .find(|(_, value)| value.as_str().is_some_and(|text| text.contains('\0')))
+        .map(|(column, _)| column)
+}
+
+/// Reads the lines of `input` for a [`Checker`], refusing a file that cannot be read.
+fn read_lines<'a>(
+    name: &'a str,
+    input: impl BufRead + 'a,
+) -> impl Iterator<Item = Result<String>> + 'a {
+    input
+        .lines()
+        .map(move |line| line.map_err(|e| refused(name, format!("cannot be read ({e})"))))
+}
+
+/// Reads a whole backup and checks it — the header, every line's table, the row counts and
+/// the hash — without writing anything. `name` names the file in messages.
+pub fn verify(name: &str, input: impl BufRead) -> Result<Summary> {
+    let mut checker = Checker::new(name);
+    for text in read_lines(name, input) {
+        checker.line(&text?)?;
+    }
+    checker.finish()
 }
 
 /// The rows stored in each of [`TABLES`], in its order.
@@ -371,7 +450,11 @@ pub async fn stored_rows(db: &Db) -> Result<u64> {
 
 /// Restores a backup that [`verify`] accepted (`input` is the same file read again) into
 /// `db`, in one transaction. `db` must have the backup's migrations and no rows, unless
-/// `force`, which deletes every stored row first (in the same transaction).
+/// `force`, which deletes every stored row first (in the same transaction). The lines loaded
+/// are checked again as they are read, and the transaction commits only when they are
+/// exactly what [`verify`] accepted (`checked`): a file that changed, or a pipe that cannot
+/// be read twice, changes nothing. A row that the database cannot store (PostgreSQL's text
+/// holds no NUL character, which SQLite's does) is named by its line and table.
 #[tracing::instrument(skip_all)]
 pub async fn restore(
     db: &Db,
@@ -415,19 +498,23 @@ pub async fn restore(
     }
     let mut batch: Vec<String> = Vec::with_capacity(BATCH_ROWS);
     let mut batch_table: Option<&'static str> = None;
-    for (i, text) in input.lines().enumerate() {
-        let text = text.map_err(|e| refused(name, format!("cannot be read ({e})")))?;
-        if i == 0 {
+    let mut checker = Checker::new(name);
+    for text in read_lines(name, input) {
+        let text = text?;
+        let Line::Row(table, row) = checker.line(&text)? else {
             continue;
-        }
-        let Ok(row) = serde_json::from_str::<RowLine<'_>>(&text) else {
-            break;
         };
-        let table = TABLES
-            .iter()
-            .copied()
-            .find(|t| *t == row.t)
-            .ok_or_else(|| refused(name, format!("an unknown table {:?}", row.t)))?;
+        if db.backend() == Backend::Postgres
+            && let Some(column) = column_with_nul(&row)
+        {
+            return Err(refused(
+                name,
+                format!(
+                    "line {} ({table}, column {column}) holds a NUL character, which PostgreSQL cannot store; remove it from the source database",
+                    checker.line_number
+                ),
+            ));
+        }
         if DERIVED.contains(&table) {
             // Recomputed below from the restored rows, never taken from the file.
             on_row();
@@ -443,10 +530,19 @@ pub async fn restore(
         batch.push(row.r.get().to_owned());
         on_row();
     }
+    if checker.finish()? != *checked {
+        return Err(refused(
+            name,
+            "is not the file that was checked (it changed, or could not be read twice)",
+        ));
+    }
     if let Some(table) = batch_table {
         insert_batch(&mut tx, &inserts[table], &batch).await?;
     }
     super::field_days::rebuild_in(&mut tx).await?;
+    crate::on_tx!(&mut tx, conn => {
+        sqlx::query("DELETE FROM season_reviews").execute(&mut *conn).await?;
+    });
     if let super::Tx::Postgres(transaction) = &mut tx {
         // Serial ids continue after the restored rows.
         let serials: Vec<(String, String)> = sqlx::query_as(

@@ -333,6 +333,24 @@ pub async fn import_caught_writing(test: &TestDb, file: &Path) -> std::process::
     import
 }
 
+/// The first three days of the sample season (2026-05-04 to 06, with the fields and the
+/// week's workers) and the evening sheet of the fourth, imported: a small store quickly.
+pub fn import_three_days(test: &TestDb) {
+    let season = Path::new(env!("CARGO_MANIFEST_DIR")).join("sample_data/season");
+    let dir = tempfile::tempdir().expect("temporary folder");
+    for name in [
+        "fields.csv",
+        "workers_week_2026-W19.csv",
+        "checkins_2026-05-04.csv",
+        "checkins_2026-05-05.csv",
+        "checkins_2026-05-06.csv",
+        "yields_2026-05-07.csv",
+    ] {
+        std::fs::copy(season.join(name), dir.path().join(name)).expect("copy");
+    }
+    run_ok(test, &["import", dir.path().to_str().expect("path")]);
+}
+
 /// The sample season imported and the draft plan of `date` stored by `harvest plan` (which
 /// stores `planning::plan` through `db::plans::store_draft`); returns the draft's id. The plan
 /// is RR3's, so that its teams are the same on a loaded machine: `opt`, the default, stops at
