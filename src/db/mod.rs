@@ -25,6 +25,7 @@ pub mod names;
 pub mod overview;
 pub mod picking_days;
 pub mod plans;
+pub mod reviews;
 pub mod runner_splits;
 pub mod settings;
 pub mod speed_tallies;

@@ -3,15 +3,13 @@
 //! each.
 //!
 //! A replay takes seconds, so it runs as a background job ([`crate::jobs::Jobs`]), the CPU
-//! work on a blocking thread. The finished review (its charts already drawn) is kept in
-//! memory under the data it was computed from — the newest import, the overrides and the
-//! date range — so the page answers at once until the data changes. A look at the page
+//! work on a blocking thread. The finished review (its charts already drawn) is stored in
+//! the database (`db::reviews`) under the data it was computed from — the newest import,
+//! the overrides and the date range — so the page answers at once until the data changes,
+//! on every server sharing the database. A look at the page
 //! (GET) never starts work: it shows the review of its range, else the last one computed
 //! with its range, and a "Run the review" button whose POST starts the replay. While the job
 //! runs the page shows its progress and reloads itself every two seconds (no JavaScript).
-
-use std::collections::HashMap;
-use std::sync::{Arc, Mutex, PoisonError};
 
 use askama::Template;
 use axum::Router;
@@ -20,22 +18,20 @@ use axum::http::StatusCode;
 use axum::response::{IntoResponse, Redirect, Response};
 use axum::routing::get;
 use chrono::NaiveDate;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use super::auth::Manager;
 use super::error::WebError;
 use super::{AppState, render};
 use crate::charts::{BoxGroup, box_plot_svg};
 use crate::db::overview::data_version;
+use crate::db::reviews;
 use crate::db::settings;
 use crate::db::users::User;
 use crate::error::Error;
 use crate::jobs::Status;
 use crate::planning::{DataMode, Method, Metric};
 use crate::season::{self, ReplayRequest, SeasonReplay};
-
-/// Reviews kept at most; older ones are dropped (they are recomputed when asked for).
-const KEPT_REVIEWS: usize = 8;
 
 /// The metrics of the paper's Figs. 3–7, how to show them: (metric, title, unit, scale).
 const SHOWN: [(Metric, &str, &str, f64); 5] = [
@@ -61,52 +57,32 @@ const SHOWN: [(Metric, &str, &str, f64); 5] = [
     ),
 ];
 
-/// Finished reviews by key, and the last one finished, shared by every request of one app.
-#[derive(Clone, Debug, Default)]
-pub(super) struct Reviews(Arc<Mutex<KeptReviews>>);
-
-#[derive(Debug, Default)]
-struct KeptReviews {
-    by_key: HashMap<String, Arc<Review>>,
-    last: Option<Arc<Review>>,
+/// The review stored under `key`. One that no longer reads (stored by an older layout) is
+/// as good as none: the page offers to run it again.
+async fn stored(db: &crate::db::Db, key: &str) -> Result<Option<Review>, Error> {
+    Ok(reviews::get(db, key)
+        .await?
+        .and_then(|json| serde_json::from_str(&json).ok()))
 }
 
-impl Reviews {
-    fn get(&self, key: &str) -> Option<Arc<Review>> {
-        self.lock().by_key.get(key).cloned()
-    }
-
-    /// The review finished last, whatever its range or data.
-    fn last(&self) -> Option<Arc<Review>> {
-        self.lock().last.clone()
-    }
-
-    fn insert(&self, key: String, review: Review) {
-        let mut reviews = self.lock();
-        if reviews.by_key.len() >= KEPT_REVIEWS {
-            reviews.by_key.clear();
-        }
-        let review = Arc::new(review);
-        reviews.last = Some(review.clone());
-        reviews.by_key.insert(key, review);
-    }
-
-    fn lock(&self) -> std::sync::MutexGuard<'_, KeptReviews> {
-        self.0.lock().unwrap_or_else(PoisonError::into_inner)
-    }
+/// The review finished last, whatever its range or data.
+async fn last_stored(db: &crate::db::Db) -> Result<Option<Review>, Error> {
+    Ok(reviews::last(db)
+        .await?
+        .and_then(|json| serde_json::from_str(&json).ok()))
 }
 
-/// A finished review: one part per data mode.
-#[derive(Debug)]
+/// A finished review: one part per data mode, stored as JSON (`db::reviews`).
+#[derive(Debug, Serialize, Deserialize)]
 struct Review {
     modes: Vec<ModeReview>,
 }
 
 /// One mode's replay, ready to show.
-#[derive(Debug)]
+#[derive(Debug, Serialize, Deserialize)]
 struct ModeReview {
-    name: &'static str,
-    explanation: &'static str,
+    name: String,
+    explanation: String,
     from: NaiveDate,
     to: NaiveDate,
     days: usize,
@@ -115,12 +91,12 @@ struct ModeReview {
 }
 
 /// One metric: its box plot and its test.
-#[derive(Debug)]
+#[derive(Debug, Serialize, Deserialize)]
 struct MetricReview {
-    title: &'static str,
+    title: String,
     chart: Option<String>,
     test: Option<String>,
-    sentence: &'static str,
+    sentence: String,
 }
 
 fn mode_review(result: &SeasonReplay) -> ModeReview {
@@ -153,7 +129,7 @@ fn mode_review(result: &SeasonReplay) -> ModeReview {
                 .collect();
             let test = result.replay.tests.iter().find(|t| t.metric == metric);
             MetricReview {
-                title,
+                title: title.to_owned(),
                 chart: super::embed_chart(box_plot_svg(&format!("{title} ({name})"), unit, &groups)),
                 test: test.map(|t| {
                     format!("Kruskal–Wallis H = {:.1}, df = {}, p = {}", t.h, t.df, p_text(t.p))
@@ -164,13 +140,14 @@ fn mode_review(result: &SeasonReplay) -> ModeReview {
                     }
                     Some(_) => "No significant difference between the methods (p ≥ 0.05).",
                     None => "Too few methods with days to compare.",
-                },
+                }
+                .to_owned(),
             }
         })
         .collect();
     ModeReview {
-        name,
-        explanation,
+        name: name.to_owned(),
+        explanation: explanation.to_owned(),
         from: result.from,
         to: result.to,
         days: result.days,
@@ -202,7 +179,7 @@ struct RangeQuery {
 
 /// What the page shows besides the range form.
 enum Shown {
-    Result(Arc<Review>),
+    Result(Review),
     Progress {
         percent: u64,
         done: u64,
@@ -210,7 +187,7 @@ enum Shown {
     },
     Failed(String),
     /// Not run for this range (or its data changed since): the last review computed, if any.
-    NotRun(Option<Arc<Review>>),
+    NotRun(Option<Review>),
     /// The range was refused; nothing runs.
     Nothing,
 }
@@ -299,7 +276,7 @@ async fn page(
         return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
     };
     let status = state.jobs.status(&range.key).await?;
-    page.shown = match (state.reviews.get(&range.key), status) {
+    page.shown = match (stored(&state.db, &range.key).await?, status) {
         (Some(review), _) => Shown::Result(review),
         (None, Some(Status::Failed { message })) => Shown::Failed(message),
         (None, Some(Status::Running { done, total })) => Shown::Progress {
@@ -312,7 +289,7 @@ async fn page(
             done: 0,
             total: 0,
         },
-        (None, _) => Shown::NotRun(state.reviews.last()),
+        (None, _) => Shown::NotRun(last_stored(&state.db).await?),
     };
     Ok(render(&page)?.into_response())
 }
@@ -328,7 +305,7 @@ async fn run(
     let Some(range) = range else {
         return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
     };
-    if state.reviews.get(&range.key).is_none() {
+    if reviews::get(&state.db, &range.key).await?.is_none() {
         start(&state, range.key, range.from, range.to).await?;
     }
     Ok(Redirect::to(&format!(
@@ -355,7 +332,6 @@ async fn start(
     to: Option<NaiveDate>,
 ) -> Result<(), WebError> {
     let db = state.db.clone();
-    let reviews = state.reviews.clone();
     let job_key = key.clone();
     state
         .jobs
@@ -381,7 +357,9 @@ async fn start(
                 })
                 .await
                 .map_err(|e| Error::Invalid(format!("the replay stopped: {e}")))??;
-                reviews.insert(key, review);
+                let json = serde_json::to_string(&review)
+                    .map_err(|e| Error::Invalid(format!("the review as JSON: {e}")))?;
+                reviews::store(&db, &key, &json, crate::db::now().unix_s()).await?;
                 Ok::<_, Error>(())
             };
             run.await.map_err(|e| match e {
