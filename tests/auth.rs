@@ -273,7 +273,7 @@ db_test! {
         assert!(retry_after > 0 && retry_after <= users::FIRST_LOCKOUT_S, "{retry_after}");
         let page = locked.text().await.expect("body");
         assert!(page.contains("Too many failed attempts"), "{page}");
-        let failures = users::login_failures(&test.db, "anna").await.expect("read").expect("recorded");
+        let failures = users::login_failures(&test.db, "anna from 127.0.0.1").await.expect("read").expect("recorded");
         assert_eq!(failures.failures, users::FREE_FAILURES, "a locked attempt counted as a guess");
         assert!(failures.locked_until > harvest::db::now().unix_s());
 
@@ -284,6 +284,7 @@ db_test! {
         let after = app.log_in(&browser, "anna", &password).await;
         assert_eq!(after.status(), StatusCode::SEE_OTHER);
         assert_eq!(users::login_failures(&test.db, "anna").await.expect("read"), None);
+        assert_eq!(users::login_failures(&test.db, "anna from 127.0.0.1").await.expect("read"), None);
     }
 }
 

@@ -37,7 +37,10 @@ impl TestApp {
             .expect("bind port 0");
         let address = listener.local_addr().expect("local address");
         let state = AppState::with_config(db.clone(), config);
-        tokio::spawn(async move { axum::serve(listener, app(state)).await });
+        tokio::spawn(async move {
+            let app = app(state).into_make_service_with_connect_info::<std::net::SocketAddr>();
+            axum::serve(listener, app).await
+        });
         TestApp {
             base: format!("http://{address}"),
             db,

@@ -6,8 +6,8 @@
 //! Unix epoch (UTC), passed in by the caller so that expiry and lockouts can be tested
 //! without waiting.
 
-use argon2::Argon2;
-use argon2::password_hash::{PasswordHash, PasswordHasher, PasswordVerifier, SaltString};
+use argon2::password_hash::{self, Output, ParamsString, PasswordHash, SaltString};
+use argon2::{Algorithm, Argon2, Params, Version};
 use rand::rngs::OsRng;
 use rand::{Rng, RngCore};
 use serde::Serialize;
@@ -52,6 +52,12 @@ impl Default for SessionLimits {
 
 /// Failed logins in a row that are let through before the login is locked.
 pub const FREE_FAILURES: i64 = 5;
+
+/// Failed attempts in a row at one login from every client address together before it is
+/// locked for all of them: high, so that a stranger failing someone's login from elsewhere
+/// does not lock its owner out (their own address has its own count), yet a guesser with
+/// many addresses is still stopped.
+pub const FREE_FAILURES_PER_LOGIN: i64 = 50;
 
 /// The first lockout, in seconds; each further failure doubles it, up to [`MAX_LOCKOUT_S`].
 pub const FIRST_LOCKOUT_S: i64 = 30;
@@ -165,23 +171,80 @@ impl UserRow {
     }
 }
 
+thread_local! {
+    /// argon2's working memory (19 MiB at the default cost), kept by each thread that hashes
+    /// and reused. Allocated and freed for every hash, glibc's allocator kept most of each:
+    /// ten logins in a row took a server to 200 MB, where with the memory kept it stays at
+    /// one block per hashing thread (`web::hashing` runs them on a few threads).
+    static BLOCKS: std::cell::RefCell<Vec<argon2::Block>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Runs argon2 (`hasher`) on `password` and `salt` into `out`, in this thread's kept memory.
+fn argon2_into(
+    hasher: &Argon2<'_>,
+    password: &[u8],
+    salt: &[u8],
+    out: &mut [u8],
+    params: &Params,
+) -> argon2::Result<()> {
+    BLOCKS.with_borrow_mut(|blocks| {
+        let needed = params.block_count();
+        if blocks.len() < needed {
+            blocks.resize(needed, argon2::Block::new());
+        }
+        hasher.hash_password_into_with_memory(password, salt, out, &mut blocks[..needed])
+    })
+}
+
 /// Hashes a password with argon2id and a fresh random salt (PHC string format). Slow on
 /// purpose (tens of milliseconds): call it off the async worker threads.
 pub fn hash_password(password: &str) -> Result<String> {
+    let failed =
+        |e: &dyn std::fmt::Display| Error::Invalid(format!("cannot hash the password: {e}"));
     let salt = SaltString::generate(&mut OsRng);
-    Argon2::default()
-        .hash_password(password.as_bytes(), &salt)
-        .map(|hash| hash.to_string())
-        .map_err(|e| Error::Invalid(format!("cannot hash the password: {e}")))
+    let params = Params::default();
+    let hasher = Argon2::default();
+    let mut salt_bytes = [0u8; 64];
+    let salt_bytes = salt.decode_b64(&mut salt_bytes).map_err(|e| failed(&e))?;
+    let hash = Output::init_with(Params::DEFAULT_OUTPUT_LEN, |out| {
+        argon2_into(&hasher, password.as_bytes(), salt_bytes, out, &params)
+            .map_err(password_hash::Error::from)
+    })
+    .map_err(|e| failed(&e))?;
+    let phc = PasswordHash {
+        algorithm: Algorithm::Argon2id.ident(),
+        version: Some(Version::V0x13.into()),
+        params: ParamsString::try_from(&params).map_err(|e| failed(&e))?,
+        salt: Some(salt.as_salt()),
+        hash: Some(hash),
+    };
+    Ok(phc.to_string())
 }
 
-/// Whether `password` matches a hash made by [`hash_password`]. As slow as hashing.
+/// Whether `password` matches a hash made by [`hash_password`] (or any argon2 PHC string).
+/// As slow as hashing; the comparison takes the same time wherever the hashes differ.
 pub fn verify_password(hash: &str, password: &str) -> bool {
-    PasswordHash::new(hash).is_ok_and(|parsed| {
-        Argon2::default()
-            .verify_password(password.as_bytes(), &parsed)
-            .is_ok()
-    })
+    let check = || -> Option<bool> {
+        let parsed = PasswordHash::new(hash).ok()?;
+        let expected = parsed.hash?;
+        let algorithm = Algorithm::try_from(parsed.algorithm).ok()?;
+        let version = parsed
+            .version
+            .map_or(Some(Version::default()), |v| Version::try_from(v).ok())?;
+        let params = Params::try_from(&parsed).ok()?;
+        let hasher = Argon2::new(algorithm, version, params.clone());
+        let mut salt = [0u8; 64];
+        let salt = parsed.salt?.decode_b64(&mut salt).ok()?;
+        let computed = Output::init_with(expected.len(), |out| {
+            argon2_into(&hasher, password.as_bytes(), salt, out, &params)
+                .map_err(password_hash::Error::from)
+        })
+        .ok()?;
+        // `Output`'s equality is constant-time.
+        Some(computed == expected)
+    };
+    check().unwrap_or(false)
 }
 
 /// Checks a password chosen by a person: at least 10 characters.
@@ -528,14 +591,16 @@ pub async fn disable_user(db: &Db, login: &Login, now: i64, actor: &str) -> Resu
 
 /// Enables the disabled `login` again with the new password `password_hash` (a new one:
 /// whatever got the login disabled may have been its old password), recorded as done by
-/// `actor`. Its sessions and API tokens stay ended. Enabling a login that is not disabled is
-/// refused, so that the People page's stale button cannot reset someone's password.
+/// `actor`. Its sessions and API tokens stay ended: any token it holds now (one made on a
+/// server that had not yet heard of the disable) is revoked in the same transaction.
+/// Enabling a login that is not disabled is refused, so that the People page's stale button
+/// cannot reset someone's password.
 #[tracing::instrument(skip(db, password_hash))]
 pub async fn enable_user(db: &Db, login: &Login, password_hash: &str, actor: &str) -> Result<User> {
     let user = user_by_login(db, login).await?;
     let mut tx = db.begin().await?;
-    let enabled = on_tx!(&mut tx, conn => {
-        sqlx::query(
+    let (enabled, tokens) = on_tx!(&mut tx, conn => {
+        let enabled = sqlx::query(
             "UPDATE users SET disabled_at = NULL, password_hash = $2
              WHERE id = $1 AND disabled_at IS NOT NULL",
         )
@@ -543,16 +608,31 @@ pub async fn enable_user(db: &Db, login: &Login, password_hash: &str, actor: &st
         .bind(password_hash)
         .execute(&mut *conn)
         .await?
-        .rows_affected()
+        .rows_affected();
+        let tokens = if enabled == 1 {
+            sqlx::query("DELETE FROM api_tokens WHERE user_id = $1")
+                .bind(user.id)
+                .execute(&mut *conn)
+                .await?
+                .rows_affected()
+        } else {
+            0
+        };
+        (enabled, tokens)
     });
     if enabled != 1 {
         return Err(Error::Invalid(format!("{} is not disabled", user.login)));
     }
+    let revoked = if tokens > 0 {
+        format!("; {tokens} API token(s) made while it was disabled revoked")
+    } else {
+        String::new()
+    };
     let event = NewEvent {
         login: actor,
         action: Action::UserEnable,
         subject: user_subject(&user.login),
-        detail: format!("enabled {} again, with a new password", user.login),
+        detail: format!("enabled {} again, with a new password{revoked}", user.login),
     };
     audit::record_in(&mut tx, &event).await?;
     tx.commit().await?;
@@ -624,6 +704,27 @@ pub async fn create_api_token(
     // The prefix makes a leaked token recognisable in logs and secret scanners.
     let token = format!("hvt_{}", new_token());
     let mut tx = db.begin().await?;
+    // The user's row is held (a no-op update) while the token is made, so that a disable
+    // on another server either comes first, and is seen here, or waits and then revokes
+    // the new token with the rest.
+    let disabled_at: Option<Option<i64>> = on_tx!(&mut tx, conn => {
+        sqlx::query_scalar(
+            "UPDATE users SET disabled_at = disabled_at WHERE id = $1 RETURNING disabled_at",
+        )
+        .bind(user.id)
+        .fetch_optional(&mut *conn)
+        .await?
+    });
+    match disabled_at {
+        None => return Err(Error::Invalid(format!("there is no user {}", user.login))),
+        Some(Some(_)) => {
+            return Err(Error::Invalid(format!(
+                "{} is disabled, and a disabled login gets no API token",
+                user.login
+            )));
+        }
+        Some(None) => {}
+    }
     let inserted = on_tx!(&mut tx, conn => {
         sqlx::query(
             "INSERT INTO api_tokens (token_sha256, name, user_id, created_at)
@@ -769,14 +870,15 @@ impl LoginFailures {
     }
 }
 
-/// How long a login is locked after `failures` failed attempts in a row: not at all for the
-/// first [`FREE_FAILURES`], then [`FIRST_LOCKOUT_S`] doubling with each further failure, at
-/// most [`MAX_LOCKOUT_S`].
-pub fn lockout_s(failures: i64) -> i64 {
-    if failures < FREE_FAILURES {
+/// How long a login is locked after `failures` failed attempts in a row when the first
+/// `free` are free: not at all for those, then [`FIRST_LOCKOUT_S`] doubling with each
+/// further failure, at most [`MAX_LOCKOUT_S`]. A login tried from one client address has
+/// [`FREE_FAILURES`] free; the login from all addresses together [`FREE_FAILURES_PER_LOGIN`].
+pub fn lockout_s(failures: i64, free: i64) -> i64 {
+    if failures < free {
         return 0;
     }
-    let doublings = (failures - FREE_FAILURES).min(20) as u32;
+    let doublings = (failures - free).min(20) as u32;
     (FIRST_LOCKOUT_S << doublings).min(MAX_LOCKOUT_S)
 }
 
@@ -791,34 +893,53 @@ pub async fn login_failures(db: &Db, login: &str) -> Result<Option<LoginFailures
     }))
 }
 
-/// Records a failed login for `login` at `now` and locks it as [`lockout_s`] says.
+/// Counts an attempt under `login` (a login name, or a name and a client address) at `now`
+/// before its password is checked, as a failure until [`clear_login_failures`] says it
+/// succeeded, and locks it as [`lockout_s`] says with `free` free failures: `Ok(None)` when the attempt may be checked, `Ok(Some(failures))` with
+/// the lockout when it may not (a locked attempt is not counted). Claim and lock are one
+/// transaction that holds the login's row, so parallel attempts are counted one after
+/// another: a hundred at once get [`FREE_FAILURES`] checks between them, not a hundred.
 #[tracing::instrument(skip(db))]
-pub async fn record_login_failure(db: &Db, login: &str, now: i64) -> Result<LoginFailures> {
-    let failures: i64 = on_pool!(db, pool => {
+pub async fn claim_login_attempt(
+    db: &Db,
+    login: &str,
+    free: i64,
+    now: i64,
+) -> Result<Option<LoginFailures>> {
+    let mut tx = db.begin().await?;
+    let claimed: Option<i64> = on_tx!(&mut tx, conn => {
         sqlx::query_scalar(
             "INSERT INTO login_failures (login, failures, last_failure_at, locked_until)
              VALUES ($1, 1, $2, 0)
              ON CONFLICT (login) DO UPDATE SET failures = login_failures.failures + 1,
                  last_failure_at = excluded.last_failure_at
+             WHERE login_failures.locked_until <= excluded.last_failure_at
              RETURNING failures",
         )
         .bind(login)
         .bind(now)
-        .fetch_one(pool)
+        .fetch_optional(&mut *conn)
         .await?
     });
-    let locked_until = now + lockout_s(failures);
-    on_pool!(db, pool => {
+    let Some(failures) = claimed else {
+        let locked: LoginFailures = on_tx!(&mut tx, conn => {
+            sqlx::query_as("SELECT failures, locked_until FROM login_failures WHERE login = $1")
+                .bind(login)
+                .fetch_one(&mut *conn)
+                .await?
+        });
+        tx.rollback().await?;
+        return Ok(Some(locked));
+    };
+    on_tx!(&mut tx, conn => {
         sqlx::query("UPDATE login_failures SET locked_until = $1 WHERE login = $2")
-            .bind(locked_until)
+            .bind(now + lockout_s(failures, free))
             .bind(login)
-            .execute(pool)
+            .execute(&mut *conn)
             .await?;
     });
-    Ok(LoginFailures {
-        failures,
-        locked_until,
-    })
+    tx.commit().await?;
+    Ok(None)
 }
 
 /// Forgets the failed logins of `login` (after a successful one).
@@ -839,11 +960,13 @@ mod tests {
 
     #[test]
     fn the_first_failures_are_free_then_the_lockout_doubles_up_to_an_hour() {
-        let lockouts: Vec<i64> = (1..=13).map(lockout_s).collect();
+        let lockouts: Vec<i64> = (1..=13).map(|n| lockout_s(n, FREE_FAILURES)).collect();
         assert_eq!(&lockouts[..4], &[0, 0, 0, 0]);
         assert_eq!(&lockouts[4..9], &[30, 60, 120, 240, 480]);
         assert_eq!(lockouts[12], MAX_LOCKOUT_S);
-        assert_eq!(lockout_s(10_000), MAX_LOCKOUT_S);
+        assert_eq!(lockout_s(10_000, FREE_FAILURES), MAX_LOCKOUT_S);
+        assert_eq!(lockout_s(49, FREE_FAILURES_PER_LOGIN), 0);
+        assert_eq!(lockout_s(50, FREE_FAILURES_PER_LOGIN), FIRST_LOCKOUT_S);
     }
 
     #[test]
@@ -853,6 +976,25 @@ mod tests {
         assert!(verify_password(&hash, "correct horse battery"));
         assert!(!verify_password(&hash, "correct horse battery "));
         assert!(!verify_password("not a hash", "correct horse battery"));
+    }
+
+    #[test]
+    fn hashes_stored_before_the_kept_memory_verify_and_ours_read_as_the_crates() {
+        use argon2::password_hash::{PasswordHasher, PasswordVerifier};
+        let salt = SaltString::generate(&mut OsRng);
+        let theirs = Argon2::default()
+            .hash_password(b"correct horse battery", &salt)
+            .expect("hash")
+            .to_string();
+        assert!(verify_password(&theirs, "correct horse battery"));
+        assert!(!verify_password(&theirs, "correct horse batter"));
+        let ours = hash_password("correct horse battery").expect("hash");
+        let parsed = PasswordHash::new(&ours).expect("PHC");
+        assert!(
+            Argon2::default()
+                .verify_password(b"correct horse battery", &parsed)
+                .is_ok()
+        );
     }
 
     #[test]

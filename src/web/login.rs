@@ -1,14 +1,20 @@
 //! Logging in and out, and changing one's own password (`/password`, any signed-in user).
 //!
-//! A failed login is recorded per login name (known or not); after
-//! [`users::FREE_FAILURES`] in a row the login is locked for a doubling time
-//! ([`users::lockout_s`]) and attempts are answered 429 without checking the password.
+//! Every attempt is counted before its password is checked, and forgotten when it
+//! succeeds: per login name (known or not) and client address, where after
+//! [`users::FREE_FAILURES`] in a row the login is locked from that address for a doubling
+//! time ([`users::lockout_s`]), and per login name alone, locked for every address after
+//! [`users::FREE_FAILURES_PER_LOGIN`] (so that a stranger cannot lock its owner out). A
+//! locked attempt is answered 429 without checking the password. Hashes run a few at a
+//! time ([`super::WebConfig::hash_slots`]); a login that finds none free is answered 503.
+
+use std::net::SocketAddr;
 
 use askama::Template;
 use axum::Router;
-use axum::extract::{Form, Query, State};
+use axum::extract::{ConnectInfo, Form, Query, State};
 use axum::http::header::{RETRY_AFTER, SET_COOKIE};
-use axum::http::{HeaderMap, HeaderValue, StatusCode};
+use axum::http::{Extensions, HeaderMap, HeaderValue, StatusCode};
 use axum::response::{IntoResponse, Redirect, Response};
 use axum::routing::{get, post};
 use serde::Deserialize;
@@ -79,6 +85,7 @@ async fn login_page(
 
 async fn log_in(
     State(state): State<AppState>,
+    extensions: Extensions,
     Form(form): Form<LoginForm>,
 ) -> Result<Response, WebError> {
     let mut page = LoginPage::new(form.login.clone(), form.next.clone());
@@ -93,43 +100,51 @@ async fn log_in(
         page.password_error = Some("Enter your password.".into());
         return page.answer(StatusCode::BAD_REQUEST);
     }
+    let Some(slot) = state.hasher.slot().await else {
+        page.password_error = Some(BUSY.into());
+        let response = page.answer(StatusCode::SERVICE_UNAVAILABLE)?;
+        return Ok(retry_after(response, state.hasher.wait().as_secs().max(1)));
+    };
     let now = crate::db::now().unix_s();
-    if let Some(failures) = users::login_failures(&state.db, login.as_str()).await? {
-        let locked_s = failures.seconds_locked(now);
-        if locked_s > 0 {
-            page.password_error = Some(format!(
-                "Too many failed attempts for this login; try again in {}.",
-                duration_words(locked_s)
-            ));
-            let mut response = page.answer(StatusCode::TOO_MANY_REQUESTS)?;
-            response
-                .headers_mut()
-                .insert(RETRY_AFTER, HeaderValue::from(locked_s));
-            return Ok(response);
+    // Counted before the hash, so that parallel guesses cannot outrun the lockout: under
+    // the login from this address, and under the login alone with a higher bar.
+    let from_here = format!("{} from {}", login.as_str(), client_address(&extensions));
+    let mut locked = None;
+    for (key, free) in [
+        (from_here.as_str(), users::FREE_FAILURES),
+        (login.as_str(), users::FREE_FAILURES_PER_LOGIN),
+    ] {
+        locked = users::claim_login_attempt(&state.db, key, free, now).await?;
+        if locked.is_some() {
+            break;
         }
+    }
+    if let Some(locked) = locked {
+        let locked_s = locked.seconds_locked(now).max(1);
+        page.password_error = Some(format!(
+            "Too many failed attempts for this login; try again in {}.",
+            duration_words(locked_s)
+        ));
+        let response = page.answer(StatusCode::TOO_MANY_REQUESTS)?;
+        return Ok(retry_after(response, locked_s.unsigned_abs()));
     }
     let stored = users::find_user(&state.db, &login).await?;
     let password = form.password;
-    // Argon2 takes tens of milliseconds of CPU: keep it off the async workers. An unknown
-    // login costs one hash too, so that timing does not tell which logins exist.
-    let user = tokio::task::spawn_blocking(move || match stored {
+    // Argon2 takes tens of milliseconds of CPU, on the hashing threads. An unknown login
+    // costs one hash too, so that timing does not tell which logins exist.
+    let checked = slot.run(move || match stored {
         Some((user, hash)) => users::verify_password(&hash, &password).then_some(user),
         None => {
             let _ = users::hash_password(&password);
             None
         }
-    })
-    .await?;
-    let Some(user) = user else {
-        let failures = users::record_login_failure(&state.db, login.as_str(), now).await?;
-        tracing::warn!(
-            login = login.as_str(),
-            failures = failures.failures,
-            "failed login"
-        );
+    });
+    let Some(user) = checked.await.ok_or(WebError::Panicked)? else {
+        tracing::warn!(login = login.as_str(), "failed login");
         page.password_error = Some("Wrong login or password.".into());
         return page.answer(StatusCode::UNAUTHORIZED);
     };
+    users::clear_login_failures(&state.db, &from_here).await?;
     users::clear_login_failures(&state.db, login.as_str()).await?;
     let lifetime_s = state.config.session_limits.lifetime_s;
     let token = users::create_session(&state.db, user.id, now, lifetime_s).await?;
@@ -140,6 +155,25 @@ async fn log_in(
         Redirect::to(&landing(&form.next, user.role)),
     )
         .into_response())
+}
+
+/// `response` with `Retry-After: seconds`.
+fn retry_after(mut response: Response, seconds: u64) -> Response {
+    response
+        .headers_mut()
+        .insert(RETRY_AFTER, HeaderValue::from(seconds));
+    response
+}
+
+/// What a request that found no hashing thread free is told (with 503 and `Retry-After`).
+pub(super) const BUSY: &str = "The server is busy; try again in a moment.";
+
+/// The address the request came from (the proxy's, behind one), or `unknown` when the server
+/// was not started with it ([`super::serve`] is).
+fn client_address(extensions: &Extensions) -> String {
+    extensions
+        .get::<ConnectInfo<SocketAddr>>()
+        .map_or_else(|| "unknown".to_owned(), |info| info.0.ip().to_string())
 }
 
 async fn log_out(State(state): State<AppState>, headers: HeaderMap) -> Result<Response, WebError> {
@@ -206,14 +240,36 @@ async fn change_password(
     let current = form.current;
     let new = form.new;
     let checked_new = page.new_error.is_none() && page.repeat_error.is_none();
-    // Both argon2 steps off the async workers, as at login.
-    let (matches, hash) = tokio::task::spawn_blocking(move || {
+    let Some(slot) = state.hasher.slot().await else {
+        page.current_error = Some(BUSY.into());
+        let response = (StatusCode::SERVICE_UNAVAILABLE, render(&page)?).into_response();
+        return Ok(retry_after(response, state.hasher.wait().as_secs().max(1)));
+    };
+    // Guesses of the current password are limited as logins are, under a key of their own
+    // (a login has no `:`), so that a session left open cannot be used to find it.
+    let guesses = format!("password:{}", login.as_str());
+    let now = crate::db::now().unix_s();
+    if let Some(locked) =
+        users::claim_login_attempt(&state.db, &guesses, users::FREE_FAILURES, now).await?
+    {
+        let locked_s = locked.seconds_locked(now).max(1);
+        page.current_error = Some(format!(
+            "Too many wrong current passwords; try again in {}.",
+            duration_words(locked_s)
+        ));
+        let response = (StatusCode::TOO_MANY_REQUESTS, render(&page)?).into_response();
+        return Ok(retry_after(response, locked_s.unsigned_abs()));
+    }
+    // Both argon2 steps on the hashing threads, as at login.
+    let checked = slot.run(move || {
         let matches = stored.is_some_and(|(_, hash)| users::verify_password(&hash, &current));
         let hash = (matches && checked_new).then(|| users::hash_password(&new));
         (matches, hash)
-    })
-    .await?;
-    if !matches {
+    });
+    let (matches, hash) = checked.await.ok_or(WebError::Panicked)?;
+    if matches {
+        users::clear_login_failures(&state.db, &guesses).await?;
+    } else {
         page.current_error = Some("This is not your current password.".into());
     }
     let Some(hash) = hash else {
@@ -228,11 +284,14 @@ async fn change_password(
 }
 
 /// Where to go after logging in: `next` when it is a path on this site, else the role's
-/// home page. Anything else (`//evil.example`, `https://…`) would be an open redirect.
+/// home page. Anything else (`//evil.example`, `https://…`) would be an open redirect; so
+/// would a control character, which browsers drop from a `Location` (`/\t/evil.example` is
+/// followed to `//evil.example`), and which a header cannot carry at all (`%0A`).
 fn landing(next: &str, role: Role) -> String {
     let local = next.starts_with('/')
         && !next.starts_with("//")
         && !next.contains('\\')
+        && !next.chars().any(char::is_control)
         && !next.starts_with("/login");
     if local {
         next.to_owned()
@@ -267,6 +326,10 @@ mod tests {
             "//evil.example/",
             "https://evil.example/",
             "/\\evil",
+            "/\t/evil.example",
+            "/\n/evil.example",
+            "/x\r\nSet-Cookie: a=b",
+            "/\u{7f}/evil.example",
             "/login",
         ] {
             assert_eq!(landing(bad, Role::Manager), "/", "{bad}");

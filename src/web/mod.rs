@@ -26,7 +26,9 @@ use crate::error::{Error, Result};
 use crate::jobs::Jobs;
 
 pub mod auth;
+mod control_characters;
 pub mod error;
+mod hashing;
 pub mod headers;
 mod health;
 mod imports;
@@ -69,12 +71,18 @@ pub struct WebConfig {
     /// (see [`auth::SessionCache`]): the most a session ended on another server, or from the
     /// command line, is still honoured here.
     pub session_cache_life: Duration,
+    /// How many password hashes may run at once (19 MiB and tens of milliseconds each), and
+    /// how long a login waits for one before it is answered 503 with `Retry-After`.
+    pub hash_slots: usize,
+    /// See [`WebConfig::hash_slots`].
+    pub hash_wait: Duration,
 }
 
 impl Default for WebConfig {
     /// 50 MB uploads, 30 s per request, 10 minutes per upload, 200 ms for `opt`'s search,
     /// cookies without `Secure` (the app serves plain HTTP on loopback by default), sessions
-    /// of a week that end after 12 hours unused, checked against the database every 5 s.
+    /// of a week that end after 12 hours unused, checked against the database every 5 s,
+    /// one password hash at a time per core, waited for at most 2 s.
     fn default() -> Self {
         WebConfig {
             max_upload_bytes: 50 * 1024 * 1024,
@@ -84,6 +92,8 @@ impl Default for WebConfig {
             opt_budget: crate::planning::DEFAULT_BUDGET,
             session_limits: crate::db::users::SessionLimits::default(),
             session_cache_life: DEFAULT_SESSION_CACHE_LIFE,
+            hash_slots: std::thread::available_parallelism().map_or(2, |n| n.get()),
+            hash_wait: Duration::from_secs(2),
         }
     }
 }
@@ -97,11 +107,11 @@ pub struct AppState {
     pub config: Arc<WebConfig>,
     /// Held by the import running now: imports run one at a time.
     import_slot: Arc<tokio::sync::Semaphore>,
+    /// Where password hashes run, [`WebConfig::hash_slots`] at a time (see `hashing`).
+    hasher: hashing::Hasher,
     /// Background work (simulations, replays), claimed in the database, one job at a time in
     /// this process: the machine's other cores serve the pages meanwhile.
     pub jobs: Jobs,
-    /// Finished season reviews, by the data they were computed from.
-    reviews: review::Reviews,
     /// What the plan page shows of stored field plans (finish, runners), read once each.
     split_facts: split_facts::SplitFacts,
     /// Rendered plan and team pages by the plan version they show.
@@ -119,12 +129,13 @@ impl AppState {
     /// The state for `db` with the given limits.
     pub fn with_config(db: Db, config: WebConfig) -> AppState {
         let sessions = auth::SessionCache::new(config.session_cache_life);
+        let hasher = hashing::Hasher::new(config.hash_slots, config.hash_wait);
         AppState {
             jobs: Jobs::new(db.clone(), 1),
             db,
             config: Arc::new(config),
             import_slot: Arc::new(tokio::sync::Semaphore::new(1)),
-            reviews: review::Reviews::default(),
+            hasher,
             split_facts: split_facts::SplitFacts::default(),
             pages: page_cache::PageCache::default(),
             sessions,
@@ -158,6 +169,7 @@ pub fn app(state: AppState) -> Router {
         )
         .route("/sw.js", get(service_worker))
         .fallback(|| async { WebError::NotFound })
+        .layer(axum::middleware::from_fn(control_characters::refuse))
         .layer(DefaultBodyLimit::max(SMALL_BODY_BYTES))
         .layer(TimeoutLayer::with_status_code(
             StatusCode::REQUEST_TIMEOUT,
@@ -207,10 +219,14 @@ pub async fn serve(listener: tokio::net::TcpListener, state: AppState) -> Result
         .map_err(|e| Error::io("listener", e))?;
     tracing::info!(%address, "serving");
     let jobs = state.jobs.clone();
-    axum::serve(listener, app(state))
-        .with_graceful_shutdown(shutdown_signal())
-        .await
-        .map_err(|e| Error::io(address.to_string(), e))?;
+    // With each connection's peer address, which the login's lockout counts by.
+    axum::serve(
+        listener,
+        app(state).into_make_service_with_connect_info::<SocketAddr>(),
+    )
+    .with_graceful_shutdown(shutdown_signal())
+    .await
+    .map_err(|e| Error::io(address.to_string(), e))?;
     tracing::info!("finishing background jobs");
     jobs.wait_idle().await;
     Ok(())

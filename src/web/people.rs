@@ -212,8 +212,17 @@ impl PeoplePage {
         })
     }
 
+    /// The page, answered with `status`; one that shows a password or a token (its only
+    /// copy) is not to be kept by the browser or a proxy (`Cache-Control: no-store`).
     fn answer(&self, status: StatusCode) -> Result<Response, WebError> {
-        Ok((status, render(self)?).into_response())
+        let mut response = (status, render(self)?).into_response();
+        if self.created.is_some() || self.new_token.is_some() {
+            response.headers_mut().insert(
+                axum::http::header::CACHE_CONTROL,
+                axum::http::HeaderValue::from_static("no-store"),
+            );
+        }
+        Ok(response)
     }
 }
 
@@ -301,7 +310,7 @@ async fn add(
             return page.answer(StatusCode::BAD_REQUEST);
         }
     };
-    let (password, hash) = generated_password().await?;
+    let (password, hash) = generated_password(&state).await?;
     let now = crate::db::now().unix_s();
     match users::create_user(&state.db, &login, role, team_leader, &hash, now, &actor).await {
         Ok(created) => {
@@ -383,14 +392,18 @@ fn role_noun(role: Role) -> &'static str {
     }
 }
 
-/// A new password and its hash (hashing is slow: off the async threads).
-async fn generated_password() -> Result<(String, String), WebError> {
-    let (password, hash) = tokio::task::spawn_blocking(|| {
-        let password = users::generate_password();
-        let hash = users::hash_password(&password);
-        (password, hash)
-    })
-    .await?;
+/// A new password and its hash (hashing is slow: on the hashing threads, as at login).
+async fn generated_password(state: &AppState) -> Result<(String, String), WebError> {
+    let busy = || WebError::App(Error::Invalid(super::login::BUSY.to_owned()));
+    let slot = state.hasher.slot().await.ok_or_else(busy)?;
+    let (password, hash) = slot
+        .run(|| {
+            let password = users::generate_password();
+            let hash = users::hash_password(&password);
+            (password, hash)
+        })
+        .await
+        .ok_or(WebError::Panicked)?;
     Ok((password, hash?))
 }
 
@@ -418,7 +431,7 @@ async fn enable(
     Path(login): Path<String>,
 ) -> Result<Response, WebError> {
     let login = Login::parse(&login).map_err(|_| WebError::NotFound)?;
-    let (password, hash) = generated_password().await?;
+    let (password, hash) = generated_password(&state).await?;
     match users::enable_user(&state.db, &login, &hash, &user.login).await {
         Ok(enabled) => {
             tracing::info!(
@@ -448,7 +461,7 @@ async fn new_password(
     if login.as_str() == user.login {
         return Ok(Redirect::to("/password").into_response());
     }
-    let (password, hash) = generated_password().await?;
+    let (password, hash) = generated_password(&state).await?;
     match users::change_password(&state.db, &login, &hash, None, &user.login).await {
         Ok((changed, _)) => {
             state.sessions.forget_user(changed.id);
