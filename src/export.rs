@@ -21,7 +21,21 @@ pub const HEADER: [&str; 8] = [
 /// Between a team's fields in the `fields` column.
 const FIELD_SEPARATOR: &str = ";";
 
-/// The rows as CSV (comma-separated, a header row, speeds to 0.01 g/s).
+/// A text cell as a spreadsheet may read it safely: one that begins with `=`, `+`, `-`, `@`,
+/// a tab or a carriage return would be run as a formula when the file is opened (a worker
+/// named `=HYPERLINK(…)`), so it gets a leading `'`, as OWASP's "CSV injection" page advises.
+/// Only the farm's text goes through here (ids, names, fields): the numbers this program
+/// writes, such as a level of `-1`, are numbers and stay as they are.
+pub fn csv_text(cell: &str) -> std::borrow::Cow<'_, str> {
+    if cell.starts_with(['=', '+', '-', '@', '\t', '\r']) {
+        format!("'{cell}").into()
+    } else {
+        cell.into()
+    }
+}
+
+/// The rows as CSV (comma-separated, a header row, speeds to 0.01 g/s); the farm's text is
+/// neutralised by [`csv_text`].
 pub fn to_csv(rows: &[ExportRow]) -> Result<Vec<u8>> {
     let mut writer = csv::Writer::from_writer(Vec::new());
     let failed = |e: csv::Error| Error::Invalid(format!("export: {e}"));
@@ -30,10 +44,10 @@ pub fn to_csv(rows: &[ExportRow]) -> Result<Vec<u8>> {
         writer
             .write_record([
                 row.date.to_string(),
-                row.team_leader.clone(),
-                row.fields.join(FIELD_SEPARATOR),
-                row.worker_id.clone(),
-                row.worker_name.clone().unwrap_or_default(),
+                csv_text(&row.team_leader).into_owned(),
+                csv_text(&row.fields.join(FIELD_SEPARATOR)).into_owned(),
+                csv_text(&row.worker_id).into_owned(),
+                csv_text(row.worker_name.as_deref().unwrap_or_default()).into_owned(),
                 row.role.to_string(),
                 row.level.to_string(),
                 format!("{:.2}", row.speed_g_per_s),
@@ -82,4 +96,26 @@ pub fn to_xlsx(rows: &[ExportRow]) -> Result<Vec<u8>> {
             .map_err(failed)?;
     }
     workbook.save_to_buffer().map_err(failed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cells_a_spreadsheet_would_run_as_formulas_are_neutralised() {
+        for formula in [
+            "=HYPERLINK(\"http://x/?leak\",\"Click\")",
+            "@SUM(A1:A9)",
+            "+1+1",
+            "-2+3",
+            "\tcmd",
+            "\r=1",
+        ] {
+            assert_eq!(csv_text(formula), format!("'{formula}"));
+        }
+        for plain in ["Ana Horvat", "W-017", "", "1+1", "O'Neill"] {
+            assert_eq!(csv_text(plain), plain);
+        }
+    }
 }

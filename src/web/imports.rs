@@ -161,11 +161,17 @@ async fn read_multipart(mut multipart: Multipart, limit_bytes: usize) -> Result<
     Ok(upload)
 }
 
-/// The last part of a path a browser or script may send as a file name.
+/// An upload's file name as stored: the last part of the path a browser or script may send,
+/// without control characters (a NUL in a multipart name would otherwise reach the database,
+/// which PostgreSQL refuses), at most 255 characters.
 fn base_name(name: &str) -> String {
     name.rsplit(['/', '\\'])
         .next()
         .unwrap_or(name)
+        .chars()
+        .filter(|c| !c.is_control())
+        .take(255)
+        .collect::<String>()
         .trim()
         .to_owned()
 }
@@ -598,6 +604,8 @@ mod tests {
         assert_eq!(base_name("C:\\Users\\farm\\day.csv"), "day.csv");
         assert_eq!(base_name("../../etc/day.csv"), "day.csv");
         assert_eq!(base_name("day.csv"), "day.csv");
+        assert_eq!(base_name("da\0y\u{1b}.csv"), "day.csv");
+        assert_eq!(base_name(&"a".repeat(1000)).len(), 255);
     }
 
     #[test]
