@@ -134,3 +134,51 @@ postgres_test! {
         assert_eq!(claim(&one, &key).await.1, 1, "one run in all");
     }
 }
+
+postgres_test! {
+    async fn a_season_review_computed_on_one_server_is_shown_by_the_other_and_not_run_again(test: TestDb) {
+        crate::util::run_ok(&test, &["import", crate::browser::SEASON]);
+        let [one, other] = two_servers(&test).await;
+        let password = one.add_user("boss", Role::Manager, None).await;
+        let (on_one, on_other) = (one.browser(), other.browser());
+        one.log_in(&on_one, "boss", &password).await;
+        other.log_in(&on_other, "boss", &password).await;
+        let range = [("from", "2026-05-04"), ("to", "2026-05-06")];
+        let page = "/review?from=2026-05-04&to=2026-05-06";
+        let text = |client: &reqwest::Client, app: &TestApp| {
+            let request = client.get(app.url(page)).send();
+            async move { request.await.expect("GET").text().await.expect("body") }
+        };
+
+        let started = on_one.post(one.url("/review")).form(&range).send().await.expect("POST");
+        assert_eq!(started.status(), StatusCode::SEE_OTHER);
+        let mut shown = text(&on_one, &one).await;
+        // Bounded polling, not a timing assertion.
+        for _ in 0..600 {
+            if !shown.contains("Replaying the season") {
+                break;
+            }
+            tokio::time::sleep(Duration::from_millis(200)).await;
+            shown = text(&on_one, &one).await;
+        }
+        assert!(shown.contains("Historic: 2026-05-04 – 2026-05-06"), "{shown}");
+
+        let elsewhere = text(&on_other, &other).await;
+        assert!(elsewhere.contains("Historic: 2026-05-04 – 2026-05-06"), "the other server shows no result: {elsewhere}");
+        assert!(!elsewhere.contains("Not run for this range"), "{elsewhere}");
+        let jobs = |db: &Db| {
+            let db = db.clone();
+            async move {
+                on_pool!(&db, pool => sqlx::query_scalar::<_, i64>("SELECT COUNT(*) FROM jobs").fetch_one(pool).await.expect("jobs"))
+            }
+        };
+        let before = jobs(&test.db).await;
+        let again = on_other.post(other.url("/review")).form(&range).send().await.expect("POST");
+        assert_eq!(again.status(), StatusCode::SEE_OTHER);
+        assert_eq!(jobs(&test.db).await, before, "the other server started the replay again");
+        let claimed: i64 = on_pool!(&test.db, pool => {
+            sqlx::query_scalar("SELECT COALESCE(MAX(claims), 0) FROM jobs").fetch_one(pool).await.expect("claims")
+        });
+        assert_eq!(claimed, 1, "the review ran more than once");
+    }
+}
