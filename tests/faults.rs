@@ -308,10 +308,14 @@ db_test! {
             .expect("log in");
         assert_eq!(logged_in.status(), StatusCode::SEE_OTHER);
 
-        // 300 logins at once with made-up names, as the probe sent them.
+        // 300 logins at once with made-up names, as the probe sent them, from 150 addresses
+        // (loopback's 127.0.1.x), so that the per-address limit lets every one through to
+        // the hash slots.
         let storm: Vec<_> = (0..300)
             .map(|i| {
-                let (client, url, origin) = (reqwest::Client::new(), format!("{base}/login"), base.clone());
+                let address = std::net::IpAddr::from([127, 0, 1, 1 + (i % 150) as u8]);
+                let client = reqwest::Client::builder().local_address(address).build().expect("client");
+                let (url, origin) = (format!("{base}/login"), base.clone());
                 tokio::spawn(async move {
                     let login = format!("intruder{i}");
                     client

@@ -53,10 +53,11 @@ db_test! {
         let app = TestApp::spawn(&test).await;
         let password = app.add_user("anna", Role::Manager, None).await;
 
-        // The right password is the 80th: before the attempts were counted ahead of the
-        // hash, 99 guesses were checked and the 80th got a session.
+        // All from one address, whose first 30 pass the rate limit; the right password is
+        // the 20th sent. Before the attempts were counted ahead of the hash, every guess let
+        // through was checked, and the right one got a session.
         let attempts = (0..100)
-            .map(|i| ("anna".to_owned(), if i == 79 { password.clone() } else { format!("guess {i}") }))
+            .map(|i| ("anna".to_owned(), if i == 19 { password.clone() } else { format!("guess {i}") }))
             .collect();
         let responses = parallel_logins(&app, attempts).await;
 
@@ -282,5 +283,34 @@ db_test! {
         assert_eq!(locked.status(), StatusCode::TOO_MANY_REQUESTS, "the stranger's address is locked");
         assert_eq!(owner.status(), StatusCode::SEE_OTHER, "the owner was locked out by a stranger");
         assert!(has_session(&owner));
+    }
+}
+
+db_test! {
+    async fn one_address_gets_thirty_logins_at_once_and_then_429_while_others_go_on(test: TestDb) {
+        let app = TestApp::spawn(&test).await;
+        let password = app.add_user("anna", Role::Manager, None).await;
+        let attempts = (0..31).map(|i| (format!("nobody{i}"), "a guess".to_owned())).collect();
+
+        let responses = parallel_logins(&app, attempts).await;
+
+        let limited: Vec<_> = responses
+            .iter()
+            .filter(|r| r.status() == StatusCode::TOO_MANY_REQUESTS)
+            .collect();
+        assert_eq!(limited.len(), 1, "{:?}", responses.iter().map(|r| r.status()).collect::<Vec<_>>());
+        assert!(limited[0].headers().get(RETRY_AFTER).is_some());
+        let elsewhere = reqwest::Client::builder()
+            .local_address(std::net::IpAddr::from([127, 0, 0, 3]))
+            .redirect(reqwest::redirect::Policy::none())
+            .build()
+            .expect("client")
+            .post(app.url("/login"))
+            .header("Origin", app.url(""))
+            .form(&[("login", "anna"), ("password", password.as_str()), ("next", "")])
+            .send()
+            .await
+            .expect("POST");
+        assert_eq!(elsewhere.status(), StatusCode::SEE_OTHER, "another address was limited too");
     }
 }

@@ -5,10 +5,13 @@
 //! [`users::FREE_FAILURES`] in a row the login is locked from that address for a doubling
 //! time ([`users::lockout_s`]), and per login name alone, locked for every address after
 //! [`users::FREE_FAILURES_PER_LOGIN`] (so that a stranger cannot lock its owner out). A
-//! locked attempt is answered 429 without checking the password. Hashes run a few at a
-//! time ([`super::WebConfig::hash_slots`]); a login that finds none free is answered 503.
+//! locked attempt is answered 429 without checking the password. Before all that, one
+//! client address may try [`super::login_rate::BURST`] logins at once and then one every
+//! two seconds (429 past it). Hashes run a few at a time ([`super::WebConfig::hash_slots`]);
+//! a login that finds none free is answered 503.
 
-use std::net::SocketAddr;
+use std::net::{IpAddr, SocketAddr};
+use std::time::Instant;
 
 use askama::Template;
 use axum::Router;
@@ -89,6 +92,15 @@ async fn log_in(
     Form(form): Form<LoginForm>,
 ) -> Result<Response, WebError> {
     let mut page = LoginPage::new(form.login.clone(), form.next.clone());
+    let address = client_address(&extensions);
+    if let Some(wait_s) = address.and_then(|ip| state.login_rate.take(ip, Instant::now())) {
+        page.password_error = Some(format!(
+            "Too many logins from this address; try again in {}.",
+            duration_words(i64::try_from(wait_s).unwrap_or(i64::MAX))
+        ));
+        let response = page.answer(StatusCode::TOO_MANY_REQUESTS)?;
+        return Ok(retry_after(response, wait_s));
+    }
     let login = match Login::parse(&form.login) {
         Ok(login) => login,
         Err(error) => {
@@ -108,7 +120,10 @@ async fn log_in(
     let now = crate::db::now().unix_s();
     // Counted before the hash, so that parallel guesses cannot outrun the lockout: under
     // the login from this address, and under the login alone with a higher bar.
-    let from_here = format!("{} from {}", login.as_str(), client_address(&extensions));
+    let from_here = match address {
+        Some(ip) => format!("{} from {ip}", login.as_str()),
+        None => format!("{} from an unknown address", login.as_str()),
+    };
     let mut locked = None;
     for (key, free) in [
         (from_here.as_str(), users::FREE_FAILURES),
@@ -168,12 +183,12 @@ fn retry_after(mut response: Response, seconds: u64) -> Response {
 /// What a request that found no hashing thread free is told (with 503 and `Retry-After`).
 pub(super) const BUSY: &str = "The server is busy; try again in a moment.";
 
-/// The address the request came from (the proxy's, behind one), or `unknown` when the server
-/// was not started with it ([`super::serve`] is).
-fn client_address(extensions: &Extensions) -> String {
+/// The address the request came from (the proxy's, behind one), if the server was started
+/// with it ([`super::serve`] is).
+fn client_address(extensions: &Extensions) -> Option<IpAddr> {
     extensions
         .get::<ConnectInfo<SocketAddr>>()
-        .map_or_else(|| "unknown".to_owned(), |info| info.0.ip().to_string())
+        .map(|info| info.0.ip())
 }
 
 async fn log_out(State(state): State<AppState>, headers: HeaderMap) -> Result<Response, WebError> {

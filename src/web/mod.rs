@@ -33,6 +33,7 @@ pub mod headers;
 mod health;
 mod imports;
 mod login;
+mod login_rate;
 mod overview;
 mod page_cache;
 mod people;
@@ -118,6 +119,8 @@ pub struct AppState {
     pages: page_cache::PageCache,
     /// Sessions seen recently (see [`auth::SessionCache`]).
     sessions: auth::SessionCache,
+    /// How often each client address may try to log in (see `login_rate`).
+    login_rate: login_rate::LoginRate,
 }
 
 impl AppState {
@@ -139,6 +142,7 @@ impl AppState {
             split_facts: split_facts::SplitFacts::default(),
             pages: page_cache::PageCache::default(),
             sessions,
+            login_rate: login_rate::LoginRate::default(),
         }
     }
 }
