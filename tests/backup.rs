@@ -51,6 +51,16 @@ fn a_small_season(test: &TestDb) -> i64 {
     listed[0]["id"].as_i64().expect("a plan id")
 }
 
+/// [`a_small_season`] backed up to `farm.backup` in a new folder: the folder and the file's text.
+fn a_small_season_backed_up(test: &TestDb) -> (tempfile::TempDir, String) {
+    a_small_season(test);
+    let dir = tempfile::tempdir().expect("temporary folder");
+    let file = dir.path().join("farm.backup");
+    run_ok(test, &["backup", "--out", file.to_str().expect("path")]);
+    let whole = std::fs::read_to_string(&file).expect("the backup");
+    (dir, whole)
+}
+
 /// A fresh database of the other backend (SQLite when PostgreSQL is not configured).
 async fn other_backend(test: &TestDb) -> TestDb {
     if test.backend() == "sqlite" && std::env::var("TEST_DATABASE_URL").is_ok() {
@@ -106,11 +116,7 @@ db_test! {
 
 db_test! {
     async fn a_truncated_edited_or_foreign_file_is_refused_and_changes_nothing(test: TestDb) {
-        a_small_season(&test);
-        let dir = tempfile::tempdir().expect("temporary folder");
-        let file = dir.path().join("farm.backup");
-        run_ok(&test, &["backup", "--out", file.to_str().expect("path")]);
-        let whole = std::fs::read_to_string(&file).expect("the backup");
+        let (dir, whole) = a_small_season_backed_up(&test);
         let target = TestDb::sqlite().await;
         run_ok(&target, &["user", "list"]);
 
@@ -170,11 +176,7 @@ db_test! {
 
 db_test! {
     async fn a_backup_piped_in_is_restored_whole_and_a_file_that_changes_after_its_check_changes_nothing(test: TestDb) {
-        a_small_season(&test);
-        let dir = tempfile::tempdir().expect("temporary folder");
-        let file = dir.path().join("farm.backup");
-        run_ok(&test, &["backup", "--out", file.to_str().expect("path")]);
-        let whole = std::fs::read_to_string(&file).expect("the backup");
+        let (_dir, whole) = a_small_season_backed_up(&test);
         let target = TestDb::sqlite().await;
 
         // `cat farm.backup | harvest restore /dev/stdin`: a pipe cannot be read twice.

@@ -107,7 +107,8 @@ pub(super) async fn backup(database_url: &str, args: &BackupArgs) -> Result<Exit
     let file = private_file(&partial).map_err(|e| Error::io(&partial, e))?;
     let mut out = BufWriter::new(file);
     let bar = spinner("backing up");
-    let written = backup::write(&db, &mut out, &|| bar.inc(1)).await;
+    let name = partial.display().to_string();
+    let written = backup::write(&db, &mut out, &name, &|| bar.inc(1)).await;
     bar.finish_and_clear();
     db.close().await;
     let finished = written.and_then(|summary| {

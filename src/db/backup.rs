@@ -182,9 +182,15 @@ async fn select_json(db: &Db, table: &str) -> Result<String> {
 }
 
 /// Writes a consistent copy of `db` to `out` (every table read in one read-only snapshot, so a
-/// running import's transaction is in it whole or not at all), calling `on_row` after each row.
+/// running import's transaction is in it whole or not at all), calling `on_row` after each row;
+/// `name` names `out` in messages (a full disk says which file it stopped).
 #[tracing::instrument(skip_all)]
-pub async fn write(db: &Db, out: &mut impl Write, on_row: &dyn Fn()) -> Result<Summary> {
+pub async fn write(
+    db: &Db,
+    out: &mut impl Write,
+    name: &str,
+    on_row: &dyn Fn(),
+) -> Result<Summary> {
     let header = Header {
         format: FORMAT.into(),
         version: VERSION,
@@ -208,7 +214,7 @@ pub async fn write(db: &Db, out: &mut impl Write, on_row: &dyn Fn()) -> Result<S
     let mut line = |out: &mut dyn Write, text: &str| -> Result<()> {
         hash.update(text.as_bytes());
         hash.update(b"\n");
-        writeln!(out, "{text}").map_err(|e| Error::io("backup", e))
+        writeln!(out, "{text}").map_err(|e| Error::io(name, e))
     };
     line(out, &to_json(&header)?)?;
     let mut counts = Vec::with_capacity(TABLES.len());
@@ -243,7 +249,7 @@ pub async fn write(db: &Db, out: &mut impl Write, on_row: &dyn Fn()) -> Result<S
         rows: counts.iter().cloned().collect(),
         sha256: hex(&hash.finalize()),
     };
-    writeln!(out, "{}", to_json(&end)?).map_err(|e| Error::io("backup", e))?;
+    writeln!(out, "{}", to_json(&end)?).map_err(|e| Error::io(name, e))?;
     Ok(Summary {
         header,
         rows: counts,
