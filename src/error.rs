@@ -4,12 +4,13 @@
 /// Everything that can go wrong above the domain layer.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
-    /// The database refused or failed a query.
+    /// The database refused or failed a query: sqlx's error, held opaque so that only `db`
+    /// names sqlx (`db` converts it).
     #[error("database error: {0}")]
-    Database(#[from] crate::db::SqlError),
-    /// A migration could not be applied.
+    Database(Box<dyn std::error::Error + Send + Sync>),
+    /// A migration could not be applied (sqlx's migration error, held the same way).
     #[error("database migration failed: {0}")]
-    Migrate(#[from] crate::db::MigrateError),
+    Migrate(Box<dyn std::error::Error + Send + Sync>),
     /// Stored data the application cannot read (an unknown status, method or fruit, JSON that
     /// does not parse): a fault of the store, not of the request — a server error, logged.
     #[error("stored data is unreadable: {0}")]

@@ -35,7 +35,7 @@ pub struct ReplayRequest {
     pub to: Option<NaiveDate>,
     /// Seed of the k-means initialisation.
     pub seed: u64,
-    /// How long `opt` may search each day (`None`: 200 ms).
+    /// How long `opt` may search each day (`None`: [`crate::planning::DEFAULT_BUDGET`]).
     pub opt_budget: Option<std::time::Duration>,
 }
 

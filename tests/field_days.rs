@@ -84,7 +84,9 @@ async fn assert_exact(test: &TestDb, step: &str) {
         .await
         .expect("model");
 
-    field_days::rebuild(&test.db).await.expect("rebuild");
+    speed_tallies::rebuild_with_field_days(&test.db)
+        .await
+        .expect("rebuild");
     let rebuilt = field_days::all_rows(&test.db).await.expect("rows");
     assert_eq!(kept.len(), rebuilt.len(), "{step}: rows");
     assert_eq!(kept, rebuilt, "{step}: the aggregate");

@@ -417,7 +417,7 @@ db_test! {
             let team_runners = split["runners"].as_i64().expect("runners");
             let size = json["members"].as_array().expect("members").len() as i64;
             let finish = harvest::format::hours(split["field_plan"]["finish_s"].as_f64().expect("finish"));
-            let advice = harvest::runner_split::edge_advice(team_runners as i32, size as usize)
+            let advice = harvest::team::split::edge_advice(team_runners as i32, size as usize)
                 .map(|a| format!(" {a}"))
                 .unwrap_or_default();
             let noun = if team_runners == 1 { "runner" } else { "runners" };

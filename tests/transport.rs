@@ -8,7 +8,7 @@ use std::time::Duration;
 
 use harvest::db::users::Role;
 use harvest::on_pool;
-use harvest::transport::{Comparison, Transport, TransportRow};
+use harvest::team::transport::{Comparison, Transport, TransportRow};
 use reqwest::{Client, StatusCode};
 
 use crate::db_test;

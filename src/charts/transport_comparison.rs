@@ -4,7 +4,7 @@
 use plotters::prelude::*;
 
 use super::ChartError;
-use crate::transport::Comparison;
+use crate::team::transport::Comparison;
 
 const SIZE_PX: (u32, u32) = (800, 420);
 const MEAN: RGBColor = RGBColor(20, 70, 200);

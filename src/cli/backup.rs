@@ -67,8 +67,7 @@ fn print(path: &Path, summary: &Summary, json: bool, verb: &str) -> Result<()> {
             summary,
             total_rows: summary.total_rows(),
         };
-        let text = serde_json::to_string(&report).map_err(|e| Error::Invalid(e.to_string()))?;
-        outln!("{text}");
+        super::json_line(&report)?;
     } else {
         outln!(
             "{verb} {} rows in {} tables ({}, migrations up to {}, taken {}): {}",

@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 use indicatif::ProgressBar;
 use serde::Serialize;
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::planning::{DataMode, Method, Replay};
 use crate::season::{self, ReplayRequest};
 
@@ -46,7 +46,7 @@ pub struct EvaluateArgs {
     #[command(flatten)]
     pub pay: PayArgs,
     /// How long opt may search each day, in milliseconds.
-    #[arg(long, value_name = "MS", default_value_t = 200)]
+    #[arg(long, value_name = "MS", default_value_t = crate::planning::DEFAULT_BUDGET_MS)]
     pub opt_budget_ms: u64,
     /// Print one JSON document (per-day rows and the summary) instead of text.
     #[arg(long)]
@@ -80,8 +80,7 @@ pub(super) async fn run(database_url: &str, args: EvaluateArgs) -> Result<ExitCo
     let result = input.run(&|| bar.inc(1))?;
     bar.finish_and_clear();
     if args.json {
-        let json = serde_json::to_string(&result).map_err(|e| Error::Invalid(e.to_string()))?;
-        outln!("{json}");
+        super::json_line(&result)?;
     } else {
         print_text(
             &result.replay,

@@ -21,6 +21,14 @@ macro_rules! outln {
     }};
 }
 
+/// Prints `value` as one line of JSON on standard output: every command's `--json`.
+pub(crate) fn json_line<T: serde::Serialize>(value: &T) -> crate::error::Result<()> {
+    let json =
+        serde_json::to_string(value).map_err(|e| crate::error::Error::Invalid(e.to_string()))?;
+    outln!("{json}");
+    Ok(())
+}
+
 mod backup;
 mod demo;
 mod evaluate;
@@ -101,7 +109,7 @@ pub struct ServeArgs {
         long,
         value_name = "MS",
         env = "HARVEST_OPT_BUDGET_MS",
-        default_value_t = 200
+        default_value_t = crate::planning::DEFAULT_BUDGET_MS
     )]
     pub opt_budget_ms: u64,
     /// How long a session lasts after logging in, in hours, however busy it is.

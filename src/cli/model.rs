@@ -8,7 +8,7 @@ use importers::Fruit;
 use serde::Serialize;
 
 use crate::db::worker_model;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::workforce::{FruitClusters, WorkerFruitDetail, WorkerModelParams};
 
 /// Options of `model`.
@@ -99,8 +99,7 @@ pub(super) async fn run(database_url: &str, args: ModelArgs) -> Result<ExitCode>
         workers: model.details().iter().filter(|d| wanted(d.fruit)).collect(),
     };
     if args.json {
-        let json = serde_json::to_string(&report).map_err(|e| Error::Invalid(e.to_string()))?;
-        outln!("{json}");
+        super::json_line(&report)?;
     } else {
         print_text(&report);
     }

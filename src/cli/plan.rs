@@ -14,7 +14,7 @@ use crate::error::{Error, Result};
 use crate::format::{hours, hours_change};
 use crate::planner::{self, Edits, MoveError, kilograms_to_grams};
 use crate::planning::{Method, Metrics};
-use crate::runner_split;
+use crate::team::split;
 
 use super::pay::PayArgs;
 
@@ -33,7 +33,7 @@ pub struct PlanArgs {
     #[arg(long, value_parser = parse_method)]
     pub method: Option<Method>,
     /// How long opt may search, in milliseconds; a search cut short says so.
-    #[arg(long, value_name = "MS", default_value_t = 200,
+    #[arg(long, value_name = "MS", default_value_t = crate::planning::DEFAULT_BUDGET_MS,
           conflicts_with_all = ["moves", "publish", "list", "show"])]
     pub opt_budget_ms: u64,
     /// Workers on the weekly list who will not come, comma-separated.
@@ -187,15 +187,9 @@ async fn generate(db: &Db, date: NaiveDate, args: &PlanArgs) -> Result<()> {
     print_plan(db, &stored, args.json).await
 }
 
-fn json_line<T: serde::Serialize>(value: &T) -> Result<()> {
-    let json = serde_json::to_string(value).map_err(|e| Error::Invalid(e.to_string()))?;
-    outln!("{json}");
-    Ok(())
-}
-
 fn print_listing(listing: &[PlanListing], json: bool) -> Result<()> {
     if json {
-        return json_line(&listing);
+        return super::json_line(&listing);
     }
     if listing.is_empty() {
         outln!("No plans stored.");
@@ -217,7 +211,7 @@ fn print_listing(listing: &[PlanListing], json: bool) -> Result<()> {
 /// Prints the plan; as text, with each team's stored runner split as the plan page shows it.
 async fn print_plan(db: &Db, stored: &StoredPlan, json: bool) -> Result<()> {
     if json {
-        return json_line(stored);
+        return super::json_line(stored);
     }
     let splits = runner_splits::summaries(db, stored.id).await?;
     let plan = &stored.plan;
@@ -266,7 +260,7 @@ async fn print_plan(db: &Db, stored: &StoredPlan, json: bool) -> Result<()> {
                     runner_splits::find(db, stored.id, split.position, Detail::FieldPlan)
                         .await?
                         .map(|s| s.field_plan);
-                let (_, line) = runner_split::describe(split, field_plan.map(|p| p.finish_s), &ids);
+                let (_, line) = split::describe(split, field_plan.map(|p| p.finish_s), &ids);
                 outln!("  {:<24} {line}", "");
             }
             // A fresh plan has no split at all: said once below rather than for every team.

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use chrono::NaiveDate;
-use clap::Args;
+use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 use sim::robots::{
@@ -18,6 +18,29 @@ use sim::robots::{
 
 use crate::charts::{self, TransportLine};
 use crate::error::{Error, Result};
+use crate::team::transport::ROBOT_SPEED_M_PER_S;
+
+/// A scheduling policy as `--policy` names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum PolicyName {
+    /// Every picker carries their own trays (no robots, no runners).
+    Manual,
+    /// Reactive: a request when the tray is full, scheduled by SRPT-CONVERT.
+    Reactive,
+    /// Predictive, scheduled by SRPT-CONVERT.
+    Srpt,
+    /// Predictive, scheduled by branch and bound.
+    Bab,
+    /// The multiple-scenario approach with request rejection.
+    Msa,
+}
+
+impl std::fmt::Display for PolicyName {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let value = self.to_possible_value().expect("every policy has a name");
+        f.write_str(value.get_name())
+    }
+}
 
 /// Options of `robots`.
 #[derive(Debug, Args)]
@@ -32,9 +55,10 @@ pub struct RobotsArgs {
     /// The team leader whose planned team to compare (with --plan-date).
     #[arg(long, value_name = "LEADER", requires = "plan_date")]
     pub team: Option<String>,
-    /// Policies, repeatable or comma-separated: manual, reactive, srpt, bab, msa.
-    #[arg(long, value_delimiter = ',', default_values_t = ["manual".to_string(), "srpt".to_string()])]
-    pub policy: Vec<String>,
+    /// Policies, repeatable or comma-separated.
+    #[arg(long, value_enum, ignore_case = true, value_delimiter = ',',
+          default_values_t = [PolicyName::Manual, PolicyName::Srpt])]
+    pub policy: Vec<PolicyName>,
     /// Robot counts to try.
     #[arg(long, value_delimiter = ',', default_values_t = [4usize, 5, 6, 8, 10, 12, 14])]
     pub robots: Vec<usize>,
@@ -45,7 +69,7 @@ pub struct RobotsArgs {
     #[arg(long, value_delimiter = ',', default_values_t = [0.8, 0.9, 0.95, 1.0])]
     pub fr: Vec<f64>,
     /// Robot speed on the headland and in the furrows, m/s.
-    #[arg(long, value_name = "M_PER_S", default_value_t = 1.5,
+    #[arg(long, value_name = "M_PER_S", default_value_t = ROBOT_SPEED_M_PER_S,
           conflicts_with_all = ["headland_speed", "furrow_speed"])]
     pub robot_speed: f64,
     /// Robot speed on the headland, m/s (with --furrow-speed; Peng Ch. 3: 0.4).
@@ -117,7 +141,7 @@ struct Document<'a> {
 }
 
 /// Whose harvest is run: the scenario's crew of equals (and its size), or a planned team's
-/// pickers, each with their own fill time (`crate::transport`).
+/// pickers, each with their own fill time (`crate::team::transport`).
 enum Crew {
     Equal(CrewDistributions, usize),
     Planned(PlannedCrew),
@@ -143,8 +167,8 @@ async fn planned_team(
             "no plan for {date} has a team led by {team:?}: run `harvest plan --date {date}` first"
         ))
     })?;
-    let block = crate::transport::block(&planned).map_err(invalid)?;
-    let (mut crew, _) = crate::transport::crew(&planned, &block).map_err(invalid)?;
+    let block = crate::team::transport::block(&planned).map_err(invalid)?;
+    let (mut crew, _) = crate::team::transport::crew(&planned, &block).map_err(invalid)?;
     if let Some(path) = &args.distributions {
         for picker in &mut crew.pickers {
             read_distributions(path, picker)?;
@@ -229,9 +253,7 @@ pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCod
         write(path, &chart(&rows, args)?)?;
     }
     if args.json {
-        let json = serde_json::to_string(&Document { results: &rows })
-            .map_err(|e| Error::Invalid(e.to_string()))?;
-        outln!("{json}");
+        super::json_line(&Document { results: &rows })?;
     } else {
         print_text(&rows, args, pickers, &title);
     }
@@ -266,22 +288,19 @@ fn setups(args: &RobotsArgs, pickers: usize) -> Result<Vec<RunSetup>> {
             .map(|&count| Carriers::Runners { count }),
     );
     let mut out = Vec::new();
-    for name in &args.policy {
-        let policies: Vec<Policy> = match name.trim().to_ascii_lowercase().as_str() {
-            "manual" => vec![Policy::Manual],
-            "reactive" => vec![Policy::REACTIVE],
-            "srpt" | "bab" => {
-                let solver = if name.trim().eq_ignore_ascii_case("bab") {
-                    Solver::BranchAndBound
-                } else {
-                    Solver::SrptConvert
-                };
-                args.fr
-                    .iter()
-                    .map(|&fill_ratio| Policy::Predictive { fill_ratio, solver })
-                    .collect()
-            }
-            "msa" => args
+    for &name in &args.policy {
+        let predictive = |solver| {
+            args.fr
+                .iter()
+                .map(|&fill_ratio| Policy::Predictive { fill_ratio, solver })
+                .collect()
+        };
+        let policies: Vec<Policy> = match name {
+            PolicyName::Manual => vec![Policy::Manual],
+            PolicyName::Reactive => vec![Policy::REACTIVE],
+            PolicyName::Srpt => predictive(Solver::SrptConvert),
+            PolicyName::Bab => predictive(Solver::BranchAndBound),
+            PolicyName::Msa => args
                 .fr
                 .iter()
                 .map(|&fill_ratio| {
@@ -295,11 +314,6 @@ fn setups(args: &RobotsArgs, pickers: usize) -> Result<Vec<RunSetup>> {
                     })
                 })
                 .collect(),
-            other => {
-                return Err(invalid(format!(
-                    "unknown policy {other:?}: manual, reactive, srpt, bab or msa"
-                )));
-            }
         };
         for policy in policies {
             if policy == Policy::Manual {

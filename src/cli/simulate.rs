@@ -21,7 +21,7 @@ use sim::{
 
 use crate::charts;
 use crate::error::{Error, Result};
-use crate::runner_split::PlannedTeamField;
+use crate::team::PlannedTeamField;
 
 /// Options of `simulate`.
 #[derive(Debug, Args)]
@@ -108,7 +108,7 @@ async fn planned_team(
             planned.fields.join(", ")
         );
     }
-    let scenario = crate::runner_split::scenario(&planned, args.fruit_weight_g).map_err(invalid)?;
+    let scenario = crate::team::split::scenario(&planned, args.fruit_weight_g).map_err(invalid)?;
     Ok((scenario, planned))
 }
 
@@ -132,7 +132,7 @@ struct FieldPlanMeasures {
 }
 
 impl FieldPlanMeasures {
-    fn of(plan: &crate::runner_split::FieldPlan) -> Self {
+    fn of(plan: &crate::team::field_plan::FieldPlan) -> Self {
         Self {
             seed: plan.seed,
             aisle_reentries: plan
@@ -218,7 +218,7 @@ pub(super) async fn run(database_url: &str, args: &SimulateArgs) -> Result<ExitC
     bar.finish_and_clear();
     if let Some(planned) = planned.as_ref().filter(|_| args.store) {
         let db = super::connect(database_url).await?;
-        let split = crate::split_job::store(&db, planned, &sim, &report, &seeds).await?;
+        let split = crate::team::jobs::store_split(&db, planned, &sim, &report, &seeds).await?;
         db.close().await;
         if !args.json {
             outln!(
@@ -243,18 +243,21 @@ pub(super) async fn run(database_url: &str, args: &SimulateArgs) -> Result<ExitC
         None => (1..=sim.team_size()).map(|i| format!("W{i:03}")).collect(),
     };
     let field_id = planned.as_ref().map_or("scenario", |p| p.field_id.as_str());
-    let plan =
-        crate::runner_split::recommended_field_plan(&sim, field_id, &worker_ids, &report, seeds[0])
-            .map_err(invalid)?;
+    let plan = crate::team::field_plan::recommended_field_plan(
+        &sim,
+        field_id,
+        &worker_ids,
+        &report,
+        seeds[0],
+    )
+    .map_err(invalid)?;
     let measures = FieldPlanMeasures::of(&plan);
     if args.json {
-        let json = serde_json::to_string(&Report {
+        super::json_line(&Report {
             runs: &report.runs,
             recommendation: &report.recommendation,
             field_plan: measures,
-        })
-        .map_err(|e| Error::Invalid(e.to_string()))?;
-        outln!("{json}");
+        })?;
     } else {
         print_text(&sim, &report, seeds.len(), strategies.len());
         outln!();

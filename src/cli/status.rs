@@ -6,7 +6,7 @@ use chrono::NaiveDate;
 use clap::Args;
 
 use crate::db::overview::{Overview, overview};
-use crate::error::{Error, Result};
+use crate::error::Result;
 
 /// Options of `status`.
 #[derive(Debug, Args)]
@@ -29,8 +29,7 @@ pub(super) async fn run(database_url: &str, args: StatusArgs) -> Result<ExitCode
     let facts = overview(&db, today).await?;
     db.close().await;
     if args.json {
-        let json = serde_json::to_string(&facts).map_err(|e| Error::Invalid(e.to_string()))?;
-        outln!("{json}");
+        super::json_line(&facts)?;
     } else {
         print_text(&facts);
     }

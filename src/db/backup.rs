@@ -546,6 +546,7 @@ pub async fn restore(
         insert_batch(&mut tx, &inserts[table], &batch).await?;
     }
     super::field_days::rebuild_in(&mut tx).await?;
+    super::speed_tallies::changed_from(&mut tx, None).await?;
     crate::on_tx!(&mut tx, conn => {
         sqlx::query("DELETE FROM season_reviews").execute(&mut *conn).await?;
     });

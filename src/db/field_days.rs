@@ -253,8 +253,9 @@ pub(crate) async fn forget_date(tx: &mut Tx, date: NaiveDate) -> Result<()> {
     Ok(())
 }
 
-/// Recomputes the whole table from every stored check-in (a restore; the equality test), and
-/// forgets the speed tallies kept from it.
+/// Recomputes the whole table from every stored check-in (a restore; the equality test). The
+/// caller forgets the speed tallies kept from it (`speed_tallies::changed_from`), as an
+/// import does.
 pub(crate) async fn rebuild_in(tx: &mut Tx) -> Result<()> {
     let sql =
         format!("{INSERT}{AGGREGATE} FROM check_ins c GROUP BY c.date, c.worker_id, c.field_id");
@@ -262,17 +263,7 @@ pub(crate) async fn rebuild_in(tx: &mut Tx) -> Result<()> {
         sqlx::query("DELETE FROM worker_field_days").execute(&mut *conn).await?;
         sqlx::query(sqlx::AssertSqlSafe(sql)).execute(&mut *conn).await?;
     });
-    crate::db::speed_tallies::changed_from(tx, None).await
-}
-
-/// Recomputes the whole table from every stored check-in, in one transaction. The maintained
-/// table always equals what this gives; it is here to check that (and to repair a database
-/// whose check-ins were changed behind the application's back).
-#[tracing::instrument(skip(db))]
-pub async fn rebuild(db: &Db) -> Result<()> {
-    let mut tx = db.begin().await?;
-    rebuild_in(&mut tx).await?;
-    tx.commit().await
+    Ok(())
 }
 
 /// The rows of `worker_field_days` packed into a few texts per date, so that a season's

@@ -40,6 +40,18 @@ pub use sqlx::Error as SqlError;
 /// The migrator's error.
 pub use sqlx::migrate::MigrateError;
 
+impl From<SqlError> for Error {
+    fn from(error: SqlError) -> Self {
+        Error::Database(Box::new(error))
+    }
+}
+
+impl From<MigrateError> for Error {
+    fn from(error: MigrateError) -> Self {
+        Error::Migrate(Box::new(error))
+    }
+}
+
 /// The one clock of the store. Instants are stored two ways, each for a reason (ARCHITECTURE.md,
 /// "Two databases"): RFC 3339 UTC text where people read them (imports, plans, splits, level
 /// overrides), whole seconds since the Unix epoch where SQL compares them with a moment
@@ -108,13 +120,13 @@ fn join_list<S: AsRef<str>>(items: &[S]) -> String {
 
 /// A field's stored stations, `x:y;x:y` as the field map writes them (x across the rows,
 /// y along them).
-fn parse_stations(text: &str) -> std::result::Result<Vec<crate::runner_split::Station>, String> {
+fn parse_stations(text: &str) -> std::result::Result<Vec<crate::team::Station>, String> {
     split_list(text)
         .iter()
         .map(|pair| {
             pair.split_once(':')
                 .and_then(|(x, y)| {
-                    Some(crate::runner_split::Station {
+                    Some(crate::team::Station {
                         across_m: x.trim().parse().ok()?,
                         along_m: y.trim().parse().ok()?,
                     })

@@ -17,7 +17,7 @@ use crate::error::{Error, Result};
 use crate::planning::{
     FieldWork, Method, Metrics, Plan, PlannedTeam, PlannedWorker, SearchOutcome,
 };
-use crate::runner_split::{FieldMap, PlannedTeamField};
+use crate::team::{FieldMap, PlannedTeamField};
 use crate::{on_pool, on_tx};
 
 /// Where a stored plan stands.

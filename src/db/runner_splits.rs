@@ -4,7 +4,8 @@
 use crate::db::plans::PlanStatus;
 use crate::db::{Db, join_list, split_list};
 use crate::error::{Error, Result};
-use crate::runner_split::{FieldPlan, SplitResult, SplitSummary};
+use crate::team::field_plan::FieldPlan;
+use crate::team::split::{SplitResult, SplitSummary};
 use crate::{on_pool, on_tx};
 
 /// A stored split.
@@ -71,8 +72,14 @@ impl TryFrom<SplitRow> for StoredSplit {
 /// Stores (or replaces) the split of a plan's team and sets its members' roles to the split's
 /// (unless the plan is superseded): a draft's publish carries who runs, and a split computed
 /// after publishing (a team leader's first look, say) reaches the exports too.
-#[tracing::instrument(skip(db, split))]
-pub async fn store(db: &Db, plan_id: i64, position: i32, split: &SplitResult) -> Result<()> {
+#[tracing::instrument(skip(db, split, sweep_svg))]
+pub async fn store(
+    db: &Db,
+    plan_id: i64,
+    position: i32,
+    split: &SplitResult,
+    sweep_svg: &str,
+) -> Result<()> {
     let field_plan =
         serde_json::to_string(&split.plan).map_err(|e| Error::Corrupt(e.to_string()))?;
     let computed_at = super::now().text();
@@ -97,7 +104,7 @@ pub async fn store(db: &Db, plan_id: i64, position: i32, split: &SplitResult) ->
         .bind(split.runners as i32)
         .bind(split.runner_share)
         .bind(&split.report_json)
-        .bind(&split.sweep_svg)
+        .bind(sweep_svg)
         .bind(&field_plan)
         .bind(&computed_at)
         .execute(&mut *conn)

@@ -8,7 +8,10 @@ use super::Db;
 use crate::error::{Error, Result};
 use crate::on_pool;
 use crate::planning::PayRates;
-use crate::runner_split::DEFAULT_PICKING_START_S;
+
+/// When a farm's picking day starts unless a manager sets it (Settings): 6:00, seconds after
+/// midnight. The sample season's teams start between 5:50 and 6:20.
+pub const DEFAULT_PICKING_START_S: u32 = 6 * 3600;
 
 /// The stored pay rates, or the defaults when none were saved.
 #[tracing::instrument(skip(db))]

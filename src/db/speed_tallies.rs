@@ -197,3 +197,15 @@ pub(crate) async fn changed_from(tx: &mut Tx, from: Option<NaiveDate>) -> Result
     });
     Ok(())
 }
+
+/// Recomputes `worker_field_days` from every stored check-in and forgets the tallies kept
+/// from it, in one transaction. The maintained table always equals what this gives; it is
+/// here to check that (and to repair a database whose check-ins were changed behind the
+/// application's back).
+#[tracing::instrument(skip(db))]
+pub async fn rebuild_with_field_days(db: &Db) -> Result<()> {
+    let mut tx = db.begin().await?;
+    super::field_days::rebuild_in(&mut tx).await?;
+    changed_from(&mut tx, None).await?;
+    tx.commit().await
+}

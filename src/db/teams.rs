@@ -325,7 +325,7 @@ struct ExportDbRow {
 
 /// Every member of every team of a plan, by team then runners first then worker id; `None`
 /// for an unknown plan. A team whose transport in use lets every member pick (robots or
-/// self-transport, [`crate::transport::Transport::every_member_picks`]) has no runners here,
+/// self-transport, [`crate::team::transport::Transport::every_member_picks`]) has no runners here,
 /// as on its pages, whatever its runner split marked.
 #[tracing::instrument(skip(db))]
 pub async fn export_rows(db: &Db, plan_id: i64) -> Result<Option<Vec<ExportRow>>> {

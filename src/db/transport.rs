@@ -6,7 +6,7 @@
 use super::audit::{self, Action, NewEvent};
 use crate::db::{Db, join_list};
 use crate::error::{Error, Result};
-use crate::transport::{Comparison, Transport, TransportRow};
+use crate::team::transport::{Comparison, Transport, TransportRow};
 use crate::{on_pool, on_tx};
 
 /// A manager's choice of a team's transport.

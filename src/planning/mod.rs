@@ -38,8 +38,8 @@ pub use actual::{
 pub use input::{DataMode, FieldWork, SpeedModel, TeamWork};
 pub use metrics::{Metrics, PayRates, UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01};
 pub use optimise::{
-    DEFAULT_BUDGET, DEFAULT_EVALUATIONS, EXHAUSTIVE_LIMIT, IDLE_KICKS, SearchOutcome,
-    relaxed_bound_s,
+    DEFAULT_BUDGET, DEFAULT_BUDGET_MS, DEFAULT_EVALUATIONS, EXHAUSTIVE_LIMIT, IDLE_KICKS,
+    SearchOutcome, relaxed_bound_s,
 };
 pub use plan::{
     Allocation, Method, Plan, PlanOptions, PlannedTeam, PlannedWorker, allocate, plan, plan_each,

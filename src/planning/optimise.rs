@@ -53,8 +53,12 @@ use super::{PlanError, SpeedModel, TeamWork};
 
 mod relaxed;
 
-/// The wall-clock cap when none is given: what the plan page can wait for.
-pub const DEFAULT_BUDGET: Duration = Duration::from_millis(200);
+/// The wall-clock cap when none is given, in milliseconds: what the plan page can wait for.
+/// The one definition: the commands' `--opt-budget-ms` defaults and the server's are this.
+pub const DEFAULT_BUDGET_MS: u64 = 200;
+
+/// [`DEFAULT_BUDGET_MS`] as a duration.
+pub const DEFAULT_BUDGET: Duration = Duration::from_millis(DEFAULT_BUDGET_MS);
 
 /// The evaluations the search may make when no count is given: about 100 ms of the 600-worker,
 /// 20-team day on the development machine (BENCHMARKS.md), so that the wall-clock cap rarely

@@ -79,7 +79,7 @@ pub struct PlanOptions {
     /// The most workers smoothing may move; `None` means workers × teams, enough for every
     /// worker to change team once per other team.
     pub max_moves: Option<usize>,
-    /// How long `opt` may search; `None` means 200 ms. A safety cap: it cuts the search short
+    /// How long `opt` may search; `None` means [`DEFAULT_BUDGET`]. A safety cap: it cuts the search short
     /// (the plan then says it stopped early) only on a slow or overloaded machine.
     pub opt_budget: Option<Duration>,
     /// How many evaluations `opt` may make; `None` means [`DEFAULT_EVALUATIONS`]. The search

@@ -238,6 +238,26 @@ async fn with_notice(
     page.answer(status)
 }
 
+/// A change the store refused (`Error::Invalid`) as the page with its sentence above the list
+/// (400); any other error as itself.
+async fn refused(state: &AppState, user: User, error: Error) -> Result<Response, WebError> {
+    match error {
+        Error::Invalid(message) => {
+            with_notice(state, user, capitalise(&message), StatusCode::BAD_REQUEST).await
+        }
+        other => Err(other.into()),
+    }
+}
+
+/// A change to a login the store does not know (`Error::Invalid`) as 404; any other error as
+/// itself.
+fn unknown_login(error: Error) -> WebError {
+    match error {
+        Error::Invalid(_) => WebError::NotFound,
+        other => other.into(),
+    }
+}
+
 #[derive(Debug, Default, Deserialize)]
 #[serde(default)]
 struct PageQuery {
@@ -354,10 +374,7 @@ async fn link_team(
             state.sessions.forget_user(linked.id);
             Ok(Redirect::to(&format!("/people?done=team:{}", linked.login)).into_response())
         }
-        Err(Error::Invalid(message)) => {
-            with_notice(&state, user, capitalise(&message), StatusCode::BAD_REQUEST).await
-        }
-        Err(other) => Err(other.into()),
+        Err(error) => refused(&state, user, error).await,
     }
 }
 
@@ -374,15 +391,12 @@ async fn disable(
         return with_notice(&state, user, notice, StatusCode::BAD_REQUEST).await;
     }
     let now = crate::db::now().unix_s();
-    match users::disable_user(&state.db, &login, now, &user.login).await {
-        Ok(disabled) => {
-            state.sessions.forget_user(disabled.id);
-            tracing::info!(login = disabled.login, by = user.login, "login disabled");
-            Ok(Redirect::to(&format!("/people?done=disabled:{}", disabled.login)).into_response())
-        }
-        Err(Error::Invalid(_)) => Err(WebError::NotFound),
-        Err(other) => Err(other.into()),
-    }
+    let disabled = users::disable_user(&state.db, &login, now, &user.login)
+        .await
+        .map_err(unknown_login)?;
+    state.sessions.forget_user(disabled.id);
+    tracing::info!(login = disabled.login, by = user.login, "login disabled");
+    Ok(Redirect::to(&format!("/people?done=disabled:{}", disabled.login)).into_response())
 }
 
 fn role_noun(role: Role) -> &'static str {
@@ -442,10 +456,7 @@ async fn enable(
             let done = format!("Enabled again: {}", role_noun(enabled.role));
             show_password(&state, user, done, enabled.login, password).await
         }
-        Err(Error::Invalid(message)) => {
-            with_notice(&state, user, capitalise(&message), StatusCode::BAD_REQUEST).await
-        }
-        Err(other) => Err(other.into()),
+        Err(error) => refused(&state, user, error).await,
     }
 }
 
@@ -462,19 +473,16 @@ async fn new_password(
         return Ok(Redirect::to("/password").into_response());
     }
     let (password, hash) = generated_password(&state).await?;
-    match users::change_password(&state.db, &login, &hash, None, &user.login).await {
-        Ok((changed, _)) => {
-            state.sessions.forget_user(changed.id);
-            tracing::info!(login = changed.login, by = user.login, "password set");
-            let done = format!(
-                "Logged out everywhere, with a new password: {}",
-                role_noun(changed.role)
-            );
-            show_password(&state, user, done, changed.login, password).await
-        }
-        Err(Error::Invalid(_)) => Err(WebError::NotFound),
-        Err(other) => Err(other.into()),
-    }
+    let (changed, _) = users::change_password(&state.db, &login, &hash, None, &user.login)
+        .await
+        .map_err(unknown_login)?;
+    state.sessions.forget_user(changed.id);
+    tracing::info!(login = changed.login, by = user.login, "password set");
+    let done = format!(
+        "Logged out everywhere, with a new password: {}",
+        role_noun(changed.role)
+    );
+    show_password(&state, user, done, changed.login, password).await
 }
 
 #[derive(Debug, Default, Deserialize)]

@@ -332,6 +332,8 @@ async fn start(
     to: Option<NaiveDate>,
 ) -> Result<(), WebError> {
     let db = state.db.clone();
+    // The server's `--opt-budget-ms`, as its plans use.
+    let opt_budget = state.config.opt_budget;
     let job_key = key.clone();
     state
         .jobs
@@ -343,7 +345,7 @@ async fn start(
                     from,
                     to,
                     seed: 0,
-                    opt_budget: None,
+                    opt_budget: Some(opt_budget),
                 };
                 let historic = season::load(&db, &request(DataMode::Historic)).await?;
                 let live = season::load(&db, &request(DataMode::Live)).await?;

@@ -6,7 +6,7 @@ use std::sync::{Arc, Mutex, PoisonError};
 
 use crate::db::runner_splits::{self, Detail};
 use crate::error::Error;
-use crate::runner_split::SplitSummary;
+use crate::team::split::SplitSummary;
 
 /// What the plan page shows of a stored field plan: its finish and who runs.
 #[derive(Clone, Debug)]

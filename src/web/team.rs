@@ -9,7 +9,7 @@
 //! carries who runs.
 //!
 //! Every team page follows the transport in use
-//! ([`crate::transport::Transport::every_member_picks`]): with runners (or no comparison)
+//! ([`crate::team::transport::Transport::every_member_picks`]): with runners (or no comparison)
 //! it is the runner split's day; with robots or self-transport every member picks, and the
 //! page shows no runners, no pickups and the roles of everyone as pickers ([`AllPickView`]).
 
@@ -37,8 +37,8 @@ use crate::error::Error;
 use crate::export;
 use crate::format::hours;
 use crate::jobs::Status;
-use crate::runner_split::{self, FieldPlan};
-use crate::split_job;
+use crate::team::field_plan::{FieldPlan, PickupStint, Stint};
+use crate::team::{jobs, split};
 
 /// Published teams listed in a manager's chooser on `/team`.
 const CHOOSER_LENGTH: i64 = 50;
@@ -66,12 +66,12 @@ fn room_for_pickup_sequences(plan: &FieldPlan) -> bool {
     let pickers: usize = plan
         .pickers
         .iter()
-        .map(|p| printed_lines(p.stints().iter().map(runner_split::Stint::label)))
+        .map(|p| printed_lines(p.stints().iter().map(Stint::label)))
         .sum();
     let runners: usize = plan
         .runners
         .iter()
-        .map(|r| 1 + printed_lines(r.stints().iter().map(runner_split::PickupStint::label)))
+        .map(|r| 1 + printed_lines(r.stints().iter().map(PickupStint::label)))
         .sum();
     PRINT_FIXED_LINES + pickers + runners <= PRINT_PAGE_LINES
 }
@@ -94,8 +94,8 @@ async fn start_job(state: &AppState, plan_id: i64, position: i32) -> Result<(), 
     let db = state.db.clone();
     state
         .jobs
-        .start(split_job::key(plan_id, position), move |progress| {
-            split_job::run(db, plan_id, position, progress)
+        .start(jobs::split_key(plan_id, position), move |progress| {
+            jobs::run_split(db, plan_id, position, progress)
         })
         .await?;
     Ok(())
@@ -175,8 +175,8 @@ impl AllPickView {
         start_s: f64,
     ) -> Self {
         let carrying = match chosen.transport {
-            crate::transport::Transport::Robots(1) => "1 robot carries the trays".to_owned(),
-            crate::transport::Transport::Robots(r) => format!("{r} robots carry the trays"),
+            crate::team::transport::Transport::Robots(1) => "1 robot carries the trays".to_owned(),
+            crate::team::transport::Transport::Robots(r) => format!("{r} robots carry the trays"),
             _ => "Each picker carries their own trays".to_owned(),
         };
         let planned: Vec<&str> = plan
@@ -233,7 +233,7 @@ fn team_view(
         let stale = s.members != team.member_ids();
         SplitView {
             print_sequence: room_for_pickup_sequences(&plan),
-            advice: runner_split::edge_advice(s.runners, s.members.len()),
+            advice: split::edge_advice(s.runners, s.members.len()),
             stale,
             runners: s.runners,
             pickers: plan.pickers.len(),
@@ -351,7 +351,7 @@ async fn team_page(
 
 /// The kinds of job a team page shows the progress of: its runner split and its transport
 /// comparison (their keys are `{kind}{plan}/{position}`).
-const TEAM_JOB_KINDS: [&str; 2] = [split_job::KEY_PREFIX, crate::transport_job::KEY_PREFIX];
+const TEAM_JOB_KINDS: [&str; 2] = [jobs::SPLIT_KEY_PREFIX, jobs::TRANSPORT_KEY_PREFIX];
 
 /// A team's page for `user`, from memory when neither its plan (at the version `kept` read
 /// before anything else of the plan) nor the farm's picking start changed since it was
@@ -393,8 +393,8 @@ async fn team_response(
 /// Whether no split or transport job of the team is queued, running or failed (one query).
 async fn jobs_idle(state: &AppState, plan_id: i64, position: i32) -> Result<bool, WebError> {
     let keys = [
-        split_job::key(plan_id, position),
-        crate::transport_job::key(plan_id, position),
+        jobs::split_key(plan_id, position),
+        jobs::transport_key(plan_id, position),
     ];
     let statuses = state.jobs.statuses_of(&keys).await?;
     Ok(statuses.values().all(|status| *status == Status::Finished))
@@ -412,7 +412,7 @@ async fn team_plan_page(
     } else {
         Detail::FieldPlan
     };
-    let key = split_job::key(team.plan_id, team.position);
+    let key = jobs::split_key(team.plan_id, team.position);
     let mut stored = runner_splits::find(&state.db, team.plan_id, team.position, detail).await?;
     let mut status = state.jobs.status(&key).await?;
     if stored.is_none() && status == Some(Status::Finished) {
@@ -692,7 +692,7 @@ async fn api_team(
     // the two reads would be missing beside "finished").
     let job = state
         .jobs
-        .status(&split_job::key(plan_id, position))
+        .status(&jobs::split_key(plan_id, position))
         .await?;
     let stored = runner_splits::find(&state.db, plan_id, position, Detail::Full).await?;
     let split = match stored {

@@ -1,10 +1,10 @@
 //! A planned team's transport comparison on its page: the manager's "Compare transport"
-//! starts a job of [`crate::jobs::Jobs`] keyed `transport/PLAN/POSITION` ([`transport_job`]);
+//! starts a job of [`crate::jobs::Jobs`] keyed `transport/PLAN/POSITION` ([`crate::team::jobs`]);
 //! the page reads only the stored comparison (a table of self-transport, the runner split and
 //! each robot count, with its chart, "out of date" after the team changed) and the job's
 //! status. Each row has a "Use this" (`POST …/transport/choice`, managers only): the transport
 //! in use is the manager's choice, else the comparison's fastest, and the team pages follow
-//! it ([`crate::transport::Transport::every_member_picks`]); the team leader's page says it in
+//! it ([`crate::team::transport::Transport::every_member_picks`]); the team leader's page says it in
 //! one line.
 
 use axum::Form;
@@ -21,8 +21,8 @@ use crate::db::teams::{self, PlanTeam};
 use crate::db::transport::{self, ChosenTransport};
 use crate::format::{hours, instant};
 use crate::jobs::Status;
-use crate::transport::Transport;
-use crate::transport_job;
+use crate::team::jobs;
+use crate::team::transport::Transport;
 
 pub(super) fn router() -> Router<AppState> {
     Router::new()
@@ -85,7 +85,7 @@ pub(super) async fn view(
     team: &PlanTeam,
     manager: bool,
 ) -> Result<TransportView, WebError> {
-    let key = transport_job::key(team.plan_id, team.position);
+    let key = jobs::transport_key(team.plan_id, team.position);
     let status = state.jobs.status(&key).await?;
     let (running, failed) = match status {
         Some(Status::Queued) => (Some("waiting for its turn".to_owned()), None),
@@ -167,8 +167,8 @@ async fn start(
     let db = state.db.clone();
     state
         .jobs
-        .start(transport_job::key(plan_id, position), move |progress| {
-            transport_job::run(db, plan_id, position, progress)
+        .start(jobs::transport_key(plan_id, position), move |progress| {
+            jobs::run_transport(db, plan_id, position, progress)
         })
         .await?;
     Ok(Redirect::to(&format!("/plans/{plan_id}/teams/{position}")).into_response())

@@ -21,8 +21,8 @@ use crate::format::{hours, hours_change, instant, kilograms};
 use crate::jobs::Status;
 use crate::planner::{self, METHODS, MoveError};
 use crate::planning::Metrics;
-use crate::runner_split::{self, SplitSummary};
-use crate::split_job;
+use crate::team::jobs;
+use crate::team::split::{self, SplitSummary};
 use crate::web::auth::Manager;
 use crate::web::error::{WebError, capitalise};
 use crate::web::people::{EventView, events_of};
@@ -106,7 +106,7 @@ impl SplitLine {
             ),
             (_, None) => line(SplitState::NotRun, "Runner split: not run yet.".into()),
             (_, Some((split, facts))) => {
-                match runner_split::describe(split, facts.as_ref().map(|f| f.finish_s), members) {
+                match split::describe(split, facts.as_ref().map(|f| f.finish_s), members) {
                     (true, text) => line(SplitState::Done, text),
                     (false, text) => line(SplitState::Stale, text),
                 }
@@ -392,11 +392,11 @@ async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, We
         .ok_or(WebError::NotFound)?;
     // Statuses before the stored splits: a job stores its split before it finishes, so a
     // split missed here is one whose job is still shown as running (and refreshing).
-    let mut jobs = state.jobs.statuses(&split_job::plan_prefix(id)).await?;
+    let mut jobs = state.jobs.statuses(&jobs::split_plan_prefix(id)).await?;
     let statuses: Vec<Option<Status>> = (0..stored.plan.teams.len())
         .map(|position| {
             let position = i32::try_from(position).unwrap_or(i32::MAX);
-            jobs.remove(&split_job::key(id, position))
+            jobs.remove(&jobs::split_key(id, position))
         })
         .collect();
     let mut summaries = runner_splits::summaries(&state.db, id)
@@ -428,7 +428,7 @@ async fn plan_page(
 ) -> Result<Response, WebError> {
     // The version is read before the plan (see `page_cache`). While a split job of the plan
     // is queued, running or failed the page shows its state from memory: not kept then.
-    let version = plans::plan_kept_state(&state.db, id, split_job::KEY_PREFIX)
+    let version = plans::plan_kept_state(&state.db, id, jobs::SPLIT_KEY_PREFIX)
         .await?
         .filter(|kept| kept.jobs_finished)
         .and_then(|kept| kept.version);

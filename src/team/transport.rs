@@ -30,7 +30,7 @@ use sim::robots::{
     Solver, monte_carlo_planned, peng_2021_crew,
 };
 
-use crate::runner_split::PlannedTeamField;
+use super::PlannedTeamField;
 
 /// A picker's tray-to-tray spread of fill time, as a coefficient of variation: our choice
 /// (Peng's crew spread, 70 s of 275.5 s, mixes pickers; one picker is steadier).
@@ -48,14 +48,6 @@ pub const ROBOT_SPEED_M_PER_S: f64 = 1.5;
 /// The fill ratio at which a request enters (Peng Ch. 2 §7.3: FR 0.8 is the best at 1.5 m/s).
 pub const FILL_RATIO: f64 = 0.8;
 
-/// Monte Carlo runs per option in the web's job: 20 keep a team of 30 on a 100-furrow field
-/// within seconds on the shared 2-core machine, and the options' block times differ by far
-/// more than their 95 % intervals.
-pub const WEB_RUNS: usize = 20;
-
-/// The first seed of the web's job.
-pub const WEB_FIRST_SEED: u64 = 1;
-
 /// The policy every carrier option is scheduled by: deterministic predictive, SRPT-CONVERT.
 pub fn policy() -> Policy {
     Policy::Predictive {
@@ -66,7 +58,7 @@ pub fn policy() -> Policy {
 
 /// The block of a planned team's largest field. The error is one sentence for a person.
 pub fn block(planned: &PlannedTeamField) -> Result<Block, String> {
-    let geometry = crate::runner_split::geometry(planned)?;
+    let geometry = planned.geometry()?;
     let mut block =
         Block::from_field(&geometry).map_err(|e| format!("field {}: {e}", planned.field_id))?;
     let stations = &geometry.stations;
@@ -300,16 +292,6 @@ pub struct CompareOptions {
 }
 
 impl CompareOptions {
-    /// The web's: [`ROBOT_COUNTS`], [`WEB_RUNS`] from [`WEB_FIRST_SEED`].
-    pub fn web(runners: Option<usize>) -> Self {
-        CompareOptions {
-            runners,
-            robots: ROBOT_COUNTS.to_vec(),
-            runs: WEB_RUNS,
-            first_seed: WEB_FIRST_SEED,
-        }
-    }
-
     /// The options to run for a team of `team` members, runners' candidates first.
     fn transports(&self, team: usize) -> (Vec<usize>, Vec<usize>) {
         let runners: Vec<usize> = match self.runners {
@@ -387,7 +369,7 @@ pub fn compare(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::runner_split::{FieldMap, Station};
+    use crate::team::{FieldMap, Station};
 
     /// A 5-picker team on a 12-row, 40 m field with one station before the rows.
     fn small_team() -> PlannedTeamField {
@@ -448,8 +430,10 @@ mod tests {
     fn the_comparison_has_self_transport_the_best_runner_count_and_robots_up_to_the_team() {
         // Two runs per option: the test checks the table's shape, not its figures.
         let options = CompareOptions {
+            runners: None,
+            robots: ROBOT_COUNTS.to_vec(),
             runs: 2,
-            ..CompareOptions::web(None)
+            first_seed: 1,
         };
         let comparison = compare(&small_team(), &options, &|| {}).unwrap();
         let kinds: Vec<Transport> = comparison.rows.iter().map(|r| r.transport).collect();

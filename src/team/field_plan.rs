@@ -1,161 +1,11 @@
-//! The runner split of a planned team: the team on its largest field as a [`sim::Scenario`],
-//! the sweep over runner shares, and the team's field plan at the recommended split — who
-//! picks which patches when, who takes whose trays, and when the day ends.
-//!
-//! Plain data in, plain data out: `harvest simulate --plan-date` and the web's background
-//! job both call it (the job stores the result; pages only read it).
+//! A planned team's field plan at one split: who picks which patches when (read as one line
+//! per aisle visited, with its re-entries), who takes whose trays, and when the day ends —
+//! from one seeded run of the simulator, stored and read on every view of the team's pages.
 
 use serde::{Deserialize, Serialize};
-use sim::{Scenario, Simulator, Strategy, SweepReport};
-
-use importers::Fruit;
+use sim::{Simulator, Strategy, SweepReport};
 
 use crate::format::hours;
-
-/// A field's map as the farm's field map gives it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct FieldMap {
-    /// Number of rows (beds).
-    pub rows: usize,
-    /// Length of every row, metres.
-    pub row_length_m: f64,
-    /// Distance between neighbouring aisles' centre lines, metres.
-    pub row_spacing_m: f64,
-    /// The packing stations as the field map writes them: `x` across the rows, `y` along them
-    /// (negative before the rows start).
-    pub stations: Vec<Station>,
-}
-
-/// A packing station in the field map's axes.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Station {
-    /// Metres across the rows.
-    pub across_m: f64,
-    /// Metres along the rows.
-    pub along_m: f64,
-}
-
-/// A planned team with the field it is simulated on: its field with the largest estimated
-/// yield of the day.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PlannedTeamField {
-    /// The plan it comes from.
-    pub plan_id: i64,
-    /// The team's position in the plan.
-    pub position: i32,
-    /// Every field of the team, in picking order.
-    pub fields: Vec<String>,
-    /// The field simulated.
-    pub field_id: String,
-    /// Its fruit, when the field map names one.
-    pub fruit: Option<Fruit>,
-    /// Its map, when the field map gave one.
-    pub map: Option<FieldMap>,
-    /// Its estimated yield for the date as planned (the manager's edit, else the sheet's), in grams.
-    pub estimated_yield_g: i64,
-    /// The members' worker ids, sorted.
-    pub worker_ids: Vec<String>,
-    /// The members' modelled speeds at the team's fruit, in g/s, beside `worker_ids`.
-    pub speeds_g_per_s: Vec<f64>,
-}
-
-/// What the plan page needs of a team's stored split on every view.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SplitSummary {
-    /// The team's position in the plan.
-    pub position: i32,
-    /// The members it was computed for, sorted.
-    pub members: Vec<String>,
-    /// Recommended runners.
-    pub runners: i32,
-    /// Their share of the team.
-    pub runner_share: f64,
-    /// When, RFC 3339.
-    pub computed_at: String,
-}
-
-/// Mean weight of one fruit, in grams, by fruit (strawberry, raspberry, blackberry, cherry):
-/// the simulator counts fruit. Typical UK picking weights; `--fruit-weight-g` overrides them.
-pub const FRUIT_WEIGHT_G: [f64; 4] = [15.0, 4.0, 6.0, 8.0];
-
-/// Depth of the headland beyond each row end, in metres, where the field map gives none.
-pub const HEADLAND_M: f64 = 5.0;
-
-/// Seeds per split in the web's background job. The CLI's default is 20; five keep a team of
-/// 30 under about 10 s on one core of a small machine (a 27-worker team takes about 3.5 s in
-/// a debug build) while the 95 % intervals stay a few per cent of the mean.
-pub const WEB_SEEDS: u64 = 5;
-
-/// The first seed of the web's job (seeds 1..=WEB_SEEDS, as the CLI's default `--seed 1`).
-pub const WEB_FIRST_SEED: u64 = 1;
-
-/// The strategy the web's job sweeps with: the CLI's defaults (SSI pickers, runners
-/// scheduled whilst scheduling picking, OSI runners).
-pub fn default_strategy() -> Strategy {
-    Strategy::new(
-        sim::PickerMechanism::Ssi,
-        sim::RunnerMode::W,
-        sim::RunnerMechanism::Osi,
-    )
-}
-
-/// The seeds of the web's job.
-pub fn web_seeds() -> Vec<u64> {
-    (0..WEB_SEEDS).map(|i| WEB_FIRST_SEED + i).collect()
-}
-
-/// The scenario of a planned team on its largest field of the day. `fruit_weight_g`
-/// overrides the fruit's default weight. The error is one sentence for a person.
-pub fn scenario(
-    planned: &PlannedTeamField,
-    fruit_weight_g: Option<f64>,
-) -> Result<Scenario, String> {
-    let geometry = geometry(planned)?;
-    let fruit_weight_g = match (fruit_weight_g, planned.fruit) {
-        (Some(weight), _) => weight,
-        (None, Some(fruit)) => FRUIT_WEIGHT_G[fruit.index()],
-        (None, None) => {
-            return Err(format!(
-                "field {} has no fruit: import a field map, or give --fruit-weight-g",
-                planned.field_id
-            ));
-        }
-    };
-    Scenario::custom(
-        geometry,
-        planned.estimated_yield_g as f64,
-        fruit_weight_g,
-        &planned.speeds_g_per_s,
-    )
-    .map_err(|e| format!("field {}: {e}", planned.field_id))
-}
-
-/// The simulated field's geometry of a planned team (the runner split's grid and the robots'
-/// block both start from it). The error is one sentence for a person.
-pub fn geometry(planned: &PlannedTeamField) -> Result<sim::FieldGeometry, String> {
-    let map = planned.map.as_ref().ok_or_else(|| {
-        format!(
-            "field {} has no geometry (rows, row length, spacing, stations): import a field map",
-            planned.field_id
-        )
-    })?;
-    // The field map's x runs across the rows and y along them; the simulator's x runs along
-    // the rows and y across.
-    Ok(sim::FieldGeometry {
-        rows: map.rows,
-        row_length_m: map.row_length_m,
-        row_spacing_m: map.row_spacing_m,
-        headland_m: HEADLAND_M,
-        stations: map
-            .stations
-            .iter()
-            .map(|s| sim::Point {
-                x_m: s.along_m,
-                y_m: s.across_m,
-            })
-            .collect(),
-    })
-}
 
 /// One patch in a picker's day.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -438,10 +288,6 @@ impl RunnerPlan {
     }
 }
 
-/// When a farm's picking day starts unless a manager sets it (Settings): 6:00, seconds after
-/// midnight. The sample season's teams start between 5:50 and 6:20.
-pub const DEFAULT_PICKING_START_S: u32 = 6 * 3600;
-
 impl FieldPlan {
     /// The plan with every time moved from "seconds after the start of picking" to seconds
     /// after midnight, picking starting `start_s` after midnight: what a team's page shows as
@@ -565,104 +411,10 @@ pub fn recommended_field_plan(
     field_plan(sim, field_id, worker_ids, r.runners, strategy, seed)
 }
 
-/// A finished sweep of a team with its chart and field plan: what is stored per team.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SplitResult {
-    /// The members it was computed for, sorted worker ids.
-    pub members: Vec<String>,
-    /// First seed and number of seeds per split.
-    pub seeds: (u64, u64),
-    /// Recommended runners.
-    pub runners: usize,
-    /// Their share of the team.
-    pub runner_share: f64,
-    /// The sweep's points and recommendation, as JSON.
-    pub report_json: String,
-    /// The sweep chart, SVG.
-    pub sweep_svg: String,
-    /// The field plan at the recommendation, for the first seed.
-    pub plan: FieldPlan,
-}
-
-/// Draws and plans what a finished sweep of `planned` recommends.
-pub fn summarise(
-    sim: &Simulator,
-    planned: &PlannedTeamField,
-    report: &SweepReport,
-    seeds: &[u64],
-) -> Result<SplitResult, String> {
-    let first_seed = *seeds.first().ok_or("no seeds")?;
-    let sweep_svg = crate::charts::sweep_svg(&report.points, &report.recommendation)
-        .map_err(|e| e.to_string())?;
-    let plan = recommended_field_plan(
-        sim,
-        &planned.field_id,
-        &planned.worker_ids,
-        report,
-        first_seed,
-    )?;
-    let report_json = serde_json::json!({
-        "points": report.points,
-        "recommendation": report.recommendation,
-    })
-    .to_string();
-    Ok(SplitResult {
-        members: planned.worker_ids.clone(),
-        seeds: (first_seed, seeds.len() as u64),
-        runners: report.recommendation.runners,
-        runner_share: report.recommendation.runner_share,
-        report_json,
-        sweep_svg,
-        plan,
-    })
-}
-
-/// A stored split as people read it (the plan page, `harvest plan --show`), for a team whose
-/// sorted worker ids are `members`, with its field plan's finish: whether the split is still
-/// the team's, and the sentence — "Recommended 3 runners : 24 pickers (11 %), expected finish
-/// 7:50." or, after a move, "Runner split out of date since a move (it was …)."
-pub fn describe(split: &SplitSummary, finish_s: Option<f64>, members: &[&str]) -> (bool, String) {
-    let size = split.members.len();
-    let pickers = size.saturating_sub(usize::try_from(split.runners).unwrap_or(0));
-    let noun = if split.runners == 1 {
-        "runner"
-    } else {
-        "runners"
-    };
-    let ratio = format!(
-        "{} {noun} : {pickers} pickers ({:.0} %)",
-        split.runners,
-        split.runner_share * 100.0
-    );
-    if split.members == members {
-        let finish = finish_s.map_or_else(|| "?".to_owned(), hours);
-        let advice = edge_advice(split.runners, size)
-            .map(|a| format!(" {a}"))
-            .unwrap_or_default();
-        (
-            true,
-            format!("Recommended {ratio}, expected finish {finish}.{advice}"),
-        )
-    } else {
-        (
-            false,
-            format!("Runner split out of date since a move (it was {ratio})."),
-        )
-    }
-}
-
-/// What a manager should know of a stored split of `runners` in a team of `team_size` at an
-/// edge of its sweep (the web's and `--store`'s sweeps go past every other edge, so only 1
-/// runner and 1 picker remain): "… compare with self-transport."
-pub fn edge_advice(runners: i32, team_size: usize) -> Option<&'static str> {
-    let runners = usize::try_from(runners).unwrap_or(0);
-    sim::Edge::past_edges(runners, team_size).advice(runners, team_size.saturating_sub(runners))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use sim::{PickerMechanism, RunnerMechanism, RunnerMode};
+    use sim::{PickerMechanism, RunnerMechanism, RunnerMode, Scenario};
 
     fn ids(n: usize) -> Vec<String> {
         (0..n).map(|i| format!("W{i:02}")).collect()
@@ -835,32 +587,6 @@ mod tests {
     }
 
     #[test]
-    fn a_split_at_one_runner_says_fewer_could_be_better_and_to_compare_with_self_transport() {
-        let split = |runners: i32| SplitSummary {
-            position: 0,
-            members: ["W1", "W2", "W3", "W4"].map(String::from).to_vec(),
-            runners,
-            runner_share: f64::from(runners) / 4.0,
-            computed_at: String::new(),
-        };
-        let members = ["W1", "W2", "W3", "W4"];
-
-        let (fresh, one) = describe(&split(1), Some(3_600.0), &members);
-        let (_, two) = describe(&split(2), Some(3_600.0), &members);
-
-        assert!(fresh);
-        assert!(
-            one.starts_with("Recommended 1 runner : 3 pickers (25 %), expected finish 1:00. ")
-                && one.ends_with("compare with self-transport."),
-            "{one}"
-        );
-        assert_eq!(
-            two,
-            "Recommended 2 runners : 2 pickers (50 %), expected finish 1:00."
-        );
-    }
-
-    #[test]
     fn a_plan_moved_to_its_picking_start_reads_in_clock_times_with_the_same_rows() {
         let patch = |row, start_s, finish_s| PatchTask {
             row,
@@ -890,7 +616,8 @@ mod tests {
             }],
         };
 
-        let at_six = plan.clone().starting_at(f64::from(DEFAULT_PICKING_START_S));
+        // 6:00, the farm's default picking start.
+        let at_six = plan.clone().starting_at(6.0 * 3600.0);
 
         assert_eq!(plan.finish_clock(), "4:30");
         assert_eq!(at_six.finish_clock(), "10:30");
