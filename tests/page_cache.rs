@@ -6,7 +6,7 @@
 use harvest::db::plans;
 use harvest::jobs::{Jobs, Status};
 use harvest::on_pool;
-use harvest::team::jobs;
+use harvest::team::jobs::TeamJob;
 use reqwest::{Client, StatusCode};
 use serde_json::Value;
 
@@ -195,7 +195,7 @@ db_test! {
         let kept = looks().await;
         // Another server on the same database: its jobs are only in the `jobs` table.
         let elsewhere = Jobs::new(test.db.clone(), 1);
-        let split = jobs::split_key(plan_id, position);
+        let split = TeamJob::RunnerSplit.key(plan_id, position);
         let go = hold_job(&elsewhere, &split, Err("stopped by the test".into())).await;
         let [plan_running, team_running, leader_running] = looks().await;
         go.send(()).expect("the job waits");
@@ -205,7 +205,7 @@ db_test! {
         go.send(()).expect("the job waits");
         elsewhere.wait_idle().await;
         let finished = looks().await;
-        let comparison = jobs::transport_key(plan_id, position);
+        let comparison = TeamJob::Transport.key(plan_id, position);
         let go = hold_job(&elsewhere, &comparison, Ok(())).await;
         let [_, team_comparing, leader_comparing] = looks().await;
         go.send(()).expect("the job waits");

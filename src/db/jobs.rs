@@ -7,6 +7,40 @@ use crate::db::{Db, Now};
 use crate::error::{Error, Result};
 use crate::on_pool;
 
+/// A planned team's background job, by what it computes: its key is
+/// `{prefix}{plan id}/{team position}` (`runners/12/0`), so that the pages of a plan and of a
+/// team find their jobs in the same query as their version (`plans::KeptState`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TeamJob {
+    /// The team's runner split and field plan (`crate::team::jobs::run_split`).
+    RunnerSplit,
+    /// The team's transport comparison (`crate::team::jobs::run_transport`).
+    Transport,
+}
+
+impl TeamJob {
+    /// Every kind, as the team pages show them.
+    pub const ALL: [TeamJob; 2] = [TeamJob::RunnerSplit, TeamJob::Transport];
+
+    /// The start of every key of this kind.
+    pub fn prefix(self) -> &'static str {
+        match self {
+            TeamJob::RunnerSplit => "runners/",
+            TeamJob::Transport => "transport/",
+        }
+    }
+
+    /// The start of the keys of this kind for every team of plan `plan_id`.
+    pub fn plan_prefix(self, plan_id: i64) -> String {
+        format!("{}{plan_id}/", self.prefix())
+    }
+
+    /// The key of this job for the team at `position` of plan `plan_id`.
+    pub fn key(self, plan_id: i64, position: i32) -> String {
+        format!("{}{position}", self.plan_prefix(plan_id))
+    }
+}
+
 /// Where a stored job is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum JobState {

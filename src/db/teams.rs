@@ -4,6 +4,7 @@
 use chrono::NaiveDate;
 use serde::Serialize;
 
+use crate::db::jobs::TeamJob;
 use crate::db::plans::{KeptState, KeptStateRow, PlanStatus, kept_state_columns};
 use crate::db::{Db, split_list};
 use crate::error::{Error, Result};
@@ -194,7 +195,7 @@ struct LeaderPlanRow {
 
 /// The published plan of `team_leader` to show: on `date` when given; otherwise `today`'s,
 /// else the next upcoming one, else the latest — with its [`KeptState`] (the team's jobs of
-/// both `job_kinds`, as in [`crate::db::plans::team_kept_state`]) in one query: it runs on
+/// every [`TeamJob`], as in [`crate::db::plans::team_kept_state`]) in one query: it runs on
 /// every look at the page.
 #[tracing::instrument(skip(db))]
 pub async fn leader_plan(
@@ -202,8 +203,8 @@ pub async fn leader_plan(
     team_leader: &str,
     date: Option<NaiveDate>,
     today: NaiveDate,
-    job_kinds: [&str; 2],
 ) -> Result<Option<LeaderPlan>> {
+    let [split, transport] = TeamJob::ALL;
     let row: Option<LeaderPlanRow> = on_pool!(db, pool => {
         match date {
             Some(date) => sqlx::query_as(concat!(
@@ -216,8 +217,8 @@ pub async fn leader_plan(
             ))
             .bind(team_leader)
             .bind(date)
-            .bind(job_kinds[0])
-            .bind(job_kinds[1])
+            .bind(split.prefix())
+            .bind(transport.prefix())
             .fetch_optional(pool)
             .await?,
             None => sqlx::query_as(concat!(
@@ -234,8 +235,8 @@ pub async fn leader_plan(
             ))
             .bind(team_leader)
             .bind(today)
-            .bind(job_kinds[0])
-            .bind(job_kinds[1])
+            .bind(split.prefix())
+            .bind(transport.prefix())
             .fetch_optional(pool)
             .await?,
         }

@@ -1,5 +1,5 @@
-//! A planned team's background jobs on [`crate::jobs::Jobs`]: its runner split (key
-//! `runners/PLAN/POSITION`) and its transport comparison (`transport/PLAN/POSITION`). Each
+//! A planned team's background jobs on [`crate::jobs::Jobs`]: its runner split and its
+//! transport comparison, keyed by [`TeamJob`] (`runners/PLAN/POSITION`, `transport/…`). Each
 //! loads the team on its largest field from the store, computes on a blocking thread (CPU,
 //! seconds), draws its own chart and stores the result with the plan; pages only read it.
 //! `harvest simulate --plan-date D --team L --store` sweeps with its own options and stores
@@ -14,6 +14,7 @@ use sim::{Simulator, Strategy, SweepReport};
 use super::PlannedTeamField;
 use super::split::{self, SplitResult};
 use super::transport::{CompareOptions, Comparison, ROBOT_COUNTS, compare};
+pub use crate::db::jobs::TeamJob;
 use crate::db::runner_splits::{self, Detail};
 use crate::db::{Db, plans, transport};
 use crate::error::{Error, Result};
@@ -31,27 +32,6 @@ pub const FIRST_SEED: u64 = 1;
 /// field within seconds on the shared 2-core machine, and the options' block times differ by
 /// far more than their 95 % intervals.
 pub const TRANSPORT_RUNS: usize = 20;
-
-/// The start of every split job's key.
-pub const SPLIT_KEY_PREFIX: &str = "runners/";
-
-/// The start of every comparison job's key.
-pub const TRANSPORT_KEY_PREFIX: &str = "transport/";
-
-/// The key of the split job of a plan's team: `runners/PLAN/POSITION`.
-pub fn split_key(plan_id: i64, position: i32) -> String {
-    format!("{}{position}", split_plan_prefix(plan_id))
-}
-
-/// The start of the keys of every split job of a plan.
-pub fn split_plan_prefix(plan_id: i64) -> String {
-    format!("{SPLIT_KEY_PREFIX}{plan_id}/")
-}
-
-/// The key of the comparison job of a plan's team: `transport/PLAN/POSITION`.
-pub fn transport_key(plan_id: i64, position: i32) -> String {
-    format!("{TRANSPORT_KEY_PREFIX}{plan_id}/{position}")
-}
 
 /// The strategy the web's split sweeps with: the CLI's defaults (SSI pickers, runners
 /// scheduled whilst scheduling picking, OSI runners).

@@ -21,7 +21,7 @@ use crate::db::teams::{self, PlanTeam};
 use crate::db::transport::{self, ChosenTransport};
 use crate::format::{hours, instant};
 use crate::jobs::Status;
-use crate::team::jobs;
+use crate::team::jobs::{self, TeamJob};
 use crate::team::transport::Transport;
 
 pub(super) fn router() -> Router<AppState> {
@@ -85,7 +85,7 @@ pub(super) async fn view(
     team: &PlanTeam,
     manager: bool,
 ) -> Result<TransportView, WebError> {
-    let key = jobs::transport_key(team.plan_id, team.position);
+    let key = TeamJob::Transport.key(team.plan_id, team.position);
     let status = state.jobs.status(&key).await?;
     let (running, failed) = match status {
         Some(Status::Queued) => (Some("waiting for its turn".to_owned()), None),
@@ -167,7 +167,7 @@ async fn start(
     let db = state.db.clone();
     state
         .jobs
-        .start(jobs::transport_key(plan_id, position), move |progress| {
+        .start(TeamJob::Transport.key(plan_id, position), move |progress| {
             jobs::run_transport(db, plan_id, position, progress)
         })
         .await?;

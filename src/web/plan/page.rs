@@ -21,7 +21,7 @@ use crate::format::{hours, hours_change, instant, kilograms};
 use crate::jobs::Status;
 use crate::planner::{self, METHODS, MoveError};
 use crate::planning::Metrics;
-use crate::team::jobs;
+use crate::team::jobs::TeamJob;
 use crate::team::split::{self, SplitSummary};
 use crate::web::auth::Manager;
 use crate::web::error::{WebError, capitalise};
@@ -392,11 +392,14 @@ async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, We
         .ok_or(WebError::NotFound)?;
     // Statuses before the stored splits: a job stores its split before it finishes, so a
     // split missed here is one whose job is still shown as running (and refreshing).
-    let mut jobs = state.jobs.statuses(&jobs::split_plan_prefix(id)).await?;
+    let mut jobs = state
+        .jobs
+        .statuses(&TeamJob::RunnerSplit.plan_prefix(id))
+        .await?;
     let statuses: Vec<Option<Status>> = (0..stored.plan.teams.len())
         .map(|position| {
             let position = i32::try_from(position).unwrap_or(i32::MAX);
-            jobs.remove(&jobs::split_key(id, position))
+            jobs.remove(&TeamJob::RunnerSplit.key(id, position))
         })
         .collect();
     let mut summaries = runner_splits::summaries(&state.db, id)
@@ -428,7 +431,7 @@ async fn plan_page(
 ) -> Result<Response, WebError> {
     // The version is read before the plan (see `page_cache`). While a split job of the plan
     // is queued, running or failed the page shows its state from memory: not kept then.
-    let version = plans::plan_kept_state(&state.db, id, jobs::SPLIT_KEY_PREFIX)
+    let version = plans::plan_kept_state(&state.db, id, TeamJob::RunnerSplit)
         .await?
         .filter(|kept| kept.jobs_finished)
         .and_then(|kept| kept.version);

@@ -1,7 +1,9 @@
 //! Stored plans: a day's teams by one method, a draft until a manager publishes it. A plan
 //! keeps what it was planned from (the fields with their yields and team leaders, the
 //! absences), every method's metrics on the same input, and the metrics before its last
-//! hand move; publishing it supersedes the date's earlier published plan.
+//! hand move; publishing it supersedes the date's earlier published plan. What the pages kept
+//! in memory are checked against is in [`kept`]; a planned team as the simulator reads it in
+//! [`simulated`].
 
 use std::collections::BTreeMap;
 
@@ -11,14 +13,19 @@ use serde::{Deserialize, Serialize};
 use sqlx::QueryBuilder;
 
 use crate::db::audit::{self, Action, NewEvent};
-use crate::db::settings;
-use crate::db::{Db, join_list, parse_stations, split_list};
+use crate::db::{Db, join_list, split_list};
 use crate::error::{Error, Result};
 use crate::planning::{
     FieldWork, Method, Metrics, Plan, PlannedTeam, PlannedWorker, SearchOutcome,
 };
-use crate::team::{FieldMap, PlannedTeamField};
 use crate::{on_pool, on_tx};
+
+mod kept;
+mod simulated;
+
+pub use kept::{KeptState, plan_kept_state, team_kept_state, version};
+pub(crate) use kept::{KeptStateRow, kept_state_columns};
+pub use simulated::{planned_team_at, planned_team_field};
 
 /// Where a stored plan stands.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -436,123 +443,6 @@ type StoredParts = (
     Vec<String>,
 );
 
-/// The version of plan `plan_id`, which every change of the plan or of its teams, members,
-/// fields, absences and runner splits bumps (triggers of migration 0007); `None` when there
-/// is no such plan, or when the plan is older than its stored fields (it shows the date's
-/// yield estimates, which change without a bump) and must not be cached.
-#[tracing::instrument(skip(db))]
-pub async fn version(db: &Db, plan_id: i64) -> Result<Option<i64>> {
-    let row: Option<(i64, bool)> = on_pool!(db, pool => {
-        sqlx::query_as(
-            "SELECT version, EXISTS (SELECT 1 FROM plan_fields WHERE plan_id = $1)
-             FROM plans WHERE id = $1",
-        )
-        .bind(plan_id)
-        .fetch_optional(pool)
-        .await?
-    });
-    Ok(row.and_then(|(version, has_fields)| cacheable_version(version, has_fields)))
-}
-
-/// A plan's version when pages of it may be kept by it: a plan stored before its fields were
-/// kept shows the date's yield estimates, which change without a bump.
-pub(crate) fn cacheable_version(version: i64, has_fields: bool) -> Option<i64> {
-    has_fields.then_some(version)
-}
-
-/// What a page of a plan kept in memory is checked against on every look, read in one query
-/// (it runs on every request for a kept page: see `web::page_cache`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct KeptState {
-    /// The plan's version as [`version`] reads it (`None`: its pages are not to be kept).
-    pub version: Option<i64>,
-    /// When the farm's picking day starts ([`settings::picking_start_s`]): a team page's clock
-    /// times come from it.
-    pub picking_start_s: u32,
-    /// Whether every job the page shows is finished (or was never started): a queued,
-    /// running or failed job's progress is not in the version, so the page is not kept then.
-    pub jobs_finished: bool,
-}
-
-/// The columns a [`KeptStateRow`] query selects, for plan `p` and (`$…` binds of) the job
-/// keys it names in `jobs`' condition.
-macro_rules! kept_state_columns {
-    ($jobs:literal) => {
-        concat!(
-            "p.version, EXISTS (SELECT 1 FROM plan_fields f WHERE f.plan_id = p.id) AS has_fields,
-             (SELECT s.picking_start_s FROM settings s WHERE s.id = 1) AS picking_start_s,
-             NOT EXISTS (SELECT 1 FROM jobs j WHERE j.state <> 'finished' AND ",
-            $jobs,
-            ") AS jobs_finished"
-        )
-    };
-}
-pub(crate) use kept_state_columns;
-
-/// A [`KeptState`] as its query reads it.
-#[derive(sqlx::FromRow)]
-pub(crate) struct KeptStateRow {
-    version: i64,
-    has_fields: bool,
-    picking_start_s: Option<i32>,
-    jobs_finished: bool,
-}
-
-impl TryFrom<KeptStateRow> for KeptState {
-    type Error = Error;
-
-    fn try_from(row: KeptStateRow) -> Result<KeptState> {
-        Ok(KeptState {
-            version: cacheable_version(row.version, row.has_fields),
-            picking_start_s: settings::picking_start_from(row.picking_start_s)?,
-            jobs_finished: row.jobs_finished,
-        })
-    }
-}
-
-/// Plan `plan_id`'s [`KeptState`] for its plan page, which shows the jobs whose keys are
-/// `{job_kind}{plan_id}/{position}` for any team position (`None`: no such plan).
-#[tracing::instrument(skip(db))]
-pub async fn plan_kept_state(db: &Db, plan_id: i64, job_kind: &str) -> Result<Option<KeptState>> {
-    let row: Option<KeptStateRow> = on_pool!(db, pool => {
-        sqlx::query_as(concat!(
-            "SELECT ",
-            kept_state_columns!("substr(j.key, 1, length($2 || p.id || '/')) = $2 || p.id || '/'"),
-            " FROM plans p WHERE p.id = $1"
-        ))
-        .bind(plan_id)
-        .bind(job_kind)
-        .fetch_optional(pool)
-        .await?
-    });
-    row.map(KeptState::try_from).transpose()
-}
-
-/// The [`KeptState`] of team `position`'s page of plan `plan_id`, which shows the team's jobs
-/// of both `job_kinds`: the jobs keyed `{kind}{plan_id}/{position}` (`None`: no such plan).
-#[tracing::instrument(skip(db))]
-pub async fn team_kept_state(
-    db: &Db,
-    plan_id: i64,
-    position: i32,
-    job_kinds: [&str; 2],
-) -> Result<Option<KeptState>> {
-    let row: Option<KeptStateRow> = on_pool!(db, pool => {
-        sqlx::query_as(concat!(
-            "SELECT ",
-            kept_state_columns!("j.key IN ($3 || p.id || '/' || $2, $4 || p.id || '/' || $2)"),
-            " FROM plans p WHERE p.id = $1"
-        ))
-        .bind(plan_id)
-        .bind(position)
-        .bind(job_kinds[0])
-        .bind(job_kinds[1])
-        .fetch_optional(pool)
-        .await?
-    });
-    row.map(KeptState::try_from).transpose()
-}
-
 /// The stored plan `plan_id` with its teams, members, fields and absences, as stored.
 #[tracing::instrument(skip(db))]
 pub async fn load(db: &Db, plan_id: i64) -> Result<Option<StoredPlan>> {
@@ -675,136 +565,4 @@ fn field_work(id: &str, stored: Option<&(Option<String>, Option<i64>)>) -> Resul
             .ok_or_else(|| Error::Corrupt(format!("field {id} of a stored plan has no fruit")))?,
         estimated_yield_g: yield_g.unwrap_or(0).max(0) as u64,
     })
-}
-
-/// The team of `team_leader` in the date's plan (the published one, else the latest draft),
-/// with its largest field by the yields the plan was made from, and the plan's status: what
-/// `harvest simulate --plan-date D --team LEADER` simulates.
-#[tracing::instrument(skip(db))]
-pub async fn planned_team_field(
-    db: &Db,
-    date: NaiveDate,
-    team_leader: &str,
-) -> Result<Option<(PlanStatus, PlannedTeamField)>> {
-    let team: Option<(i64, i32, String)> = on_pool!(db, pool => {
-        sqlx::query_as(
-            "SELECT p.id, t.position, p.status FROM plans p
-             JOIN plan_teams t ON t.plan_id = p.id AND t.team_leader = $2
-             WHERE p.date = $1 AND p.status <> 'superseded'
-             ORDER BY CASE p.status WHEN 'published' THEN 0 ELSE 1 END, p.id DESC LIMIT 1",
-        )
-        .bind(date)
-        .bind(team_leader)
-        .fetch_optional(pool)
-        .await?
-    });
-    let Some((plan_id, position, status)) = team else {
-        return Ok(None);
-    };
-    let status = PlanStatus::parse(&status)?;
-    Ok(planned_team_at(db, plan_id, position)
-        .await?
-        .map(|planned| (status, planned)))
-}
-
-/// A field of a planned team as the simulator reads it.
-#[derive(sqlx::FromRow)]
-struct SimulatedFieldRow {
-    fruit: Option<String>,
-    rows: Option<i32>,
-    row_length_m: Option<f64>,
-    row_spacing_m: Option<f64>,
-    stations: Option<String>,
-    estimated_yield_g: i64,
-}
-
-impl SimulatedFieldRow {
-    fn map(&self, field_id: &str) -> Result<Option<FieldMap>> {
-        let (Some(rows), Some(row_length_m), Some(row_spacing_m), Some(stations)) = (
-            self.rows,
-            self.row_length_m,
-            self.row_spacing_m,
-            self.stations.as_deref(),
-        ) else {
-            return Ok(None);
-        };
-        Ok(Some(FieldMap {
-            rows: usize::try_from(rows)
-                .map_err(|_| Error::Corrupt(format!("field {field_id}: {rows} rows stored")))?,
-            row_length_m,
-            row_spacing_m,
-            stations: parse_stations(stations)
-                .map_err(|e| Error::Corrupt(format!("field {field_id}: {e}")))?,
-        }))
-    }
-}
-
-/// The team at `position` of plan `plan_id` with its largest field, as the simulator needs it.
-#[tracing::instrument(skip(db))]
-pub async fn planned_team_at(
-    db: &Db,
-    plan_id: i64,
-    position: i32,
-) -> Result<Option<PlannedTeamField>> {
-    let found = on_pool!(db, pool => {
-        let team: Option<(NaiveDate, String)> = sqlx::query_as(
-            "SELECT p.date, t.fields FROM plans p
-             JOIN plan_teams t ON t.plan_id = p.id AND t.position = $2
-             WHERE p.id = $1",
-        )
-        .bind(plan_id)
-        .bind(position)
-        .fetch_optional(pool)
-        .await?;
-        let Some((date, fields)) = team else { return Ok(None) };
-        let fields = split_list(&fields);
-        let members: Vec<(String, f64)> = sqlx::query_as(
-            "SELECT worker_id, speed_g_per_s FROM plan_members
-             WHERE plan_id = $1 AND team_position = $2 ORDER BY worker_id",
-        )
-        .bind(plan_id)
-        .bind(position)
-        .fetch_all(pool)
-        .await?;
-        let mut largest: Option<(&String, SimulatedFieldRow)> = None;
-        for field_id in &fields {
-            let row: SimulatedFieldRow = sqlx::query_as(
-                "SELECT f.fruit, f.rows, f.row_length_m, f.row_spacing_m, f.stations,
-                        COALESCE(pf.estimated_yield_g, y.estimated_yield_g, 0) AS estimated_yield_g
-                 FROM fields f
-                 LEFT JOIN plan_fields pf ON pf.field_id = f.id AND pf.plan_id = $3
-                 LEFT JOIN yield_estimates y ON y.field_id = f.id AND y.date = $2
-                 WHERE f.id = $1",
-            )
-            .bind(field_id)
-            .bind(date)
-            .bind(plan_id)
-            .fetch_one(pool)
-            .await?;
-            if largest
-                .as_ref()
-                .is_none_or(|(_, best)| row.estimated_yield_g > best.estimated_yield_g)
-            {
-                largest = Some((field_id, row));
-            }
-        }
-        let largest = largest.map(|(id, row)| (id.clone(), row));
-        (fields, members, largest)
-    });
-    let (fields, members, largest) = found;
-    let Some((field_id, row)) = largest else {
-        return Ok(None);
-    };
-    let (worker_ids, speeds_g_per_s) = members.into_iter().unzip();
-    Ok(Some(PlannedTeamField {
-        plan_id,
-        position,
-        map: row.map(&field_id)?,
-        fruit: row.fruit.as_deref().and_then(Fruit::parse),
-        fields,
-        field_id,
-        estimated_yield_g: row.estimated_yield_g,
-        worker_ids,
-        speeds_g_per_s,
-    }))
 }

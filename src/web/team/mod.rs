@@ -1,6 +1,7 @@
 //! What hangs off a plan's team: the team page with its runner split (simulated in the
-//! background, shown as progress and then as the sweep chart and the field plan), the team
-//! leader's phone page, the printable plan and the exports.
+//! background, shown as progress and then as the sweep chart and the field plan), here; the
+//! team leader's phone page ([`leader`]), the printable plan ([`print`]), the exports
+//! ([`downloads`]) and the team's JSON ([`api`]).
 //!
 //! GET handlers only read: the stored split (`runner_splits`), the transport in use
 //! (`db::transport`) and the jobs' status. The split is computed by a job of
@@ -12,6 +13,11 @@
 //! ([`crate::team::transport::Transport::every_member_picks`]): with runners (or no comparison)
 //! it is the runner split's day; with robots or self-transport every member picks, and the
 //! page shows no runners, no pickups and the roles of everyone as pickers ([`AllPickView`]).
+
+mod api;
+mod downloads;
+mod leader;
+mod print;
 
 use askama::Template;
 use axum::body::Bytes;
@@ -38,55 +44,20 @@ use crate::export;
 use crate::format::hours;
 use crate::jobs::Status;
 use crate::team::field_plan::{FieldPlan, PickupStint, Stint};
-use crate::team::{jobs, split};
-
-/// Published teams listed in a manager's chooser on `/team`.
-const CHOOSER_LENGTH: i64 = 50;
-
-/// What one printed A4 page of a team holds at 8 pt, in table lines of about
-/// [`PRINT_LINE_CHARS`] characters, leaving room for the headings (measured in Chromium with
-/// the sample day's teams, and kept on the safe side).
-const PRINT_PAGE_LINES: usize = 76;
-/// Characters per printed table line (a line of a picker's rows holds ~110, less the
-/// picker's name before it).
-const PRINT_LINE_CHARS: usize = 85;
-/// Lines of a printed team's headings, hints and table heads.
-const PRINT_FIXED_LINES: usize = 9;
-
-/// Printed lines of a wrapped list of `labels` joined by ` · `.
-fn printed_lines(labels: impl Iterator<Item = String>) -> usize {
-    let chars: usize = labels.map(|label| label.chars().count() + 3).sum();
-    chars.div_ceil(PRINT_LINE_CHARS).max(1)
-}
-
-/// Does the printed page have room for each runner's pickups in order (condensed into
-/// stints)? A team of ~30 has runners taking ~120 trays each from every picker in turn,
-/// which hardly condense: their page gives each runner's summary and says where the order is.
-fn room_for_pickup_sequences(plan: &FieldPlan) -> bool {
-    let pickers: usize = plan
-        .pickers
-        .iter()
-        .map(|p| printed_lines(p.stints().iter().map(Stint::label)))
-        .sum();
-    let runners: usize = plan
-        .runners
-        .iter()
-        .map(|r| 1 + printed_lines(r.stints().iter().map(PickupStint::label)))
-        .sum();
-    PRINT_FIXED_LINES + pickers + runners <= PRINT_PAGE_LINES
-}
+use crate::team::jobs::{self, TeamJob};
+use crate::team::split;
 
 pub(super) fn router() -> Router<AppState> {
     Router::new()
-        .route("/team", get(my_team))
-        .route("/team/{date}", get(my_team_on))
+        .route("/team", get(leader::my_team))
+        .route("/team/{date}", get(leader::my_team_on))
         .route("/plans/{id}/teams/{position}", get(team_page))
         .route("/plans/{id}/teams/{position}/split", post(start_split))
         .route("/plans/{id}/runners", post(start_all_splits))
-        .route("/plans/{id}/print", get(print_page))
-        .route("/plans/{id}/export.csv", get(export_csv))
-        .route("/plans/{id}/export.xlsx", get(export_xlsx))
-        .route("/api/v1/plans/{id}/teams/{position}", get(api_team))
+        .route("/plans/{id}/print", get(print::print_page))
+        .route("/plans/{id}/export.csv", get(downloads::export_csv))
+        .route("/plans/{id}/export.xlsx", get(downloads::export_xlsx))
+        .route("/api/v1/plans/{id}/teams/{position}", get(api::api_team))
 }
 
 /// Starts the split job of a team unless it is already queued or running (on any server).
@@ -94,9 +65,10 @@ async fn start_job(state: &AppState, plan_id: i64, position: i32) -> Result<(), 
     let db = state.db.clone();
     state
         .jobs
-        .start(jobs::split_key(plan_id, position), move |progress| {
-            jobs::run_split(db, plan_id, position, progress)
-        })
+        .start(
+            TeamJob::RunnerSplit.key(plan_id, position),
+            move |progress| jobs::run_split(db, plan_id, position, progress),
+        )
         .await?;
     Ok(())
 }
@@ -232,7 +204,7 @@ fn team_view(
         let plan = s.field_plan.starting_at(start_s);
         let stale = s.members != team.member_ids();
         SplitView {
-            print_sequence: room_for_pickup_sequences(&plan),
+            print_sequence: print::room_for_pickup_sequences(&plan),
             advice: split::edge_advice(s.runners, s.members.len()),
             stale,
             runners: s.runners,
@@ -343,15 +315,11 @@ async fn team_page(
     SignedIn(user): SignedIn,
     Path((plan_id, position)): Path<(i64, i32)>,
 ) -> Result<Response, WebError> {
-    let kept = plans::team_kept_state(&state.db, plan_id, position, TEAM_JOB_KINDS)
+    let kept = plans::team_kept_state(&state.db, plan_id, position)
         .await?
         .ok_or(WebError::NotFound)?;
     team_response(&state, user, plan_id, position, kept).await
 }
-
-/// The kinds of job a team page shows the progress of: its runner split and its transport
-/// comparison (their keys are `{kind}{plan}/{position}`).
-const TEAM_JOB_KINDS: [&str; 2] = [jobs::SPLIT_KEY_PREFIX, jobs::TRANSPORT_KEY_PREFIX];
 
 /// A team's page for `user`, from memory when neither its plan (at the version `kept` read
 /// before anything else of the plan) nor the farm's picking start changed since it was
@@ -393,8 +361,8 @@ async fn team_response(
 /// Whether no split or transport job of the team is queued, running or failed (one query).
 async fn jobs_idle(state: &AppState, plan_id: i64, position: i32) -> Result<bool, WebError> {
     let keys = [
-        jobs::split_key(plan_id, position),
-        jobs::transport_key(plan_id, position),
+        TeamJob::RunnerSplit.key(plan_id, position),
+        TeamJob::Transport.key(plan_id, position),
     ];
     let statuses = state.jobs.statuses_of(&keys).await?;
     Ok(statuses.values().all(|status| *status == Status::Finished))
@@ -412,7 +380,7 @@ async fn team_plan_page(
     } else {
         Detail::FieldPlan
     };
-    let key = jobs::split_key(team.plan_id, team.position);
+    let key = TeamJob::RunnerSplit.key(team.plan_id, team.position);
     let mut stored = runner_splits::find(&state.db, team.plan_id, team.position, detail).await?;
     let mut status = state.jobs.status(&key).await?;
     if stored.is_none() && status == Some(Status::Finished) {
@@ -463,271 +431,4 @@ async fn start_all_splits(
         start_job(&state, plan_id, position).await?;
     }
     Ok(Redirect::to(&format!("/plans/{plan_id}")).into_response())
-}
-
-#[derive(Template)]
-#[template(path = "team_home.html")]
-struct TeamHomePage {
-    signed_in: Option<User>,
-    heading: String,
-    message: String,
-    /// For a manager: (date, link, team leader) of published teams.
-    chooser: Vec<(String, String, String)>,
-}
-
-async fn my_team(
-    State(state): State<AppState>,
-    SignedIn(user): SignedIn,
-) -> Result<Response, WebError> {
-    leader_page(&state, user, None).await
-}
-
-async fn my_team_on(
-    State(state): State<AppState>,
-    SignedIn(user): SignedIn,
-    Path(date): Path<String>,
-) -> Result<Response, WebError> {
-    let date = NaiveDate::parse_from_str(&date, "%Y-%m-%d").map_err(|_| WebError::NotFound)?;
-    leader_page(&state, user, Some(date)).await
-}
-
-async fn leader_page(
-    state: &AppState,
-    user: User,
-    date: Option<NaiveDate>,
-) -> Result<Response, WebError> {
-    let name = match (user.role, user.team_leader.clone()) {
-        (Role::Manager, _) => {
-            let chooser = teams::published_teams(&state.db, CHOOSER_LENGTH)
-                .await?
-                .into_iter()
-                .map(|team| {
-                    (
-                        team.date.to_string(),
-                        format!("/plans/{}/teams/{}", team.plan_id, team.position),
-                        team.team_leader,
-                    )
-                })
-                .collect::<Vec<_>>();
-            let message = if chooser.is_empty() {
-                "No plan has been published yet.".into()
-            } else {
-                "Team leaders see their own team's published plan here. Open a team:".into()
-            };
-            return home(user, message, chooser);
-        }
-        (Role::TeamLeader, None) => {
-            let message = "Your login is not linked to a team leader yet; ask the manager.";
-            return home(user, message.into(), Vec::new());
-        }
-        (Role::TeamLeader, Some(name)) => name,
-    };
-    let today = chrono::Local::now().date_naive();
-    let Some(shown) = teams::leader_plan(&state.db, &name, date, today, TEAM_JOB_KINDS).await?
-    else {
-        let message = match date {
-            Some(date) => format!("No plan for your team has been published for {date}."),
-            None => "No plan has been published for your team yet. Check again later.".into(),
-        };
-        return home(user, message, Vec::new());
-    };
-    team_response(state, user, shown.plan_id, shown.position, shown.kept).await
-}
-
-fn home(
-    user: User,
-    message: String,
-    chooser: Vec<(String, String, String)>,
-) -> Result<Response, WebError> {
-    let heading = match (&user.role, &user.team_leader) {
-        (Role::Manager, _) => "Team pages".to_owned(),
-        (Role::TeamLeader, Some(name)) => format!("Team of {name}"),
-        (Role::TeamLeader, None) => "My team".to_owned(),
-    };
-    Ok(render(&TeamHomePage {
-        heading,
-        signed_in: Some(user),
-        message,
-        chooser,
-    })?
-    .into_response())
-}
-
-#[derive(Template)]
-#[template(path = "plan_print.html")]
-struct PrintPage {
-    signed_in: Option<User>,
-    date: String,
-    teams: Vec<TeamView>,
-}
-
-async fn print_page(
-    State(state): State<AppState>,
-    Manager(user): Manager,
-    Path(plan_id): Path<i64>,
-) -> Result<Response, WebError> {
-    let positions = teams::team_positions(&state.db, plan_id).await?;
-    if positions.is_empty() {
-        return Err(WebError::NotFound);
-    }
-    let picking_start_s = settings::picking_start_s(&state.db).await?;
-    let mut teams = Vec::with_capacity(positions.len());
-    for position in positions {
-        let team = load_team(&state, plan_id, position).await?;
-        let stored = runner_splits::find(&state.db, plan_id, position, Detail::FieldPlan).await?;
-        let chosen = transport::chosen(&state.db, plan_id, position).await?;
-        teams.push(team_view(
-            &team,
-            stored,
-            chosen.as_ref(),
-            format!("-{position}"),
-            picking_start_s,
-        ));
-    }
-    Ok(render(&PrintPage {
-        signed_in: Some(user),
-        date: teams.first().map(|t| t.date.clone()).unwrap_or_default(),
-        teams,
-    })?
-    .into_response())
-}
-
-/// A plan's export file, as a download named by the plan's date.
-async fn export_file(state: &AppState, plan_id: i64, xlsx: bool) -> Result<Response, WebError> {
-    let rows = teams::export_rows(&state.db, plan_id)
-        .await?
-        .ok_or(WebError::NotFound)?;
-    let (bytes, content_type, extension) = if xlsx {
-        (
-            export::to_xlsx(&rows)?,
-            "application/vnd.openxmlformats-officedocument.spreadsheetml.sheet",
-            "xlsx",
-        )
-    } else {
-        (export::to_csv(&rows)?, "text/csv; charset=utf-8", "csv")
-    };
-    let name = match rows.first() {
-        Some(row) => format!("plan-{}.{extension}", row.date),
-        None => format!("plan-{plan_id}.{extension}"),
-    };
-    Ok((
-        [
-            (header::CONTENT_TYPE, content_type.to_owned()),
-            (
-                header::CONTENT_DISPOSITION,
-                format!("attachment; filename=\"{name}\""),
-            ),
-        ],
-        bytes,
-    )
-        .into_response())
-}
-
-async fn export_csv(
-    State(state): State<AppState>,
-    Manager(_): Manager,
-    Path(plan_id): Path<i64>,
-) -> Result<Response, WebError> {
-    export_file(&state, plan_id, false).await
-}
-
-async fn export_xlsx(
-    State(state): State<AppState>,
-    Manager(_): Manager,
-    Path(plan_id): Path<i64>,
-) -> Result<Response, WebError> {
-    export_file(&state, plan_id, true).await
-}
-
-/// `GET /api/v1/plans/{id}/teams/{position}`.
-#[derive(Serialize)]
-struct TeamJson {
-    #[serde(flatten)]
-    team: PlanTeam,
-    job: Option<Status>,
-    split: Option<SplitJson>,
-    /// The transport in use; `null` when none was compared (the split is the plan).
-    transport: Option<TransportJson>,
-}
-
-/// The transport in use, as the API gives it.
-#[derive(Serialize)]
-struct TransportJson {
-    /// `self_transport`, `runners` or `robots`.
-    kind: &'static str,
-    /// Runners or robots; 0 for self-transport.
-    carriers: usize,
-    /// `8 robots`.
-    label: String,
-    /// A manager chose it; otherwise it is the comparison's fastest option.
-    chosen_by_manager: bool,
-    /// Whether every member picks (robots or self-transport): the members' roles are then
-    /// all `picker`, though the stored split still has its runners.
-    every_member_picks: bool,
-    /// The team changed since the comparison was computed.
-    stale: bool,
-}
-
-#[derive(Serialize)]
-struct SplitJson {
-    stale: bool,
-    strategy: String,
-    first_seed: i64,
-    seed_count: i32,
-    runners: i32,
-    runner_share: f64,
-    computed_at: String,
-    report: serde_json::Value,
-    field_plan: FieldPlan,
-}
-
-async fn api_team(
-    State(state): State<AppState>,
-    ApiManager(_): ApiManager,
-    Path((plan_id, position)): Path<(i64, i32)>,
-) -> Result<Json<TeamJson>, ApiError> {
-    let mut team = load_team(&state, plan_id, position).await?;
-    // The job's state before its split: a job stores its split before it finishes, so a
-    // finished job's split is always found (read the other way round, a split stored between
-    // the two reads would be missing beside "finished").
-    let job = state
-        .jobs
-        .status(&jobs::split_key(plan_id, position))
-        .await?;
-    let stored = runner_splits::find(&state.db, plan_id, position, Detail::Full).await?;
-    let split = match stored {
-        Some(s) => Some(SplitJson {
-            stale: s.members != team.member_ids(),
-            report: serde_json::from_str(&s.report)
-                .map_err(|e| Error::Corrupt(format!("a stored sweep report: {e}")))?,
-            strategy: s.strategy,
-            first_seed: s.first_seed,
-            seed_count: s.seed_count,
-            runners: s.runners,
-            runner_share: s.runner_share,
-            computed_at: s.computed_at,
-            field_plan: s.field_plan,
-        }),
-        None => None,
-    };
-    let chosen = transport::chosen(&state.db, plan_id, position).await?;
-    let transport = chosen.map(|c| TransportJson {
-        kind: c.transport.kind(),
-        carriers: c.transport.carrier_count(),
-        label: c.transport.label(),
-        chosen_by_manager: c.by_manager,
-        every_member_picks: c.transport.every_member_picks(),
-        stale: c.members != team.member_ids(),
-    });
-    if transport.as_ref().is_some_and(|t| t.every_member_picks) {
-        for member in &mut team.members {
-            member.role = MemberRole::Picker;
-        }
-    }
-    Ok(Json(TeamJson {
-        job,
-        team,
-        split,
-        transport,
-    }))
 }
