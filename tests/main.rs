@@ -3,6 +3,7 @@
 
 mod util;
 
+mod architecture;
 mod auth;
 mod backup;
 mod browser;
