@@ -54,6 +54,7 @@
 mod cell;
 mod encoding;
 mod error;
+mod forms;
 mod header;
 mod kind;
 mod layout;
@@ -67,10 +68,11 @@ mod value;
 
 pub use encoding::{EncodingSource, TextEncoding};
 pub use error::{FileError, FileProblem};
+pub use forms::{DateForm, Format};
 pub use kind::{Kind, UnknownName};
 pub use options::{ReadOptions, WeightUnit};
-pub use read_as::{DateForm, ReadAs, UnitSource};
-pub use reader::{Format, Rows, open, open_bytes};
+pub use read_as::{ReadAs, UnitSource};
+pub use reader::{Rows, open, open_bytes};
 pub use records::{CheckIn, FieldRecord, Fruit, WorkerListEntry, YieldEstimate};
 
 /// One record read from a file.

@@ -10,11 +10,12 @@ use chrono::format::{Item, StrftimeItems};
 use crate::cell::Cells;
 use crate::encoding::{Decoded, EncodingSource, TextEncoding};
 use crate::error::{FileError, FileProblem};
+use crate::forms::{DateForms, Format};
 use crate::header::Header;
 use crate::kind::Kind;
 use crate::layout::{Layout, weight_unit};
 use crate::options::{ReadOptions, WeightUnit};
-use crate::read_as::{DateForms, ReadAs, UnitSource};
+use crate::read_as::{ReadAs, UnitSource};
 use crate::shown::{MESSAGE_CHARS, RAW_CHARS, control_character, shown};
 use crate::source::csv::{CsvSource, sniff_delimiter};
 use crate::source::sheet::SheetSource;
@@ -23,35 +24,6 @@ use crate::{Reject, Row};
 
 /// How much of a file is looked at to tell its format.
 const HEAD_BYTES: usize = 64 * 1024;
-
-/// A file format we read.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
-#[serde(rename_all = "UPPERCASE")]
-pub enum Format {
-    /// Delimited text: comma, semicolon or tab.
-    Csv,
-    /// Excel 2007+ workbook.
-    Xlsx,
-    /// Excel binary workbook.
-    Xlsb,
-    /// Excel 97–2003 workbook.
-    Xls,
-    /// OpenDocument spreadsheet.
-    Ods,
-}
-
-impl Format {
-    /// The format's usual name: `CSV`, `XLSX`, `XLSB`, `XLS` or `ODS`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Format::Csv => "CSV",
-            Format::Xlsx => "XLSX",
-            Format::Xlsb => "XLSB",
-            Format::Xls => "XLS",
-            Format::Ods => "ODS",
-        }
-    }
-}
 
 /// What the first bytes of a file say it is.
 enum Sniffed {

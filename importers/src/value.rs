@@ -8,8 +8,8 @@
 use chrono::{Datelike, Days, NaiveDate, Weekday};
 
 use crate::cell::Cell;
+use crate::forms::DateForm;
 use crate::options::{UNIT_WORDS, WeightUnit};
-use crate::read_as::DateForm;
 use crate::records::Fruit;
 
 /// The heaviest tray we accept, in grams: a tray over 50 kg is a scale or typing error.

@@ -6,9 +6,9 @@ use std::io::Cursor;
 use calamine::{Data, Ods, Range, Reader as _, Sheets, Xls, Xlsb, Xlsx};
 use chrono::NaiveDate;
 
-use crate::Format;
 use crate::cell::{Cell, Cells};
 use crate::error::FileProblem;
+use crate::forms::Format;
 use crate::value::serial_time;
 
 /// The rows of one sheet, loaded whole (workbooks are not streamable).

@@ -10,8 +10,8 @@
 
 use std::io::{Cursor, Read};
 
-use crate::Format;
 use crate::error::FileProblem;
+use crate::forms::Format;
 
 /// The most bytes a workbook's entries may unpack to, together.
 pub const MAX_UNPACKED_BYTES: u64 = 256 << 20;
