@@ -1,10 +1,11 @@
-//! The occupancy grid that agents walk on: square cells, each walkable or blocked.
+//! The occupancy grid that agents walk on: square cells, each walkable or blocked. A grid also
+//! keeps the table in which jump point search looks up its straight jumps ([`Scans`]), built on
+//! first use; it lives here so that the path finder ([`crate::jps`]) uses the grid and not the
+//! reverse.
 
 use std::sync::OnceLock;
 
 use serde::Serialize;
-
-use crate::jps::Scans;
 
 /// One square cell of a [`Grid`]: column `x` (along the rows) and line `y` (across them).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
@@ -149,5 +150,162 @@ impl Grid {
     /// The straight-scan table of jump point search for this grid.
     pub(crate) fn scans(&self) -> &Scans {
         self.scans.get_or_init(|| Scans::new(self))
+    }
+}
+
+/// For every cell and straight direction, where a straight scan from it stops (JPS+, Harabor &
+/// Grastien 2012): `k > 0` when the k-th cell along has a forced neighbour (a jump point whatever
+/// the goal), `−k` when the k-th cell is blocked or outside the grid. A straight jump is then
+/// one look-up and a check whether the goal lies before the stop, and finds the same jump point
+/// as scanning cell by cell.
+#[derive(Clone, Debug)]
+pub(crate) struct Scans {
+    width: i32,
+    /// Indexed by direction (+x, −x, +y, −y), then by cell.
+    runs: [Vec<i32>; 4],
+}
+
+impl Scans {
+    fn new(grid: &Grid) -> Self {
+        let (w, h) = (grid.width(), grid.height());
+        let walk = |x: i32, y: i32| grid.is_walkable(x, y);
+        let forced_x = |x: i32, y: i32, dx: i32| {
+            (walk(x, y + 1) && !walk(x - dx, y + 1)) || (walk(x, y - 1) && !walk(x - dx, y - 1))
+        };
+        let forced_y = |x: i32, y: i32, dy: i32| {
+            (walk(x + 1, y) && !walk(x + 1, y - dy)) || (walk(x - 1, y) && !walk(x - 1, y - dy))
+        };
+        let mut runs: [Vec<i32>; 4] = std::array::from_fn(|_| vec![0; grid.len()]);
+        let at = |x: i32, y: i32| (y * w + x) as usize;
+        // The run from a cell continues the run from its neighbour in the scan direction.
+        let step = |next_run: i32| {
+            if next_run > 0 {
+                next_run + 1
+            } else {
+                next_run - 1
+            }
+        };
+        for y in 0..h {
+            for (dir, dx, xs) in [
+                (0, 1, (0..w).rev().collect::<Vec<_>>()),
+                (1, -1, (0..w).collect::<Vec<_>>()),
+            ] {
+                for x in xs {
+                    let nx = x + dx;
+                    runs[dir][at(x, y)] = if !walk(nx, y) {
+                        -1
+                    } else if forced_x(nx, y, dx) {
+                        1
+                    } else {
+                        step(runs[dir][at(nx, y)])
+                    };
+                }
+            }
+        }
+        for x in 0..w {
+            for (dir, dy, ys) in [
+                (2, 1, (0..h).rev().collect::<Vec<_>>()),
+                (3, -1, (0..h).collect::<Vec<_>>()),
+            ] {
+                for y in ys {
+                    let ny = y + dy;
+                    runs[dir][at(x, y)] = if !walk(x, ny) {
+                        -1
+                    } else if forced_y(x, ny, dy) {
+                        1
+                    } else {
+                        step(runs[dir][at(x, ny)])
+                    };
+                }
+            }
+        }
+        Self { width: w, runs }
+    }
+
+    /// The straight jump from walkable `from` along (`dx`, 0) or (0, `dy`): the goal if the scan
+    /// reaches it first, else the jump point it stops at, else `None` at a blocked cell.
+    pub(crate) fn straight(&self, from: Cell, dx: i32, dy: i32, goal: Cell) -> Option<Cell> {
+        let dir = match (dx, dy) {
+            (1, _) => 0,
+            (-1, _) => 1,
+            (_, 1) => 2,
+            _ => 3,
+        };
+        let run = self.runs[dir][(from.y * self.width + from.x) as usize];
+        let k = run.abs();
+        let to_goal = if dy == 0 && goal.y == from.y {
+            (goal.x - from.x) * dx
+        } else if dx == 0 && goal.x == from.x {
+            (goal.y - from.y) * dy
+        } else {
+            0
+        };
+        // The scan checks a cell's walkability, then the goal, then its forced neighbours.
+        if to_goal > 0 && (to_goal < k || (to_goal == k && run > 0)) {
+            return Some(goal);
+        }
+        (run > 0).then(|| Cell::new(from.x + k * dx, from.y + k * dy))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+
+    /// The straight jump of plain JPS: cell by cell until blocked, the goal or a forced
+    /// neighbour.
+    fn scan(grid: &Grid, from: Cell, dx: i32, dy: i32, goal: Cell) -> Option<Cell> {
+        let (mut x, mut y) = (from.x + dx, from.y + dy);
+        loop {
+            if !grid.is_walkable(x, y) {
+                return None;
+            }
+            let here = Cell::new(x, y);
+            if here == goal {
+                return Some(here);
+            }
+            let opens = |sx: i32, sy: i32, bx: i32, by: i32| {
+                grid.is_walkable(x + sx, y + sy) && !grid.is_walkable(x + bx, y + by)
+            };
+            let forced = if dx != 0 {
+                opens(0, 1, -dx, 1) || opens(0, -1, -dx, -1)
+            } else {
+                opens(1, 0, 1, -dy) || opens(-1, 0, -1, -dy)
+            };
+            if forced {
+                return Some(here);
+            }
+            x += dx;
+            y += dy;
+        }
+    }
+
+    #[test]
+    fn tabled_straight_jumps_stop_where_a_cell_by_cell_scan_stops() {
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        for _ in 0..50 {
+            let (w, h) = (rng.gen_range(1..20), rng.gen_range(1..20));
+            let mut grid = Grid::open(w, h);
+            for _ in 0..(w * h) / 3 {
+                grid.set_walkable(Cell::new(rng.gen_range(0..w), rng.gen_range(0..h)), false);
+            }
+            let cells: Vec<Cell> = (0..h)
+                .flat_map(|y| (0..w).map(move |x| Cell::new(x, y)))
+                .filter(|c| grid.is_walkable(c.x, c.y))
+                .collect();
+            for &from in &cells {
+                let goal = cells[rng.gen_range(0..cells.len())];
+                for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
+                    assert_eq!(
+                        grid.scans().straight(from, dx, dy, goal),
+                        scan(&grid, from, dx, dy, goal),
+                        "from {from:?} by ({dx}, {dy}) to {goal:?}"
+                    );
+                }
+            }
+        }
     }
 }
