@@ -4,10 +4,11 @@
 //! The search is A* over *jump points*: from each expanded node it scans straight and diagonal
 //! lines and only stops where a shortest path could turn (a forced neighbour) or at the goal.
 
-use std::cmp::Ordering;
+use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
 use crate::grid::{Cell, Grid};
+use crate::heap::{HeapKey, MinFirst, TotalF64};
 
 /// A path found by [`PathFinder::find`]: the jump points from start to goal, consecutive points
 /// joined by a straight or diagonal line of walkable cells.
@@ -30,9 +31,11 @@ pub struct PathFinder {
     seen: Vec<u32>,
     closed: Vec<u32>,
     generation: u32,
-    open: BinaryHeap<Open>,
+    open: BinaryHeap<MinFirst<Open>>,
 }
 
+/// A jump point waiting in the open list: popped least `f` first, preferring the deeper node
+/// (larger `g`) on ties, then a fixed cell order so that the search is deterministic.
 #[derive(Clone, Copy, Debug)]
 struct Open {
     f: f64,
@@ -40,26 +43,11 @@ struct Open {
     cell: Cell,
 }
 
-impl PartialEq for Open {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for Open {}
-impl PartialOrd for Open {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Open {
-    // Min-heap on f, preferring the deeper node (larger g) on ties, then a fixed cell order so
-    // that the search is deterministic.
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .f
-            .total_cmp(&self.f)
-            .then(self.g.total_cmp(&other.g))
-            .then(other.cell.cmp(&self.cell))
+impl HeapKey for Open {
+    type Key = (TotalF64, Reverse<TotalF64>, Cell);
+
+    fn key(&self) -> Self::Key {
+        (TotalF64(self.f), Reverse(TotalF64(self.g)), self.cell)
     }
 }
 
@@ -86,12 +74,12 @@ impl PathFinder {
         self.g[s] = 0.0;
         self.parent[s] = NONE;
         self.seen[s] = self.generation;
-        self.open.push(Open {
+        self.open.push(MinFirst(Open {
             f: start.octile(goal),
             g: 0.0,
             cell: start,
-        });
-        while let Some(Open { g, cell, .. }) = self.open.pop() {
+        }));
+        while let Some(MinFirst(Open { g, cell, .. })) = self.open.pop() {
             let i = grid.index(cell);
             if self.closed[i] == self.generation || g > self.g[i] {
                 continue;
@@ -112,11 +100,11 @@ impl PathFinder {
                         self.seen[j] = self.generation;
                         self.g[j] = ng;
                         self.parent[j] = i as u32;
-                        self.open.push(Open {
+                        self.open.push(MinFirst(Open {
                             f: ng + jp.octile(goal),
                             g: ng,
                             cell: jp,
-                        });
+                        }));
                     }
                 }
             }

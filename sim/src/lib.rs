@@ -15,6 +15,7 @@ mod error;
 mod execution;
 mod field;
 mod grid;
+pub mod heap;
 mod jps;
 mod metrics;
 mod patches;

@@ -1,7 +1,6 @@
 //! Allocation of picking tasks by RR, OSI or SSI (§3.3.2, §3.3.3), with the provisional
 //! transport tasks of each bid and, in modes W and P, the runners' schedules (§3.3.4).
 
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::collections::binary_heap::PeekMut;
 
@@ -9,6 +8,7 @@ use serde::Serialize;
 
 use crate::agents::{Picker, Runner};
 use crate::field::Field;
+use crate::heap::{HeapKey, MinFirst, TotalF64};
 use crate::patches::Patch;
 use crate::strategy::{PickerMechanism, RunnerMode, Strategy};
 use crate::transport::{Award, Request, RunnerBook};
@@ -348,19 +348,19 @@ impl<'a> Planner<'a> {
         // updated in place (a re-evaluated bid is usually still near the top, so sifting it
         // down is cheaper than a pop and a push), and the keys are total orders, so the order
         // of winners does not depend on the heaps' layout.
-        let mut heap: BinaryHeap<Entry> = queues
+        let mut heap: BinaryHeap<MinFirst<Entry>> = queues
             .iter()
             .enumerate()
-            .filter_map(|(p, queue)| queue.heap.peek().map(|c| Entry::top(c, p)))
+            .filter_map(|(p, queue)| queue.heap.peek().map(|c| MinFirst(Entry::top(&c.0, p))))
             .collect();
         while let Some(mut entry) = heap.peek_mut() {
-            let p = entry.picker;
+            let p = entry.0.picker;
             let queue = &mut queues[p];
             let Some(mut top) = queue.heap.peek_mut() else {
                 PeekMut::pop(entry);
                 continue;
             };
-            let c = *top;
+            let c = top.0;
             if taken[c.rank] {
                 // Another picker won it.
                 PeekMut::pop(top);
@@ -374,16 +374,16 @@ impl<'a> Planner<'a> {
                 }
                 self.rebuild(p, order, &groups, &taken, queue);
             } else {
-                *top = Candidate {
+                *top = MinFirst(Candidate {
                     cost: self.bid(p, order[c.rank], Pass::Evaluate).cost,
                     rank: c.rank,
                     version: self.book.version,
-                };
+                });
                 drop(top);
             }
             self.settle(p, order, &groups, &taken, queue);
             match queue.heap.peek() {
-                Some(c) => *entry = Entry::top(c, p),
+                Some(c) => *entry = MinFirst(Entry::top(&c.0, p)),
                 None => {
                     PeekMut::pop(entry);
                 }
@@ -429,11 +429,11 @@ impl<'a> Planner<'a> {
                 None => 0.0,
             };
             let from_s = st.end_s + near_s;
-            fronts.push(Front {
+            fronts.push(MinFirst(Front {
                 from_s,
                 key: slack(from_s + sorted[i].0),
                 group: g,
-            });
+            }));
         }
         queue.fronts = BinaryHeap::from(fronts);
         self.settle(p, order, groups, taken, queue);
@@ -452,18 +452,22 @@ impl<'a> Planner<'a> {
     ) {
         let sorted = &groups.sorted[p];
         while let Some(mut front) = queue.fronts.peek_mut() {
-            if queue.heap.peek().is_some_and(|top| front.key > top.cost) {
+            if queue
+                .heap
+                .peek()
+                .is_some_and(|top| front.0.key > top.0.cost)
+            {
                 break;
             }
-            let g = front.group;
+            let g = front.0.group;
             let rank = sorted[queue.next[g]].1 as usize;
             let lower = self.lower_bound(p, order[rank]);
             let waits = self.mode == RunnerMode::W && lower.fills > 0;
-            queue.heap.push(Candidate {
+            queue.heap.push(MinFirst(Candidate {
                 cost: lower.cost,
                 rank,
                 version: if waits { STALE } else { EXACT },
-            });
+            }));
             let (mut i, end) = (queue.next[g] + 1, groups.starts[g + 1]);
             while i < end && taken[sorted[i].1 as usize] {
                 i += 1;
@@ -472,7 +476,7 @@ impl<'a> Planner<'a> {
             if i == end {
                 PeekMut::pop(front);
             } else {
-                front.key = slack(front.from_s + sorted[i].0);
+                front.0.key = slack(front.0.from_s + sorted[i].0);
             }
         }
     }
@@ -490,13 +494,13 @@ impl<'a> Planner<'a> {
         let mut heap = BinaryHeap::new();
         for (p, list) in by_picker.iter().enumerate() {
             if let Some(&i) = list.first() {
-                heap.push(Due {
+                heap.push(MinFirst(Due {
                     required_s: self.fills[i].required_s,
                     picker: p,
-                });
+                }));
             }
         }
-        while let Some(Due { required_s, picker }) = heap.pop() {
+        while let Some(MinFirst(Due { required_s, picker })) = heap.pop() {
             let i = by_picker[picker][next[picker]];
             let f = &mut self.fills[i];
             f.required_s = required_s;
@@ -511,10 +515,10 @@ impl<'a> Planner<'a> {
             delay[picker] += award.delay_s;
             next[picker] += 1;
             if let Some(&j) = by_picker[picker].get(next[picker]) {
-                heap.push(Due {
+                heap.push(MinFirst(Due {
                     required_s: self.fills[j].required_s + delay[picker],
                     picker,
-                });
+                }));
             }
         }
         for (st, d) in self.states.iter_mut().zip(delay) {
@@ -654,8 +658,8 @@ fn slack(s: f64) -> f64 {
 /// the groups of tasks still waiting behind a bound of all their bids.
 #[derive(Default)]
 struct LazyQueue {
-    heap: BinaryHeap<Candidate>,
-    fronts: BinaryHeap<Front>,
+    heap: BinaryHeap<MinFirst<Candidate>>,
+    fronts: BinaryHeap<MinFirst<Front>>,
     /// Per group, the first of its tasks (in the picker's `sorted`) not yet taken in.
     next: Vec<usize>,
 }
@@ -669,23 +673,11 @@ struct Front {
     group: usize,
 }
 
-impl PartialEq for Front {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for Front {}
-impl PartialOrd for Front {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Front {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .key
-            .total_cmp(&self.key)
-            .then(other.group.cmp(&self.group))
+impl HeapKey for Front {
+    type Key = (TotalF64, usize);
+
+    fn key(&self) -> Self::Key {
+        (TotalF64(self.key), self.group)
     }
 }
 
@@ -708,24 +700,11 @@ impl Entry {
     }
 }
 
-impl PartialEq for Entry {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for Entry {}
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Entry {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .cost
-            .total_cmp(&self.cost)
-            .then(other.rank.cmp(&self.rank))
-            .then(other.picker.cmp(&self.picker))
+impl HeapKey for Entry {
+    type Key = (TotalF64, usize, usize);
+
+    fn key(&self) -> Self::Key {
+        (TotalF64(self.cost), self.rank, self.picker)
     }
 }
 
@@ -743,23 +722,11 @@ struct Candidate {
     version: u64,
 }
 
-impl PartialEq for Candidate {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for Candidate {}
-impl PartialOrd for Candidate {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Candidate {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .cost
-            .total_cmp(&self.cost)
-            .then(other.rank.cmp(&self.rank))
+impl HeapKey for Candidate {
+    type Key = (TotalF64, usize);
+
+    fn key(&self) -> Self::Key {
+        (TotalF64(self.cost), self.rank)
     }
 }
 
@@ -770,23 +737,11 @@ struct Due {
     picker: usize,
 }
 
-impl PartialEq for Due {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for Due {}
-impl PartialOrd for Due {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Due {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .required_s
-            .total_cmp(&self.required_s)
-            .then(other.picker.cmp(&self.picker))
+impl HeapKey for Due {
+    type Key = (TotalF64, usize);
+
+    fn key(&self) -> Self::Key {
+        (TotalF64(self.required_s), self.picker)
     }
 }
 
