@@ -23,7 +23,10 @@ fn modules(src: &Path) -> BTreeMap<Module, PathBuf> {
             if path.is_dir() {
                 walk(&path, src, out);
             } else if path.extension().is_some_and(|e| e == "rs") {
-                let relative = path.strip_prefix(src).expect("under src").with_extension("");
+                let relative = path
+                    .strip_prefix(src)
+                    .expect("under src")
+                    .with_extension("");
                 let mut module: Module = relative
                     .components()
                     .map(|c| c.as_os_str().to_string_lossy().into_owned())
@@ -50,18 +53,18 @@ fn code_only(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     let mut i = 0;
     while i < chars.len() {
-        let rest = |k: usize| chars.get(i + k).copied();
-        if chars[i] == '/' && rest(1) == Some('/') {
+        let rest = |i: usize, k: usize| chars.get(i + k).copied();
+        if chars[i] == '/' && rest(i, 1) == Some('/') {
             while i < chars.len() && chars[i] != '\n' {
                 i += 1;
             }
-        } else if chars[i] == '/' && rest(1) == Some('*') {
+        } else if chars[i] == '/' && rest(i, 1) == Some('*') {
             let mut depth = 0;
             while i < chars.len() {
-                if chars[i] == '/' && rest(1) == Some('*') {
+                if chars[i] == '/' && rest(i, 1) == Some('*') {
                     depth += 1;
                     i += 2;
-                } else if chars[i] == '*' && rest(1) == Some('/') {
+                } else if chars[i] == '*' && rest(i, 1) == Some('/') {
                     depth -= 1;
                     i += 2;
                     if depth == 0 {
@@ -72,8 +75,10 @@ fn code_only(text: &str) -> String {
                 }
             }
         } else if chars[i] == 'r'
-            && (rest(1) == Some('"') || rest(1) == Some('#'))
-            && !chars.get(i.wrapping_sub(1)).is_some_and(|c| c.is_alphanumeric() || *c == '_')
+            && (rest(i, 1) == Some('"') || rest(i, 1) == Some('#'))
+            && !chars
+                .get(i.wrapping_sub(1))
+                .is_some_and(|c| c.is_alphanumeric() || *c == '_')
         {
             // A raw string: r"…" or r#"…"#.
             let mut j = i + 1;
@@ -104,11 +109,11 @@ fn code_only(text: &str) -> String {
             }
             i += 1;
             out.push_str("\"\"");
-        } else if chars[i] == '\'' && rest(2) == Some('\'') {
+        } else if chars[i] == '\'' && rest(i, 2) == Some('\'') {
             // A character literal such as '"'.
             i += 3;
             out.push_str("' '");
-        } else if chars[i] == '\'' && rest(1) == Some('\\') {
+        } else if chars[i] == '\'' && rest(i, 1) == Some('\\') {
             i += 2;
             while i < chars.len() && chars[i] != '\'' {
                 i += 1;
@@ -187,7 +192,8 @@ fn named_paths(code: &str, module: &Module) -> Vec<Module> {
     let mut out = Vec::new();
     let mut i = 0;
     while i < chars.len() {
-        let word_start = i == 0 || !(chars[i - 1].is_alphanumeric() || matches!(chars[i - 1], '_' | '$' | ':'));
+        let word_start =
+            i == 0 || !(chars[i - 1].is_alphanumeric() || matches!(chars[i - 1], '_' | '$' | ':'));
         let head = ["crate", "super", "self"].into_iter().find(|h| {
             let h: Vec<char> = h.chars().collect();
             chars[i..].starts_with(&h) && chars[i + h.len()..].starts_with(&[':', ':'])
@@ -202,7 +208,9 @@ fn named_paths(code: &str, module: &Module) -> Vec<Module> {
                         _ => module[..module.len().saturating_sub(1)].to_vec(),
                     };
                     let mut suffix = suffix.as_slice();
-                    while let Some(("super", rest)) = suffix.split_first().map(|(s, r)| (s.as_str(), r)) {
+                    while let Some(("super", rest)) =
+                        suffix.split_first().map(|(s, r)| (s.as_str(), r))
+                    {
                         base.pop();
                         suffix = rest;
                     }
@@ -231,7 +239,12 @@ fn nested(a: &Module, b: &Module) -> bool {
 
 /// Every arrow from a module to another one it names (not to its own ancestors or
 /// descendants: a folder's `mod.rs` and its files are one module tree).
-fn arrows(src: &Path) -> (BTreeMap<Module, PathBuf>, BTreeMap<Module, BTreeSet<Module>>) {
+fn arrows(
+    src: &Path,
+) -> (
+    BTreeMap<Module, PathBuf>,
+    BTreeMap<Module, BTreeSet<Module>>,
+) {
     let known = modules(src);
     let mut arrows: BTreeMap<Module, BTreeSet<Module>> = BTreeMap::new();
     for (module, path) in &known {
@@ -330,16 +343,25 @@ fn map_rows(known: &BTreeMap<Module, PathBuf>) -> Vec<Row> {
     let mut rows = Vec::new();
     for line in map.lines().filter(|l| l.starts_with("| `")) {
         let cells: Vec<&str> = line.trim_matches('|').split(" | ").collect();
-        assert_eq!(cells.len(), 3, "a row of the map without three cells: {line}");
+        assert_eq!(
+            cells.len(),
+            3,
+            "a row of the map without three cells: {line}"
+        );
         for place in ticked(cells[0]) {
-            let Some(inside) = place.strip_prefix("src/") else { continue };
+            let Some(inside) = place.strip_prefix("src/") else {
+                continue;
+            };
             let module: Module = inside
                 .trim_end_matches('/')
                 .trim_end_matches(".rs")
                 .split('/')
                 .map(str::to_owned)
                 .collect();
-            assert!(known.contains_key(&module), "the map names {place}, which is not there");
+            assert!(
+                known.contains_key(&module),
+                "the map names {place}, which is not there"
+            );
             let may_use = (!cells[2].contains("every room")).then(|| {
                 ticked(cells[2])
                     .into_iter()
@@ -376,7 +398,9 @@ fn every_module_uses_only_what_its_row_of_the_map_allows_and_the_rooms_make_no_c
         };
         rooms.entry(row.module.clone()).or_default();
         for target in targets {
-            let Some(target_row) = row_of(target, &rows) else { continue };
+            let Some(target_row) = row_of(target, &rows) else {
+                continue;
+            };
             if target_row.module == row.module {
                 continue;
             }
@@ -384,13 +408,17 @@ fn every_module_uses_only_what_its_row_of_the_map_allows_and_the_rooms_make_no_c
                 .entry(row.module.clone())
                 .or_default()
                 .insert(target_row.module.clone());
-            let allowed = row.may_use.as_ref().is_none_or(|may| {
-                may.iter().any(|room| target_row.module.starts_with(room))
-            });
+            let allowed = row
+                .may_use
+                .as_ref()
+                .is_none_or(|may| may.iter().any(|room| target_row.module.starts_with(room)));
             if !allowed {
                 problems.push(format!(
                     "{} uses `{}`, which its row (`{}`) does not list",
-                    known[module].strip_prefix(ROOT).unwrap_or(&known[module]).display(),
+                    known[module]
+                        .strip_prefix(ROOT)
+                        .unwrap_or(&known[module])
+                        .display(),
                     target.join("::"),
                     row.module.join("::")
                 ));
@@ -401,7 +429,11 @@ fn every_module_uses_only_what_its_row_of_the_map_allows_and_the_rooms_make_no_c
         let names: Vec<String> = circle.iter().map(|m| m.join("::")).collect();
         problems.push(format!("the rooms {} make a circle", names.join(", ")));
     }
-    assert!(problems.is_empty(), "the map is not true:\n{}", problems.join("\n"));
+    assert!(
+        problems.is_empty(),
+        "the map is not true:\n{}",
+        problems.join("\n")
+    );
 }
 
 #[test]
@@ -417,7 +449,11 @@ fn no_module_of_the_three_crates_reaches_itself_again_through_others() {
             problems.push(names.join(" ↔ "));
         }
     }
-    assert!(problems.is_empty(), "modules in a circle:\n{}", problems.join("\n"));
+    assert!(
+        problems.is_empty(),
+        "modules in a circle:\n{}",
+        problems.join("\n")
+    );
 }
 
 #[test]
@@ -435,14 +471,18 @@ fn the_domain_names_no_outer_layer() {
     let mut problems = Vec::new();
     for (module, targets) in &arrows {
         let is_domain = module == &["team".to_owned()]
-            || domain
-                .iter()
-                .any(|d| module.len() >= d.len() && module.iter().zip(d.iter()).all(|(a, b)| a == b));
+            || domain.iter().any(|d| {
+                module.len() >= d.len() && module.iter().zip(d.iter()).all(|(a, b)| a == b)
+            });
         if !is_domain {
             continue;
         }
         for target in targets.iter().filter(|t| outer.contains(&t[0].as_str())) {
-            problems.push(format!("{} names {}", known[module].display(), target.join("::")));
+            problems.push(format!(
+                "{} names {}",
+                known[module].display(),
+                target.join("::")
+            ));
         }
         let text = std::fs::read_to_string(&known[module]).expect("read");
         for layer in ["axum", "sqlx", "tokio"] {
@@ -451,7 +491,11 @@ fn the_domain_names_no_outer_layer() {
             }
         }
     }
-    assert!(problems.is_empty(), "the domain reaches up:\n{}", problems.join("\n"));
+    assert!(
+        problems.is_empty(),
+        "the domain reaches up:\n{}",
+        problems.join("\n")
+    );
 }
 
 #[test]

@@ -2,11 +2,11 @@
 //! continuously at their speed of the day, walks each full tray to the packing station,
 //! and hands in a part-full last tray when the field is finished.
 
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
+use sim::heap::{HeapKey, MinFirst, TotalF64};
 
 use super::farm::{mean_one, normal};
 use super::season::TrayScan;
@@ -62,21 +62,12 @@ struct Event {
     picker: usize,
 }
 
-impl Eq for Event {}
+impl HeapKey for Event {
+    type Key = (TotalF64, usize);
 
-impl Ord for Event {
-    // Earliest first in a max-heap; ties go to the lower picker index (determinism).
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .at_s
-            .total_cmp(&self.at_s)
-            .then(other.picker.cmp(&self.picker))
-    }
-}
-
-impl PartialOrd for Event {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
+    // Earliest first; ties go to the lower picker index (determinism).
+    fn key(&self) -> Self::Key {
+        (TotalF64(self.at_s), self.picker)
     }
 }
 
@@ -92,20 +83,22 @@ pub(super) fn pick_field(
     scans: &mut Vec<TrayScan>,
 ) -> Picked {
     let mut trays: Vec<Option<Tray>> = vec![None; pickers.len()];
-    let mut events: BinaryHeap<Event> = pickers
+    let mut events: BinaryHeap<MinFirst<Event>> = pickers
         .iter()
         .enumerate()
-        .map(|(picker, p)| Event {
-            at_s: p.ready_s,
-            picker,
+        .map(|(picker, p)| {
+            MinFirst(Event {
+                at_s: p.ready_s,
+                picker,
+            })
         })
         .collect();
-    let mut now = events.peek().map_or(close_s, |e| e.at_s.min(close_s));
+    let mut now = events.peek().map_or(close_s, |e| e.0.at_s.min(close_s));
     let mut remaining = yield_g;
     let mut flow_g_per_s = 0.0;
     let mut weight_g = 0;
     let end_s = loop {
-        let Some(&Event { at_s, picker }) = events.peek() else {
+        let Some(&MinFirst(Event { at_s, picker })) = events.peek() else {
             break now;
         };
         let until = at_s.min(close_s);
@@ -140,10 +133,10 @@ pub(super) fn pick_field(
         };
         flow_g_per_s += tray.rate_g_per_s;
         trays[picker] = Some(tray);
-        events.push(Event {
+        events.push(MinFirst(Event {
             at_s: now + duration_s,
             picker,
-        });
+        }));
     };
     for (picker, tray) in trays.iter().enumerate() {
         if let Some(tray) = tray {
