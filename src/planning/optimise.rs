@@ -40,6 +40,11 @@
 //! the search got. Either cut gives the best plan found so far and sets
 //! [`SearchOutcome::stopped_early`]. Each change is scored in O(1): only the two teams it
 //! touches change, and a team's ept is Eq. 1 over its (at most four) fruits' summed speeds.
+//!
+//! One job in one file (about 840 lines): the descents and the branch and bound are one search
+//! over one objective (`Key`), counting their work on one `Meter` against one budget, and a
+//! stage reads the plan the one before left; split, they would pass that state across files.
+//! The relaxation it starts from lives apart in `relaxed`, the tests in `tests`.
 
 use std::time::{Duration, Instant};
 

@@ -10,20 +10,24 @@
 //! trays a file stored are added to their worker × field × date rows (a `--replace` first
 //! deletes its dates' rows), so the aggregate never differs from the check-ins. On PostgreSQL the file's check-ins are first copied (`COPY … FROM STDIN`) into a
 //! temporary staging table and then inserted with one `INSERT … SELECT`, 20,000 rows at a time.
+//!
+//! One job in one file (about 680 lines): every part of [`ImportWriter`] writes into the one
+//! transaction of one file and keeps its counts, its replaced dates and its aggregate sums;
+//! apart, those would be passed between files row by row.
 
 use std::collections::{BTreeMap, HashMap, HashSet};
 
 use chrono::NaiveDate;
-use importers::{CheckIn, FieldRecord, ReadAs, WorkerListEntry, YieldEstimate};
-use serde::Serialize;
+use importers::{CheckIn, FieldRecord, WorkerListEntry, YieldEstimate};
 use sqlx::QueryBuilder;
 
+use super::{ImportSummary, NewImport, StoredReject};
 use crate::db::audit::{self, Action, NewEvent};
 use crate::db::field_days::{self, Key, Sums};
 use crate::db::speed_tallies;
 use crate::db::{Db, Tx};
 use crate::error::Result;
-use crate::{on_pool, on_tx};
+use crate::on_tx;
 
 /// Rows buffered before one multi-row insert: 1,000 rows × 6 values stays well inside both
 /// backends' limit on bound parameters.
@@ -31,182 +35,6 @@ const BATCH_ROWS: usize = 1000;
 
 /// Check-ins buffered before one `COPY` into the staging table (PostgreSQL).
 const COPY_ROWS: usize = 20_000;
-
-/// What is known of a file before its rows are read.
-#[derive(Clone, Debug)]
-pub struct NewImport {
-    /// The file's name as the user gave it.
-    pub file_name: String,
-    /// The SHA-256 of the file's bytes, lower-case hex.
-    pub sha256: String,
-    /// The kind of records it holds: `check_ins`, `yield_estimates`, `workers` or `fields`.
-    pub kind: &'static str,
-    /// Whether the file replaces the stored rows of the dates it covers.
-    pub replace: bool,
-    /// Who imports it, for the audit trail.
-    pub actor: String,
-}
-
-/// A row that could not be read, with the reason shown to the user.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
-pub struct StoredReject {
-    /// The row number as a spreadsheet shows it (in CSV, the line it starts on).
-    pub row: u64,
-    /// The row's cells as text.
-    #[serde(skip)]
-    pub raw: String,
-    /// Why it was rejected.
-    pub reason: String,
-}
-
-/// The outcome of one file, as `harvest import --json` and the import API report it.
-#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize)]
-pub struct ImportSummary {
-    /// The file's name.
-    pub file: String,
-    /// The kind of records it held.
-    pub kind: String,
-    /// The id of the import record, when one was stored.
-    pub import_id: Option<i64>,
-    /// Set when the same bytes had been imported before; nothing was read again.
-    pub already_imported: bool,
-    /// Data rows read (the header not counted).
-    pub rows_read: u64,
-    /// Rows stored.
-    pub accepted: u64,
-    /// Rows identical to ones already stored, skipped.
-    pub duplicates: u64,
-    /// Rows that could not be read; each is in `rejects`.
-    pub rejected: u64,
-    /// Stored rows a `--replace` import swapped out.
-    pub replaced: u64,
-    /// The rejected rows with their reasons.
-    pub rejects: Vec<StoredReject>,
-    /// How the file was read: its header row, encoding, date forms and weight unit (not
-    /// kept: absent for a file already imported).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub read_as: Option<ReadAs>,
-}
-
-#[derive(sqlx::FromRow)]
-struct ImportRow {
-    id: i64,
-    file_name: String,
-    kind: String,
-    rows_read: i64,
-    accepted: i64,
-    duplicates: i64,
-    rejected: i64,
-    replaced: i64,
-}
-
-/// The latest finished import of a file with these bytes, if any.
-#[tracing::instrument(skip(db))]
-pub async fn find_by_sha256(db: &Db, sha256: &str) -> Result<Option<ImportSummary>> {
-    let row: Option<ImportRow> = on_pool!(db, pool => {
-        sqlx::query_as(
-            "SELECT id, file_name, kind, rows_read, accepted, duplicates, rejected, replaced
-             FROM imports WHERE sha256 = $1 AND finished_at IS NOT NULL
-             ORDER BY id DESC LIMIT 1",
-        )
-        .bind(sha256)
-        .fetch_optional(pool)
-        .await?
-    });
-    Ok(row.map(|row| ImportSummary {
-        file: row.file_name,
-        kind: row.kind,
-        import_id: Some(row.id),
-        already_imported: true,
-        rows_read: row.rows_read as u64,
-        accepted: row.accepted as u64,
-        duplicates: row.duplicates as u64,
-        rejected: row.rejected as u64,
-        replaced: row.replaced as u64,
-        rejects: Vec::new(),
-        read_as: None,
-    }))
-}
-
-/// One import as the history lists it.
-#[derive(Clone, Debug, Serialize, sqlx::FromRow)]
-pub struct ImportRecord {
-    /// The import's id.
-    pub id: i64,
-    /// The file's name as the user gave it.
-    pub file_name: String,
-    /// The kind of records it held.
-    pub kind: String,
-    /// Whether it replaced the stored rows of the dates it covered.
-    pub replace: bool,
-    /// Data rows read.
-    pub rows_read: i64,
-    /// Rows stored.
-    pub accepted: i64,
-    /// Rows identical to ones already stored.
-    pub duplicates: i64,
-    /// Rows rejected.
-    pub rejected: i64,
-    /// Stored rows it swapped out.
-    pub replaced: i64,
-    /// When it started, RFC 3339 in UTC.
-    pub started_at: String,
-}
-
-const IMPORT_COLUMNS: &str = "id, file_name, kind, replace, rows_read, accepted, duplicates, \
-                              rejected, replaced, started_at";
-
-/// Up to `limit` finished imports, newest first; with `before`, only those older than that
-/// import (the next page of the history).
-#[tracing::instrument(skip(db))]
-pub async fn history(db: &Db, before: Option<i64>, limit: i64) -> Result<Vec<ImportRecord>> {
-    let sql = format!(
-        "SELECT {IMPORT_COLUMNS} FROM imports WHERE finished_at IS NOT NULL AND id < $1
-         ORDER BY id DESC LIMIT $2"
-    );
-    Ok(on_pool!(db, pool => {
-        sqlx::query_as(sqlx::AssertSqlSafe(sql))
-            .bind(before.unwrap_or(i64::MAX))
-            .bind(limit)
-            .fetch_all(pool)
-            .await?
-    }))
-}
-
-/// One import by id.
-#[tracing::instrument(skip(db))]
-pub async fn find_import(db: &Db, id: i64) -> Result<Option<ImportRecord>> {
-    let sql = format!("SELECT {IMPORT_COLUMNS} FROM imports WHERE id = $1");
-    Ok(on_pool!(db, pool => {
-        sqlx::query_as(sqlx::AssertSqlSafe(sql))
-            .bind(id)
-            .fetch_optional(pool)
-            .await?
-    }))
-}
-
-/// The first `limit` rejected rows of an import, by row number.
-#[tracing::instrument(skip(db))]
-pub async fn rejects_of(db: &Db, import_id: i64, limit: i64) -> Result<Vec<StoredReject>> {
-    let rows: Vec<(i64, String, String)> = on_pool!(db, pool => {
-        sqlx::query_as(
-            "SELECT row_number, raw_row, reason FROM import_rejects
-             WHERE import_id = $1 ORDER BY row_number LIMIT $2",
-        )
-        .bind(import_id)
-        .bind(limit)
-        .fetch_all(pool)
-        .await?
-    });
-    Ok(rows
-        .into_iter()
-        .map(|(row, raw, reason)| StoredReject {
-            row: row as u64,
-            raw,
-            reason,
-        })
-        .collect())
-}
 
 /// One file being stored. Feed it rows, then [`ImportWriter::finish`] commits (or, for a dry
 /// run, rolls back) everything at once. Dropping it without finishing stores nothing.
@@ -244,7 +72,7 @@ impl ImportWriter {
     #[tracing::instrument(skip(db))]
     pub async fn begin(db: &Db, new: NewImport) -> Result<ImportWriter> {
         let mut tx = db.begin().await?;
-        let started_at = super::now().text_ms();
+        let started_at = crate::db::now().text_ms();
         let import_id: i64 = on_tx!(&mut tx, conn => {
             sqlx::query_scalar(
                 "INSERT INTO imports (file_name, sha256, kind, replace, started_at)
@@ -632,7 +460,7 @@ impl ImportWriter {
     pub async fn field(&mut self, field: FieldRecord) -> Result<()> {
         self.summary.rows_read += 1;
         self.known_fields.insert(field.id.clone());
-        let stations = super::join_stations(&field.stations);
+        let stations = crate::db::join_stations(&field.stations);
         type Stored = (
             Option<String>,
             Option<String>,
@@ -731,7 +559,7 @@ impl ImportWriter {
             .bind(summary.duplicates as i64)
             .bind(summary.rejected as i64)
             .bind(summary.replaced as i64)
-            .bind(super::now().text_ms())
+            .bind(crate::db::now().text_ms())
             .bind(import_id)
             .execute(conn)
             .await?;
