@@ -176,7 +176,7 @@ async fn store(
     let new = NewImport {
         file_name: file.clone(),
         sha256,
-        kind: rows.kind().as_str(),
+        kind: rows.kind(),
         replace: options.replace,
         actor: options.actor.clone(),
     };

@@ -28,7 +28,7 @@ fn new_import(name: &str, replace: bool) -> NewImport {
     NewImport {
         file_name: name.into(),
         sha256: format!("sha-of-{name}"),
-        kind: "check_ins",
+        kind: importers::Kind::CheckIns,
         replace,
         actor: "test".into(),
     }

@@ -56,6 +56,22 @@ impl Kind {
     }
 }
 
+impl TryFrom<String> for Kind {
+    type Error = UnknownName;
+
+    /// The kind whose stored name (`imports.kind`) is exactly `name`.
+    fn try_from(name: String) -> Result<Kind, UnknownName> {
+        Kind::ALL
+            .into_iter()
+            .find(|kind| kind.as_str() == name)
+            .ok_or(UnknownName {
+                what: "stored kind",
+                name,
+                choices: "check_ins, yield_estimates, workers or fields",
+            })
+    }
+}
+
 impl std::str::FromStr for Kind {
     type Err = UnknownName;
 

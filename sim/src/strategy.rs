@@ -192,3 +192,18 @@ impl FromStr for RunnerMechanism {
         }
     }
 }
+
+impl FromStr for Strategy {
+    type Err = SimError;
+    /// The paper's notation as [`Strategy`]'s `Display` writes it (`SSI_W-OSI`), any case.
+    fn from_str(s: &str) -> Result<Self, SimError> {
+        let bad = || SimError::InvalidStrategy(format!("{s:?} (expected e.g. SSI_W-OSI)"));
+        let (picker, rest) = s.split_once('_').ok_or_else(bad)?;
+        let (mode, runner) = rest.split_once('-').ok_or_else(bad)?;
+        Ok(Strategy::new(
+            picker.parse()?,
+            mode.parse()?,
+            runner.parse()?,
+        ))
+    }
+}

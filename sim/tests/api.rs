@@ -216,3 +216,22 @@ fn the_nine_combinations_cross_every_picker_mechanism_with_every_mode_for_one_ru
     }
     assert!(Strategy::nine(RunnerMechanism::Osi).contains(&Strategy::PAPER_BEST));
 }
+
+#[test]
+fn every_strategy_reads_back_from_the_papers_notation_and_a_bad_one_says_why() {
+    for strategy in Strategy::all() {
+        let text = strategy.to_string();
+        assert_eq!(text.parse::<Strategy>(), Ok(strategy), "{text}");
+        assert_eq!(
+            text.to_lowercase().parse::<Strategy>(),
+            Ok(strategy),
+            "{text}"
+        );
+    }
+    for bad in ["SSI", "SSI_W", "SSI_X-OSI", "XYZ_W-OSI", "SSI_W-SSI", ""] {
+        assert!(
+            matches!(bad.parse::<Strategy>(), Err(SimError::InvalidStrategy(_))),
+            "{bad}"
+        );
+    }
+}

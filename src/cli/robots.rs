@@ -156,7 +156,7 @@ async fn planned_team(
 ) -> Result<(Block, Crew, String)> {
     if args.pickers.is_some() {
         return Err(invalid(
-            "--pickers is the scenario's crew size; a planned team has its own members".into(),
+            "--pickers is the scenario's crew size; a planned team has its own members",
         ));
     }
     let db = super::connect(database_url).await?;
@@ -206,7 +206,7 @@ pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCod
         (None, Some(date), Some(team)) => planned_team(database_url, date, team, args).await?,
         _ => {
             return Err(invalid(
-                "say what to compare: --scenario peng-2021, or --plan-date D --team LEADER".into(),
+                "say what to compare: --scenario peng-2021, or --plan-date D --team LEADER",
             ));
         }
     };
@@ -223,7 +223,7 @@ pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCod
         }
     };
     if pickers == 0 || args.runs == 0 {
-        return Err(invalid("--pickers and --runs must be at least 1".into()));
+        return Err(invalid("--pickers and --runs must be at least 1"));
     }
     let setups = setups(args, pickers)?;
     let bar = progress_bar((setups.len() * args.runs) as u64);
@@ -260,7 +260,7 @@ pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCod
     Ok(ExitCode::SUCCESS)
 }
 
-fn invalid(message: String) -> Error {
+fn invalid(message: impl std::fmt::Display) -> Error {
     Error::Invalid(format!("robots: {message}"))
 }
 

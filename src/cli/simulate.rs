@@ -181,19 +181,18 @@ pub(super) async fn run(database_url: &str, args: &SimulateArgs) -> Result<ExitC
         }
         _ => {
             return Err(invalid(
-                "say what to simulate: --scenario small-field|large-field, or --plan-date D --team LEADER"
-                    .into(),
+                "say what to simulate: --scenario small-field|large-field, or --plan-date D --team LEADER",
             ));
         }
     };
     if args.store && planned.is_none() {
         return Err(invalid(
-            "--store keeps a planned team's split: give --plan-date D --team LEADER".into(),
+            "--store keeps a planned team's split: give --plan-date D --team LEADER",
         ));
     }
     let strategies = strategies(args)?;
     if args.seeds == 0 {
-        return Err(invalid("--seeds must be at least 1".into()));
+        return Err(invalid("--seeds must be at least 1"));
     }
     let seeds: Vec<u64> = (0..args.seeds).map(|i| args.seed.wrapping_add(i)).collect();
     let sim = Simulator::new(scenario).map_err(|e| invalid(e.to_string()))?;
@@ -266,7 +265,7 @@ pub(super) async fn run(database_url: &str, args: &SimulateArgs) -> Result<ExitC
     Ok(ExitCode::SUCCESS)
 }
 
-fn invalid(message: String) -> Error {
+fn invalid(message: impl std::fmt::Display) -> Error {
     Error::Invalid(format!("simulate: {message}"))
 }
 

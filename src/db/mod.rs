@@ -41,8 +41,13 @@ pub use sqlx::Error as SqlError;
 pub use sqlx::migrate::MigrateError;
 
 impl From<SqlError> for Error {
+    /// A column the application cannot read (an unknown stored name) is stored data gone bad,
+    /// [`Error::Corrupt`]; every other driver error is the database's.
     fn from(error: SqlError) -> Self {
-        Error::Database(Box::new(error))
+        match error {
+            SqlError::ColumnDecode { .. } => Error::Corrupt(error.to_string()),
+            other => Error::Database(Box::new(other)),
+        }
     }
 }
 

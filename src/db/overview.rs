@@ -2,6 +2,7 @@
 //! how much is stored, the plans of today and tomorrow, and what needs a person.
 
 use chrono::NaiveDate;
+use importers::Kind;
 use serde::Serialize;
 
 use crate::db::Db;
@@ -20,7 +21,8 @@ pub struct LastImport {
     /// The file's name.
     pub file_name: String,
     /// What it held.
-    pub kind: String,
+    #[sqlx(try_from = "String")]
+    pub kind: Kind,
     /// Rows stored.
     pub accepted: i64,
     /// Rows already stored before (skipped).

@@ -1,6 +1,8 @@
 //! Stored runner splits (migration 0006): a planned team's sweep, its chart and its field plan
 //! at the recommended split.
 
+use sim::Strategy;
+
 use crate::db::plans::PlanStatus;
 use crate::db::{Db, join_list, split_list};
 use crate::error::{Error, Result};
@@ -14,7 +16,7 @@ pub struct StoredSplit {
     /// The members it was computed for, sorted.
     pub members: Vec<String>,
     /// The recommended strategy.
-    pub strategy: String,
+    pub strategy: Strategy,
     /// First seed.
     pub first_seed: i64,
     /// Number of seeds per split.
@@ -56,7 +58,10 @@ impl TryFrom<SplitRow> for StoredSplit {
             .map_err(|e| Error::Corrupt(format!("a stored field plan: {e}")))?;
         Ok(StoredSplit {
             members: split_list(&row.members),
-            strategy: row.strategy,
+            strategy: row
+                .strategy
+                .parse()
+                .map_err(|e| Error::Corrupt(format!("a stored split's strategy: {e}")))?,
             first_seed: row.first_seed,
             seed_count: row.seed_count,
             runners: row.runners,
@@ -98,7 +103,7 @@ pub async fn store(
         .bind(plan_id)
         .bind(position)
         .bind(join_list(&split.members))
-        .bind(&split.plan.strategy)
+        .bind(split.plan.strategy.to_string())
         .bind(split.seeds.0 as i64)
         .bind(split.seeds.1 as i32)
         .bind(split.runners as i32)

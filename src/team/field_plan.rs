@@ -5,7 +5,24 @@
 use serde::{Deserialize, Serialize};
 use sim::{Simulator, Strategy, SweepReport};
 
+use super::TeamError;
 use crate::format::hours;
+
+/// A strategy in stored JSON as the paper writes it (`SSI_W-OSI`), as field plans always
+/// stored it.
+mod notation {
+    use serde::{Deserialize, Deserializer, Serializer};
+    use sim::Strategy;
+
+    pub fn serialize<S: Serializer>(strategy: &Strategy, to: S) -> Result<S::Ok, S::Error> {
+        to.collect_str(strategy)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(from: D) -> Result<Strategy, D::Error> {
+        let text = String::deserialize(from)?;
+        text.parse().map_err(serde::de::Error::custom)
+    }
+}
 
 /// One patch in a picker's day.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -181,8 +198,9 @@ pub struct RunnerPlan {
 pub struct FieldPlan {
     /// The field simulated (the team's largest of the day).
     pub field_id: String,
-    /// The strategy, e.g. `SSI_W-OSI`.
-    pub strategy: String,
+    /// The strategy, stored as the paper writes it (`SSI_W-OSI`).
+    #[serde(with = "notation")]
+    pub strategy: Strategy,
     /// The seed of the patch layout and start positions.
     pub seed: u64,
     /// When the last picker is expected to finish, seconds after the start (the simulated
@@ -327,20 +345,16 @@ pub fn field_plan(
     runners: usize,
     strategy: Strategy,
     seed: u64,
-) -> Result<FieldPlan, String> {
+) -> Result<FieldPlan, TeamError> {
     if worker_ids.len() != sim.team_size() {
-        return Err(format!(
-            "{} worker ids for a team of {}",
-            worker_ids.len(),
-            sim.team_size()
-        ));
+        return Err(TeamError::WorkerIds {
+            given: worker_ids.len(),
+            team: sim.team_size(),
+        });
     }
-    let day = sim.day(runners, seed).map_err(|e| e.to_string())?;
+    let day = sim.day(runners, seed)?;
     let plan = sim.plan(&day, strategy);
-    let metrics = sim
-        .execution(&day, &plan, strategy)
-        .run()
-        .map_err(|e| e.to_string())?;
+    let metrics = sim.execution(&day, &plan, strategy).run()?;
     let picker_id = |p: usize| worker_ids[day.pickers[p].worker].clone();
     let pickers = plan
         .picker_tasks
@@ -389,7 +403,7 @@ pub fn field_plan(
         .collect();
     Ok(FieldPlan {
         field_id: field_id.to_owned(),
-        strategy: strategy.to_string(),
+        strategy,
         seed,
         finish_s: metrics.execution_time_s,
         planned_finish_s: plan.planned_end_s,
@@ -405,7 +419,7 @@ pub fn recommended_field_plan(
     worker_ids: &[String],
     report: &SweepReport,
     seed: u64,
-) -> Result<FieldPlan, String> {
+) -> Result<FieldPlan, TeamError> {
     let r = &report.recommendation;
     let strategy = Strategy::new(r.picker_mechanism, r.runner_mode, r.runner_mechanism);
     field_plan(sim, field_id, worker_ids, r.runners, strategy, seed)
@@ -450,7 +464,7 @@ mod tests {
             }
         }
         assert!(plan.finish_s > 0.0 && plan.planned_finish_s > 0.0);
-        assert_eq!(plan.strategy, "SSI_W-OSI");
+        assert_eq!(plan.strategy.to_string(), "SSI_W-OSI");
     }
 
     #[test]
@@ -580,6 +594,18 @@ mod tests {
     }
 
     #[test]
+    fn a_stored_plan_keeps_its_strategy_in_the_papers_notation() {
+        let sim = Simulator::new(Scenario::small_field()).unwrap();
+        let plan = field_plan(&sim, "F1", &ids(7), 2, Strategy::PAPER_BEST, 3).unwrap();
+        let json = serde_json::to_string(&plan).unwrap();
+        assert!(json.contains(r#""strategy":"SSI_W-OSI""#), "{json}");
+        let read: FieldPlan = serde_json::from_str(&json).unwrap();
+        assert_eq!(read, plan);
+        let bad = json.replace("SSI_W-OSI", "SSI_Q-OSI");
+        assert!(serde_json::from_str::<FieldPlan>(&bad).is_err());
+    }
+
+    #[test]
     fn a_wrong_number_of_worker_ids_is_refused() {
         let sim = Simulator::new(Scenario::small_field()).unwrap();
         let strategy = Strategy::new(PickerMechanism::Rr, RunnerMode::W, RunnerMechanism::Rr);
@@ -597,7 +623,7 @@ mod tests {
         };
         let plan = FieldPlan {
             field_id: "F1".into(),
-            strategy: "SSI_W-OSI".into(),
+            strategy: Strategy::PAPER_BEST,
             seed: 1,
             finish_s: 16_200.0,
             planned_finish_s: 15_000.0,

@@ -11,9 +11,9 @@ use std::sync::Arc;
 
 use sim::{Simulator, Strategy, SweepReport};
 
-use super::PlannedTeamField;
 use super::split::{self, SplitResult};
 use super::transport::{CompareOptions, Comparison, ROBOT_COUNTS, compare};
+use super::{PlannedTeamField, TeamError};
 pub use crate::db::jobs::TeamJob;
 use crate::db::runner_splits::{self, Detail};
 use crate::db::{Db, plans, transport};
@@ -59,6 +59,14 @@ pub fn transport_options(runners: Option<usize>) -> CompareOptions {
     }
 }
 
+/// A team that cannot be simulated is the request's to mend (a field map to import, a
+/// weight to give), as [`Error::Invalid`].
+impl From<TeamError> for Error {
+    fn from(error: TeamError) -> Error {
+        Error::Invalid(error.to_string())
+    }
+}
+
 /// The sweep chart of a finished sweep, SVG.
 fn sweep_chart(report: &SweepReport) -> std::result::Result<String, String> {
     crate::charts::sweep_svg(&report.points, &report.recommendation).map_err(|e| e.to_string())
@@ -74,7 +82,7 @@ pub async fn store_split(
     report: &SweepReport,
     seeds: &[u64],
 ) -> Result<SplitResult> {
-    let split = split::summarise(sim, planned, report, seeds).map_err(Error::Invalid)?;
+    let split = split::summarise(sim, planned, report, seeds)?;
     let chart = sweep_chart(report).map_err(Error::Invalid)?;
     runner_splits::store(db, planned.plan_id, planned.position, &split, &chart).await?;
     Ok(split)
@@ -127,7 +135,7 @@ fn sweep(
     planned: &PlannedTeamField,
     progress: &Progress,
 ) -> std::result::Result<(SplitResult, String), String> {
-    let scenario = split::scenario(planned, None)?;
+    let scenario = split::scenario(planned, None).map_err(|e| e.to_string())?;
     let sim = Simulator::new(scenario).map_err(|e| e.to_string())?;
     let counts = sim::default_runner_counts(sim.team_size());
     let seeds = split_seeds();
@@ -142,7 +150,7 @@ fn sweep(
         &|| progress.step(),
     )
     .map_err(|e| e.to_string())?;
-    let split = split::summarise(&sim, planned, &report, &seeds)?;
+    let split = split::summarise(&sim, planned, &report, &seeds).map_err(|e| e.to_string())?;
     Ok((split, sweep_chart(&report)?))
 }
 
@@ -163,7 +171,7 @@ pub fn compare_with_chart(
     options: &CompareOptions,
     progress: &(dyn Fn() + Sync),
 ) -> std::result::Result<(Comparison, String), String> {
-    let comparison = compare(planned, options, progress)?;
+    let comparison = compare(planned, options, progress).map_err(|e| e.to_string())?;
     let chart = crate::charts::transport_comparison_svg(&comparison).map_err(|e| e.to_string())?;
     Ok((comparison, chart))
 }

@@ -12,6 +12,64 @@ pub mod split;
 pub mod transport;
 
 use importers::Fruit;
+use sim::SimError;
+
+/// Why a planned team's day cannot be simulated. Each reads as one sentence for a person and
+/// says what to do where there is something to do.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum TeamError {
+    /// The field map gave the field no rows, lengths, spacing or stations.
+    #[error(
+        "field {field_id} has no geometry (rows, row length, spacing, stations): import a field map"
+    )]
+    NoGeometry {
+        /// The field.
+        field_id: String,
+    },
+    /// The field has no fruit, so the fruit's weight is unknown.
+    #[error("field {field_id} has no fruit: import a field map, or give --fruit-weight-g")]
+    NoFruit {
+        /// The field.
+        field_id: String,
+    },
+    /// The field has no estimated yield for the day.
+    #[error("field {field_id} has no estimated yield for the day")]
+    NoYield {
+        /// The field.
+        field_id: String,
+    },
+    /// The team has nobody in it.
+    #[error("the team has no members")]
+    NoMembers,
+    /// A member has no modelled speed at the field's fruit.
+    #[error("worker {worker_id} has no modelled picking speed")]
+    NoSpeed {
+        /// The worker.
+        worker_id: String,
+    },
+    /// The worker ids given do not match the simulated team.
+    #[error("{given} worker ids for a team of {team}")]
+    WorkerIds {
+        /// How many ids were given.
+        given: usize,
+        /// How many workers the simulator has.
+        team: usize,
+    },
+    /// A sweep without a seed.
+    #[error("no seeds")]
+    NoSeeds,
+    /// The simulator refused the field or the team on it.
+    #[error("field {field_id}: {source}")]
+    Field {
+        /// The field.
+        field_id: String,
+        /// What the simulator said.
+        source: SimError,
+    },
+    /// A run of the simulator failed.
+    #[error(transparent)]
+    Simulation(#[from] SimError),
+}
 
 /// A field's map as the farm's field map gives it.
 #[derive(Clone, Debug, PartialEq)]
@@ -65,13 +123,10 @@ pub const HEADLAND_M: f64 = 5.0;
 
 impl PlannedTeamField {
     /// The simulated field's geometry of a planned team (the runner split's grid and the robots'
-    /// block both start from it). The error is one sentence for a person.
-    pub fn geometry(&self) -> Result<sim::FieldGeometry, String> {
-        let map = self.map.as_ref().ok_or_else(|| {
-            format!(
-                "field {} has no geometry (rows, row length, spacing, stations): import a field map",
-                self.field_id
-            )
+    /// block both start from it).
+    pub fn geometry(&self) -> Result<sim::FieldGeometry, TeamError> {
+        let map = self.map.as_ref().ok_or_else(|| TeamError::NoGeometry {
+            field_id: self.field_id.clone(),
         })?;
         // The field map's x runs across the rows and y along them; the simulator's x runs along
         // the rows and y across.
@@ -89,5 +144,13 @@ impl PlannedTeamField {
                 })
                 .collect(),
         })
+    }
+
+    /// The simulator's refusal of this team's field, with the field named.
+    pub fn refused(&self) -> impl Fn(SimError) -> TeamError + '_ {
+        |source| TeamError::Field {
+            field_id: self.field_id.clone(),
+            source,
+        }
     }
 }

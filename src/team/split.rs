@@ -4,8 +4,8 @@
 
 use sim::{Scenario, Simulator, SweepReport};
 
-use super::PlannedTeamField;
 use super::field_plan::{FieldPlan, recommended_field_plan};
+use super::{PlannedTeamField, TeamError};
 use crate::format::hours;
 
 /// What the plan page needs of a team's stored split on every view.
@@ -28,20 +28,19 @@ pub struct SplitSummary {
 pub const FRUIT_WEIGHT_G: [f64; 4] = [15.0, 4.0, 6.0, 8.0];
 
 /// The scenario of a planned team on its largest field of the day. `fruit_weight_g`
-/// overrides the fruit's default weight. The error is one sentence for a person.
+/// overrides the fruit's default weight.
 pub fn scenario(
     planned: &PlannedTeamField,
     fruit_weight_g: Option<f64>,
-) -> Result<Scenario, String> {
+) -> Result<Scenario, TeamError> {
     let geometry = planned.geometry()?;
     let fruit_weight_g = match (fruit_weight_g, planned.fruit) {
         (Some(weight), _) => weight,
         (None, Some(fruit)) => FRUIT_WEIGHT_G[fruit.index()],
         (None, None) => {
-            return Err(format!(
-                "field {} has no fruit: import a field map, or give --fruit-weight-g",
-                planned.field_id
-            ));
+            return Err(TeamError::NoFruit {
+                field_id: planned.field_id.clone(),
+            });
         }
     };
     Scenario::custom(
@@ -50,7 +49,7 @@ pub fn scenario(
         fruit_weight_g,
         &planned.speeds_g_per_s,
     )
-    .map_err(|e| format!("field {}: {e}", planned.field_id))
+    .map_err(planned.refused())
 }
 
 /// A finished sweep of a team with the field plan at its recommendation: what is stored per
@@ -77,8 +76,8 @@ pub fn summarise(
     planned: &PlannedTeamField,
     report: &SweepReport,
     seeds: &[u64],
-) -> Result<SplitResult, String> {
-    let first_seed = *seeds.first().ok_or("no seeds")?;
+) -> Result<SplitResult, TeamError> {
+    let first_seed = *seeds.first().ok_or(TeamError::NoSeeds)?;
     let plan = recommended_field_plan(
         sim,
         &planned.field_id,

@@ -30,7 +30,7 @@ use sim::robots::{
     Solver, monte_carlo_planned, peng_2021_crew,
 };
 
-use super::PlannedTeamField;
+use super::{PlannedTeamField, TeamError};
 
 /// A picker's tray-to-tray spread of fill time, as a coefficient of variation: our choice
 /// (Peng's crew spread, 70 s of 275.5 s, mixes pickers; one picker is steadier).
@@ -56,11 +56,10 @@ pub fn policy() -> Policy {
     }
 }
 
-/// The block of a planned team's largest field. The error is one sentence for a person.
-pub fn block(planned: &PlannedTeamField) -> Result<Block, String> {
+/// The block of a planned team's largest field.
+pub fn block(planned: &PlannedTeamField) -> Result<Block, TeamError> {
     let geometry = planned.geometry()?;
-    let mut block =
-        Block::from_field(&geometry).map_err(|e| format!("field {}: {e}", planned.field_id))?;
+    let mut block = Block::from_field(&geometry).map_err(planned.refused())?;
     let stations = &geometry.stations;
     if !stations.is_empty() {
         // The map puts the stations `along` metres before the rows (negative) or beyond them.
@@ -82,17 +81,16 @@ pub fn block(planned: &PlannedTeamField) -> Result<Block, String> {
 pub fn crew(
     planned: &PlannedTeamField,
     block: &Block,
-) -> Result<(PlannedCrew, Vec<String>), String> {
+) -> Result<(PlannedCrew, Vec<String>), TeamError> {
     if planned.speeds_g_per_s.is_empty() {
-        return Err("the team has no members".into());
+        return Err(TeamError::NoMembers);
     }
     let furrow_m = block.furrows as f64 * block.furrow_length_m;
     let yield_g_per_m = planned.estimated_yield_g as f64 / furrow_m;
     if yield_g_per_m.is_nan() || yield_g_per_m <= 0.0 {
-        return Err(format!(
-            "field {} has no estimated yield for the day",
-            planned.field_id
-        ));
+        return Err(TeamError::NoYield {
+            field_id: planned.field_id.clone(),
+        });
     }
     let mut order: Vec<usize> = (0..planned.speeds_g_per_s.len()).collect();
     // Fastest first; on equal speeds the later worker is later, as the runner split takes them.
@@ -102,10 +100,9 @@ pub fn crew(
     for &i in &order {
         let speed = planned.speeds_g_per_s[i];
         if !(speed > 0.0 && speed.is_finite()) {
-            return Err(format!(
-                "worker {} has no modelled picking speed",
-                planned.worker_ids[i]
-            ));
+            return Err(TeamError::NoSpeed {
+                worker_id: planned.worker_ids[i].clone(),
+            });
         }
         let fill_s = sim::TRAY_G / speed;
         pickers.push(CrewDistributions {
@@ -321,12 +318,12 @@ pub fn compare(
     planned: &PlannedTeamField,
     options: &CompareOptions,
     progress: &(dyn Fn() + Sync),
-) -> Result<Comparison, String> {
+) -> Result<Comparison, TeamError> {
     let block = block(planned)?;
     let (crew, _) = crew(planned, &block)?;
     let team = crew.pickers.len();
     let (runner_counts, robot_counts) = options.transports(team);
-    let run = |transport: Transport| -> Result<TransportRow, String> {
+    let run = |transport: Transport| -> Result<TransportRow, TeamError> {
         let report = monte_carlo_planned(
             &block,
             &crew,
@@ -335,7 +332,7 @@ pub fn compare(
             options.first_seed,
             progress,
         )
-        .map_err(|e| format!("field {}: {e}", planned.field_id))?;
+        .map_err(planned.refused())?;
         let pickers = team - transport.carriers().runners();
         Ok(TransportRow::of(transport, pickers, &report))
     };
@@ -422,6 +419,7 @@ mod tests {
         assert!(
             super::crew(&zero, &block)
                 .unwrap_err()
+                .to_string()
                 .contains("no estimated yield")
         );
     }

@@ -230,7 +230,8 @@ impl ImportRecord {
 struct ReportView {
     file: String,
     error: Option<String>,
-    summary: ImportSummary,
+    /// What was stored (`None` when the file failed: `error` says why).
+    summary: Option<ImportSummary>,
     more_rejects: usize,
     /// How the file was read, one fact a line: all of it for a check, what needs a look
     /// (a skipped title, an assumed encoding) for an import.
@@ -249,7 +250,7 @@ impl ReportView {
                 ReportView {
                     file: summary.file.clone(),
                     error: None,
-                    summary,
+                    summary: Some(summary),
                     more_rejects,
                     read_as,
                     dry_run,
@@ -258,7 +259,7 @@ impl ReportView {
             FileReport::Failed { file, error } => ReportView {
                 file,
                 error: Some(error),
-                summary: ImportSummary::default(),
+                summary: None,
                 more_rejects: 0,
                 read_as: Vec::new(),
                 dry_run,

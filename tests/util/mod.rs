@@ -382,7 +382,7 @@ pub async fn add_empty_imports(db: &Db, count: u32) {
         let new = harvest::db::imports::NewImport {
             file_name: format!("checkins_2026-05-{day:02}.csv"),
             sha256: format!("sha-{day}"),
-            kind: "check_ins",
+            kind: importers::Kind::CheckIns,
             replace: false,
             actor: "test".into(),
         };

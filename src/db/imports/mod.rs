@@ -6,7 +6,7 @@ mod writer;
 
 pub use writer::ImportWriter;
 
-use importers::ReadAs;
+use importers::{Kind, ReadAs};
 use serde::Serialize;
 
 use crate::db::Db;
@@ -20,8 +20,8 @@ pub struct NewImport {
     pub file_name: String,
     /// The SHA-256 of the file's bytes, lower-case hex.
     pub sha256: String,
-    /// The kind of records it holds: `check_ins`, `yield_estimates`, `workers` or `fields`.
-    pub kind: &'static str,
+    /// The kind of records it holds.
+    pub kind: Kind,
     /// Whether the file replaces the stored rows of the dates it covers.
     pub replace: bool,
     /// Who imports it, for the audit trail.
@@ -41,12 +41,12 @@ pub struct StoredReject {
 }
 
 /// The outcome of one file, as `harvest import --json` and the import API report it.
-#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct ImportSummary {
     /// The file's name.
     pub file: String,
     /// The kind of records it held.
-    pub kind: String,
+    pub kind: Kind,
     /// The id of the import record, when one was stored.
     pub import_id: Option<i64>,
     /// Set when the same bytes had been imported before; nothing was read again.
@@ -73,7 +73,8 @@ pub struct ImportSummary {
 struct ImportRow {
     id: i64,
     file_name: String,
-    kind: String,
+    #[sqlx(try_from = "String")]
+    kind: Kind,
     rows_read: i64,
     accepted: i64,
     duplicates: i64,
@@ -117,7 +118,8 @@ pub struct ImportRecord {
     /// The file's name as the user gave it.
     pub file_name: String,
     /// The kind of records it held.
-    pub kind: String,
+    #[sqlx(try_from = "String")]
+    pub kind: Kind,
     /// Whether it replaced the stored rows of the dates it covered.
     pub replace: bool,
     /// Data rows read.

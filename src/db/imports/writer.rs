@@ -80,7 +80,7 @@ impl ImportWriter {
             )
             .bind(&new.file_name)
             .bind(&new.sha256)
-            .bind(new.kind)
+            .bind(new.kind.as_str())
             .bind(new.replace)
             .bind(&started_at)
             .fetch_one(conn)
@@ -93,9 +93,16 @@ impl ImportWriter {
             actor: new.actor,
             summary: ImportSummary {
                 file: new.file_name,
-                kind: new.kind.to_owned(),
+                kind: new.kind,
                 import_id: Some(import_id),
-                ..ImportSummary::default()
+                already_imported: false,
+                rows_read: 0,
+                accepted: 0,
+                duplicates: 0,
+                rejected: 0,
+                replaced: 0,
+                rejects: Vec::new(),
+                read_as: None,
             },
             known_workers: HashSet::new(),
             known_fields: HashSet::new(),

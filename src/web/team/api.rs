@@ -63,7 +63,7 @@ pub(super) async fn api_team(
             stale: s.members != team.member_ids(),
             report: serde_json::from_str(&s.report)
                 .map_err(|e| Error::Corrupt(format!("a stored sweep report: {e}")))?,
-            strategy: s.strategy,
+            strategy: s.strategy.to_string(),
             first_seed: s.first_seed,
             seed_count: s.seed_count,
             runners: s.runners,

@@ -210,7 +210,7 @@ fn team_view(
             runners: s.runners,
             pickers: plan.pickers.len(),
             share_percent: format!("{:.0}", s.runner_share * 100.0),
-            strategy: s.strategy,
+            strategy: s.strategy.to_string(),
             seeds: format!("{} seeds from {}", s.seed_count, s.first_seed),
             computed_at: s.computed_at,
             sweep_svg: s.sweep_svg,
