@@ -251,10 +251,10 @@ fn arrows(
         let text = std::fs::read_to_string(path).expect("read a source file");
         let targets = arrows.entry(module.clone()).or_default();
         for named in named_paths(&code_only(&text), module) {
-            if let Some(target) = resolve(&named, &known) {
-                if !nested(target, module) {
-                    targets.insert(target.clone());
-                }
+            if let Some(target) = resolve(&named, &known)
+                && !nested(target, module)
+            {
+                targets.insert(target.clone());
             }
         }
     }

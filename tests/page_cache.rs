@@ -3,10 +3,10 @@
 //! the server runs — bumps the version, so a kept page is never shown after it, on both
 //! backends.
 
+use harvest::db::jobs::TeamJob;
 use harvest::db::plans;
 use harvest::jobs::{Jobs, Status};
 use harvest::on_pool;
-use harvest::team::jobs::TeamJob;
 use reqwest::{Client, StatusCode};
 use serde_json::Value;
 

@@ -3,7 +3,7 @@
 //! replay recovers the farm's actual teams from, so that neither reads every check-in.
 //!
 //! The table is derived. Whatever changes `check_ins` brings the keys it touched up to date in
-//! the same transaction, so the table always equals [`rebuild`]'s full aggregate: a `--replace`
+//! the same transaction, so the table always equals a full aggregate (`rebuild_in`): a `--replace`
 //! deletes its dates' rows ([`forget_date`]) before the file's trays land; the trays stored are
 //! added to their keys' rows ([`merge`], [`merge_staged`]: counts and sums add, first and last
 //! times are a min and a max, so adding is exact), and keys whose stored trays cannot be told

@@ -1,5 +1,5 @@
 //! A planned team's background jobs on [`crate::jobs::Jobs`]: its runner split and its
-//! transport comparison, keyed by [`TeamJob`] (`runners/PLAN/POSITION`, `transport/…`). Each
+//! transport comparison, keyed by [`crate::db::jobs::TeamJob`] (`runners/PLAN/POSITION`, `transport/…`). Each
 //! loads the team on its largest field from the store, computes on a blocking thread (CPU,
 //! seconds), draws its own chart and stores the result with the plan; pages only read it.
 //! `harvest simulate --plan-date D --team L --store` sweeps with its own options and stores
@@ -14,7 +14,6 @@ use sim::{Simulator, Strategy, SweepReport};
 use super::split::{self, SplitResult};
 use super::transport::{CompareOptions, Comparison, ROBOT_COUNTS, compare};
 use super::{PlannedTeamField, TeamError};
-pub use crate::db::jobs::TeamJob;
 use crate::db::runner_splits::{self, Detail};
 use crate::db::{Db, plans, transport};
 use crate::error::{Error, Result};

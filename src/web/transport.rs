@@ -17,11 +17,12 @@ use serde::Deserialize;
 use super::AppState;
 use super::auth::Manager;
 use super::error::WebError;
+use crate::db::jobs::TeamJob;
 use crate::db::teams::{self, PlanTeam};
 use crate::db::transport::{self, ChosenTransport};
 use crate::format::{hours, instant};
 use crate::jobs::Status;
-use crate::team::jobs::{self, TeamJob};
+use crate::team::jobs;
 use crate::team::transport::Transport;
 
 pub(super) fn router() -> Router<AppState> {

@@ -1,6 +1,6 @@
 //! Stored imports: what one file's import recorded (`ImportSummary`, `ImportRecord`, its
 //! rejects), the history, and the finding of a file already imported by its bytes. Storing a
-//! file is [`writer`]'s job ([`ImportWriter`]).
+//! file is `writer`'s job ([`ImportWriter`]).
 
 mod writer;
 

@@ -2,8 +2,8 @@
 //! keeps what it was planned from (the fields with their yields and team leaders, the
 //! absences), every method's metrics on the same input, and the metrics before its last
 //! hand move; publishing it supersedes the date's earlier published plan. What the pages kept
-//! in memory are checked against is in [`kept`]; a planned team as the simulator reads it in
-//! [`simulated`].
+//! in memory are checked against is in `kept`; a planned team as the simulator reads it in
+//! `simulated`.
 
 use std::collections::BTreeMap;
 

@@ -1,6 +1,6 @@
-//! The people who log in: users with argon2 password hashes ([`passwords`]), their sessions
-//! ([`sessions`]) and API tokens ([`tokens`]), and the failed logins that slow down password
-//! guessing ([`lockouts`]).
+//! The people who log in: users with argon2 password hashes (`passwords`), their sessions
+//! (`sessions`) and API tokens (`tokens`), and the failed logins that slow down password
+//! guessing (`lockouts`).
 //!
 //! Session and API tokens are 32 random bytes from the operating system; only their SHA-256
 //! is stored, so a copy of the database lets nobody in. Instants are whole seconds since the

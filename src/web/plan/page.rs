@@ -12,6 +12,7 @@ use serde::Deserialize;
 
 use super::status_word;
 use crate::db::audit;
+use crate::db::jobs::TeamJob;
 use crate::db::names::{self, Names};
 use crate::db::plans::{self, PlanStatus, StoredPlan};
 use crate::db::runner_splits;
@@ -21,7 +22,6 @@ use crate::format::{hours, hours_change, instant, kilograms};
 use crate::jobs::Status;
 use crate::planner::{self, METHODS, MoveError};
 use crate::planning::Metrics;
-use crate::team::jobs::TeamJob;
 use crate::team::split::{self, SplitSummary};
 use crate::web::auth::Manager;
 use crate::web::error::{WebError, capitalise};

@@ -32,6 +32,7 @@ use serde::Serialize;
 use super::auth::{ApiManager, Manager, SignedIn};
 use super::error::{ApiError, WebError};
 use super::{AppState, render};
+use crate::db::jobs::TeamJob;
 use crate::db::names::Names;
 use crate::db::plans::{self, KeptState, PlanStatus};
 use crate::db::runner_splits::{self, Detail, StoredSplit};
@@ -44,7 +45,7 @@ use crate::export;
 use crate::format::hours;
 use crate::jobs::Status;
 use crate::team::field_plan::{FieldPlan, PickupStint, Stint};
-use crate::team::jobs::{self, TeamJob};
+use crate::team::jobs;
 use crate::team::split;
 
 pub(super) fn router() -> Router<AppState> {
