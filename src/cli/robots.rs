@@ -212,13 +212,11 @@ pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCod
     };
     let pickers = match &crew {
         Crew::Equal(distributions, pickers) => {
-            distributions
-                .validate()
-                .map_err(|e| invalid(e.to_string()))?;
+            distributions.validate().map_err(invalid)?;
             *pickers
         }
         Crew::Planned(planned) => {
-            planned.validate().map_err(|e| invalid(e.to_string()))?;
+            planned.validate().map_err(invalid)?;
             planned.pickers.len()
         }
     };
@@ -244,7 +242,7 @@ pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCod
                 monte_carlo_planned(&block, planned, setup, args.runs, args.seed, &step)
             }
         }
-        .map_err(|e| invalid(e.to_string()))?;
+        .map_err(invalid)?;
         reports.push(report);
     }
     bar.finish_and_clear();
@@ -331,9 +329,7 @@ fn setups(args: &RobotsArgs, pickers: usize) -> Result<Vec<RunSetup>> {
         }
     }
     for setup in &out {
-        setup
-            .validate(pickers)
-            .map_err(|e| invalid(e.to_string()))?;
+        setup.validate(pickers).map_err(invalid)?;
     }
     Ok(out)
 }
@@ -470,7 +466,7 @@ fn chart(rows: &[Row], args: &RobotsArgs) -> Result<String> {
         manual,
         &format!("Non-productive time per tray by robots ({speed})"),
     )
-    .map_err(|e| invalid(e.to_string()))
+    .map_err(invalid)
 }
 
 fn write(path: &Path, svg: &str) -> Result<()> {

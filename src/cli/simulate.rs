@@ -195,7 +195,7 @@ pub(super) async fn run(database_url: &str, args: &SimulateArgs) -> Result<ExitC
         return Err(invalid("--seeds must be at least 1"));
     }
     let seeds: Vec<u64> = (0..args.seeds).map(|i| args.seed.wrapping_add(i)).collect();
-    let sim = Simulator::new(scenario).map_err(|e| invalid(e.to_string()))?;
+    let sim = Simulator::new(scenario).map_err(invalid)?;
     let bar = progress_bar();
     // The shares asked for are swept as given; the default counts go past an edge.
     let report = match &args.runner_shares {
@@ -213,7 +213,7 @@ pub(super) async fn run(database_url: &str, args: &SimulateArgs) -> Result<ExitC
             &|| bar.inc(1),
         ),
     }
-    .map_err(|e| invalid(e.to_string()))?;
+    .map_err(invalid)?;
     bar.finish_and_clear();
     if let Some(planned) = planned.as_ref().filter(|_| args.store) {
         let db = super::connect(database_url).await?;
@@ -233,8 +233,7 @@ pub(super) async fn run(database_url: &str, args: &SimulateArgs) -> Result<ExitC
         write(path, &field_chart(&sim, &report, seeds[0])?)?;
     }
     if let Some(path) = &args.sweep_svg {
-        let svg = charts::sweep_svg(&report.points, &report.recommendation)
-            .map_err(|e| invalid(e.to_string()))?;
+        let svg = charts::sweep_svg(&report.points, &report.recommendation).map_err(invalid)?;
         write(path, &svg)?;
     }
     let worker_ids = match &planned {
@@ -285,14 +284,8 @@ fn strategies(args: &SimulateArgs) -> Result<Vec<Strategy>> {
     if args.all_strategies {
         return Ok(Strategy::nine(runner));
     }
-    let picker: PickerMechanism = args
-        .picker
-        .parse()
-        .map_err(|e: sim::SimError| invalid(e.to_string()))?;
-    let mode: RunnerMode = args
-        .runner_mode
-        .parse()
-        .map_err(|e: sim::SimError| invalid(e.to_string()))?;
+    let picker: PickerMechanism = args.picker.parse().map_err(invalid)?;
+    let mode: RunnerMode = args.runner_mode.parse().map_err(invalid)?;
     Ok(vec![Strategy::new(picker, mode, runner)])
 }
 
@@ -336,9 +329,7 @@ fn progress_bar() -> ProgressBar {
 fn field_chart(sim: &Simulator, report: &SweepReport, seed: u64) -> Result<String> {
     let r = &report.recommendation;
     let strategy = Strategy::new(r.picker_mechanism, r.runner_mode, r.runner_mechanism);
-    let day = sim
-        .day(r.runners, seed)
-        .map_err(|e| invalid(e.to_string()))?;
+    let day = sim.day(r.runners, seed).map_err(invalid)?;
     let plan = sim.plan(&day, strategy);
     let snapshot = sim.execution(&day, &plan, strategy).snapshot();
     let title = format!(
@@ -347,7 +338,7 @@ fn field_chart(sim: &Simulator, report: &SweepReport, seed: u64) -> Result<Strin
         r.pickers,
         r.runners
     );
-    charts::field_svg(&sim.layout(), &snapshot, &title).map_err(|e| invalid(e.to_string()))
+    charts::field_svg(&sim.layout(), &snapshot, &title).map_err(invalid)
 }
 
 fn write(path: &Path, svg: &str) -> Result<()> {
