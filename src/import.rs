@@ -197,6 +197,7 @@ async fn store(
                 Record::YieldEstimate(estimate) => writer.yield_estimate(row, estimate).await,
                 Record::Worker(entry) => writer.worker_list_entry(row, entry).await,
                 Record::Field(field) => writer.field(field).await,
+                Record::Timesheet(spell) => writer.timesheet(row, spell).await,
             },
         }
         .map_err(fail)?;

@@ -27,6 +27,7 @@ mod serving;
 mod settings;
 mod simulate;
 mod team;
+mod timesheets;
 mod transport;
 mod two_servers;
 mod web;

@@ -24,10 +24,13 @@ pub(crate) enum Column {
     RowLength,
     RowSpacing,
     Stations,
+    ClockIn,
+    ClockOut,
+    BreakMinutes,
 }
 
 impl Column {
-    const COUNT: usize = 16;
+    const COUNT: usize = 19;
 
     /// The header the farm's files use for this column, as shown in errors.
     pub(crate) fn title(self) -> &'static str {
@@ -48,6 +51,9 @@ impl Column {
             Column::RowLength => "RowLengthM",
             Column::RowSpacing => "RowSpacingM",
             Column::Stations => "Stations",
+            Column::ClockIn => "In",
+            Column::ClockOut => "Out",
+            Column::BreakMinutes => "BreakMin",
         }
     }
 }
@@ -234,6 +240,51 @@ const SYNONYMS: &[(Column, &[&str])] = &[
             "stationsm",
         ],
     ),
+    (
+        Column::ClockIn,
+        &[
+            "in",
+            "clockin",
+            "clockedin",
+            "clockintime",
+            "timein",
+            "signin",
+            "signedin",
+            "start",
+            "starttime",
+            "shiftstart",
+        ],
+    ),
+    (
+        Column::ClockOut,
+        &[
+            "out",
+            "clockout",
+            "clockedout",
+            "clockouttime",
+            "timeout",
+            "signout",
+            "signedout",
+            "end",
+            "endtime",
+            "finish",
+            "finishtime",
+            "shiftend",
+        ],
+    ),
+    (
+        Column::BreakMinutes,
+        &[
+            "breakmin",
+            "breakmins",
+            "breakminutes",
+            "break",
+            "breaks",
+            "unpaidbreak",
+            "unpaidbreakmin",
+            "unpaidbreakminutes",
+        ],
+    ),
 ];
 
 /// Words for a tray weight; a unit may follow (`weightkg`, `netwtg`) or stand alone (`kg`).
@@ -370,9 +421,10 @@ impl Header {
     }
 
     /// The kind of file these headers belong to. Columns only one kind has decide first
-    /// (fruit or geometry: fields; a yield: estimates; a weight, or worker and field
-    /// together: check-ins; a worker, availability or week: a worker list); otherwise
-    /// the file name (`checkins_…`, `yields_…`, `workers_…`, `fields…`) decides.
+    /// (fruit or geometry: fields; a yield: estimates; a clock-in or clock-out: a
+    /// timesheet; a weight, or worker and field together: check-ins; a worker, availability
+    /// or week: a worker list); otherwise the file name (`checkins_…`, `yields_…`,
+    /// `workers_…`, `fields…`, `timesheet…`) decides.
     pub(crate) fn detect_kind(&self, file_name: &str) -> Option<Kind> {
         use Column::*;
         let any = |columns: &[Column]| columns.iter().any(|&c| self.has(c));
@@ -380,6 +432,8 @@ impl Header {
             Some(Kind::Fields)
         } else if self.has(EstimatedYield) {
             Some(Kind::YieldEstimates)
+        } else if any(&[ClockIn, ClockOut]) {
+            Some(Kind::Timesheets)
         } else if self.has(Weight) || (self.has(WorkerId) && self.has(FieldId)) {
             Some(Kind::CheckIns)
         } else if any(&[WorkerId, Available, Week]) {
@@ -393,6 +447,8 @@ impl Header {
 fn kind_from_file_name(file_name: &str) -> Option<Kind> {
     let name = normalize(file_name);
     [
+        ("timesheet", Kind::Timesheets),
+        ("timeclock", Kind::Timesheets),
         ("checkin", Kind::CheckIns),
         ("tray", Kind::CheckIns),
         ("yield", Kind::YieldEstimates),
@@ -519,6 +575,14 @@ mod tests {
                 Kind::YieldEstimates,
             ),
             (&["WorkerID", "Name", "Available"], Kind::Workers),
+            (
+                &["WorkerID", "Name", "Date", "In", "Out", "BreakMin"],
+                Kind::Timesheets,
+            ),
+            (
+                &["Employee No", "Date", "Clock In", "Clock Out"],
+                Kind::Timesheets,
+            ),
             (
                 &[
                     "FieldID",

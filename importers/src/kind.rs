@@ -17,15 +17,18 @@ pub enum Kind {
     Workers,
     /// The field map: `FieldID, Name, Fruit, TeamLeader, Rows, RowLengthM, RowSpacingM, Stations`.
     Fields,
+    /// A time clock's export: `WorkerID, Date, In, Out, BreakMin`, one spell a row.
+    Timesheets,
 }
 
 impl Kind {
     /// Every kind, in the order a directory import loads them (fields and workers first).
-    pub const ALL: [Kind; 4] = [
+    pub const ALL: [Kind; 5] = [
         Kind::Fields,
         Kind::Workers,
         Kind::YieldEstimates,
         Kind::CheckIns,
+        Kind::Timesheets,
     ];
 
     /// The name stored in the database (`imports.kind`).
@@ -35,6 +38,7 @@ impl Kind {
             Kind::YieldEstimates => "yield_estimates",
             Kind::Workers => "workers",
             Kind::Fields => "fields",
+            Kind::Timesheets => "timesheets",
         }
     }
 
@@ -51,6 +55,7 @@ impl Kind {
             "yieldestimates" | "yieldestimate" | "yields" | "yield" => Some(Kind::YieldEstimates),
             "workers" | "worker" | "workerlist" => Some(Kind::Workers),
             "fields" | "field" | "fieldmap" => Some(Kind::Fields),
+            "timesheets" | "timesheet" | "timeclock" | "hours" => Some(Kind::Timesheets),
             _ => None,
         }
     }
@@ -67,7 +72,7 @@ impl TryFrom<String> for Kind {
             .ok_or(UnknownName {
                 what: "stored kind",
                 name,
-                choices: "check_ins, yield_estimates, workers or fields",
+                choices: "check_ins, yield_estimates, workers, fields or timesheets",
             })
     }
 }
@@ -80,7 +85,7 @@ impl std::str::FromStr for Kind {
         Kind::parse(text).ok_or_else(|| UnknownName {
             what: "kind",
             name: text.to_owned(),
-            choices: "check_ins, yield_estimates, workers or fields",
+            choices: "check_ins, yield_estimates, workers, fields or timesheets",
         })
     }
 }
@@ -118,7 +123,7 @@ mod tests {
     fn an_unknown_kind_lists_the_choices() {
         assert_eq!(
             "banana".parse::<Kind>().unwrap_err().to_string(),
-            "unknown kind 'banana' (use check_ins, yield_estimates, workers or fields)"
+            "unknown kind 'banana' (use check_ins, yield_estimates, workers, fields or timesheets)"
         );
         assert_eq!("yields".parse::<Kind>(), Ok(Kind::YieldEstimates));
     }

@@ -10,7 +10,9 @@ use crate::header::{Column, Header};
 use crate::kind::Kind;
 use crate::options::{ReadOptions, WeightUnit};
 use crate::read_as::UnitSource;
-use crate::records::{CheckIn, FieldRecord, WorkerListEntry, YieldEstimate};
+use crate::records::{
+    CheckIn, FieldRecord, LONGEST_SPELL_S, TimesheetSpell, WorkerListEntry, YieldEstimate,
+};
 use crate::value::find_iso_week;
 use crate::value::{self, Conventions};
 
@@ -48,6 +50,13 @@ pub(crate) enum Layout {
         row_length: usize,
         row_spacing: usize,
         stations: Option<usize>,
+    },
+    Timesheets {
+        worker: usize,
+        date: usize,
+        clock_in: usize,
+        clock_out: usize,
+        break_min: Option<usize>,
     },
 }
 
@@ -166,6 +175,13 @@ impl Layout {
                 row_length: needs.required(Column::RowLength),
                 row_spacing: needs.required(Column::RowSpacing),
                 stations: optional(Column::Stations),
+            },
+            Kind::Timesheets => Layout::Timesheets {
+                worker: needs.required(Column::WorkerId),
+                date: needs.required(Column::Date),
+                clock_in: needs.required(Column::ClockIn),
+                clock_out: needs.required(Column::ClockOut),
+                break_min: optional(Column::BreakMinutes),
             },
         };
         needs.finish(layout)
@@ -317,6 +333,46 @@ impl Layout {
                     }))
                 })()
             }
+            Layout::Timesheets {
+                worker,
+                date,
+                clock_in,
+                clock_out,
+                break_min,
+            } => {
+                let worker_id = p.take(value::id(&cells.cell(worker), "worker id"));
+                let day = p.take(value::date(&cells.cell(date), conventions));
+                if day.is_some() {
+                    dated(date);
+                }
+                let clock_in_s = p
+                    .take(value::time(&cells.cell(clock_in)).map_err(|e| format!("clock-in: {e}")));
+                let clock_out_s = p.take(match cells.cell(clock_out) {
+                    crate::cell::Cell::Empty => Err(
+                        "no clock-out (forgotten?): the day's hours are estimated from the scans"
+                            .to_owned(),
+                    ),
+                    cell => value::time(&cell).map_err(|e| format!("clock-out: {e}")),
+                });
+                let break_min = match break_min {
+                    Some(column) => p.take(value::minutes(&cells.cell(column), "break")),
+                    None => Some(0),
+                };
+                if let (Some(clock_in_s), Some(clock_out_s), Some(break_min)) =
+                    (clock_in_s, clock_out_s, break_min)
+                {
+                    p.take(spell_problem(clock_in_s, clock_out_s, break_min).map_or(Ok(()), Err));
+                }
+                (|| {
+                    Some(Record::Timesheet(TimesheetSpell {
+                        worker_id: worker_id?,
+                        date: day?,
+                        clock_in_s: clock_in_s?,
+                        clock_out_s: clock_out_s?,
+                        break_min: break_min?,
+                    }))
+                })()
+            }
         };
         match record {
             Some(record) if problems.0.is_empty() => Ok(record),
@@ -336,13 +392,41 @@ pub(crate) fn weight_unit(
     let (column, default) = match kind {
         Kind::CheckIns => (Column::Weight, WeightUnit::Grams),
         Kind::YieldEstimates => (Column::EstimatedYield, WeightUnit::Kilograms),
-        Kind::Workers | Kind::Fields => return None,
+        Kind::Workers | Kind::Fields | Kind::Timesheets => return None,
     };
     Some(match (header.unit(column), options.weight_unit) {
         (Some(unit), _) => (unit, UnitSource::Header),
         (None, Some(unit)) => (unit, UnitSource::Given),
         (None, None) => (default, UnitSource::Default),
     })
+}
+
+/// What is wrong with a spell clocked in at `clock_in_s`, out at `clock_out_s`, with
+/// `break_min` unpaid minutes: out before in (a night shift is two spells, one a day), longer
+/// than [`LONGEST_SPELL_S`], or a break as long as the spell.
+fn spell_problem(clock_in_s: u32, clock_out_s: u32, break_min: u32) -> Option<String> {
+    let clock = |s: u32| format!("{}:{:02}", s / 3600, s / 60 % 60);
+    if clock_out_s <= clock_in_s {
+        Some(format!(
+            "clock-out {} is not after clock-in {}",
+            clock(clock_out_s),
+            clock(clock_in_s)
+        ))
+    } else if clock_out_s - clock_in_s > LONGEST_SPELL_S {
+        Some(format!(
+            "a spell from {} to {} is longer than 16 hours",
+            clock(clock_in_s),
+            clock(clock_out_s)
+        ))
+    } else if break_min * 60 >= clock_out_s - clock_in_s {
+        Some(format!(
+            "a break of {break_min} min is as long as the spell from {} to {}",
+            clock(clock_in_s),
+            clock(clock_out_s)
+        ))
+    } else {
+        None
+    }
 }
 
 fn text(cells: &impl Cells, column: Option<usize>) -> Option<String> {

@@ -73,7 +73,9 @@ pub use kind::{Kind, UnknownName};
 pub use options::{ReadOptions, WeightUnit};
 pub use read_as::{ReadAs, UnitSource};
 pub use reader::{Rows, open, open_bytes};
-pub use records::{CheckIn, FieldRecord, Fruit, WorkerListEntry, YieldEstimate};
+pub use records::{
+    CheckIn, FieldRecord, Fruit, LONGEST_SPELL_S, TimesheetSpell, WorkerListEntry, YieldEstimate,
+};
 
 /// One record read from a file.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -87,6 +89,8 @@ pub enum Record {
     Worker(WorkerListEntry),
     /// A field of the field map.
     Field(FieldRecord),
+    /// A spell of a worker's day on the time clock.
+    Timesheet(TimesheetSpell),
 }
 
 /// A row that could not be read, and why.

@@ -100,6 +100,33 @@ pub struct WorkerListEntry {
     pub week_start: NaiveDate,
 }
 
+/// The longest spell, and the longest day, a timesheet may hold: 16 hours. Longer is a
+/// clock-out forgotten and made up later, or two days run together.
+pub const LONGEST_SPELL_S: u32 = 16 * 3600;
+
+/// One spell of a worker's day on the time clock: clocked in, clocked out, the unpaid break
+/// taken inside it. A day may have several spells.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct TimesheetSpell {
+    /// The worker's id as the farm writes it.
+    pub worker_id: String,
+    /// The day worked.
+    pub date: NaiveDate,
+    /// When they clocked in, whole seconds since midnight.
+    pub clock_in_s: u32,
+    /// When they clocked out, whole seconds since midnight, after `clock_in_s` on the same day.
+    pub clock_out_s: u32,
+    /// Unpaid break minutes inside the spell, shorter than the spell.
+    pub break_min: u32,
+}
+
+impl TimesheetSpell {
+    /// The paid time of the spell, in seconds: clocked time less the break.
+    pub fn paid_s(&self) -> u32 {
+        (self.clock_out_s - self.clock_in_s).saturating_sub(self.break_min * 60)
+    }
+}
+
 /// One field of the farm's field map.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct FieldRecord {

@@ -6,5 +6,6 @@ mod csv_files;
 mod fuzz;
 mod kinds;
 mod read_as;
+mod timesheets;
 mod util;
 mod workbooks;

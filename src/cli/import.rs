@@ -58,7 +58,7 @@ pub struct ImportArgs {
 
 fn parse_kind(text: &str) -> std::result::Result<Kind, String> {
     Kind::parse(text).ok_or_else(|| {
-        format!("'{text}' is not a kind: check_ins, yield_estimates, workers or fields")
+        format!("'{text}' is not a kind: check_ins, yield_estimates, workers, fields or timesheets")
     })
 }
 

@@ -27,13 +27,14 @@ use crate::error::{Error, Result};
 use crate::on_pool;
 
 /// Every stored table, parents before children (the order rows are written and restored in).
-pub const TABLES: [&str; 27] = [
+pub const TABLES: [&str; 28] = [
     "workers",
     "fields",
     "imports",
     "import_rejects",
     "import_replacements",
     "check_ins",
+    "timesheet_spells",
     "worker_field_days",
     "yield_estimates",
     "availability",

@@ -7,12 +7,13 @@ use crate::error::{Error, Result};
 use crate::on_pool;
 
 /// The stored tables, in the order a person reads them.
-pub const TABLES: [&str; 12] = [
+pub const TABLES: [&str; 13] = [
     "workers",
     "fields",
     "check_ins",
     "yield_estimates",
     "availability",
+    "timesheet_spells",
     "imports",
     "import_rejects",
     "import_replacements",

@@ -86,7 +86,7 @@ impl Upload {
             self.kind = Some(kind);
         } else {
             self.kind_error = Some(format!(
-                "'{text}' is not a kind: check_ins, yield_estimates, workers or fields"
+                "'{text}' is not a kind: check_ins, yield_estimates, workers, fields or timesheets"
             ));
         }
     }
@@ -296,7 +296,7 @@ impl Choice {
         std::iter::once(detect).chain(options).collect()
     }
 
-    /// "Detect from the headers" and the four kinds, with `selected` (a kind's name) marked.
+    /// "Detect from the headers" and the five kinds, with `selected` (a kind's name) marked.
     fn kinds(selected: &str) -> Vec<Choice> {
         let kinds = Kind::ALL.into_iter().map(|kind| {
             let label = match kind {
@@ -304,6 +304,7 @@ impl Choice {
                 Kind::YieldEstimates => "Yield estimates",
                 Kind::Workers => "Worker list",
                 Kind::Fields => "Field map",
+                Kind::Timesheets => "Timesheets (time clock)",
             };
             (kind, kind.as_str(), label)
         });

@@ -173,6 +173,29 @@ pub(crate) fn positive_count(cell: &Cell, what: &str) -> Result<u32, String> {
     }
 }
 
+/// Whole minutes, zero or more (an empty cell is none), at most a day's.
+pub(crate) fn minutes(cell: &Cell, what: &str) -> Result<u32, String> {
+    if matches!(cell, Cell::Empty) {
+        return Ok(0);
+    }
+    let value = plain_number(cell, what)?;
+    if value.fract() != 0.0 {
+        Err(format!(
+            "{what} '{}' is not a whole number of minutes",
+            cell.display()
+        ))
+    } else if value < 0.0 {
+        Err(format!("{what} {} min is negative", cell.display()))
+    } else if value > 1440.0 {
+        Err(format!(
+            "{what} {} min is longer than a day",
+            cell.display()
+        ))
+    } else {
+        Ok(value as u32)
+    }
+}
+
 /// A length in metres above zero.
 pub(crate) fn positive_metres(cell: &Cell, what: &str) -> Result<f64, String> {
     let value = plain_number(cell, what)?;

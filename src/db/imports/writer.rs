@@ -18,7 +18,9 @@
 use std::collections::{BTreeMap, HashMap, HashSet};
 
 use chrono::NaiveDate;
-use importers::{CheckIn, FieldRecord, WorkerListEntry, YieldEstimate};
+use importers::{
+    CheckIn, FieldRecord, LONGEST_SPELL_S, TimesheetSpell, WorkerListEntry, YieldEstimate,
+};
 use sqlx::QueryBuilder;
 
 use super::{ImportSummary, NewImport, StoredReject};
@@ -442,6 +444,105 @@ impl ImportWriter {
 
     /// Counts a row whose key was already stored: a duplicate when the stored row is
     /// identical, otherwise a reject with `reason` (a different value needs `--replace`).
+    /// Stores one spell of a time clock's export. Refused row by row with the reason: a
+    /// worker the farm's lists do not know, a spell overlapping one stored for the same worker
+    /// and day (from this file or an earlier one; an identical one is a duplicate), and a day
+    /// that would pass [`LONGEST_SPELL_S`]. With `replace`, the date's stored spells go first.
+    pub async fn timesheet(&mut self, row: u64, spell: TimesheetSpell) -> Result<()> {
+        let refused = |reason: String| StoredReject {
+            row,
+            raw: String::new(),
+            reason,
+        };
+        if !self.known_workers.contains(&spell.worker_id) {
+            let known: bool = on_tx!(&mut self.tx, conn => {
+                sqlx::query_scalar("SELECT EXISTS (SELECT 1 FROM workers WHERE id = $1)")
+                    .bind(&spell.worker_id)
+                    .fetch_one(conn)
+                    .await?
+            });
+            if !known {
+                let reason = format!(
+                    "worker {} is on no worker list or check-in: import the worker list first",
+                    spell.worker_id
+                );
+                return self.reject(refused(reason)).await;
+            }
+            self.known_workers.insert(spell.worker_id.clone());
+        }
+        if self.replace {
+            self.replace_date(spell.date, "DELETE FROM timesheet_spells WHERE date = $1")
+                .await?;
+        }
+        let stored: Vec<(i32, i32, i32)> = on_tx!(&mut self.tx, conn => {
+            sqlx::query_as(
+                "SELECT clock_in_s, clock_out_s, break_min FROM timesheet_spells
+                 WHERE worker_id = $1 AND date = $2 ORDER BY clock_in_s",
+            )
+            .bind(&spell.worker_id)
+            .bind(spell.date)
+            .fetch_all(conn)
+            .await?
+        });
+        let stored: Vec<(u32, u32, u32)> = stored
+            .into_iter()
+            .map(|(i, o, b)| (i as u32, o as u32, b as u32))
+            .collect();
+        let this = (spell.clock_in_s, spell.clock_out_s, spell.break_min);
+        if stored.contains(&this) {
+            return self.already_stored(row, true, String::new).await;
+        }
+        let clock = |s: u32| format!("{}:{:02}", s / 3600, s / 60 % 60);
+        if let Some(&(i, o, _)) = stored
+            .iter()
+            .find(|&&(i, o, _)| i < spell.clock_out_s && spell.clock_in_s < o)
+        {
+            let reason = format!(
+                "worker {}'s spell from {} to {} on {} overlaps the one stored from {} to {}; \
+                 import with --replace to swap the day's spells",
+                spell.worker_id,
+                clock(spell.clock_in_s),
+                clock(spell.clock_out_s),
+                spell.date,
+                clock(i),
+                clock(o)
+            );
+            return self.reject(refused(reason)).await;
+        }
+        let day_s: u32 = stored.iter().map(|&(i, o, _)| o - i).sum::<u32>()
+            + (spell.clock_out_s - spell.clock_in_s);
+        if day_s > LONGEST_SPELL_S {
+            let reason = format!(
+                "worker {}'s day on {} would be {} long with the spell from {} to {}, more than 16 hours",
+                spell.worker_id,
+                spell.date,
+                clock(day_s),
+                clock(spell.clock_in_s),
+                clock(spell.clock_out_s)
+            );
+            return self.reject(refused(reason)).await;
+        }
+        let import_id = self.import_id;
+        on_tx!(&mut self.tx, conn => {
+            sqlx::query(
+                "INSERT INTO timesheet_spells
+                     (worker_id, date, clock_in_s, clock_out_s, break_min, import_id)
+                 VALUES ($1, $2, $3, $4, $5, $6)",
+            )
+            .bind(&spell.worker_id)
+            .bind(spell.date)
+            .bind(spell.clock_in_s as i32)
+            .bind(spell.clock_out_s as i32)
+            .bind(spell.break_min as i32)
+            .bind(import_id)
+            .execute(conn)
+            .await?;
+        });
+        self.summary.rows_read += 1;
+        self.summary.accepted += 1;
+        Ok(())
+    }
+
     async fn already_stored(
         &mut self,
         row: u64,
