@@ -91,6 +91,7 @@ struct Rows {
     check_ins_xlsx: usize,
     yield_estimates: usize,
     worker_lists: usize,
+    timesheets: usize,
     truth: usize,
 }
 
@@ -108,6 +109,7 @@ impl<'a> Report<'a> {
                 check_ins_xlsx: summary.rows(FileKind::CheckInsXlsx),
                 yield_estimates: summary.rows(FileKind::YieldEstimates),
                 worker_lists: summary.rows(FileKind::WorkerList),
+                timesheets: summary.rows(FileKind::Timesheets),
                 truth: summary.rows(FileKind::Truth),
             },
             files: &summary.files,
@@ -131,6 +133,7 @@ fn text(report: &Report, summary: &WriteSummary) -> String {
         ("checkins.xlsx", FileKind::CheckInsXlsx),
         ("yield sheets", FileKind::YieldEstimates),
         ("weekly worker lists", FileKind::WorkerList),
+        ("timesheets (one per day)", FileKind::Timesheets),
         ("truth/ files", FileKind::Truth),
     ] {
         let (files, rows) = (summary.count(kind), summary.rows(kind));

@@ -430,3 +430,72 @@ fn a_season_written_twice_gives_the_same_bytes_and_the_xlsx_holds_its_weeks() {
     );
     assert_eq!(fields.lines().count(), 6);
 }
+
+#[test]
+fn the_timesheets_cover_every_workers_scans_with_a_few_missing_and_one_clock_out_forgotten() {
+    let params = SeasonParams {
+        workers: 60,
+        fields: 5,
+        team_leaders: 3,
+        days: 6,
+        xlsx_weeks: 0,
+        ..SeasonParams::default()
+    };
+    let season = generate(&params).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let summary = write_season(&season, dir.path(), &mut |_| {}).unwrap();
+    assert_eq!(summary.count(FileKind::Timesheets), 6);
+    let (mut forgotten, mut missing, mut two_spells) = (0, 0, 0);
+    for day in &season.days {
+        let path = dir.path().join(format!("timesheet_{}.csv", day.date));
+        let rows = importers::open(&path, &importers::ReadOptions::default()).unwrap();
+        assert_eq!(rows.kind(), importers::Kind::Timesheets);
+        let mut spells: BTreeMap<String, Vec<importers::TimesheetSpell>> = BTreeMap::new();
+        for row in rows {
+            match row.unwrap() {
+                importers::Row::Accepted {
+                    record: importers::Record::Timesheet(spell),
+                    ..
+                } => {
+                    spells
+                        .entry(spell.worker_id.clone())
+                        .or_default()
+                        .push(spell);
+                }
+                importers::Row::Accepted { record, .. } => panic!("not a spell: {record:?}"),
+                importers::Row::Rejected(reject) => {
+                    assert!(reject.reason.starts_with("no clock-out"), "{reject:?}");
+                    forgotten += 1;
+                }
+            }
+        }
+        let mut scans: BTreeMap<&str, (u32, u32)> = BTreeMap::new();
+        for scan in &day.check_ins {
+            let id = season.workers[scan.worker as usize].id.as_str();
+            let span = scans.entry(id).or_insert((scan.time_s, scan.time_s));
+            *span = (span.0.min(scan.time_s), span.1.max(scan.time_s));
+        }
+        for (worker, (first, last)) in scans {
+            let Some(day_spells) = spells.get(worker) else {
+                missing += 1;
+                continue;
+            };
+            two_spells += usize::from(day_spells.len() == 2);
+            assert!(
+                day_spells[0].clock_in_s <= first,
+                "{worker} clocks in after a scan"
+            );
+            assert!(
+                day_spells.last().unwrap().clock_out_s >= last,
+                "{worker} clocks out before a scan"
+            );
+            assert!(day_spells.iter().map(|s| s.paid_s()).sum::<u32>() <= 16 * 3600);
+        }
+    }
+    assert_eq!(forgotten, 1, "one forgotten clock-out in the season");
+    assert!(
+        missing >= 6 && missing < 60,
+        "a few workers without a timesheet: {missing}"
+    );
+    assert!(two_spells > 0, "some workers clock out for lunch");
+}

@@ -28,6 +28,8 @@ pub enum FileKind {
     YieldEstimates,
     /// `workers_week_YYYY-Www.csv`, the weekly list.
     WorkerList,
+    /// `timesheet_YYYY-MM-DD.csv`, the time clock's export of that day.
+    Timesheets,
     /// A file under `truth/`.
     Truth,
 }
@@ -131,7 +133,7 @@ const TRUTH_README: &str = "\
 /// How many files [`write_season`] writes for `season` (for a progress bar).
 pub fn file_count(season: &Season) -> usize {
     let xlsx = usize::from(!xlsx_days(season).is_empty());
-    1 + 2 * season.days.len() + season.weekly_lists.len() + xlsx + 7
+    1 + 3 * season.days.len() + season.weekly_lists.len() + xlsx + 7
 }
 
 /// Writes `season` into `dir` (created if missing), calling `on_file` after each file.
@@ -169,6 +171,12 @@ pub fn write_season(
             &format!("yields_{date}.csv"),
             FileKind::YieldEstimates,
             |w| yields_csv(day, w),
+        )?;
+        let first_day = day.date == season.days[0].date;
+        out.csv(
+            &format!("timesheet_{date}.csv"),
+            FileKind::Timesheets,
+            |w| timesheet_csv(season, day, first_day, w),
         )?;
     }
     for list in &season.weekly_lists {
@@ -362,6 +370,91 @@ fn check_ins_csv(season: &Season, day: &Day, w: &mut CsvWriter) -> csv::Result<u
         ])?;
     }
     Ok(day.check_ins.len())
+}
+
+/// Every `n`-th worker (by index, from the 14th) has no timesheet: the time clock lost them,
+/// so their hours are estimated from the scans.
+const NO_TIMESHEET_EVERY: usize = 20;
+
+/// Every `n`-th worker (from the 4th) clocks out for lunch: two spells a day.
+const TWO_SPELLS_EVERY: usize = 7;
+
+/// The time clock's export of `day`, consistent with its scans: each worker who scanned clocks
+/// in 10 minutes before their team starts and out 10 minutes after their last tray, with 30
+/// unpaid minutes on a day over 6 hours (a break, or a clock-out and -in for lunch). A few
+/// workers have no timesheet, and on the season's first day the first worker of the first team
+/// forgot to clock out (an empty `Out`).
+fn timesheet_csv(
+    season: &Season,
+    day: &Day,
+    first_day: bool,
+    w: &mut CsvWriter,
+) -> csv::Result<usize> {
+    w.write_record(["WorkerID", "Name", "Date", "In", "Out", "BreakMin"])?;
+    let date = iso(day.date);
+    let mut last_scan = vec![None; season.workers.len()];
+    for scan in &day.check_ins {
+        let last = &mut last_scan[scan.worker as usize];
+        *last = Some(last.map_or(scan.time_s, |t: u32| t.max(scan.time_s)));
+    }
+    let minute_down = |s: u32| s / 60 * 60;
+    let minute_up = |s: u32| s.div_ceil(60) * 60;
+    let (mut clock_in, mut clock_out) = (String::new(), String::new());
+    let mut rows = 0;
+    let mut forgot = first_day;
+    for team in &day.teams {
+        for &worker in &team.workers {
+            let Some(last) = last_scan[worker] else {
+                continue;
+            };
+            if worker % NO_TIMESHEET_EVERY == 13 {
+                continue;
+            }
+            let id = season.workers[worker].id.as_str();
+            let name = season.workers[worker].name.as_str();
+            let start_s = minute_down(team.start_s.saturating_sub(600));
+            let end_s = minute_up(last + 600).min(86_340);
+            if forgot {
+                forgot = false;
+                w.write_record([id, name, &date, clock(&mut clock_in, start_s), "", "0"])?;
+                rows += 1;
+                continue;
+            }
+            let long = end_s - start_s > 6 * 3600;
+            if long && worker % TWO_SPELLS_EVERY == 3 {
+                let lunch_s = minute_down(start_s + (end_s - start_s) / 2);
+                w.write_record([
+                    id,
+                    name,
+                    &date,
+                    clock(&mut clock_in, start_s),
+                    clock(&mut clock_out, lunch_s),
+                    "0",
+                ])?;
+                w.write_record([
+                    id,
+                    name,
+                    &date,
+                    clock(&mut clock_in, lunch_s + 1800),
+                    clock(&mut clock_out, end_s),
+                    "0",
+                ])?;
+                rows += 2;
+            } else {
+                let break_min = if long { "30" } else { "0" };
+                w.write_record([
+                    id,
+                    name,
+                    &date,
+                    clock(&mut clock_in, start_s),
+                    clock(&mut clock_out, end_s),
+                    break_min,
+                ])?;
+                rows += 1;
+            }
+        }
+    }
+    Ok(rows)
 }
 
 fn check_ins_xlsx(season: &Season, days: &[Day], path: &Path) -> Result<usize, XlsxError> {
