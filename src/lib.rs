@@ -1,7 +1,7 @@
 //! Harvest planner: tomorrow's picking teams, runner splits and robot transport for
 //! soft-fruit farms, from the farm's own tray check-ins.
 //!
-//! The domain modules ([`workforce`], [`planning`], [`sample_data`]) and the crates
+//! The domain modules ([`workforce`], [`planning`], [`pay`], [`sample_data`]) and the crates
 //! `importers` and `sim` take plain data and return plain data; [`db`], [`web`] and [`cli`]
 //! are the thin layers around them. ARCHITECTURE.md has the map.
 
@@ -13,6 +13,7 @@ pub mod export;
 pub mod format;
 pub mod import;
 pub mod jobs;
+pub mod pay;
 pub mod planner;
 pub mod planning;
 pub mod sample_data;

@@ -459,8 +459,9 @@ fn no_module_of_the_three_crates_reaches_itself_again_through_others() {
 #[test]
 fn the_domain_names_no_outer_layer() {
     let (known, arrows) = arrows(&Path::new(ROOT).join("src"));
-    let domain: [&[&str]; 6] = [
+    let domain: [&[&str]; 7] = [
         &["workforce"],
+        &["pay"],
         &["planning"],
         &["sample_data"],
         &["team", "split"],

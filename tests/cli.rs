@@ -2,7 +2,7 @@
 
 use crate::util::{harvest, harvest_bin};
 
-const COMMANDS: [&str; 14] = [
+const COMMANDS: [&str; 15] = [
     "demo",
     "serve",
     "import",
@@ -17,6 +17,7 @@ const COMMANDS: [&str; 14] = [
     "export",
     "backup",
     "restore",
+    "pay",
 ];
 
 #[test]

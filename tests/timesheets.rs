@@ -113,3 +113,68 @@ db_test! {
         ]);
     }
 }
+
+/// The hand-worked day of `pay`'s unit tests through the store: W1 clocked 6:00–12:30 with a
+/// 30-minute break and picked 40 kg of strawberries; W2 has no timesheet and four trays from
+/// 7:00 to 9:00 (estimated 6:30–9:00).
+fn a_paid_day(dir: &Path) -> Vec<String> {
+    let mut check_ins = String::from("WorkerID,FieldID,Weight,Date,Time\n");
+    for tray in 0..10 {
+        check_ins.push_str(&format!("W1,F1,4000,2025-06-09,07:{tray:02}\n"));
+    }
+    for time in ["07:00", "07:30", "08:00", "09:00"] {
+        check_ins.push_str(&format!("W2,F1,4000,2025-06-09,{time}\n"));
+    }
+    vec![
+        write(
+            dir,
+            "fields.csv",
+            "FieldID,Name,Fruit,TeamLeader,Rows,RowLengthM,RowSpacingM,Stations\n\
+            F1,North,strawberry,Dimitar Stan,10,100,1.5,\n",
+        ),
+        write(dir, "workers_week_2025-W24.csv", WORKERS),
+        write(dir, "checkins_2025-06-09.csv", &check_ins),
+        write(
+            dir,
+            "timesheet_2025-06-09.csv",
+            "WorkerID,Date,In,Out,BreakMin\nW1,2025-06-09,06:00,12:30,30\n",
+        ),
+    ]
+}
+
+db_test! {
+    async fn harvest_pay_tops_a_day_up_to_the_minimum_in_force_and_writes_the_payroll(test: TestDb) {
+        let dir = tempfile::tempdir().expect("temporary folder");
+        let mut import = vec!["import"];
+        let files = a_paid_day(dir.path());
+        import.extend(files.iter().map(String::as_str));
+        run_ok(&test, &import);
+        let csv = dir.path().join("payroll.csv");
+        let csv_arg = csv.display().to_string();
+
+        let json: serde_json::Value = serde_json::from_str(&run_ok(&test, &[
+            "pay", "--from", "2025-06-09", "--to", "2025-06-09", "--period", "day", "--json", "--out", &csv_arg,
+        ])).expect("JSON");
+
+        let w1 = &json["workers"][0];
+        assert_eq!((w1["worker_id"].as_str(), w1["name"].as_str()), (Some("W1"), Some("Ana Horvat")));
+        assert_eq!((w1["hours"].as_f64(), w1["hours_estimated"].as_bool()), (Some(6.0), Some(false)));
+        assert_eq!(w1["kg"]["strawberry"], 40.0);
+        assert_eq!((w1["piece_pay"].as_str(), w1["minimum_pay"].as_str()), (Some("32.00"), Some("73.26")));
+        assert_eq!((w1["topup"].as_str(), w1["total"].as_str()), (Some("41.26"), Some("73.26")));
+        let w2 = &json["workers"][1];
+        assert_eq!((w2["hours"].as_f64(), w2["hours_estimated"].as_bool()), (Some(2.5), Some(true)));
+        assert_eq!(json["totals"]["total"], "103.79");
+        assert_eq!(
+            std::fs::read_to_string(&csv).expect("payroll"),
+            "worker_id,name,period_start,hours,hours_estimated,strawberry_kg,raspberry_kg,blackberry_kg,cherry_kg,piece_pay,minimum_pay,topup,total\n\
+             W1,Ana Horvat,2025-06-09,6.00,no,40.000,0.000,0.000,0.000,32.00,73.26,41.26,73.26\n\
+             W2,Radu Popescu,2025-06-09,2.50,yes,16.000,0.000,0.000,0.000,12.80,30.53,17.73,30.53\n\
+             total,,,8.50,,,,,,44.80,103.79,58.99,103.79\n"
+        );
+        let text = run_ok(&test, &["pay", "--from", "2025-06-09", "--to", "2025-06-09", "--assess", "period"]);
+        assert!(text.contains("Top-up assessed per period; per spell £58.99, per day £58.99"), "{text}");
+        let backwards = harvest(&test.url, &["pay", "--from", "2025-06-09", "--to", "2025-06-01"]);
+        assert_eq!(backwards.status.code(), Some(1), "{}", String::from_utf8_lossy(&backwards.stderr));
+    }
+}

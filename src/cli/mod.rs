@@ -82,6 +82,8 @@ pub enum Command {
     Export(export::ExportArgs),
     /// Compare human runners with crop-transport robots under predictive scheduling.
     Robots(robots::RobotsArgs),
+    /// Each worker's hours, piece pay, minimum wage and top-up per pay period, and the payroll CSV.
+    Pay(pay::PayCommandArgs),
     /// Write a synthetic, realistic season of farm files (deterministic for a seed).
     SampleData(SampleDataArgs),
     /// Manage the people who log in to the web app, and their API tokens.
@@ -222,6 +224,9 @@ async fn run(cli: Cli) -> Result<ExitCode> {
         Command::Status(args) => status::run(&cli.database_url, args).await,
         Command::Export(args) => export::run(&cli.database_url, &args).await,
         Command::Robots(args) => robots::run(&cli.database_url, &args).await,
+        Command::Pay(args) => pay::run(&cli.database_url, &args)
+            .await
+            .map(|()| ExitCode::SUCCESS),
         Command::Backup(args) => backup::backup(&cli.database_url, &args).await,
         Command::Restore(args) => backup::restore(&cli.database_url, &args).await,
     }

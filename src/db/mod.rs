@@ -23,6 +23,7 @@ pub mod imports;
 pub mod jobs;
 pub mod names;
 pub mod overview;
+pub mod pay;
 pub mod picking_days;
 pub mod plans;
 pub mod reviews;

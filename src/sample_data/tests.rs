@@ -494,7 +494,7 @@ fn the_timesheets_cover_every_workers_scans_with_a_few_missing_and_one_clock_out
     }
     assert_eq!(forgotten, 1, "one forgotten clock-out in the season");
     assert!(
-        missing >= 6 && missing < 60,
+        (6..60).contains(&missing),
         "a few workers without a timesheet: {missing}"
     );
     assert!(two_spells > 0, "some workers clock out for lunch");

@@ -1,0 +1,395 @@
+//! The day after, paid: each worker's hours, piece pay, the minimum wage for those hours and
+//! the top-up that brings the piece pay up to it, per pay period (issue 26). Plain data in,
+//! plain data out.
+//!
+//! **Money is exact.** Rates are whole pence (per kg, per hour). Amounts are added exactly in
+//! units of 1/3,600,000 of a penny (a gram at a rate per kg and a second at a rate per hour
+//! are both whole numbers of it), and each figure of a line — a worker's period — is rounded
+//! once, half a penny up, to pence: the piece pay, the minimum, the top-up. The total is the
+//! line's piece pay plus its top-up, and a totals row is the sum of the lines.
+//!
+//! **Hours** are the paid time of the time clock's spells (clocked time less the unpaid
+//! break). A day with no timesheet (or one whose clock-out was forgotten) is estimated from the
+//! scans: from the first scan less one tray's fill time (the worker's median time between
+//! trays that day, 30 minutes with one tray), but not before the farm's picking start, to the
+//! last scan; such a day is marked `hours_estimated`.
+//!
+//! **The top-up is assessed over a window**, a rule that farms and tools differ on: each spell
+//! (its piece pay against the minimum for its hours), each day, or the whole pay period. A tray
+//! belongs to the spell it was scanned in (else the last spell begun before it, else the
+//! first). The line gives the farm's rule and, beside it, what the other two would pay.
+
+use std::collections::BTreeMap;
+
+use chrono::{Datelike, NaiveDate, Weekday};
+use importers::Fruit;
+use serde::{Serialize, Serializer};
+
+#[cfg(test)]
+mod tests;
+
+/// A sum of money in whole pence. Written as pounds with two decimals (`32.00`), in JSON as
+/// that decimal string.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord)]
+pub struct Pence(pub i64);
+
+impl std::fmt::Display for Pence {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let sign = if self.0 < 0 { "-" } else { "" };
+        write!(f, "{sign}{}.{:02}", self.0.abs() / 100, self.0.abs() % 100)
+    }
+}
+
+impl Serialize for Pence {
+    fn serialize<S: Serializer>(&self, to: S) -> Result<S::Ok, S::Error> {
+        to.collect_str(self)
+    }
+}
+
+/// Exact money: 1/3,600,000 of a penny, so that grams × pence per kg (× 3,600) and seconds ×
+/// pence per hour (× 1,000) are whole.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord)]
+struct Exact(i128);
+
+impl Exact {
+    const PER_PENNY: i128 = 3_600_000;
+
+    fn piece(weight_g: u64, pence_per_kg: i64) -> Exact {
+        Exact(i128::from(weight_g) * i128::from(pence_per_kg) * 3_600)
+    }
+
+    fn time(seconds: u64, pence_per_h: i64) -> Exact {
+        Exact(i128::from(seconds) * i128::from(pence_per_h) * 1_000)
+    }
+
+    /// To whole pence, half a penny up.
+    fn rounded(self) -> Pence {
+        let half = Exact::PER_PENNY / 2;
+        Pence(((self.0 + half).div_euclid(Exact::PER_PENNY)) as i64)
+    }
+}
+
+impl std::ops::Add for Exact {
+    type Output = Exact;
+    fn add(self, other: Exact) -> Exact {
+        Exact(self.0 + other.0)
+    }
+}
+
+impl std::iter::Sum for Exact {
+    fn sum<I: Iterator<Item = Exact>>(items: I) -> Exact {
+        items.fold(Exact::default(), |a, b| a + b)
+    }
+}
+
+/// The UK National Living Wage (workers aged 21 and over), pence per hour, from the date each
+/// applied: the default minimum-wage table, so that a day is paid at the rate in force then.
+pub const UK_NATIONAL_LIVING_WAGE: [(i32, u32, u32, i64); 3] =
+    [(2024, 4, 1, 1144), (2025, 4, 1, 1221), (2026, 4, 1, 1271)];
+
+/// The rules a period is paid by.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PayRules {
+    /// The hourly minimum wage in pence from each date, ascending.
+    pub minimum_wage: Vec<(NaiveDate, i64)>,
+    /// Each fruit's piece rate in pence per kg, by [`Fruit::index`].
+    pub piece_rate_per_kg: [i64; 4],
+    /// How days are grouped into pay periods.
+    pub period: PayPeriod,
+    /// What the piece pay is held against the minimum over.
+    pub assessment: Assessment,
+}
+
+impl PayRules {
+    /// The UK table of [`UK_NATIONAL_LIVING_WAGE`] with these piece rates, by day, assessed per day.
+    pub fn uk(piece_rate_per_kg: [i64; 4]) -> PayRules {
+        PayRules {
+            minimum_wage: UK_NATIONAL_LIVING_WAGE
+                .iter()
+                .map(|&(y, m, d, pence)| (NaiveDate::from_ymd_opt(y, m, d).expect("a date"), pence))
+                .collect(),
+            piece_rate_per_kg,
+            period: PayPeriod::Day,
+            assessment: Assessment::Day,
+        }
+    }
+
+    /// The hourly minimum in force on `date`, pence; `None` before the table's first date.
+    pub fn minimum_on(&self, date: NaiveDate) -> Option<i64> {
+        self.minimum_wage
+            .iter()
+            .rev()
+            .find(|(from, _)| *from <= date)
+            .map(|&(_, pence)| pence)
+    }
+}
+
+/// How days are grouped into pay periods.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PayPeriod {
+    /// Each day on its own.
+    Day,
+    /// Weeks beginning on this weekday.
+    Week(Weekday),
+}
+
+impl PayPeriod {
+    /// The first day of the period that holds `date`.
+    pub fn start_of(self, date: NaiveDate) -> NaiveDate {
+        match self {
+            PayPeriod::Day => date,
+            PayPeriod::Week(first) => {
+                let back =
+                    (7 + date.weekday().num_days_from_monday() - first.num_days_from_monday()) % 7;
+                date - chrono::Days::new(u64::from(back))
+            }
+        }
+    }
+}
+
+/// What the piece pay is held against the minimum over.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Assessment {
+    /// Each clock record.
+    Spell,
+    /// Each day.
+    Day,
+    /// The whole pay period.
+    Period,
+}
+
+impl Assessment {
+    /// Every rule, in the order they are shown.
+    pub const ALL: [Assessment; 3] = [Assessment::Spell, Assessment::Day, Assessment::Period];
+}
+
+/// A spell of paid time, seconds after midnight.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Spell {
+    /// Clocked in.
+    pub start_s: u32,
+    /// Clocked out.
+    pub end_s: u32,
+    /// Unpaid seconds inside.
+    pub break_s: u32,
+}
+
+impl Spell {
+    fn paid_s(self) -> u64 {
+        u64::from(
+            self.end_s
+                .saturating_sub(self.start_s)
+                .saturating_sub(self.break_s),
+        )
+    }
+}
+
+/// A tray as pay reads it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Tray {
+    /// Scanned, seconds after midnight.
+    pub time_s: u32,
+    /// Its fruit.
+    pub fruit: Fruit,
+    /// Net weight, grams.
+    pub weight_g: u32,
+}
+
+/// One worker's day: their spells on the time clock (none: estimated from the trays) and their
+/// trays.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WorkerDay {
+    /// The worker's id.
+    pub worker_id: String,
+    /// The day.
+    pub date: NaiveDate,
+    /// The time clock's spells; empty when the day has no (usable) timesheet.
+    pub spells: Vec<Spell>,
+    /// The trays scanned, in time order.
+    pub trays: Vec<Tray>,
+}
+
+/// When no timesheet says: one tray's fill time with a single tray, seconds.
+pub const ONE_TRAY_S: u32 = 30 * 60;
+
+impl WorkerDay {
+    /// The day's spells, or the one estimated from its trays (and whether it was), as the
+    /// module doc says. `None` for a day with neither.
+    fn spells(&self, picking_start_s: u32) -> Option<(Vec<Spell>, bool)> {
+        if !self.spells.is_empty() {
+            return Some((self.spells.clone(), false));
+        }
+        let first = self.trays.first()?.time_s;
+        let last = self.trays.last()?.time_s;
+        let mut gaps: Vec<u32> = self
+            .trays
+            .windows(2)
+            .map(|t| t[1].time_s - t[0].time_s)
+            .collect();
+        gaps.sort_unstable();
+        let fill_s = gaps.get(gaps.len() / 2).copied().unwrap_or(ONE_TRAY_S);
+        let start_s = first.saturating_sub(fill_s).max(picking_start_s.min(first));
+        Some((
+            vec![Spell {
+                start_s,
+                end_s: last,
+                break_s: 0,
+            }],
+            true,
+        ))
+    }
+}
+
+/// The kilograms and trays of one fruit.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Picked {
+    /// Net weight, grams.
+    pub weight_g: u64,
+    /// Trays.
+    pub trays: u64,
+}
+
+/// One worker's pay for one period: a payroll line.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PayLine {
+    /// The worker.
+    pub worker_id: String,
+    /// The first day of the period.
+    pub period_start: NaiveDate,
+    /// Paid seconds.
+    pub paid_s: u64,
+    /// Whether any day's hours were estimated from the scans.
+    pub hours_estimated: bool,
+    /// What was picked, by fruit name.
+    pub picked: BTreeMap<Fruit, Picked>,
+    /// The piece pay.
+    pub piece_pay: Pence,
+    /// The minimum wage for the hours, at the rates in force each day.
+    pub minimum_pay: Pence,
+    /// The top-up under the rules' assessment.
+    pub topup: Pence,
+    /// Piece pay plus top-up.
+    pub total: Pence,
+    /// The top-up each assessment would pay, the rules' one among them.
+    pub topup_by_assessment: BTreeMap<Assessment, Pence>,
+}
+
+/// Why a period cannot be paid.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum PayError {
+    /// A day before the minimum-wage table's first date.
+    #[error("no minimum wage is set for {0}: the table starts later")]
+    NoMinimumWage(NaiveDate),
+}
+
+/// The exact piece pay and minimum of one assessed window.
+#[derive(Clone, Copy, Default)]
+struct Window {
+    piece: Exact,
+    minimum: Exact,
+}
+
+impl Window {
+    fn topup(self) -> Exact {
+        Exact((self.minimum.0 - self.piece.0).max(0))
+    }
+}
+
+/// Every worker's line for every period `days` fall in, by worker then period. `days` may come
+/// in any order; `picking_start_s` bounds an estimated day's start.
+pub fn pay(
+    days: &[WorkerDay],
+    rules: &PayRules,
+    picking_start_s: u32,
+) -> Result<Vec<PayLine>, PayError> {
+    let mut grouped: BTreeMap<(&str, NaiveDate), Vec<&WorkerDay>> = BTreeMap::new();
+    for day in days {
+        grouped
+            .entry((day.worker_id.as_str(), rules.period.start_of(day.date)))
+            .or_default()
+            .push(day);
+    }
+    grouped
+        .into_iter()
+        .map(|((worker_id, period_start), mut days)| {
+            days.sort_by_key(|d| d.date);
+            line(worker_id, period_start, &days, rules, picking_start_s)
+        })
+        .collect()
+}
+
+fn line(
+    worker_id: &str,
+    period_start: NaiveDate,
+    days: &[&WorkerDay],
+    rules: &PayRules,
+    picking_start_s: u32,
+) -> Result<PayLine, PayError> {
+    let mut picked: BTreeMap<Fruit, Picked> = BTreeMap::new();
+    let (mut paid_s, mut estimated) = (0, false);
+    let mut spells: Vec<Window> = Vec::new();
+    let mut by_day: Vec<Window> = Vec::new();
+    for day in days {
+        let Some((day_spells, guessed)) = day.spells(picking_start_s) else {
+            continue;
+        };
+        estimated |= guessed;
+        let wage = rules
+            .minimum_on(day.date)
+            .ok_or(PayError::NoMinimumWage(day.date))?;
+        let mut windows: Vec<Window> = day_spells
+            .iter()
+            .map(|s| Window {
+                piece: Exact::default(),
+                minimum: Exact::time(s.paid_s(), wage),
+            })
+            .collect();
+        paid_s += day_spells.iter().map(|s| s.paid_s()).sum::<u64>();
+        for tray in &day.trays {
+            let entry = picked.entry(tray.fruit).or_default();
+            entry.weight_g += u64::from(tray.weight_g);
+            entry.trays += 1;
+            let value = Exact::piece(
+                u64::from(tray.weight_g),
+                rules.piece_rate_per_kg[tray.fruit.index()],
+            );
+            let at = day_spells
+                .iter()
+                .position(|s| s.start_s <= tray.time_s && tray.time_s <= s.end_s)
+                .or_else(|| day_spells.iter().rposition(|s| s.start_s <= tray.time_s))
+                .unwrap_or(0);
+            windows[at].piece = windows[at].piece + value;
+        }
+        by_day.push(Window {
+            piece: windows.iter().map(|w| w.piece).sum(),
+            minimum: windows.iter().map(|w| w.minimum).sum(),
+        });
+        spells.extend(windows);
+    }
+    let period = Window {
+        piece: by_day.iter().map(|w| w.piece).sum(),
+        minimum: by_day.iter().map(|w| w.minimum).sum(),
+    };
+    let topup_of = |windows: &[Window]| windows.iter().map(|w| w.topup()).sum::<Exact>().rounded();
+    let topup_by_assessment: BTreeMap<Assessment, Pence> = [
+        (Assessment::Spell, topup_of(&spells)),
+        (Assessment::Day, topup_of(&by_day)),
+        (Assessment::Period, topup_of(&[period])),
+    ]
+    .into();
+    let piece_pay = period.piece.rounded();
+    let topup = topup_by_assessment[&rules.assessment];
+    Ok(PayLine {
+        worker_id: worker_id.to_owned(),
+        period_start,
+        paid_s,
+        hours_estimated: estimated,
+        picked,
+        piece_pay,
+        minimum_pay: period.minimum.rounded(),
+        topup,
+        total: Pence(piece_pay.0 + topup.0),
+        topup_by_assessment,
+    })
+}
