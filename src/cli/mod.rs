@@ -66,7 +66,7 @@ pub enum Command {
     Demo(ServeArgs),
     /// Serve the web app on the database as it is.
     Serve(ServeArgs),
-    /// Import check-ins, yield estimates, worker lists or field maps (CSV, XLSX, XLS, ODS).
+    /// Import check-ins, yield estimates, worker lists, field maps or timesheets (CSV, XLSX, XLS, ODS).
     Import(import::ImportArgs),
     /// Build and print the worker model: picking speeds and expertise levels per fruit.
     Model(model::ModelArgs),

@@ -250,10 +250,10 @@ pub async fn run(database_url: &str, args: &PayCommandArgs) -> Result<()> {
             w.period_start,
             w.hours,
             kg,
-            w.piece_pay,
-            w.minimum_pay,
-            w.topup,
-            w.total
+            w.piece_pay.to_string(),
+            w.minimum_pay.to_string(),
+            w.topup.to_string(),
+            w.total.to_string()
         );
     }
     outln!(
@@ -263,10 +263,10 @@ pub async fn run(database_url: &str, args: &PayCommandArgs) -> Result<()> {
         "",
         totals.hours,
         "",
-        totals.piece_pay,
-        totals.minimum_pay,
-        totals.topup,
-        totals.total
+        totals.piece_pay.to_string(),
+        totals.minimum_pay.to_string(),
+        totals.topup.to_string(),
+        totals.total.to_string()
     );
     let other: Vec<String> = crate::pay::Assessment::ALL
         .into_iter()
