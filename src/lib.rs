@@ -14,6 +14,7 @@ pub mod format;
 pub mod import;
 pub mod jobs;
 pub mod pay;
+pub mod payroll;
 pub mod planner;
 pub mod planning;
 pub mod sample_data;

@@ -12,7 +12,7 @@ use crate::util::{harvest, harvest_with_stdin};
 use crate::web::TestApp;
 
 /// Every page only a manager may open (GET).
-pub(crate) const MANAGER_PAGES: [&str; 14] = [
+pub(crate) const MANAGER_PAGES: [&str; 16] = [
     "/",
     "/imports",
     "/imports/1",
@@ -27,6 +27,8 @@ pub(crate) const MANAGER_PAGES: [&str; 14] = [
     "/review",
     "/settings",
     "/people",
+    "/pay",
+    "/pay.csv",
 ];
 
 /// Every manager form other than the upload (POST, with a form body).
@@ -50,13 +52,14 @@ pub(crate) const MANAGER_FORMS: [&str; 16] = [
 ];
 
 /// Every API route (GET); `POST /api/v1/imports` is tested on its own.
-pub(crate) const API_READS: [&str; 6] = [
+pub(crate) const API_READS: [&str; 7] = [
     "/api/v1/stats",
     "/api/v1/imports",
     "/api/v1/plans",
     "/api/v1/plans/1",
     "/api/v1/plans/1/teams/0",
     "/api/v1/workers",
+    "/api/v1/pay",
 ];
 
 fn a_small_upload() -> Form {

@@ -394,3 +394,33 @@ db_test! {
         assert!(refused.contains("This is for managers"), "{refused}");
     }
 }
+
+db_test! {
+    async fn a_manager_reads_a_weeks_pay_at_desktop_and_phone_widths(test: TestDb) {
+        let imported = harvest(&test.url, &["import", SEASON]);
+        assert_eq!(imported.status.code(), Some(0), "{}", String::from_utf8_lossy(&imported.stderr));
+        let app = TestApp::spawn(&test).await;
+        let password = app.add_user("mira", Role::Manager, None).await;
+        let browser = Browser::start(1366, 1000).await;
+        log_in(&browser, &app, "mira", &password).await;
+
+        browser.goto(&app.url("/pay")).await;
+        let defaulted = (browser.attribute(&browser.find("#from").await, "value").await,
+            browser.attribute(&browser.find("#to").await, "value").await);
+        browser.fill("#from", "2026-06-01").await;
+        browser.fill("#to", "2026-06-05").await;
+        browser.click("#assess option[value='period']").await;
+        browser.click("#show").await;
+        browser.wait_for("location.search.includes('assess=period')", 10).await;
+        let summary = browser.text("#pay-summary").await;
+        let rows = browser.find_all("#pay-table tbody tr").await.len();
+        let estimated = browser.script("return [...document.querySelectorAll('#pay-table td.num')].filter(td => td.innerText.endsWith('*')).length;").await;
+        assert_lays_out(&browser, &format!("pay-{}", test.backend()), 1366).await;
+
+        assert_eq!(defaulted.1, "2026-06-05", "the last day with scans");
+        assert_eq!(defaulted.0, "2026-05-30", "seven days up to it");
+        assert!(summary.contains("assessed per period; per spell £") && summary.contains("paid £"), "{summary}");
+        assert!(rows > 50, "a row per worker who came: {rows}");
+        assert!(estimated.as_i64().is_some_and(|n| n > 0), "some hours are estimated (no timesheet)");
+    }
+}

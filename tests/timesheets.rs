@@ -178,3 +178,40 @@ db_test! {
         assert_eq!(backwards.status.code(), Some(1), "{}", String::from_utf8_lossy(&backwards.stderr));
     }
 }
+
+db_test! {
+    async fn the_pay_page_its_csv_and_the_api_give_the_commands_payroll(test: TestDb) {
+        let dir = tempfile::tempdir().expect("temporary folder");
+        let mut import = vec!["import"];
+        let files = a_paid_day(dir.path());
+        import.extend(files.iter().map(String::as_str));
+        run_ok(&test, &import);
+        let csv = dir.path().join("payroll.csv");
+        let cli_json = run_ok(&test, &["pay", "--from", "2025-06-09", "--to", "2025-06-09", "--period", "week",
+            "--json", "--out", &csv.display().to_string()]);
+        let app = crate::web::TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let query = "from=2025-06-09&to=2025-06-09&period=week&week_starts=mon&assess=day";
+
+        let page = manager.get(app.url(&format!("/pay?{query}"))).send().await.expect("GET");
+        let download = manager.get(app.url(&format!("/pay.csv?{query}"))).send().await.expect("GET");
+        let token = app.api_token(harvest::db::users::Role::Manager).await;
+        let api = reqwest::Client::new().get(app.url(&format!("/api/v1/pay?{query}")))
+            .bearer_auth(&token).send().await.expect("GET");
+        let backwards = manager.get(app.url("/pay?from=2025-06-09&to=2025-06-01")).send().await.expect("GET");
+
+        assert_eq!(page.status(), reqwest::StatusCode::OK);
+        let page = page.text().await.expect("page");
+        assert!(page.contains("Ana Horvat <small class=\"worker-id\">W1</small>"), "{page}");
+        assert!(page.contains("piece pay £44.80, top-up £58.99") && page.contains("per spell £58.99, per period £58.99"), "{page}");
+        assert!(page.contains(&format!("href=\"/pay.csv?{}\"", query.replace('&', "&#38;"))), "{page}");
+        assert!(page.contains("2.50*"), "estimated hours are marked: {page}");
+        assert_eq!(download.status(), reqwest::StatusCode::OK);
+        assert_eq!(download.bytes().await.expect("CSV").as_ref(), std::fs::read(&csv).expect("payroll").as_slice());
+        assert_eq!(api.status(), reqwest::StatusCode::OK);
+        let api: serde_json::Value = api.json().await.expect("JSON");
+        assert_eq!(api, serde_json::from_str::<serde_json::Value>(&cli_json).expect("CLI JSON"));
+        assert_eq!(backwards.status(), reqwest::StatusCode::BAD_REQUEST);
+        assert!(backwards.text().await.expect("page").contains("the last day 2025-06-01 is before the first 2025-06-09"));
+    }
+}

@@ -118,115 +118,32 @@ pub struct PayCommandArgs {
     pub pay: PayArgs,
 }
 
-/// Pounds to whole pence (a rate of £0.855 is 86p).
-fn pence(pounds: f64) -> i64 {
-    (pounds * 100.0).round() as i64
-}
-
-/// The farm's rules for this run: the UK National Living Wage in force each day (or the
-/// `--minimum-wage-per-h` given, for every day), the stored piece rates (or the flags').
-async fn rules(db: &Db, args: &PayCommandArgs) -> Result<crate::pay::PayRules> {
-    let rates = args.pay.read(db).await?;
-    let mut rules = crate::pay::PayRules::uk(rates.piece_rate_per_kg.map(pence));
-    if let Some(wage) = args.pay.minimum_wage_per_h {
-        rules.minimum_wage = vec![(chrono::NaiveDate::MIN, pence(wage))];
-    }
-    rules.period = match args.period {
-        PeriodName::Day => crate::pay::PayPeriod::Day,
-        PeriodName::Week => crate::pay::PayPeriod::Week(args.week_starts),
-    };
-    rules.assessment = args.assess.rule();
-    Ok(rules)
-}
-
-/// One worker's period as `--json` and the CSV write it.
-#[derive(serde::Serialize)]
-struct WorkerJson<'a> {
-    worker_id: &'a str,
-    name: &'a str,
-    period_start: chrono::NaiveDate,
-    hours: f64,
-    hours_estimated: bool,
-    kg: std::collections::BTreeMap<Fruit, f64>,
-    trays: std::collections::BTreeMap<Fruit, u64>,
-    piece_pay: crate::pay::Pence,
-    minimum_pay: crate::pay::Pence,
-    topup: crate::pay::Pence,
-    total: crate::pay::Pence,
-    topup_by_assessment: &'a std::collections::BTreeMap<crate::pay::Assessment, crate::pay::Pence>,
-}
-
-/// The sums of the lines.
-#[derive(Default, serde::Serialize)]
-struct Totals {
-    hours: f64,
-    piece_pay: crate::pay::Pence,
-    minimum_pay: crate::pay::Pence,
-    topup: crate::pay::Pence,
-    total: crate::pay::Pence,
-}
-
-fn hours(paid_s: u64) -> f64 {
-    (paid_s as f64 / 36.0).round() / 100.0
-}
-
 /// `harvest pay`: every worker's hours, piece pay, minimum and top-up per pay period.
 pub async fn run(database_url: &str, args: &PayCommandArgs) -> Result<()> {
-    if args.to < args.from {
-        return Err(Error::Invalid(format!(
-            "pay: --to {} is before --from {}",
-            args.to, args.from
-        )));
-    }
+    let request = crate::payroll::Request {
+        from: args.from,
+        to: args.to,
+        period: match args.period {
+            PeriodName::Day => crate::pay::PayPeriod::Day,
+            PeriodName::Week => crate::pay::PayPeriod::Week(args.week_starts),
+        },
+        assessment: args.assess.rule(),
+        minimum_wage_per_h: args.pay.minimum_wage_per_h,
+    };
     let db = super::connect(database_url).await?;
-    let rules = rules(&db, args).await?;
-    let start_s = settings::picking_start_s(&db).await?;
-    let days = crate::db::pay::worker_days(&db, args.from, args.to).await?;
-    let names = crate::db::names::worker_names(&db).await?;
+    let rates = args.pay.read(&db).await?;
+    let payroll = crate::payroll::load(&db, &request, &rates)
+        .await
+        .map_err(|e| match e {
+            Error::Invalid(message) => Error::Invalid(format!("pay: {message}")),
+            other => other,
+        })?;
     db.close().await;
-    let lines =
-        crate::pay::pay(&days, &rules, start_s).map_err(|e| Error::Invalid(format!("pay: {e}")))?;
-    let workers: Vec<WorkerJson> = lines
-        .iter()
-        .map(|line| WorkerJson {
-            worker_id: &line.worker_id,
-            name: names.of(&line.worker_id),
-            period_start: line.period_start,
-            hours: hours(line.paid_s),
-            hours_estimated: line.hours_estimated,
-            kg: line
-                .picked
-                .iter()
-                .map(|(&f, p)| (f, p.weight_g as f64 / 1000.0))
-                .collect(),
-            trays: line.picked.iter().map(|(&f, p)| (f, p.trays)).collect(),
-            piece_pay: line.piece_pay,
-            minimum_pay: line.minimum_pay,
-            topup: line.topup,
-            total: line.total,
-            topup_by_assessment: &line.topup_by_assessment,
-        })
-        .collect();
-    let mut totals = Totals::default();
-    for line in &lines {
-        totals.piece_pay.0 += line.piece_pay.0;
-        totals.minimum_pay.0 += line.minimum_pay.0;
-        totals.topup.0 += line.topup.0;
-        totals.total.0 += line.total.0;
-    }
-    totals.hours = hours(lines.iter().map(|l| l.paid_s).sum());
-    let periods: std::collections::BTreeSet<chrono::NaiveDate> =
-        lines.iter().map(|l| l.period_start).collect();
     if let Some(path) = &args.out {
-        std::fs::write(path, payroll_csv(&workers, &totals)?).map_err(|e| Error::io(path, e))?;
+        std::fs::write(path, payroll.csv()?).map_err(|e| Error::io(path, e))?;
     }
     if args.json {
-        return super::json_line(&serde_json::json!({
-            "periods": periods,
-            "assessment": args.assess.rule(),
-            "workers": workers,
-            "totals": totals,
-        }));
+        return super::json_line(&payroll);
     }
     outln!(
         "{:<8} {:<22} {:<10} {:>7} {:>8} {:>9} {:>9} {:>8} {:>9}",
@@ -240,14 +157,14 @@ pub async fn run(database_url: &str, args: &PayCommandArgs) -> Result<()> {
         "top-up £",
         "total £"
     );
-    for w in &workers {
+    for w in &payroll.workers {
         let kg: f64 = w.kg.values().sum();
         let mark = if w.hours_estimated { "*" } else { " " };
         outln!(
             "{:<8} {:<22} {:<10} {:>6.2}{mark} {:>8.1} {:>9} {:>9} {:>8} {:>9}",
             w.worker_id,
             w.name,
-            w.period_start,
+            w.period_start.to_string(),
             w.hours,
             kg,
             w.piece_pay.to_string(),
@@ -256,94 +173,34 @@ pub async fn run(database_url: &str, args: &PayCommandArgs) -> Result<()> {
             w.total.to_string()
         );
     }
+    let t = &payroll.totals;
     outln!(
         "{:<8} {:<22} {:<10} {:>7.2} {:>8} {:>9} {:>9} {:>8} {:>9}",
         "total",
         "",
         "",
-        totals.hours,
+        t.hours,
         "",
-        totals.piece_pay.to_string(),
-        totals.minimum_pay.to_string(),
-        totals.topup.to_string(),
-        totals.total.to_string()
+        t.piece_pay.to_string(),
+        t.minimum_pay.to_string(),
+        t.topup.to_string(),
+        t.total.to_string()
     );
     let other: Vec<String> = crate::pay::Assessment::ALL
         .into_iter()
-        .filter(|&a| a != args.assess.rule())
+        .filter(|&a| a != payroll.assessment)
         .map(|a| {
-            let topup: i64 = lines.iter().map(|l| l.topup_by_assessment[&a].0).sum();
-            format!("per {} £{}", assessment_name(a), crate::pay::Pence(topup))
+            format!(
+                "per {} £{}",
+                crate::payroll::assessment_name(a),
+                t.topup_by_assessment[&a]
+            )
         })
         .collect();
     outln!(
         "Top-up assessed per {}; {} (* hours estimated from the scans).",
-        assessment_name(args.assess.rule()),
+        crate::payroll::assessment_name(payroll.assessment),
         other.join(", ")
     );
     Ok(())
-}
-
-fn assessment_name(assessment: crate::pay::Assessment) -> &'static str {
-    match assessment {
-        crate::pay::Assessment::Spell => "spell",
-        crate::pay::Assessment::Day => "day",
-        crate::pay::Assessment::Period => "period",
-    }
-}
-
-/// The payroll as CSV: a row per worker and period (kg per fruit in its own columns), then
-/// the totals; the farm's text neutralised as the plan export's is.
-fn payroll_csv(workers: &[WorkerJson], totals: &Totals) -> Result<Vec<u8>> {
-    use crate::export::csv_text;
-    let failed = |e: csv::Error| Error::Invalid(format!("pay: {e}"));
-    let mut writer = csv::Writer::from_writer(Vec::new());
-    let mut header = vec![
-        "worker_id",
-        "name",
-        "period_start",
-        "hours",
-        "hours_estimated",
-    ];
-    let kg_columns: Vec<String> = Fruit::ALL.iter().map(|f| format!("{f}_kg")).collect();
-    header.extend(kg_columns.iter().map(String::as_str));
-    header.extend(["piece_pay", "minimum_pay", "topup", "total"]);
-    writer.write_record(&header).map_err(failed)?;
-    for w in workers {
-        let mut row = vec![
-            csv_text(w.worker_id).into_owned(),
-            csv_text(w.name).into_owned(),
-            w.period_start.to_string(),
-            format!("{:.2}", w.hours),
-            if w.hours_estimated { "yes" } else { "no" }.to_owned(),
-        ];
-        row.extend(
-            Fruit::ALL
-                .iter()
-                .map(|f| format!("{:.3}", w.kg.get(f).copied().unwrap_or(0.0))),
-        );
-        row.extend([w.piece_pay, w.minimum_pay, w.topup, w.total].map(|p| p.to_string()));
-        writer.write_record(&row).map_err(failed)?;
-    }
-    let mut row = vec![
-        "total".to_owned(),
-        String::new(),
-        String::new(),
-        format!("{:.2}", totals.hours),
-        String::new(),
-    ];
-    row.extend(Fruit::ALL.iter().map(|_| String::new()));
-    row.extend(
-        [
-            totals.piece_pay,
-            totals.minimum_pay,
-            totals.topup,
-            totals.total,
-        ]
-        .map(|p| p.to_string()),
-    );
-    writer.write_record(&row).map_err(failed)?;
-    writer
-        .into_inner()
-        .map_err(|e| Error::Invalid(format!("pay: {e}")))
 }

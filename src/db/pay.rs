@@ -83,3 +83,11 @@ pub async fn worker_days(db: &Db, from: NaiveDate, to: NaiveDate) -> Result<Vec<
     }
     Ok(days)
 }
+
+/// The latest day with a check-in, if any: where the Pay page starts.
+#[tracing::instrument(skip(db))]
+pub async fn last_picking_date(db: &Db) -> Result<Option<NaiveDate>> {
+    Ok(on_pool!(db, pool => {
+        sqlx::query_scalar("SELECT MAX(date) FROM check_ins").fetch_one(pool).await?
+    }))
+}

@@ -36,6 +36,7 @@ mod login;
 mod login_rate;
 mod overview;
 mod page_cache;
+mod pay;
 mod people;
 mod plan;
 mod review;
@@ -159,6 +160,7 @@ pub fn app(state: AppState) -> Router {
         .merge(plan::router())
         .merge(team::router())
         .merge(settings::router())
+        .merge(pay::router())
         .merge(transport::router())
         .merge(people::router())
         .route("/healthz", get(health::healthz))

@@ -1,0 +1,231 @@
+//! A range's payroll from the store: `crate::pay`'s lines with the workers' names and the
+//! totals, as one document (`harvest pay --json`, `GET /api/v1/pay`, the Pay page) and as the
+//! payroll CSV. The pay rules are the farm's piece rates with the UK National Living Wage in
+//! force each day, or one minimum wage for every day when asked.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use chrono::NaiveDate;
+use importers::Fruit;
+use serde::Serialize;
+
+use crate::db::{Db, names, settings};
+use crate::error::{Error, Result};
+use crate::export::csv_text;
+use crate::pay::{Assessment, PayPeriod, PayRules, Pence};
+use crate::planning::PayRates;
+
+/// What to pay.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Request {
+    /// The first day.
+    pub from: NaiveDate,
+    /// The last day.
+    pub to: NaiveDate,
+    /// How days group into pay periods.
+    pub period: PayPeriod,
+    /// What the top-up is assessed over.
+    pub assessment: Assessment,
+    /// One hourly minimum wage in pounds for every day, instead of the national table.
+    pub minimum_wage_per_h: Option<f64>,
+}
+
+/// One worker's period: a payroll row.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PayrollRow {
+    /// The worker.
+    pub worker_id: String,
+    /// Their name, as the worker lists give it (else the id).
+    pub name: String,
+    /// The first day of the period.
+    pub period_start: NaiveDate,
+    /// Paid hours, to the hundredth.
+    pub hours: f64,
+    /// Whether any day's hours were estimated from the scans.
+    pub hours_estimated: bool,
+    /// Kilograms by fruit.
+    pub kg: BTreeMap<Fruit, f64>,
+    /// Trays by fruit.
+    pub trays: BTreeMap<Fruit, u64>,
+    /// The piece pay.
+    pub piece_pay: Pence,
+    /// The minimum wage for the hours.
+    pub minimum_pay: Pence,
+    /// The top-up under the request's assessment.
+    pub topup: Pence,
+    /// Piece pay plus top-up.
+    pub total: Pence,
+    /// The top-up under each assessment.
+    pub topup_by_assessment: BTreeMap<Assessment, Pence>,
+}
+
+/// The sums of the rows.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Totals {
+    /// Paid hours.
+    pub hours: f64,
+    /// Piece pay.
+    pub piece_pay: Pence,
+    /// Minimum wage.
+    pub minimum_pay: Pence,
+    /// Top-up under the request's assessment.
+    pub topup: Pence,
+    /// Totals paid.
+    pub total: Pence,
+    /// Top-up under each assessment.
+    pub topup_by_assessment: BTreeMap<Assessment, Pence>,
+}
+
+/// A range's payroll.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Payroll {
+    /// The first day of every period, ascending.
+    pub periods: BTreeSet<NaiveDate>,
+    /// What the top-up was assessed over.
+    pub assessment: Assessment,
+    /// A row per worker and period, by worker then period.
+    pub workers: Vec<PayrollRow>,
+    /// The sums of the rows.
+    pub totals: Totals,
+}
+
+/// Pounds to whole pence (a rate of £0.855 is 86p).
+fn pence(pounds: f64) -> i64 {
+    (pounds * 100.0).round() as i64
+}
+
+/// Paid seconds as hours to the hundredth.
+fn hours(paid_s: u64) -> f64 {
+    (paid_s as f64 / 36.0).round() / 100.0
+}
+
+/// The rules of `request` at the farm's piece `rates`.
+pub fn rules(request: &Request, rates: &PayRates) -> PayRules {
+    let mut rules = PayRules::uk(rates.piece_rate_per_kg.map(pence));
+    if let Some(wage) = request.minimum_wage_per_h {
+        rules.minimum_wage = vec![(NaiveDate::MIN, pence(wage))];
+    }
+    rules.period = request.period;
+    rules.assessment = request.assessment;
+    rules
+}
+
+/// The payroll of `request` at `rates` (the stored ones, or a command's flags').
+pub async fn load(db: &Db, request: &Request, rates: &PayRates) -> Result<Payroll> {
+    if request.to < request.from {
+        return Err(Error::Invalid(format!(
+            "the last day {} is before the first {}",
+            request.to, request.from
+        )));
+    }
+    let rules = rules(request, rates);
+    let start_s = settings::picking_start_s(db).await?;
+    let days = crate::db::pay::worker_days(db, request.from, request.to).await?;
+    let names = names::worker_names(db).await?;
+    let lines =
+        crate::pay::pay(&days, &rules, start_s).map_err(|e| Error::Invalid(e.to_string()))?;
+    let workers: Vec<PayrollRow> = lines
+        .into_iter()
+        .map(|line| PayrollRow {
+            name: names.of(&line.worker_id).to_owned(),
+            worker_id: line.worker_id,
+            period_start: line.period_start,
+            hours: hours(line.paid_s),
+            hours_estimated: line.hours_estimated,
+            kg: line
+                .picked
+                .iter()
+                .map(|(&f, p)| (f, p.weight_g as f64 / 1000.0))
+                .collect(),
+            trays: line.picked.iter().map(|(&f, p)| (f, p.trays)).collect(),
+            piece_pay: line.piece_pay,
+            minimum_pay: line.minimum_pay,
+            topup: line.topup,
+            total: line.total,
+            topup_by_assessment: line.topup_by_assessment,
+        })
+        .collect();
+    let sum = |figure: fn(&PayrollRow) -> Pence| Pence(workers.iter().map(|w| figure(w).0).sum());
+    let totals = Totals {
+        hours: (workers.iter().map(|w| w.hours).sum::<f64>() * 100.0).round() / 100.0,
+        piece_pay: sum(|w| w.piece_pay),
+        minimum_pay: sum(|w| w.minimum_pay),
+        topup: sum(|w| w.topup),
+        total: sum(|w| w.total),
+        topup_by_assessment: Assessment::ALL
+            .into_iter()
+            .map(|a| {
+                (
+                    a,
+                    Pence(workers.iter().map(|w| w.topup_by_assessment[&a].0).sum()),
+                )
+            })
+            .collect(),
+    };
+    Ok(Payroll {
+        periods: workers.iter().map(|w| w.period_start).collect(),
+        assessment: request.assessment,
+        workers,
+        totals,
+    })
+}
+
+impl Payroll {
+    /// The payroll as CSV: a row per worker and period (kg per fruit in its own columns), then
+    /// the totals; the farm's text neutralised as the plan export's is.
+    pub fn csv(&self) -> Result<Vec<u8>> {
+        let failed = |e: csv::Error| Error::Invalid(format!("payroll: {e}"));
+        let mut writer = csv::Writer::from_writer(Vec::new());
+        let mut header: Vec<String> = [
+            "worker_id",
+            "name",
+            "period_start",
+            "hours",
+            "hours_estimated",
+        ]
+        .map(String::from)
+        .to_vec();
+        header.extend(Fruit::ALL.iter().map(|f| format!("{f}_kg")));
+        header.extend(["piece_pay", "minimum_pay", "topup", "total"].map(String::from));
+        writer.write_record(&header).map_err(failed)?;
+        for w in &self.workers {
+            let mut row = vec![
+                csv_text(&w.worker_id).into_owned(),
+                csv_text(&w.name).into_owned(),
+                w.period_start.to_string(),
+                format!("{:.2}", w.hours),
+                if w.hours_estimated { "yes" } else { "no" }.to_owned(),
+            ];
+            row.extend(
+                Fruit::ALL
+                    .iter()
+                    .map(|f| format!("{:.3}", w.kg.get(f).copied().unwrap_or(0.0))),
+            );
+            row.extend([w.piece_pay, w.minimum_pay, w.topup, w.total].map(|p| p.to_string()));
+            writer.write_record(&row).map_err(failed)?;
+        }
+        let t = &self.totals;
+        let mut row = vec![
+            "total".to_owned(),
+            String::new(),
+            String::new(),
+            format!("{:.2}", t.hours),
+            String::new(),
+        ];
+        row.extend(Fruit::ALL.iter().map(|_| String::new()));
+        row.extend([t.piece_pay, t.minimum_pay, t.topup, t.total].map(|p| p.to_string()));
+        writer.write_record(&row).map_err(failed)?;
+        writer
+            .into_inner()
+            .map_err(|e| Error::Invalid(format!("payroll: {e}")))
+    }
+}
+
+/// How an assessment is named to people: `spell`, `day`, `period`.
+pub fn assessment_name(assessment: Assessment) -> &'static str {
+    match assessment {
+        Assessment::Spell => "spell",
+        Assessment::Day => "day",
+        Assessment::Period => "period",
+    }
+}
