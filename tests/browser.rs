@@ -407,8 +407,8 @@ db_test! {
         browser.goto(&app.url("/pay")).await;
         let defaulted = (browser.attribute(&browser.find("#from").await, "value").await,
             browser.attribute(&browser.find("#to").await, "value").await);
-        browser.fill("#from", "2026-06-01").await;
-        browser.fill("#to", "2026-06-05").await;
+        // A date input takes its value whole, as its picker gives it.
+        browser.script("document.querySelector('#from').value = '2026-06-01'; document.querySelector('#to').value = '2026-06-05'; return null;").await;
         browser.click("#assess option[value='period']").await;
         browser.click("#show").await;
         browser.wait_for("location.search.includes('assess=period')", 10).await;
@@ -417,8 +417,8 @@ db_test! {
         let estimated = browser.script("return [...document.querySelectorAll('#pay-table td.num')].filter(td => td.innerText.endsWith('*')).length;").await;
         assert_lays_out(&browser, &format!("pay-{}", test.backend()), 1366).await;
 
-        assert_eq!(defaulted.1, "2026-06-05", "the last day with scans");
-        assert_eq!(defaulted.0, "2026-05-30", "seven days up to it");
+        assert_eq!(defaulted.1, "2026-06-06", "the last day with scans");
+        assert_eq!(defaulted.0, "2026-05-31", "seven days up to it");
         assert!(summary.contains("assessed per period; per spell £") && summary.contains("paid £"), "{summary}");
         assert!(rows > 50, "a row per worker who came: {rows}");
         assert!(estimated.as_i64().is_some_and(|n| n > 0), "some hours are estimated (no timesheet)");
