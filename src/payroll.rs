@@ -176,18 +176,7 @@ impl Payroll {
     pub fn csv(&self) -> Result<Vec<u8>> {
         let failed = |e: csv::Error| Error::Invalid(format!("payroll: {e}"));
         let mut writer = csv::Writer::from_writer(Vec::new());
-        let mut header: Vec<String> = [
-            "worker_id",
-            "name",
-            "period_start",
-            "hours",
-            "hours_estimated",
-        ]
-        .map(String::from)
-        .to_vec();
-        header.extend(Fruit::ALL.iter().map(|f| format!("{f}_kg")));
-        header.extend(["piece_pay", "minimum_pay", "topup", "total"].map(String::from));
-        writer.write_record(&header).map_err(failed)?;
+        writer.write_record(Self::header()).map_err(failed)?;
         for w in &self.workers {
             let mut row = vec![
                 csv_text(&w.worker_id).into_owned(),
@@ -218,6 +207,84 @@ impl Payroll {
         writer
             .into_inner()
             .map_err(|e| Error::Invalid(format!("payroll: {e}")))
+    }
+
+    /// The columns of both files.
+    fn header() -> Vec<String> {
+        let mut header: Vec<String> = [
+            "worker_id",
+            "name",
+            "period_start",
+            "hours",
+            "hours_estimated",
+        ]
+        .map(String::from)
+        .to_vec();
+        header.extend(Fruit::ALL.iter().map(|f| format!("{f}_kg")));
+        header.extend(["piece_pay", "minimum_pay", "topup", "total"].map(String::from));
+        header
+    }
+
+    /// The payroll as an XLSX workbook with the CSV's columns: hours, kilograms and money as
+    /// numbers (money to two decimals, from the exact pence), the totals row last.
+    pub fn xlsx(&self) -> Result<Vec<u8>> {
+        use rust_xlsxwriter::{Format, Workbook};
+        let failed = |e: rust_xlsxwriter::XlsxError| Error::Invalid(format!("payroll: {e}"));
+        let mut workbook = Workbook::new();
+        let bold = Format::new().set_bold();
+        let money = Format::new().set_num_format("0.00");
+        let sheet = workbook.add_worksheet();
+        sheet.set_name("payroll").map_err(failed)?;
+        for (col, name) in Self::header().iter().enumerate() {
+            sheet
+                .write_string_with_format(0, col as u16, name, &bold)
+                .map_err(failed)?;
+        }
+        let pounds = |p: Pence| p.0 as f64 / 100.0;
+        let last_fruit = 5 + Fruit::ALL.len() as u16;
+        for (i, w) in self.workers.iter().enumerate() {
+            let r = i as u32 + 1;
+            sheet.write_string(r, 0, &w.worker_id).map_err(failed)?;
+            sheet.write_string(r, 1, &w.name).map_err(failed)?;
+            sheet
+                .write_string(r, 2, w.period_start.to_string())
+                .map_err(failed)?;
+            sheet
+                .write_number_with_format(r, 3, w.hours, &money)
+                .map_err(failed)?;
+            sheet
+                .write_string(r, 4, if w.hours_estimated { "yes" } else { "no" })
+                .map_err(failed)?;
+            for (c, fruit) in Fruit::ALL.iter().enumerate() {
+                let kg = w.kg.get(fruit).copied().unwrap_or(0.0);
+                sheet.write_number(r, 5 + c as u16, kg).map_err(failed)?;
+            }
+            for (c, p) in [w.piece_pay, w.minimum_pay, w.topup, w.total]
+                .into_iter()
+                .enumerate()
+            {
+                sheet
+                    .write_number_with_format(r, last_fruit + c as u16, pounds(p), &money)
+                    .map_err(failed)?;
+            }
+        }
+        let r = self.workers.len() as u32 + 1;
+        let t = &self.totals;
+        sheet
+            .write_string_with_format(r, 0, "total", &bold)
+            .map_err(failed)?;
+        sheet
+            .write_number_with_format(r, 3, t.hours, &money)
+            .map_err(failed)?;
+        for (c, p) in [t.piece_pay, t.minimum_pay, t.topup, t.total]
+            .into_iter()
+            .enumerate()
+        {
+            sheet
+                .write_number_with_format(r, last_fruit + c as u16, pounds(p), &money)
+                .map_err(failed)?;
+        }
+        workbook.save_to_buffer().map_err(failed)
     }
 }
 

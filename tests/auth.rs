@@ -12,7 +12,7 @@ use crate::util::{harvest, harvest_with_stdin};
 use crate::web::TestApp;
 
 /// Every page only a manager may open (GET).
-pub(crate) const MANAGER_PAGES: [&str; 16] = [
+pub(crate) const MANAGER_PAGES: [&str; 17] = [
     "/",
     "/imports",
     "/imports/1",
@@ -29,6 +29,7 @@ pub(crate) const MANAGER_PAGES: [&str; 16] = [
     "/people",
     "/pay",
     "/pay.csv",
+    "/pay.xlsx",
 ];
 
 /// Every manager form other than the upload (POST, with a form body).

@@ -205,12 +205,21 @@ db_test! {
         assert!(page.contains("Ana Horvat <small class=\"worker-id\">W1</small>"), "{page}");
         assert!(page.contains("piece pay £44.80, top-up £58.99") && page.contains("per spell £58.99, per period £58.99"), "{page}");
         assert!(page.contains(&format!("href=\"/pay.csv?{}\"", query.replace('&', "&#38;"))), "{page}");
+        assert!(page.contains(&format!("href=\"/pay.xlsx?{}\"", query.replace('&', "&#38;"))), "{page}");
         assert!(page.contains("2.50*"), "estimated hours are marked: {page}");
         assert_eq!(download.status(), reqwest::StatusCode::OK);
         assert_eq!(download.bytes().await.expect("CSV").as_ref(), std::fs::read(&csv).expect("payroll").as_slice());
         assert_eq!(api.status(), reqwest::StatusCode::OK);
         let api: serde_json::Value = api.json().await.expect("JSON");
         assert_eq!(api, serde_json::from_str::<serde_json::Value>(&cli_json).expect("CLI JSON"));
+        let workbook = manager.get(app.url(&format!("/pay.xlsx?{query}"))).send().await.expect("GET");
+        assert_eq!(workbook.status(), reqwest::StatusCode::OK);
+        let bytes = workbook.bytes().await.expect("XLSX").to_vec();
+        let mut book: calamine::Xlsx<_> = calamine::open_workbook_from_rs(std::io::Cursor::new(bytes)).expect("a workbook");
+        let sheet = calamine::Reader::worksheet_range(&mut book, "payroll").expect("the payroll sheet");
+        let cell = |r: u32, c: u32| sheet.get_value((r, c)).map(|v| v.to_string()).unwrap_or_default();
+        assert_eq!((cell(0, 0), cell(1, 0), cell(1, 1)), ("worker_id".into(), "W1".into(), "Ana Horvat".into()));
+        assert_eq!((cell(1, 9), cell(1, 11), cell(3, 0), cell(3, 12)), ("32".into(), "41.26".into(), "total".into(), "103.79".into()));
         assert_eq!(backwards.status(), reqwest::StatusCode::BAD_REQUEST);
         assert!(backwards.text().await.expect("page").contains("the last day 2025-06-01 is before the first 2025-06-09"));
     }

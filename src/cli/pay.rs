@@ -108,7 +108,8 @@ pub struct PayCommandArgs {
     /// day, or the whole pay period.
     #[arg(long, value_enum, default_value_t = AssessName::Day)]
     pub assess: AssessName,
-    /// Write the payroll as CSV to this file (one row per worker and period, then totals).
+    /// Write the payroll to this file: XLSX when its name ends in `.xlsx`, else CSV (one row
+    /// per worker and period, then totals).
     #[arg(long, value_name = "FILE")]
     pub out: Option<std::path::PathBuf>,
     /// Print one JSON document instead of text.
@@ -140,7 +141,15 @@ pub async fn run(database_url: &str, args: &PayCommandArgs) -> Result<()> {
         })?;
     db.close().await;
     if let Some(path) = &args.out {
-        std::fs::write(path, payroll.csv()?).map_err(|e| Error::io(path, e))?;
+        let xlsx = path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("xlsx"));
+        let bytes = if xlsx {
+            payroll.xlsx()?
+        } else {
+            payroll.csv()?
+        };
+        std::fs::write(path, bytes).map_err(|e| Error::io(path, e))?;
     }
     if args.json {
         return super::json_line(&payroll);

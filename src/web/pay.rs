@@ -25,6 +25,7 @@ pub(super) fn router() -> Router<AppState> {
     Router::new()
         .route("/pay", get(page))
         .route("/pay.csv", get(csv))
+        .route("/pay.xlsx", get(xlsx))
         .route("/api/v1/pay", get(json))
 }
 
@@ -230,19 +231,41 @@ async fn csv(
     Manager(_): Manager,
     Query(query): Query<PayQuery>,
 ) -> Result<Response, WebError> {
-    let (request, payroll) = payroll_of(&state, &query).await?;
+    download(&state, &query, false).await
+}
+
+async fn xlsx(
+    State(state): State<AppState>,
+    Manager(_): Manager,
+    Query(query): Query<PayQuery>,
+) -> Result<Response, WebError> {
+    download(&state, &query, true).await
+}
+
+/// The payroll the query asks for as a file, named by its range.
+async fn download(state: &AppState, query: &PayQuery, xlsx: bool) -> Result<Response, WebError> {
+    let (request, payroll) = payroll_of(state, query).await?;
+    let (bytes, content_type, extension) = if xlsx {
+        (
+            payroll.xlsx()?,
+            "application/vnd.openxmlformats-officedocument.spreadsheetml.sheet",
+            "xlsx",
+        )
+    } else {
+        (payroll.csv()?, "text/csv; charset=utf-8", "csv")
+    };
     Ok((
         [
-            (header::CONTENT_TYPE, "text/csv; charset=utf-8".to_owned()),
+            (header::CONTENT_TYPE, content_type.to_owned()),
             (
                 header::CONTENT_DISPOSITION,
                 format!(
-                    "attachment; filename=\"payroll-{}-to-{}.csv\"",
+                    "attachment; filename=\"payroll-{}-to-{}.{extension}\"",
                     request.from, request.to
                 ),
             ),
         ],
-        payroll.csv()?,
+        bytes,
     )
         .into_response())
 }
