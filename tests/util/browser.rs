@@ -5,6 +5,7 @@
 //! Every [`Browser`] gets its own chromedriver on a free port and a fresh profile folder, and
 //! saves screenshots under `target/browser-screenshots/` (the test artefacts).
 
+use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -60,7 +61,10 @@ impl Browser {
             "chromium is missing: apt-get install chromium chromium-driver (scripts/test does)",
         );
         let port = free_port();
+        // In a process group of its own, with the Chromium it starts: dropping the browser
+        // ends the whole group, so no Chromium outlives its test.
         let driver = Command::new(driver_path)
+            .process_group(0)
             .arg(format!("--port={port}"))
             .stdout(Stdio::null())
             .stderr(Stdio::null())
@@ -424,7 +428,13 @@ impl Browser {
 
 impl Drop for Browser {
     fn drop(&mut self) {
-        // Ending the session closes Chromium; killing the driver is enough if that fails.
+        // Killing chromedriver alone leaves its Chromium running (hundreds of them after a
+        // few runs of the suite): end its whole process group, then reap the driver.
+        let _ = Command::new("kill")
+            .args(["-KILL", "--", &format!("-{}", self.driver.id())])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .status();
         let _ = self.driver.kill();
         let _ = self.driver.wait();
     }
