@@ -7,6 +7,7 @@
 
 pub mod charts;
 pub mod cli;
+pub mod day_after;
 pub mod db;
 pub mod error;
 pub mod export;

@@ -1,7 +1,6 @@
 //! A range's payroll from the store: `crate::pay`'s lines with the workers' names and the
 //! totals, as one document (`harvest pay --json`, `GET /api/v1/pay`, the Pay page) and as the
-//! payroll CSV. The pay rules are the farm's piece rates with the UK National Living Wage in
-//! force each day, or one minimum wage for every day when asked.
+//! payroll CSV or XLSX, at the pay rules it is given (the farm's dated ones, `db::settings`).
 
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -12,23 +11,7 @@ use serde::Serialize;
 use crate::db::{Db, names, settings};
 use crate::error::{Error, Result};
 use crate::export::csv_text;
-use crate::pay::{Assessment, PayPeriod, PayRules, Pence};
-use crate::planning::PayRates;
-
-/// What to pay.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Request {
-    /// The first day.
-    pub from: NaiveDate,
-    /// The last day.
-    pub to: NaiveDate,
-    /// How days group into pay periods.
-    pub period: PayPeriod,
-    /// What the top-up is assessed over.
-    pub assessment: Assessment,
-    /// One hourly minimum wage in pounds for every day, instead of the national table.
-    pub minimum_wage_per_h: Option<f64>,
-}
+use crate::pay::{Assessment, PayRules, Pence};
 
 /// One worker's period: a payroll row.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -43,6 +26,8 @@ pub struct PayrollRow {
     pub hours: f64,
     /// Whether any day's hours were estimated from the scans.
     pub hours_estimated: bool,
+    /// Whether any day's hours are a manager's correction.
+    pub hours_corrected: bool,
     /// Kilograms by fruit.
     pub kg: BTreeMap<Fruit, f64>,
     /// Trays by fruit.
@@ -55,6 +40,9 @@ pub struct PayrollRow {
     pub topup: Pence,
     /// Piece pay plus top-up.
     pub total: Pence,
+    /// The effective hourly rate: the total over the paid hours, to the penny (none without
+    /// hours).
+    pub per_hour: Option<Pence>,
     /// The top-up under each assessment.
     pub topup_by_assessment: BTreeMap<Assessment, Pence>,
 }
@@ -89,41 +77,31 @@ pub struct Payroll {
     pub totals: Totals,
 }
 
-/// Pounds to whole pence (a rate of £0.855 is 86p).
-fn pence(pounds: f64) -> i64 {
-    (pounds * 100.0).round() as i64
-}
-
 /// Paid seconds as hours to the hundredth.
 fn hours(paid_s: u64) -> f64 {
     (paid_s as f64 / 36.0).round() / 100.0
 }
 
-/// The rules of `request` at the farm's piece `rates`.
-pub fn rules(request: &Request, rates: &PayRates) -> PayRules {
-    let mut rules = PayRules::uk(rates.piece_rate_per_kg.map(pence));
-    if let Some(wage) = request.minimum_wage_per_h {
-        rules.minimum_wage = vec![(NaiveDate::MIN, pence(wage))];
-    }
-    rules.period = request.period;
-    rules.assessment = request.assessment;
-    rules
-}
-
-/// The payroll of `request` at `rates` (the stored ones, or a command's flags').
-pub async fn load(db: &Db, request: &Request, rates: &PayRates) -> Result<Payroll> {
-    if request.to < request.from {
+/// The payroll of the days `from` to `to` at `rules` (the farm's, or a command's flags over
+/// them), of every worker or of `worker` alone: the rules' period and assessment group and
+/// assess it.
+pub async fn load(
+    db: &Db,
+    from: NaiveDate,
+    to: NaiveDate,
+    rules: &PayRules,
+    worker: Option<&str>,
+) -> Result<Payroll> {
+    if to < from {
         return Err(Error::Invalid(format!(
-            "the last day {} is before the first {}",
-            request.to, request.from
+            "the last day {to} is before the first {from}"
         )));
     }
-    let rules = rules(request, rates);
     let start_s = settings::picking_start_s(db).await?;
-    let days = crate::db::pay::worker_days(db, request.from, request.to).await?;
+    let days = crate::db::pay::worker_days(db, from, to, worker).await?;
     let names = names::worker_names(db).await?;
     let lines =
-        crate::pay::pay(&days, &rules, start_s).map_err(|e| Error::Invalid(e.to_string()))?;
+        crate::pay::pay(&days, rules, start_s).map_err(|e| Error::Invalid(e.to_string()))?;
     let workers: Vec<PayrollRow> = lines
         .into_iter()
         .map(|line| PayrollRow {
@@ -132,6 +110,7 @@ pub async fn load(db: &Db, request: &Request, rates: &PayRates) -> Result<Payrol
             period_start: line.period_start,
             hours: hours(line.paid_s),
             hours_estimated: line.hours_estimated,
+            hours_corrected: line.hours_corrected,
             kg: line
                 .picked
                 .iter()
@@ -142,6 +121,10 @@ pub async fn load(db: &Db, request: &Request, rates: &PayRates) -> Result<Payrol
             minimum_pay: line.minimum_pay,
             topup: line.topup,
             total: line.total,
+            per_hour: (line.paid_s > 0).then(|| {
+                let paid_s = i64::try_from(line.paid_s).unwrap_or(i64::MAX);
+                Pence((line.total.0 * 3600 + paid_s / 2).div_euclid(paid_s))
+            }),
             topup_by_assessment: line.topup_by_assessment,
         })
         .collect();
@@ -164,7 +147,7 @@ pub async fn load(db: &Db, request: &Request, rates: &PayRates) -> Result<Payrol
     };
     Ok(Payroll {
         periods: workers.iter().map(|w| w.period_start).collect(),
-        assessment: request.assessment,
+        assessment: rules.assessment,
         workers,
         totals,
     })
@@ -183,7 +166,8 @@ impl Payroll {
                 csv_text(&w.name).into_owned(),
                 w.period_start.to_string(),
                 format!("{:.2}", w.hours),
-                if w.hours_estimated { "yes" } else { "no" }.to_owned(),
+                yes_no(w.hours_estimated).to_owned(),
+                yes_no(w.hours_corrected).to_owned(),
             ];
             row.extend(
                 Fruit::ALL
@@ -199,6 +183,7 @@ impl Payroll {
             String::new(),
             String::new(),
             format!("{:.2}", t.hours),
+            String::new(),
             String::new(),
         ];
         row.extend(Fruit::ALL.iter().map(|_| String::new()));
@@ -217,6 +202,7 @@ impl Payroll {
             "period_start",
             "hours",
             "hours_estimated",
+            "hours_corrected",
         ]
         .map(String::from)
         .to_vec();
@@ -241,7 +227,8 @@ impl Payroll {
                 .map_err(failed)?;
         }
         let pounds = |p: Pence| p.0 as f64 / 100.0;
-        let last_fruit = 5 + Fruit::ALL.len() as u16;
+        let first_fruit = 6;
+        let last_fruit = first_fruit + Fruit::ALL.len() as u16;
         for (i, w) in self.workers.iter().enumerate() {
             let r = i as u32 + 1;
             sheet.write_string(r, 0, &w.worker_id).map_err(failed)?;
@@ -253,11 +240,16 @@ impl Payroll {
                 .write_number_with_format(r, 3, w.hours, &money)
                 .map_err(failed)?;
             sheet
-                .write_string(r, 4, if w.hours_estimated { "yes" } else { "no" })
+                .write_string(r, 4, yes_no(w.hours_estimated))
+                .map_err(failed)?;
+            sheet
+                .write_string(r, 5, yes_no(w.hours_corrected))
                 .map_err(failed)?;
             for (c, fruit) in Fruit::ALL.iter().enumerate() {
                 let kg = w.kg.get(fruit).copied().unwrap_or(0.0);
-                sheet.write_number(r, 5 + c as u16, kg).map_err(failed)?;
+                sheet
+                    .write_number(r, first_fruit + c as u16, kg)
+                    .map_err(failed)?;
             }
             for (c, p) in [w.piece_pay, w.minimum_pay, w.topup, w.total]
                 .into_iter()
@@ -288,11 +280,6 @@ impl Payroll {
     }
 }
 
-/// How an assessment is named to people: `spell`, `day`, `period`.
-pub fn assessment_name(assessment: Assessment) -> &'static str {
-    match assessment {
-        Assessment::Spell => "spell",
-        Assessment::Day => "day",
-        Assessment::Period => "period",
-    }
+fn yes_no(yes: bool) -> &'static str {
+    if yes { "yes" } else { "no" }
 }

@@ -254,7 +254,7 @@ pub async fn generate(
     opt_budget: Duration,
     actor: &str,
 ) -> Result<Generated> {
-    let pay = settings::pay_rates(db).await?;
+    let pay = settings::pay_rates_on(db, basis.date).await?;
     generate_at_rates(db, basis, edits, pay, opt_budget, actor).await
 }
 
@@ -407,7 +407,7 @@ pub enum MoveError {
     App(#[from] Error),
 }
 
-/// [`move_worker_at_rates`] at the farm's stored pay rates (`db::settings`).
+/// [`move_worker_at_rates`] at the farm's stored pay rates on the plan's date (`db::settings`).
 pub async fn move_worker(
     db: &Db,
     plan_id: i64,
@@ -415,12 +415,12 @@ pub async fn move_worker(
     to_position: usize,
     actor: &str,
 ) -> std::result::Result<StoredPlan, MoveError> {
-    let pay = settings::pay_rates(db).await?;
-    move_worker_at_rates(db, plan_id, worker, to_position, pay, actor).await
+    move_worker_at_rates(db, plan_id, worker, to_position, None, actor).await
 }
 
 /// Moves `worker` of draft `plan_id` to the team at `to_position`, rescores the edited
-/// allocation (metrics and lower bound, the top-up cost at `pay`) with the live model and
+/// allocation (metrics and lower bound, the top-up cost at `pay`, else at the stored rates on
+/// the plan's date) with the live model and
 /// stores it, keeping the metrics from before, recorded as done by `actor`. Returns the plan
 /// as now stored.
 pub async fn move_worker_at_rates(
@@ -428,12 +428,16 @@ pub async fn move_worker_at_rates(
     plan_id: i64,
     worker: &str,
     to_position: usize,
-    pay: PayRates,
+    pay: Option<PayRates>,
     actor: &str,
 ) -> std::result::Result<StoredPlan, MoveError> {
     let stored = plans::load(db, plan_id)
         .await?
         .ok_or(MoveError::NoPlan(plan_id))?;
+    let pay = match pay {
+        Some(pay) => pay,
+        None => settings::pay_rates_on(db, stored.plan.date).await?,
+    };
     if stored.status != PlanStatus::Draft {
         return Err(MoveError::ReadOnly(plan_id, stored.status));
     }

@@ -50,8 +50,9 @@ pub struct SeasonInput {
     overrides: Vec<LevelOverride>,
     /// The workers the methods allocate, per date of `teams`.
     workers: Vec<Vec<String>>,
-    /// The pay rates of the top-up cost: the farm's stored ones unless replaced.
-    pay: PayRates,
+    /// The pay rates of the top-up cost per date of `teams`: the farm's in force that day
+    /// unless replaced.
+    pay: Vec<PayRates>,
 }
 
 /// A finished replay with the dates it covered.
@@ -87,7 +88,10 @@ pub async fn load(db: &Db, request: &ReplayRequest) -> Result<SeasonInput> {
     let picking_days = picking_days(db, None).await?;
     let overrides = worker_model::overrides(db).await?;
     let mut workers = Vec::with_capacity(teams.len());
+    let mut pay = Vec::with_capacity(teams.len());
+    let rules = settings::pay_rules(db).await?;
     for date in teams.keys() {
+        pay.push(settings::rates_on(db, &rules, *date).await?);
         workers.push(match request.mode {
             DataMode::Historic => workers_who_came(field_days.get(date).map_or(&[], |d| d)),
             DataMode::Live => days::listed_workers(db, *date).await?,
@@ -100,7 +104,7 @@ pub async fn load(db: &Db, request: &ReplayRequest) -> Result<SeasonInput> {
         picking_days,
         overrides,
         workers,
-        pay: settings::pay_rates(db).await?,
+        pay,
     })
 }
 
@@ -113,14 +117,14 @@ fn workers_who_came(days: &[FieldDay]) -> Vec<String> {
 }
 
 impl SeasonInput {
-    /// The pay rates the replay scores the top-up cost with.
-    pub fn pay_rates(&self) -> &PayRates {
-        &self.pay
-    }
-
-    /// Replays with `pay` instead of the stored pay rates.
-    pub fn with_pay_rates(self, pay: PayRates) -> SeasonInput {
-        SeasonInput { pay, ..self }
+    /// Replays with each day's pay rates replaced by what `replace` makes of them (a
+    /// command's flags); the first it refuses is the error.
+    pub fn with_pay_rates(
+        self,
+        replace: impl Fn(&PayRates) -> Result<PayRates>,
+    ) -> Result<SeasonInput> {
+        let pay = self.pay.iter().map(replace).collect::<Result<_>>()?;
+        Ok(SeasonInput { pay, ..self })
     }
 
     /// The steps [`SeasonInput::run`] reports: one per model fitted, and the replay.
@@ -171,9 +175,11 @@ impl SeasonInput {
         let replay_days: Vec<ReplayDay<'_, WorkerModel>> = teams
             .into_iter()
             .zip(workers)
+            .zip(pay)
             .enumerate()
-            .map(|(i, ((date, teams), workers))| ReplayDay {
+            .map(|(i, (((date, teams), workers), pay))| ReplayDay {
                 date,
+                pay: Some(pay),
                 teams,
                 workers,
                 field_days: field_days.remove(&date).unwrap_or_default(),
@@ -182,7 +188,6 @@ impl SeasonInput {
             .collect();
         let options = PlanOptions {
             mode: request.mode,
-            pay,
             opt_budget: request.opt_budget,
             ..PlanOptions::default()
         };

@@ -12,7 +12,7 @@ use crate::util::{harvest, harvest_with_stdin};
 use crate::web::TestApp;
 
 /// Every page only a manager may open (GET).
-pub(crate) const MANAGER_PAGES: [&str; 17] = [
+pub(crate) const MANAGER_PAGES: [&str; 19] = [
     "/",
     "/imports",
     "/imports/1",
@@ -30,10 +30,12 @@ pub(crate) const MANAGER_PAGES: [&str; 17] = [
     "/pay",
     "/pay.csv",
     "/pay.xlsx",
+    "/day",
+    "/day/2026-06-06",
 ];
 
 /// Every manager form other than the upload (POST, with a form body).
-pub(crate) const MANAGER_FORMS: [&str; 16] = [
+pub(crate) const MANAGER_FORMS: [&str; 21] = [
     "/people",
     "/people/tokens",
     "/people/tokens/1/revoke",
@@ -50,10 +52,15 @@ pub(crate) const MANAGER_FORMS: [&str; 16] = [
     "/plans/1/teams/0/transport/choice",
     "/workers/W001/levels",
     "/settings",
+    "/settings/minimum-wage",
+    "/settings/minimum-wage/remove",
+    "/settings/piece-rates",
+    "/settings/piece-rates/remove",
+    "/day/2026-06-06/hours",
 ];
 
 /// Every API route (GET); `POST /api/v1/imports` is tested on its own.
-pub(crate) const API_READS: [&str; 7] = [
+pub(crate) const API_READS: [&str; 8] = [
     "/api/v1/stats",
     "/api/v1/imports",
     "/api/v1/plans",
@@ -61,6 +68,7 @@ pub(crate) const API_READS: [&str; 7] = [
     "/api/v1/plans/1/teams/0",
     "/api/v1/workers",
     "/api/v1/pay",
+    "/api/v1/day/2026-06-06",
 ];
 
 fn a_small_upload() -> Form {
@@ -93,7 +101,7 @@ db_test! {
         let app = TestApp::spawn(&test).await;
         let browser = app.browser();
 
-        for path in MANAGER_PAGES.into_iter().chain(["/team", "/team/2026-06-06", "/plans/1/teams/0", "/imports?x=1"]) {
+        for path in MANAGER_PAGES.into_iter().chain(["/team", "/team/2026-06-06", "/team/yesterday", "/plans/1/teams/0", "/imports?x=1"]) {
             let response = browser.get(app.url(path)).send().await.expect("GET");
             assert_eq!(response.status(), StatusCode::SEE_OTHER, "{path}");
             let expected = format!("/login?next={}", path.replace('?', "%3F").replace('=', "%3D"));

@@ -1,5 +1,6 @@
-//! The farm's pay rates: the CLI flags of `plan` and `evaluate`, the Settings page, and the
-//! stored rates reaching every top-up cost, on both backends.
+//! The farm's pay rules: the CLI flags of `plan` and `evaluate`, the Settings page's dated
+//! wages and piece rates, and the stored rules reaching every top-up cost on its date, on both
+//! backends.
 //!
 //! The hand calculation the tests lean on: with every piece rate at £0 nobody earns anything
 //! by the piece, so each worker is topped up to the whole wage for their team's ept, and the
@@ -108,57 +109,123 @@ db_test! {
 }
 
 db_test! {
-    async fn the_settings_page_saves_the_rates_that_plans_and_the_replay_then_use(test: TestDb) {
+    async fn the_settings_page_keeps_dated_rules_that_plans_and_the_replay_use_on_their_dates(test: TestDb) {
         run_ok(&test, &["import", SEASON]);
         let app = TestApp::spawn(&test).await;
         let manager = app.manager().await;
+        let page = |path: &'static str| {
+            let manager = manager.clone();
+            let url = app.url(path);
+            async move { manager.get(url).send().await.expect("GET").text().await.expect("body") }
+        };
 
-        let shown = manager.get(app.url("/settings")).send().await.expect("GET");
-        assert_eq!(shown.status(), StatusCode::OK);
-        let shown = shown.text().await.expect("body");
-        assert!(shown.contains("id=\"minimum_wage_per_h\"") && shown.contains("value=\"11.44\""), "{shown}");
-        assert!(shown.contains("value=\"0.80\"") && shown.contains("value=\"2.00\""), "{shown}");
+        // The UK table ships as the default, the rate of 1 April 2026 in force in the season.
+        let shown = page("/settings").await;
+        for row in ["2024-04-01", "11.44", "2025-04-01", "12.21", "2026-04-01", "12.71"] {
+            assert!(shown.contains(row), "{row}: {shown}");
+        }
+        assert!(shown.contains("in force on 2026-"), "{shown}");
+        assert!(shown.contains("£0.80 per kg") && shown.contains("£2.00 per kg"), "{shown}");
         assert!(shown.contains("href=\"/settings\""), "the navigation links the page");
-        assert!(shown.contains("id=\"picking_start\"") && shown.contains("value=\"6:00\""), "the default start: {shown}");
+        assert!(shown.contains("value=\"6:00\""), "the default start: {shown}");
+        assert!(shown.contains("id=\"fairness-table\""), "the fairness of each rate: {shown}");
 
+        // Every piece rate £0 from 1 May: nobody earns by the piece, so each plan's top-up is
+        // the whole wage in force on its date.
+        for fruit in ["strawberry", "raspberry", "blackberry", "cherry"] {
+            let added = manager
+                .post(app.url("/settings/piece-rates"))
+                .form(&[("from", "2026-05-01"), ("fruit", fruit), ("pounds", "0"), ("per", "kg"), ("action", "add")])
+                .send()
+                .await
+                .expect("POST");
+            assert_eq!(added.status(), StatusCode::SEE_OTHER, "{fruit}");
+        }
+        assert_whole_wage(plan_cost(&test, &[]), 12.71, "harvest plan on 2026-05-20 at the wage of 1 April 2026");
+        let date: chrono::NaiveDate = DATE.parse().expect("date");
+        assert_eq!(
+            settings::pay_rates_on(&test.db, date).await.expect("rates"),
+            PayRates { minimum_wage_per_h: 12.71, piece_rate_per_kg: [0.0; 4] }
+        );
+        // Before 1 May the default rates still apply.
+        let april = settings::pay_rates_on(&test.db, "2026-04-30".parse().expect("date")).await.expect("rates");
+        assert_eq!(april.piece_rate_per_kg, [0.80, 2.00, 1.80, 1.10]);
+
+        // Bad rows are shown back with their problem and store nothing.
+        let wages_before = app.count("SELECT COUNT(*) FROM minimum_wages").await;
         let bad = manager
-            .post(app.url("/settings"))
-            .form(&[("minimum_wage_per_h", "abc"), ("strawberry", "0"), ("raspberry", "-1"), ("blackberry", "0"), ("cherry", "0"), ("picking_start", "25:00")])
+            .post(app.url("/settings/minimum-wage"))
+            .form(&[("from", "20 May"), ("pounds", "abc")])
             .send()
             .await
             .expect("POST");
         assert_eq!(bad.status(), StatusCode::UNPROCESSABLE_ENTITY);
         let bad = bad.text().await.expect("body");
-        assert!(bad.contains("is not an amount of pounds") && bad.contains("value=\"abc\""), "{bad}");
-        assert!(bad.contains("A piece rate must be £0 per kg or more."), "{bad}");
-        assert!(bad.contains("&#39;25:00&#39; is not a time of day") || bad.contains("'25:00' is not a time of day"), "{bad}");
-        assert_eq!(app.count("SELECT COUNT(*) FROM settings").await, 0, "nothing stored");
-
-        let saved = manager
+        assert!(bad.contains("is not a date from 2000 to 2100") && bad.contains("is not an amount of pounds"), "{bad}");
+        let bad = manager
             .post(app.url("/settings"))
-            .form(&[("minimum_wage_per_h", "£20"), ("strawberry", "0"), ("raspberry", "0"), ("blackberry", "0.00"), ("cherry", "0"), ("picking_start", "05:30")])
+            .form(&[("picking_start", "25:00"), ("period", "week"), ("week_starts", "0"), ("assess", "day"), ("fair_pct", "50")])
+            .send()
+            .await
+            .expect("POST");
+        assert_eq!(bad.status(), StatusCode::UNPROCESSABLE_ENTITY);
+        let bad = bad.text().await.expect("body");
+        assert!(bad.contains("is not a time of day") && bad.contains("from 100 to 300"), "{bad}");
+        assert_eq!(app.count("SELECT COUNT(*) FROM settings").await, 0, "nothing stored");
+        assert_eq!(app.count("SELECT COUNT(*) FROM minimum_wages").await, wages_before);
+
+        // A wage of £20 from 15 May reaches the CLI, the planner the Plan page calls, and the
+        // replay; the settings form stores the start and the pay period.
+        let saved = manager
+            .post(app.url("/settings/minimum-wage"))
+            .form(&[("from", "2026-05-15"), ("pounds", "£20")])
             .send()
             .await
             .expect("POST");
         assert_eq!(saved.status(), StatusCode::SEE_OTHER);
+        let saved = manager
+            .post(app.url("/settings"))
+            .form(&[("picking_start", "05:30"), ("period", "day"), ("week_starts", "0"), ("assess", "period"), ("fair_pct", "115")])
+            .send()
+            .await
+            .expect("POST");
         assert_eq!(saved.headers()["location"], "/settings?saved=1");
-        let saved = manager.get(app.url("/settings?saved=1")).send().await.expect("GET");
-        let saved = saved.text().await.expect("body");
-        assert!(saved.contains("id=\"saved\"") && saved.contains("value=\"20.00\""), "{saved}");
-        let stored = settings::pay_rates(&test.db).await.expect("stored rates");
-        assert_eq!(stored, PayRates { minimum_wage_per_h: 20.0, piece_rate_per_kg: [0.0; 4] });
         assert_eq!(settings::picking_start_s(&test.db).await.expect("stored start"), 5 * 3600 + 30 * 60);
-        assert!(saved.contains("value=\"5:30\""), "{saved}");
-
-        // The CLI without flags, the planner the Plan page calls, and the replay.
+        let pay = settings::pay_settings(&test.db).await.expect("pay settings");
+        assert_eq!((pay.period, pay.assessment, pay.fair_pct), (harvest::pay::PayPeriod::Day, harvest::pay::Assessment::Period, 115));
+        assert!(page("/settings?saved=1").await.contains("value=\"5:30\""));
         assert_whole_wage(plan_cost(&test, &[]), 20.0, "harvest plan at the stored rate");
-        let basis = planner::day_basis(&test.db, DATE.parse().expect("date")).await.expect("day");
+        let basis = planner::day_basis(&test.db, date).await.expect("day");
         let generated = planner::generate(&test.db, &basis, &Edits::new(Some(Method::Rr3)), harvest::planning::DEFAULT_BUDGET, "test").await.expect("plan");
         let metrics = generated.plan.metrics;
         assert_whole_wage((metrics.topup_cost, metrics.staff_time_s), 20.0, "the Plan page's generation");
         assert_whole_wage(replay_cost(&test, &[]), 20.0, "harvest evaluate at the stored rate");
         // A flag still replaces one stored rate for its run only.
         assert_whole_wage(plan_cost(&test, &["--minimum-wage-per-h", "30"]), 30.0, "a flag over the stored rate");
-        assert_eq!(settings::pay_rates(&test.db).await.expect("stored"), stored);
+
+        // "Check" says what a rate would have paid and stores nothing.
+        let rates_before = app.count("SELECT COUNT(*) FROM piece_rates").await;
+        let checked = manager
+            .post(app.url("/settings/piece-rates"))
+            .form(&[("from", "2026-06-01"), ("fruit", "strawberry"), ("pounds", "3.20"), ("per", "tray"), ("action", "check")])
+            .send()
+            .await
+            .expect("POST");
+        assert_eq!(checked.status(), StatusCode::OK);
+        let checked = checked.text().await.expect("body");
+        assert!(checked.contains("id=\"rate-check\"") && checked.contains("would have paid £"), "{checked}");
+        assert!(checked.contains("an hour by it"), "the average worker's earnings: {checked}");
+        assert_eq!(app.count("SELECT COUNT(*) FROM piece_rates").await, rates_before);
+
+        // Removing the £20 row brings back 1 April's wage; every change is in the audit trail.
+        let removed = manager
+            .post(app.url("/settings/minimum-wage/remove"))
+            .form(&[("from", "2026-05-15")])
+            .send()
+            .await
+            .expect("POST");
+        assert_eq!(removed.status(), StatusCode::SEE_OTHER);
+        assert_whole_wage(plan_cost(&test, &[]), 12.71, "after the removal");
+        assert_eq!(app.count("SELECT COUNT(*) FROM audit_events WHERE action = 'pay_rule'").await, 7);
     }
 }

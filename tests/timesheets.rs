@@ -167,10 +167,10 @@ db_test! {
         assert_eq!(json["totals"]["total"], "103.79");
         assert_eq!(
             std::fs::read_to_string(&csv).expect("payroll"),
-            "worker_id,name,period_start,hours,hours_estimated,strawberry_kg,raspberry_kg,blackberry_kg,cherry_kg,piece_pay,minimum_pay,topup,total\n\
-             W1,Ana Horvat,2025-06-09,6.00,no,40.000,0.000,0.000,0.000,32.00,73.26,41.26,73.26\n\
-             W2,Radu Popescu,2025-06-09,2.50,yes,16.000,0.000,0.000,0.000,12.80,30.53,17.73,30.53\n\
-             total,,,8.50,,,,,,44.80,103.79,58.99,103.79\n"
+            "worker_id,name,period_start,hours,hours_estimated,hours_corrected,strawberry_kg,raspberry_kg,blackberry_kg,cherry_kg,piece_pay,minimum_pay,topup,total\n\
+             W1,Ana Horvat,2025-06-09,6.00,no,no,40.000,0.000,0.000,0.000,32.00,73.26,41.26,73.26\n\
+             W2,Radu Popescu,2025-06-09,2.50,yes,no,16.000,0.000,0.000,0.000,12.80,30.53,17.73,30.53\n\
+             total,,,8.50,,,,,,,44.80,103.79,58.99,103.79\n"
         );
         let text = run_ok(&test, &["pay", "--from", "2025-06-09", "--to", "2025-06-09", "--assess", "period"]);
         assert!(text.contains("Top-up assessed per period; per spell £58.99, per day £58.99"), "{text}");
@@ -219,8 +219,109 @@ db_test! {
         let sheet = calamine::Reader::worksheet_range(&mut book, "payroll").expect("the payroll sheet");
         let cell = |r: u32, c: u32| sheet.get_value((r, c)).map(|v| v.to_string()).unwrap_or_default();
         assert_eq!((cell(0, 0), cell(1, 0), cell(1, 1)), ("worker_id".into(), "W1".into(), "Ana Horvat".into()));
-        assert_eq!((cell(1, 9), cell(1, 11), cell(3, 0), cell(3, 12)), ("32".into(), "41.26".into(), "total".into(), "103.79".into()));
+        assert_eq!((cell(1, 10), cell(1, 12), cell(3, 0), cell(3, 13)), ("32".into(), "41.26".into(), "total".into(), "103.79".into()));
         assert_eq!(backwards.status(), reqwest::StatusCode::BAD_REQUEST);
         assert!(backwards.text().await.expect("page").contains("the last day 2025-06-01 is before the first 2025-06-09"));
+    }
+}
+
+db_test! {
+    async fn the_day_after_holds_a_day_against_its_plan_keeps_a_correction_and_shows_each_reader_theirs(test: TestDb) {
+        const SEASON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
+        const DAY: &str = "2026-06-05";
+        run_ok(&test, &["import", SEASON]);
+        let plan: serde_json::Value =
+            serde_json::from_str(&run_ok(&test, &["plan", "--date", DAY, "--json"])).expect("JSON");
+        let plan_id = plan["plan_id"].as_i64().expect("plan_id");
+        let app = crate::web::TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let published = manager.post(app.url(&format!("/plans/{plan_id}/publish"))).send().await.expect("publish");
+        assert!(published.status().is_success() || published.status().is_redirection());
+
+        // The JSON, by token: every team of the plan, every tray of the day, the lines summed.
+        let token = app.api_token(harvest::db::users::Role::Manager).await;
+        let day: serde_json::Value = reqwest::Client::new()
+            .get(app.url(&format!("/api/v1/day/{DAY}")))
+            .bearer_auth(&token)
+            .send()
+            .await
+            .expect("GET")
+            .json()
+            .await
+            .expect("JSON");
+        assert_eq!(day["plan"]["plan_id"], plan_id);
+        assert_eq!(day["teams"].as_array().expect("teams").len(), plan["teams"].as_array().expect("teams").len());
+        let trays: u64 = day["workers"].as_array().expect("workers").iter()
+            .map(|w| w["trays"].as_object().expect("trays").values().map(|t| t.as_u64().expect("n")).sum::<u64>())
+            .sum();
+        let stored = app.count("SELECT COUNT(*) FROM check_ins WHERE date = '2026-06-05'").await;
+        assert_eq!(trays as i64, stored, "every tray of the day is someone's");
+        let picked: f64 = day["teams"].as_array().expect("teams").iter().map(|t| t["picked_kg"].as_f64().expect("kg")).sum();
+        let field_kg: f64 = day["fields"].as_array().expect("fields").iter().map(|f| f["picked_kg"].as_f64().expect("kg")).sum();
+        assert!((picked - field_kg).abs() < 1e-6 && picked > 0.0, "{picked} vs {field_kg}");
+        let pence = |v: &serde_json::Value| (v.as_str().expect("money").parse::<f64>().expect("pounds") * 100.0).round() as i64;
+        let lines: i64 = day["workers"].as_array().expect("workers").iter().map(|w| pence(&w["total"])).sum();
+        assert_eq!(lines, pence(&day["totals"]["total"]), "the total is the sum of the lines");
+        assert!(day["teams"][0]["planned_finish_s"].as_u64().is_some() && day["teams"][0]["actual_finish_s"].as_u64().is_some());
+
+        // The page: the plan, the teams with their finishes, the charts.
+        let page = manager.get(app.url(&format!("/day/{DAY}"))).send().await.expect("GET");
+        assert_eq!(page.status(), reqwest::StatusCode::OK);
+        let page = page.text().await.expect("page");
+        assert!(page.contains(&format!("plan #{plan_id}")) && page.contains("the plan predicted £"), "{page}");
+        assert!(page.contains("Planned and actual finish per team") && page.contains("Top-up per worker"), "both charts");
+        let leader = day["teams"][0]["team_leader"].as_str().expect("leader").to_owned();
+        assert!(page.contains(&leader));
+
+        // A correction: refused when bad (nothing kept), kept when good, in pay and the audit.
+        let worker = day["workers"][0]["worker_id"].as_str().expect("worker").to_owned();
+        let bad = manager.post(app.url(&format!("/day/{DAY}/hours")))
+            .form(&[("worker_id", worker.as_str()), ("paid", "seven hours"), ("reason", "")])
+            .send().await.expect("POST");
+        assert_eq!(bad.status(), reqwest::StatusCode::UNPROCESSABLE_ENTITY);
+        assert!(bad.text().await.expect("page").contains("is not a time worked"));
+        let unknown = manager.post(app.url(&format!("/day/{DAY}/hours")))
+            .form(&[("worker_id", "NOBODY"), ("paid", "7:30"), ("reason", "")])
+            .send().await.expect("POST");
+        assert_eq!(unknown.status(), reqwest::StatusCode::UNPROCESSABLE_ENTITY);
+        assert_eq!(app.count("SELECT COUNT(*) FROM hours_corrections").await, 0);
+        let good = manager.post(app.url(&format!("/day/{DAY}/hours")))
+            .form(&[("worker_id", worker.as_str()), ("paid", "7:30"), ("reason", "clocked out late")])
+            .send().await.expect("POST");
+        assert_eq!(good.status(), reqwest::StatusCode::SEE_OTHER);
+        let pay: serde_json::Value = serde_json::from_str(&run_ok(&test, &["pay", "--from", DAY, "--to", DAY, "--period", "day", "--json"])).expect("JSON");
+        let line = pay["workers"].as_array().expect("workers").iter().find(|w| w["worker_id"] == worker.as_str()).expect("their line").clone();
+        assert_eq!((line["hours"].as_f64(), line["hours_corrected"].as_bool()), (Some(7.5), Some(true)));
+        let shown = manager.get(app.url(&format!("/day/{DAY}"))).send().await.expect("GET").text().await.expect("page");
+        assert!(shown.contains("clocked out late") && shown.contains("7.50†"), "the correction is shown");
+        let removed = manager.post(app.url(&format!("/day/{DAY}/hours")))
+            .form(&[("worker_id", worker.as_str()), ("action", "remove")])
+            .send().await.expect("POST");
+        assert_eq!(removed.status(), reqwest::StatusCode::SEE_OTHER);
+        assert_eq!(app.count("SELECT COUNT(*) FROM hours_corrections").await, 0);
+        assert_eq!(app.count("SELECT COUNT(*) FROM audit_events WHERE action = 'hours'").await, 2);
+
+        // The worker's page has their pay history; the overview the season's top-up.
+        let worker_page = manager.get(app.url(&format!("/workers/{worker}"))).send().await.expect("GET").text().await.expect("page");
+        assert!(worker_page.contains("Pay this season") && worker_page.contains("id=\"pay-history-table\""), "{worker_page}");
+        let overview = manager.get(app.url("/")).send().await.expect("GET").text().await.expect("page");
+        let season: serde_json::Value = serde_json::from_str(&run_ok(&test, &["pay", "--from", "2026-05-04", "--to", "2026-06-06", "--json"])).expect("JSON");
+        let topup = season["totals"]["topup"].as_str().expect("top-up");
+        assert!(overview.contains(&format!("£{topup} this season")), "the overview's top-up is the season's payroll's: {topup}");
+        assert!(overview.contains("href=\"/day/2026-06-06\""), "Yesterday links the latest day");
+
+        // The team leader sees their team's latest day: people, kg and hours, no money.
+        let leader_latest = serde_json::from_str::<serde_json::Value>(&manager
+            .get(app.url("/api/v1/day/2026-06-06")).bearer_auth(&token).send().await.expect("GET").text().await.expect("JSON"))
+            .expect("JSON");
+        let name = leader_latest["teams"][0]["team_leader"].as_str().expect("leader").to_owned();
+        let client = app.team_leader(&name).await;
+        let theirs = client.get(app.url("/team/yesterday")).send().await.expect("GET");
+        assert_eq!(theirs.status(), reqwest::StatusCode::OK);
+        let theirs = theirs.text().await.expect("page");
+        assert!(theirs.contains("id=\"yesterday-table\"") && theirs.contains("2026-06-06"), "{theirs}");
+        assert!(!theirs.contains('£'), "a team leader sees no pay: {theirs}");
+        let refused = client.get(app.url(&format!("/day/{DAY}"))).send().await.expect("GET");
+        assert_eq!(refused.status(), reqwest::StatusCode::FORBIDDEN, "the day after is the manager's");
     }
 }

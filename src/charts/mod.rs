@@ -1,10 +1,12 @@
 //! Charts as SVG text, drawn with plotters: the simulated field (like the paper's Fig. 2),
 //! execution time against runner share (Fig. 8), box plots of a season replay (Figs. 3–7), a
-//! worker's speed per day, the kilograms picked per day, non-productive time against robots
+//! worker's speed per day, the kilograms picked per day, the day after's planned and actual
+//! finishes and top-ups, non-productive time against robots
 //! (Peng 2021 Fig. 14) and a planned team's transport options. Pure functions of the simulator's plain data;
 //! the command line writes them to files and the web app can embed them as they are.
 
 mod boxplot;
+mod day_after;
 mod days;
 mod field;
 mod sweep;
@@ -12,6 +14,7 @@ mod transport;
 mod transport_comparison;
 
 pub use boxplot::{BoxGroup, box_plot_svg};
+pub use day_after::{Finish, finish_svg, topup_svg};
 pub use days::{SpeedSeries, daily_kg_svg, speed_days_svg};
 pub use field::field_svg;
 pub use sweep::sweep_svg;

@@ -74,8 +74,7 @@ pub(super) async fn run(database_url: &str, args: EvaluateArgs) -> Result<ExitCo
     };
     let input = season::load(&db, &request).await?;
     db.close().await;
-    let pay = args.pay.over(input.pay_rates())?;
-    let input = input.with_pay_rates(pay);
+    let input = input.with_pay_rates(|stored| args.pay.over(stored))?;
     let bar = ProgressBar::new(input.steps());
     let result = input.run(&|| bar.inc(1))?;
     bar.finish_and_clear();

@@ -1,23 +1,26 @@
-//! The pay-rate flags of the commands that compute the top-up cost (`plan`, `evaluate`): each
-//! replaces one of the farm's stored rates (the Settings page) for this run only.
+//! The pay-rate flags of the commands that compute pay or the top-up cost (`plan`, `evaluate`,
+//! `pay`): each replaces one of the farm's stored, dated rates (the Settings page) for this
+//! run only; and `harvest pay` itself.
 
+use chrono::NaiveDate;
 use clap::Args;
 use importers::Fruit;
 
 use crate::db::{Db, settings};
 use crate::error::{Error, Result};
+use crate::pay::{PayPeriod, PayRules, PieceRate};
 use crate::planning::PayRates;
 
 /// Pay rates for this run instead of the stored ones.
 #[derive(Debug, Args)]
 pub struct PayArgs {
-    /// The hourly minimum wage in pounds, e.g. `12.21` [default: the stored setting, else
-    /// the UK National Living Wage from 1 April 2024, 11.44].
+    /// One hourly minimum wage in pounds for every day, e.g. `12.21` [default: the farm's
+    /// dated table (Settings), unless changed the UK National Living Wage in force each day].
     #[arg(long, value_name = "POUNDS")]
     pub minimum_wage_per_h: Option<f64>,
-    /// A fruit's piece rate in pounds per kg, e.g. `strawberry=0.85` (repeatable)
-    /// [default: the stored setting, else strawberry 0.80, raspberry 2.00, blackberry 1.80,
-    /// cherry 1.10].
+    /// A fruit's one piece rate in pounds per kg for every day, e.g. `strawberry=0.85`
+    /// (repeatable) [default: the farm's dated rates (Settings), unless changed strawberry
+    /// 0.80, raspberry 2.00, blackberry 1.80, cherry 1.10 per kg].
     #[arg(long, value_name = "FRUIT=POUNDS", value_parser = parse_piece_rate)]
     pub piece_rate_per_kg: Vec<(Fruit, f64)>,
 }
@@ -53,9 +56,35 @@ impl PayArgs {
         }
     }
 
-    /// The farm's stored pay rates with these flags' replacements.
-    pub async fn read(&self, db: &Db) -> Result<PayRates> {
-        self.over(&settings::pay_rates(db).await?)
+    /// The farm's pay rates in force on `date` with these flags' replacements.
+    pub async fn read(&self, db: &Db, date: NaiveDate) -> Result<PayRates> {
+        self.over(&settings::pay_rates_on(db, date).await?)
+    }
+
+    /// `rules` with these flags' replacements for every date: a wage flag is the one minimum
+    /// for every day, a rate flag its fruit's one rate per kg.
+    pub fn over_rules(&self, mut rules: PayRules) -> Result<PayRules> {
+        let pence = |pounds: f64| (pounds * 100.0).round() as i64;
+        if let Some(wage) = self.minimum_wage_per_h {
+            if !(wage.is_finite() && wage > 0.0) {
+                return Err(Error::Invalid(format!(
+                    "the minimum wage must be more than £0 per hour, not {wage}"
+                )));
+            }
+            rules.minimum_wage = vec![(NaiveDate::MIN, pence(wage))];
+        }
+        for &(fruit, rate) in &self.piece_rate_per_kg {
+            if !(rate.is_finite() && rate >= 0.0) {
+                return Err(Error::Invalid(format!(
+                    "the {fruit} piece rate must be £0 per kg or more, not {rate}"
+                )));
+            }
+            rules.piece_rates.retain(|(_, f, _)| *f != fruit);
+            rules
+                .piece_rates
+                .insert(0, (NaiveDate::MIN, fruit, PieceRate::per_kg(pence(rate))));
+        }
+        Ok(rules)
     }
 }
 
@@ -89,29 +118,40 @@ impl AssessName {
     }
 }
 
+/// The payroll file's format, as `--format` names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum PayrollFormat {
+    /// Comma-separated text.
+    Csv,
+    /// An Excel workbook.
+    Xlsx,
+}
+
 /// Options of `pay`.
 #[derive(Debug, Args)]
 pub struct PayCommandArgs {
     /// The first day to pay.
     #[arg(long, value_name = "D")]
-    pub from: chrono::NaiveDate,
+    pub from: NaiveDate,
     /// The last day to pay.
     #[arg(long, value_name = "D")]
-    pub to: chrono::NaiveDate,
-    /// The pay period the minimum is assessed over when `--assess period`.
-    #[arg(long, value_enum, default_value_t = PeriodName::Week)]
-    pub period: PeriodName,
-    /// The weekday a weekly pay period starts on.
-    #[arg(long, value_name = "DAY", default_value = "mon")]
-    pub week_starts: chrono::Weekday,
+    pub to: NaiveDate,
+    /// How days group into pay periods [default: the farm's setting, else week].
+    #[arg(long, value_enum)]
+    pub period: Option<PeriodName>,
+    /// The weekday a weekly pay period starts on [default: the farm's setting, else mon].
+    #[arg(long, value_name = "DAY")]
+    pub week_starts: Option<chrono::Weekday>,
     /// What the piece pay is held against the minimum over: each clock record (spell), each
-    /// day, or the whole pay period.
-    #[arg(long, value_enum, default_value_t = AssessName::Day)]
-    pub assess: AssessName,
-    /// Write the payroll to this file: XLSX when its name ends in `.xlsx`, else CSV (one row
-    /// per worker and period, then totals).
+    /// day, or the whole pay period [default: the farm's setting, else day].
+    #[arg(long, value_enum)]
+    pub assess: Option<AssessName>,
+    /// Write the payroll to this file (one row per worker and period, then totals).
     #[arg(long, value_name = "FILE")]
     pub out: Option<std::path::PathBuf>,
+    /// The file's format [default: xlsx when `--out`'s name ends in `.xlsx`, else csv].
+    #[arg(long, value_enum, requires = "out")]
+    pub format: Option<PayrollFormat>,
     /// Print one JSON document instead of text.
     #[arg(long)]
     pub json: bool,
@@ -119,21 +159,37 @@ pub struct PayCommandArgs {
     pub pay: PayArgs,
 }
 
+/// The farm's pay rules with this command's choices over them.
+async fn rules_of(db: &Db, args: &PayCommandArgs) -> Result<PayRules> {
+    let mut rules = args.pay.over_rules(settings::pay_rules(db).await?)?;
+    let stored_first = match rules.period {
+        PayPeriod::Week(day) => Some(day),
+        PayPeriod::Day => None,
+    };
+    let first = args
+        .week_starts
+        .or(stored_first)
+        .unwrap_or(chrono::Weekday::Mon);
+    let daily = match args.period {
+        Some(period) => period == PeriodName::Day,
+        None => rules.period == PayPeriod::Day,
+    };
+    rules.period = if daily {
+        PayPeriod::Day
+    } else {
+        PayPeriod::Week(first)
+    };
+    if let Some(assess) = args.assess {
+        rules.assessment = assess.rule();
+    }
+    Ok(rules)
+}
+
 /// `harvest pay`: every worker's hours, piece pay, minimum and top-up per pay period.
 pub async fn run(database_url: &str, args: &PayCommandArgs) -> Result<()> {
-    let request = crate::payroll::Request {
-        from: args.from,
-        to: args.to,
-        period: match args.period {
-            PeriodName::Day => crate::pay::PayPeriod::Day,
-            PeriodName::Week => crate::pay::PayPeriod::Week(args.week_starts),
-        },
-        assessment: args.assess.rule(),
-        minimum_wage_per_h: args.pay.minimum_wage_per_h,
-    };
     let db = super::connect(database_url).await?;
-    let rates = args.pay.read(&db).await?;
-    let payroll = crate::payroll::load(&db, &request, &rates)
+    let rules = rules_of(&db, args).await?;
+    let payroll = crate::payroll::load(&db, args.from, args.to, &rules, None)
         .await
         .map_err(|e| match e {
             Error::Invalid(message) => Error::Invalid(format!("pay: {message}")),
@@ -141,9 +197,12 @@ pub async fn run(database_url: &str, args: &PayCommandArgs) -> Result<()> {
         })?;
     db.close().await;
     if let Some(path) = &args.out {
-        let xlsx = path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("xlsx"));
+        let xlsx = match args.format {
+            Some(format) => format == PayrollFormat::Xlsx,
+            None => path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("xlsx")),
+        };
         let bytes = if xlsx {
             payroll.xlsx()?
         } else {
@@ -198,17 +257,11 @@ pub async fn run(database_url: &str, args: &PayCommandArgs) -> Result<()> {
     let other: Vec<String> = crate::pay::Assessment::ALL
         .into_iter()
         .filter(|&a| a != payroll.assessment)
-        .map(|a| {
-            format!(
-                "per {} £{}",
-                crate::payroll::assessment_name(a),
-                t.topup_by_assessment[&a]
-            )
-        })
+        .map(|a| format!("per {} £{}", a.as_str(), t.topup_by_assessment[&a]))
         .collect();
     outln!(
         "Top-up assessed per {}; {} (* hours estimated from the scans).",
-        crate::payroll::assessment_name(payroll.assessment),
+        payroll.assessment.as_str(),
         other.join(", ")
     );
     Ok(())

@@ -125,7 +125,7 @@ async fn dispatch(db: &Db, args: &PlanArgs) -> Result<()> {
     let mut stored = plans::load(db, id)
         .await?
         .ok_or_else(|| Error::Invalid(format!("there is no plan #{id}")))?;
-    let pay = args.pay.read(db).await?;
+    let pay = args.pay.read(db, date).await?;
     for (worker, leader) in &args.moves {
         let position = stored
             .plan
@@ -149,7 +149,7 @@ async fn dispatch(db: &Db, args: &PlanArgs) -> Result<()> {
             id,
             worker,
             position,
-            pay.clone(),
+            Some(pay.clone()),
             &super::cli_actor(),
         )
         .await
@@ -177,7 +177,7 @@ async fn generate(db: &Db, date: NaiveDate, args: &PlanArgs) -> Result<()> {
         absent: args.absent.iter().cloned().collect::<BTreeSet<_>>(),
     };
     let basis = planner::day_basis(db, date).await?;
-    let pay = args.pay.read(db).await?;
+    let pay = args.pay.read(db, date).await?;
     let budget = std::time::Duration::from_millis(args.opt_budget_ms);
     let generated =
         planner::generate_at_rates(db, &basis, &edits, pay, budget, &super::cli_actor()).await?;

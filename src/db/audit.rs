@@ -41,10 +41,14 @@ pub enum Action {
     TokenRevoke,
     /// A manager chose a planned team's tray transport.
     Transport,
+    /// A manager changed a pay rule or setting (a dated wage or piece rate, the pay period).
+    PayRule,
+    /// A manager corrected a worker's hours for a day.
+    Hours,
 }
 
 impl Action {
-    const ALL: [Action; 14] = [
+    const ALL: [Action; 16] = [
         Action::Import,
         Action::Replace,
         Action::Plan,
@@ -59,6 +63,8 @@ impl Action {
         Action::TokenAdd,
         Action::TokenRevoke,
         Action::Transport,
+        Action::PayRule,
+        Action::Hours,
     ];
 
     /// The name stored in `audit_events.action`.
@@ -78,6 +84,8 @@ impl Action {
             Action::TokenAdd => "token_add",
             Action::TokenRevoke => "token_revoke",
             Action::Transport => "transport",
+            Action::PayRule => "pay_rule",
+            Action::Hours => "hours",
         }
     }
 

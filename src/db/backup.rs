@@ -27,7 +27,7 @@ use crate::error::{Error, Result};
 use crate::on_pool;
 
 /// Every stored table, parents before children (the order rows are written and restored in).
-pub const TABLES: [&str; 28] = [
+pub const TABLES: [&str; 31] = [
     "workers",
     "fields",
     "imports",
@@ -52,6 +52,9 @@ pub const TABLES: [&str; 28] = [
     "plan_absences",
     "runner_splits",
     "settings",
+    "minimum_wages",
+    "piece_rates",
+    "hours_corrections",
     "transport_comparisons",
     "transport_choices",
     "audit_events",
@@ -63,6 +66,11 @@ pub const TABLES: [&str; 28] = [
 /// restored rows in its transaction, so a restored store's aggregate always matches its
 /// check-ins (and the file stays as it was before the aggregate existed).
 pub const DERIVED: [&str; 1] = ["worker_field_days"];
+
+/// The tables of [`TABLES`] that the migrations fill with defaults (the UK minimum-wage table
+/// and the default piece rates, migration 0022): a new database holds their rows and still
+/// counts as empty, and a restore replaces them with the backup's.
+pub const SEEDED: [&str; 2] = ["minimum_wages", "piece_rates"];
 
 /// The tables left out of a backup altogether: the worker model's kept speed tallies and
 /// their state (`db::speed_tallies`), a cache that a restore forgets (rebuilding the
@@ -450,14 +458,20 @@ pub async fn table_rows(db: &Db) -> Result<Vec<(String, u64)>> {
     Ok(rows)
 }
 
-/// Rows stored in all of [`TABLES`].
+/// Rows stored in all of [`TABLES`] but the [`SEEDED`] ones: what makes a database not empty.
 pub async fn stored_rows(db: &Db) -> Result<u64> {
-    Ok(table_rows(db).await?.iter().map(|(_, n)| n).sum())
+    Ok(table_rows(db)
+        .await?
+        .iter()
+        .filter(|(table, _)| !SEEDED.contains(&table.as_str()))
+        .map(|(_, n)| n)
+        .sum())
 }
 
 /// Restores a backup that [`verify`] accepted (`input` is the same file read again) into
-/// `db`, in one transaction. `db` must have the backup's migrations and no rows, unless
-/// `force`, which deletes every stored row first (in the same transaction). The lines loaded
+/// `db`, in one transaction. `db` must have the backup's migrations and no rows but the
+/// [`SEEDED`] defaults, which it replaces, unless `force`, which deletes every stored row
+/// first (in the same transaction). The lines loaded
 /// are checked again as they are read, and the transaction commits only when they are
 /// exactly what [`verify`] accepted (`checked`): a file that changed, or a pipe that cannot
 /// be read twice, changes nothing. A row that the database cannot store (PostgreSQL's text
@@ -491,13 +505,12 @@ pub async fn restore(
         ));
     }
     let mut tx = db.begin().await?;
-    if force {
-        for table in TABLES.iter().rev() {
-            let sql = sqlx::AssertSqlSafe(format!("DELETE FROM {table}"));
-            crate::on_tx!(&mut tx, conn => {
-                sqlx::query(sql).execute(&mut *conn).await?;
-            });
-        }
+    let emptied: &[&str] = if force { &TABLES } else { &SEEDED };
+    for table in emptied.iter().rev() {
+        let sql = sqlx::AssertSqlSafe(format!("DELETE FROM {table}"));
+        crate::on_tx!(&mut tx, conn => {
+            sqlx::query(sql).execute(&mut *conn).await?;
+        });
     }
     let mut inserts: BTreeMap<&str, String> = BTreeMap::new();
     for table in TABLES.iter().filter(|t| !DERIVED.contains(t)) {

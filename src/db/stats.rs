@@ -7,13 +7,14 @@ use crate::error::{Error, Result};
 use crate::on_pool;
 
 /// The stored tables, in the order a person reads them.
-pub const TABLES: [&str; 13] = [
+pub const TABLES: [&str; 14] = [
     "workers",
     "fields",
     "check_ins",
     "yield_estimates",
     "availability",
     "timesheet_spells",
+    "hours_corrections",
     "imports",
     "import_rejects",
     "import_replacements",

@@ -2,7 +2,7 @@
 //! the top-up that brings the piece pay up to it, per pay period (issue 26). Plain data in,
 //! plain data out.
 //!
-//! **Money is exact.** Rates are whole pence (per kg, per hour). Amounts are added exactly in
+//! **Money is exact.** Rates are whole pence (per kg, tray or punnet; per hour). Amounts are added exactly in
 //! units of 1/3,600,000 of a penny (a gram at a rate per kg and a second at a rate per hour
 //! are both whole numbers of it), and each figure of a line — a worker's period — is rounded
 //! once, half a penny up, to pence: the piece pay, the minimum, the top-up. The total is the
@@ -12,7 +12,8 @@
 //! break). A day with no timesheet (or one whose clock-out was forgotten) is estimated from the
 //! scans: from the first scan less one tray's fill time (the worker's median time between
 //! trays that day, 30 minutes with one tray), but not before the farm's picking start, to the
-//! last scan; such a day is marked `hours_estimated`.
+//! last scan; such a day is marked `hours_estimated`. A manager's correction of a day's paid
+//! time replaces both (`hours_corrected`); for the spell assessment it is one spell.
 //!
 //! **The top-up is assessed over a window**, a rule that farms and tools differ on: each spell
 //! (its piece pay against the minimum for its hours), each day, or the whole pay period. A tray
@@ -83,17 +84,99 @@ impl std::iter::Sum for Exact {
 }
 
 /// The UK National Living Wage (workers aged 21 and over), pence per hour, from the date each
-/// applied: the default minimum-wage table, so that a day is paid at the rate in force then.
+/// applied: the default minimum-wage table (migration 0022 stores it), so that a day is paid at
+/// the rate in force then.
 pub const UK_NATIONAL_LIVING_WAGE: [(i32, u32, u32, i64); 3] =
     [(2024, 4, 1, 1144), (2025, 4, 1, 1221), (2026, 4, 1, 1271)];
 
-/// The rules a period is paid by.
+/// What a piece rate is paid for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PieceUnit {
+    /// Each kilogram, net.
+    Kg,
+    /// Each tray scanned, whatever it weighs.
+    Tray,
+    /// Each punnet, a tray holding this many.
+    Punnet(u32),
+}
+
+/// A fruit's piece rate: pence for each unit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct PieceRate {
+    /// Pence a unit.
+    pub pence: i64,
+    /// The unit.
+    pub per: PieceUnit,
+}
+
+impl PieceRate {
+    /// Pence per kilogram.
+    pub fn per_kg(pence: i64) -> PieceRate {
+        PieceRate {
+            pence,
+            per: PieceUnit::Kg,
+        }
+    }
+
+    /// What one tray of `weight_g` earns, exactly.
+    fn of_tray(self, weight_g: u32) -> Exact {
+        match self.per {
+            PieceUnit::Kg => Exact::piece(u64::from(weight_g), self.pence),
+            PieceUnit::Tray => Exact(i128::from(self.pence) * Exact::PER_PENNY),
+            PieceUnit::Punnet(n) => {
+                Exact(i128::from(self.pence) * i128::from(n) * Exact::PER_PENNY)
+            }
+        }
+    }
+
+    /// What `weight_g` in `trays` trays earn, rounded once to pence.
+    pub fn pay_for(self, weight_g: u64, trays: u64) -> Pence {
+        let units = match self.per {
+            PieceUnit::Kg => return Exact::piece(weight_g, self.pence).rounded(),
+            PieceUnit::Tray => i128::from(trays),
+            PieceUnit::Punnet(n) => i128::from(trays) * i128::from(n),
+        };
+        Exact(units * i128::from(self.pence) * Exact::PER_PENNY).rounded()
+    }
+
+    /// Pence an hour for a picker of `speed_g_per_s` with trays of `tray_g` on average.
+    pub fn pence_per_h(self, speed_g_per_s: f64, tray_g: f64) -> f64 {
+        self.pounds_per_kg(tray_g) * 100.0 * speed_g_per_s * 3.6
+    }
+
+    /// Pounds per kilogram for a tray of `tray_g` on average: what the plans' top-up estimate
+    /// (`planning::PayRates`) reads a rate per tray or punnet as.
+    pub fn pounds_per_kg(self, tray_g: f64) -> f64 {
+        let pence = match self.per {
+            PieceUnit::Kg => return self.pence as f64 / 100.0,
+            PieceUnit::Tray => self.pence as f64,
+            PieceUnit::Punnet(n) => self.pence as f64 * f64::from(n),
+        };
+        pence / 100.0 / (tray_g / 1000.0)
+    }
+}
+
+impl std::fmt::Display for PieceRate {
+    /// `£0.80 per kg`, `£3.20 per tray`, `£0.40 per punnet (8 a tray)`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let pounds = Pence(self.pence);
+        match self.per {
+            PieceUnit::Kg => write!(f, "£{pounds} per kg"),
+            PieceUnit::Tray => write!(f, "£{pounds} per tray"),
+            PieceUnit::Punnet(n) => write!(f, "£{pounds} per punnet ({n} a tray)"),
+        }
+    }
+}
+
+/// The rules a period is paid by: the farm's dated minimum wage and piece rates, each in force
+/// from its date until the next one's.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PayRules {
     /// The hourly minimum wage in pence from each date, ascending.
     pub minimum_wage: Vec<(NaiveDate, i64)>,
-    /// Each fruit's piece rate in pence per kg, by [`Fruit::index`].
-    pub piece_rate_per_kg: [i64; 4],
+    /// Each fruit's piece rate from each date, ascending by date.
+    pub piece_rates: Vec<(NaiveDate, Fruit, PieceRate)>,
     /// How days are grouped into pay periods.
     pub period: PayPeriod,
     /// What the piece pay is held against the minimum over.
@@ -101,14 +184,24 @@ pub struct PayRules {
 }
 
 impl PayRules {
-    /// The UK table of [`UK_NATIONAL_LIVING_WAGE`] with these piece rates, by day, assessed per day.
+    /// The UK table of [`UK_NATIONAL_LIVING_WAGE`] with these per-kg piece rates (pence, by
+    /// [`Fruit::index`]) for every date, by day, assessed per day.
     pub fn uk(piece_rate_per_kg: [i64; 4]) -> PayRules {
         PayRules {
             minimum_wage: UK_NATIONAL_LIVING_WAGE
                 .iter()
                 .map(|&(y, m, d, pence)| (NaiveDate::from_ymd_opt(y, m, d).expect("a date"), pence))
                 .collect(),
-            piece_rate_per_kg,
+            piece_rates: Fruit::ALL
+                .into_iter()
+                .map(|f| {
+                    (
+                        NaiveDate::MIN,
+                        f,
+                        PieceRate::per_kg(piece_rate_per_kg[f.index()]),
+                    )
+                })
+                .collect(),
             period: PayPeriod::Day,
             assessment: Assessment::Day,
         }
@@ -122,6 +215,15 @@ impl PayRules {
             .find(|(from, _)| *from <= date)
             .map(|&(_, pence)| pence)
     }
+
+    /// `fruit`'s piece rate in force on `date`; `None` before its first.
+    pub fn piece_rate_on(&self, date: NaiveDate, fruit: Fruit) -> Option<PieceRate> {
+        self.piece_rates
+            .iter()
+            .rev()
+            .find(|(from, f, _)| *f == fruit && *from <= date)
+            .map(|&(_, _, rate)| rate)
+    }
 }
 
 /// How days are grouped into pay periods.
@@ -131,6 +233,29 @@ pub enum PayPeriod {
     Day,
     /// Weeks beginning on this weekday.
     Week(Weekday),
+}
+
+impl std::fmt::Display for PayPeriod {
+    /// `by day`, `by week from Monday`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PayPeriod::Day => f.write_str("by day"),
+            PayPeriod::Week(first) => write!(f, "by week from {}", weekday_name(*first)),
+        }
+    }
+}
+
+/// A weekday's English name, `Monday`.
+pub fn weekday_name(day: Weekday) -> &'static str {
+    match day {
+        Weekday::Mon => "Monday",
+        Weekday::Tue => "Tuesday",
+        Weekday::Wed => "Wednesday",
+        Weekday::Thu => "Thursday",
+        Weekday::Fri => "Friday",
+        Weekday::Sat => "Saturday",
+        Weekday::Sun => "Sunday",
+    }
 }
 
 impl PayPeriod {
@@ -162,6 +287,20 @@ pub enum Assessment {
 impl Assessment {
     /// Every rule, in the order they are shown.
     pub const ALL: [Assessment; 3] = [Assessment::Spell, Assessment::Day, Assessment::Period];
+
+    /// The name stored and written in flags, JSON and forms: `spell`, `day`, `period`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Assessment::Spell => "spell",
+            Assessment::Day => "day",
+            Assessment::Period => "period",
+        }
+    }
+
+    /// Reads [`Assessment::as_str`]'s name.
+    pub fn parse(text: &str) -> Option<Assessment> {
+        Assessment::ALL.into_iter().find(|a| a.as_str() == text)
+    }
 }
 
 /// A spell of paid time, seconds after midnight.
@@ -208,17 +347,36 @@ pub struct WorkerDay {
     pub spells: Vec<Spell>,
     /// The trays scanned, in time order.
     pub trays: Vec<Tray>,
+    /// A manager's correction of the day's paid seconds, which replaces the spells.
+    pub corrected_paid_s: Option<u32>,
+}
+
+/// Where a day's hours come from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum HoursFrom {
+    Clock,
+    Scans,
+    Correction,
 }
 
 /// When no timesheet says: one tray's fill time with a single tray, seconds.
 pub const ONE_TRAY_S: u32 = 30 * 60;
 
 impl WorkerDay {
-    /// The day's spells, or the one estimated from its trays (and whether it was), as the
-    /// module doc says. `None` for a day with neither.
-    fn spells(&self, picking_start_s: u32) -> Option<(Vec<Spell>, bool)> {
+    /// The day's spells and where they come from: a correction as one spell of its paid
+    /// time, else the time clock's, else the one estimated from the trays, as the module doc
+    /// says. `None` for a day with none of them.
+    fn spells(&self, picking_start_s: u32) -> Option<(Vec<Spell>, HoursFrom)> {
+        if let Some(paid_s) = self.corrected_paid_s {
+            let spell = Spell {
+                start_s: 0,
+                end_s: paid_s,
+                break_s: 0,
+            };
+            return Some((vec![spell], HoursFrom::Correction));
+        }
         if !self.spells.is_empty() {
-            return Some((self.spells.clone(), false));
+            return Some((self.spells.clone(), HoursFrom::Clock));
         }
         let first = self.trays.first()?.time_s;
         let last = self.trays.last()?.time_s;
@@ -236,7 +394,7 @@ impl WorkerDay {
                 end_s: last,
                 break_s: 0,
             }],
-            true,
+            HoursFrom::Scans,
         ))
     }
 }
@@ -261,6 +419,8 @@ pub struct PayLine {
     pub paid_s: u64,
     /// Whether any day's hours were estimated from the scans.
     pub hours_estimated: bool,
+    /// Whether any day's hours are a manager's correction.
+    pub hours_corrected: bool,
     /// What was picked, by fruit name.
     pub picked: BTreeMap<Fruit, Picked>,
     /// The piece pay.
@@ -281,6 +441,9 @@ pub enum PayError {
     /// A day before the minimum-wage table's first date.
     #[error("no minimum wage is set for {0}: the table starts later")]
     NoMinimumWage(NaiveDate),
+    /// A fruit picked on a day before its first piece rate.
+    #[error("no {1} piece rate is set for {0}: its first starts later")]
+    NoPieceRate(NaiveDate, Fruit),
 }
 
 /// The exact piece pay and minimum of one assessed window.
@@ -327,14 +490,15 @@ fn line(
     picking_start_s: u32,
 ) -> Result<PayLine, PayError> {
     let mut picked: BTreeMap<Fruit, Picked> = BTreeMap::new();
-    let (mut paid_s, mut estimated) = (0, false);
+    let (mut paid_s, mut estimated, mut corrected) = (0, false, false);
     let mut spells: Vec<Window> = Vec::new();
     let mut by_day: Vec<Window> = Vec::new();
     for day in days {
-        let Some((day_spells, guessed)) = day.spells(picking_start_s) else {
+        let Some((day_spells, from)) = day.spells(picking_start_s) else {
             continue;
         };
-        estimated |= guessed;
+        estimated |= from == HoursFrom::Scans;
+        corrected |= from == HoursFrom::Correction;
         let wage = rules
             .minimum_on(day.date)
             .ok_or(PayError::NoMinimumWage(day.date))?;
@@ -350,10 +514,10 @@ fn line(
             let entry = picked.entry(tray.fruit).or_default();
             entry.weight_g += u64::from(tray.weight_g);
             entry.trays += 1;
-            let value = Exact::piece(
-                u64::from(tray.weight_g),
-                rules.piece_rate_per_kg[tray.fruit.index()],
-            );
+            let value = rules
+                .piece_rate_on(day.date, tray.fruit)
+                .ok_or(PayError::NoPieceRate(day.date, tray.fruit))?
+                .of_tray(tray.weight_g);
             let at = day_spells
                 .iter()
                 .position(|s| s.start_s <= tray.time_s && tray.time_s <= s.end_s)
@@ -385,6 +549,7 @@ fn line(
         period_start,
         paid_s,
         hours_estimated: estimated,
+        hours_corrected: corrected,
         picked,
         piece_pay,
         minimum_pay: period.minimum.rounded(),

@@ -34,6 +34,7 @@ fn day(date: NaiveDate, spells: Vec<Spell>, trays: Vec<Tray>) -> WorkerDay {
         date,
         spells,
         trays,
+        corrected_paid_s: None,
     }
 }
 
@@ -239,5 +240,102 @@ fn a_day_before_the_minimum_wage_table_is_refused_and_weeks_start_where_asked() 
     assert_eq!(
         PayRules::uk(STRAWBERRY_80P).minimum_on(date(2026, 6, 5)),
         Some(1271)
+    );
+}
+
+#[test]
+fn a_correction_replaces_the_clocked_hours_and_is_marked() {
+    // The clock says 6:00–12:30 less 0:30 (6 h); the manager corrects it to 7 h (a forgotten
+    // half hour at each end): 7 × £12.21 = £85.47 against 40 kg × £0.80 = £32.00, topped up by
+    // £53.47. By spell the corrected day is one spell, so the same.
+    let mut monday = day(
+        date(2025, 6, 9),
+        vec![spell(hm(6, 0), hm(12, 30), 30)],
+        strawberries(40, hm(7, 0)),
+    );
+    monday.corrected_paid_s = Some(7 * 3600);
+    let line = &pay(
+        &[monday],
+        &rules(PayPeriod::Day, Assessment::Spell),
+        hm(6, 0),
+    )
+    .unwrap()[0];
+    assert_eq!(line.paid_s, 7 * 3600);
+    assert!(line.hours_corrected && !line.hours_estimated);
+    assert_eq!(
+        (line.piece_pay, line.minimum_pay, line.topup),
+        (Pence(3200), Pence(8547), Pence(5347))
+    );
+    // A correction also stands in for a day the scans alone would have estimated.
+    let mut unclocked = day(date(2025, 6, 10), vec![], strawberries(8, hm(7, 0)));
+    unclocked.corrected_paid_s = Some(3600);
+    let line = &pay(
+        &[unclocked],
+        &rules(PayPeriod::Day, Assessment::Day),
+        hm(6, 0),
+    )
+    .unwrap()[0];
+    assert!(line.hours_corrected && !line.hours_estimated);
+    assert_eq!(line.paid_s, 3600);
+}
+
+#[test]
+fn rates_per_tray_and_per_punnet_pay_each_tray_whatever_it_weighs() {
+    // 40 kg in ten trays. At £3.00 a tray: £30.00. At 35p a punnet, eight punnets a tray:
+    // 10 × 8 × £0.35 = £28.00. Per kg the same trays at 80p give £32.00 (the first case).
+    let monday = day(
+        date(2025, 6, 9),
+        vec![spell(hm(6, 0), hm(12, 30), 30)],
+        strawberries(40, hm(7, 0)),
+    );
+    let paid_at = |per: PieceUnit, pence: i64| {
+        let mut rules = rules(PayPeriod::Day, Assessment::Day);
+        rules.piece_rates = vec![(
+            date(2025, 1, 1),
+            Fruit::Strawberry,
+            PieceRate { pence, per },
+        )];
+        pay(std::slice::from_ref(&monday), &rules, hm(6, 0)).unwrap()[0].piece_pay
+    };
+    assert_eq!(paid_at(PieceUnit::Tray, 300), Pence(3000));
+    assert_eq!(paid_at(PieceUnit::Punnet(8), 35), Pence(2800));
+    assert_eq!(paid_at(PieceUnit::Kg, 80), Pence(3200));
+    // Read per kg at 4 kg a tray, as a plan's estimate does: £3.00 a tray is £0.75 a kg.
+    let tray = PieceRate {
+        pence: 300,
+        per: PieceUnit::Tray,
+    };
+    assert!((tray.pounds_per_kg(4000.0) - 0.75).abs() < 1e-12);
+    assert_eq!(tray.to_string(), "£3.00 per tray");
+}
+
+#[test]
+fn a_piece_rate_that_changes_inside_a_week_pays_each_day_at_its_own_and_none_before_the_first() {
+    // From Wednesday 2025-06-11 strawberries pay 90p a kg: Tuesday's 40 kg at 80p (£32.00),
+    // Wednesday's 40 kg at 90p (£36.00), £68.00 for the week.
+    let days = [
+        day(
+            date(2025, 6, 10),
+            vec![spell(hm(6, 0), hm(12, 0), 0)],
+            strawberries(40, hm(7, 0)),
+        ),
+        day(
+            date(2025, 6, 11),
+            vec![spell(hm(6, 0), hm(12, 0), 0)],
+            strawberries(40, hm(7, 0)),
+        ),
+    ];
+    let mut rules = rules(PayPeriod::Week(Weekday::Mon), Assessment::Period);
+    rules
+        .piece_rates
+        .push((date(2025, 6, 11), Fruit::Strawberry, PieceRate::per_kg(90)));
+    assert_eq!(
+        pay(&days, &rules, hm(6, 0)).unwrap()[0].piece_pay,
+        Pence(6800)
+    );
+    rules.piece_rates = vec![(date(2025, 6, 11), Fruit::Strawberry, PieceRate::per_kg(90))];
+    assert_eq!(
+        pay(&days, &rules, hm(6, 0)),
+        Err(PayError::NoPieceRate(date(2025, 6, 10), Fruit::Strawberry))
     );
 }

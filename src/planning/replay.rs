@@ -6,8 +6,8 @@ use serde::Serialize;
 
 use super::stats::{Quartiles, kruskal_wallis, quartiles};
 use super::{
-    FieldDay, Method, Metrics, ObservedMetrics, Plan, PlanError, PlanOptions, SearchOutcome,
-    SpeedModel, TeamWork, actual_teams_of, plan_each, score,
+    FieldDay, Method, Metrics, ObservedMetrics, PayRates, Plan, PlanError, PlanOptions,
+    SearchOutcome, SpeedModel, TeamWork, actual_teams_of, plan_each, score,
 };
 
 /// One day of the season as the replay sees it.
@@ -28,6 +28,9 @@ pub struct ReplayDay<'m, M: SpeedModel + ?Sized> {
     pub field_days: Vec<FieldDay>,
     /// The model that scores every method of the day.
     pub model: &'m M,
+    /// The day's pay rates for the top-up cost (those in force on its date); `None`: the
+    /// options'.
+    pub pay: Option<PayRates>,
 }
 
 /// A metric of [`Metrics`], for summaries and tests.
@@ -238,6 +241,17 @@ fn replay_day<M: SpeedModel + ?Sized>(
     methods: &[Method],
     options: &PlanOptions,
 ) -> Vec<(NaiveDate, Method, Result<ReplayRow, PlanError>)> {
+    let day_options;
+    let options = match &day.pay {
+        Some(pay) => {
+            day_options = PlanOptions {
+                pay: pay.clone(),
+                ..options.clone()
+            };
+            &day_options
+        }
+        None => options,
+    };
     let allocating: Vec<Method> = methods
         .iter()
         .copied()

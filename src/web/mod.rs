@@ -27,6 +27,7 @@ use crate::jobs::Jobs;
 
 pub mod auth;
 mod control_characters;
+mod day_after;
 pub mod error;
 mod hashing;
 pub mod headers;
@@ -116,6 +117,8 @@ pub struct AppState {
     pub jobs: Jobs,
     /// What the plan page shows of stored field plans (finish, runners), read once each.
     split_facts: split_facts::SplitFacts,
+    /// The season's top-up so far, kept by what it was worked out from (see `overview`).
+    season_topup: overview::SeasonTopup,
     /// Rendered plan and team pages by the plan version they show.
     pages: page_cache::PageCache,
     /// Sessions seen recently (see [`auth::SessionCache`]).
@@ -141,6 +144,7 @@ impl AppState {
             import_slot: Arc::new(tokio::sync::Semaphore::new(1)),
             hasher,
             split_facts: split_facts::SplitFacts::default(),
+            season_topup: overview::SeasonTopup::default(),
             pages: page_cache::PageCache::default(),
             sessions,
             login_rate: login_rate::LoginRate::default(),
@@ -161,6 +165,7 @@ pub fn app(state: AppState) -> Router {
         .merge(team::router())
         .merge(settings::router())
         .merge(pay::router())
+        .merge(day_after::router())
         .merge(transport::router())
         .merge(people::router())
         .route("/healthz", get(health::healthz))

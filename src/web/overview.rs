@@ -1,5 +1,6 @@
 //! The overview page: the season at a glance (the last import, what is stored, today's and
-//! tomorrow's plans), the warnings that need a person, and the kilograms picked per day.
+//! tomorrow's plans, yesterday, the season's top-up so far), the warnings that need a person,
+//! and the kilograms picked per day.
 //! Managers only; `GET /api/v1/stats` gives the same facts as JSON.
 
 use askama::Template;
@@ -10,13 +11,17 @@ use axum::{Json, Router};
 use chrono::NaiveDate;
 use serde::Serialize;
 
+use std::sync::{Arc, Mutex, PoisonError};
+
 use super::auth::{ApiManager, Manager};
 use super::error::{ApiError, WebError};
 use super::{AppState, embed_chart, render};
 use crate::charts::daily_kg_svg;
-use crate::db::overview::{Overview, overview};
+use crate::db::overview::{Overview, data_version, overview};
 use crate::db::stats::{TableCount, table_counts};
 use crate::db::users::User;
+use crate::db::{Db, audit, settings};
+use crate::pay::Pence;
 
 pub(super) fn router() -> Router<AppState> {
     Router::new()
@@ -37,6 +42,46 @@ struct OverviewPage {
     backend: &'static str,
     /// The kilograms-per-day chart (SVG from plotters), when there are check-ins.
     daily_chart: Option<String>,
+    /// The season's top-up so far under the farm's rules, or why it cannot be worked out.
+    season_topup: Result<Pence, String>,
+}
+
+/// The season's top-up so far, kept with the fingerprint it was worked out from: the data's
+/// version (`db::overview::data_version`: the newest import and the overrides) and the newest
+/// audit event (every pay rule and hours correction writes one). A season's payroll reads
+/// every check-in, a second or more on a large farm; the overview is opened far more often
+/// than either changes.
+#[derive(Clone, Debug, Default)]
+pub(super) struct SeasonTopup(Arc<Mutex<Option<(String, Pence)>>>);
+
+impl SeasonTopup {
+    async fn get(&self, db: &Db, overview: &Overview) -> crate::error::Result<Pence> {
+        let (Some(first), Some(last)) = (overview.first_date, overview.last_date) else {
+            return Ok(Pence(0));
+        };
+        let newest_event = audit::latest(db, None, 1)
+            .await?
+            .first()
+            .map_or(0, |e| e.id);
+        let fingerprint = format!("{}/{newest_event}/{first}/{last}", data_version(db).await?);
+        let kept = self
+            .0
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .clone();
+        if let Some((kept_for, topup)) = kept
+            && kept_for == fingerprint
+        {
+            return Ok(topup);
+        }
+        let rules = settings::pay_rules(db).await?;
+        let topup = crate::payroll::load(db, first, last, &rules, None)
+            .await?
+            .totals
+            .topup;
+        *self.0.lock().unwrap_or_else(PoisonError::into_inner) = Some((fingerprint, topup));
+        Ok(topup)
+    }
 }
 
 /// Workers without data listed by name on the page; the rest are counted.
@@ -77,6 +122,11 @@ async fn page(
     let daily_chart = (!days.is_empty())
         .then(|| embed_chart(daily_kg_svg(&days)))
         .flatten();
+    let season_topup = match state.season_topup.get(&state.db, &overview).await {
+        Ok(topup) => Ok(topup),
+        Err(crate::error::Error::Invalid(message)) => Err(message),
+        Err(other) => return Err(other.into()),
+    };
     let backend = match state.db.backend() {
         crate::db::Backend::Sqlite => "SQLite",
         crate::db::Backend::Postgres => "PostgreSQL",
@@ -86,6 +136,7 @@ async fn page(
         overview,
         backend,
         daily_chart,
+        season_topup,
     })?)
 }
 

@@ -18,8 +18,8 @@ use super::{AppState, render};
 use crate::db::settings;
 use crate::db::users::User;
 use crate::error::Error;
-use crate::pay::{Assessment, PayPeriod};
-use crate::payroll::{self, Payroll, Request, assessment_name};
+use crate::pay::{Assessment, PayPeriod, PayRules};
+use crate::payroll::{self, Payroll};
 
 pub(super) fn router() -> Router<AppState> {
     Router::new()
@@ -40,10 +40,18 @@ struct PayQuery {
     assess: String,
 }
 
+/// What a query asks for: the days and the rules to pay them by.
+struct Asked {
+    from: NaiveDate,
+    to: NaiveDate,
+    rules: PayRules,
+}
+
 impl PayQuery {
-    /// The request this query asks for, the range defaulting to the seven days up to the
-    /// latest with check-ins; or what is wrong with it, one sentence.
-    async fn request(&self, state: &AppState) -> Result<Request, WebError> {
+    /// What this query asks for: the range defaulting to the seven days up to the latest with
+    /// check-ins, the period and assessment to the farm's; or what is wrong with it, one
+    /// sentence.
+    async fn asked(&self, state: &AppState) -> Result<Asked, WebError> {
         let date = |text: &str, what: &str| -> Result<Option<NaiveDate>, WebError> {
             let text = text.trim();
             if text.is_empty() {
@@ -70,38 +78,35 @@ impl PayQuery {
         if (to - from).num_days() > 366 {
             return Err(invalid("a payroll covers at most a year".to_owned()));
         }
-        let week_starts = match self.week_starts.trim() {
-            "" => Weekday::Mon,
+        let mut rules = settings::pay_rules(&state.db).await?;
+        let stored_first = match rules.period {
+            PayPeriod::Week(first) => first,
+            PayPeriod::Day => Weekday::Mon,
+        };
+        let first = match self.week_starts.trim() {
+            "" => stored_first,
             text => text
                 .parse()
                 .map_err(|_| invalid(format!("'{text}' is not a weekday")))?,
         };
-        let period = match self.period.trim() {
-            "" | "week" => PayPeriod::Week(week_starts),
-            "day" => PayPeriod::Day,
-            other => {
+        rules.period = match (self.period.trim(), rules.period) {
+            ("", PayPeriod::Day) | ("day", _) => PayPeriod::Day,
+            ("" | "week", _) => PayPeriod::Week(first),
+            (other, _) => {
                 return Err(invalid(format!(
                     "'{other}' is not a pay period: day or week"
                 )));
             }
         };
-        let assessment = match self.assess.trim() {
-            "" | "day" => Assessment::Day,
-            "spell" => Assessment::Spell,
-            "period" => Assessment::Period,
-            other => {
-                return Err(invalid(format!(
-                    "'{other}' is not an assessment: spell, day or period"
-                )));
-            }
+        rules.assessment = match self.assess.trim() {
+            "" => rules.assessment,
+            text => Assessment::parse(text).ok_or_else(|| {
+                invalid(format!(
+                    "'{text}' is not an assessment: spell, day or period"
+                ))
+            })?,
         };
-        Ok(Request {
-            from,
-            to,
-            period,
-            assessment,
-            minimum_wage_per_h: None,
-        })
+        Ok(Asked { from, to, rules })
     }
 }
 
@@ -109,12 +114,11 @@ fn invalid(message: String) -> WebError {
     WebError::App(Error::Invalid(message))
 }
 
-/// The payroll the query asks for, at the farm's stored piece rates.
-async fn payroll_of(state: &AppState, query: &PayQuery) -> Result<(Request, Payroll), WebError> {
-    let request = query.request(state).await?;
-    let rates = settings::pay_rates(&state.db).await?;
-    let payroll = payroll::load(&state.db, &request, &rates).await?;
-    Ok((request, payroll))
+/// The payroll the query asks for, at the farm's stored rules.
+async fn payroll_of(state: &AppState, query: &PayQuery) -> Result<(Asked, Payroll), WebError> {
+    let asked = query.asked(state).await?;
+    let payroll = payroll::load(&state.db, asked.from, asked.to, &asked.rules, None).await?;
+    Ok((asked, payroll))
 }
 
 /// One choice of a menu.
@@ -169,43 +173,38 @@ async fn page(
     Query(query): Query<PayQuery>,
 ) -> Result<Response, WebError> {
     let outcome = payroll_of(&state, &query).await;
-    let (status, payroll, request) = match outcome {
-        Ok((request, payroll)) => (StatusCode::OK, Ok(payroll), Some(request)),
+    let (status, payroll, asked) = match outcome {
+        Ok((asked, payroll)) => (StatusCode::OK, Ok(payroll), Some(asked)),
         Err(WebError::App(Error::Invalid(message))) => {
             (StatusCode::BAD_REQUEST, Err(message), None)
         }
         Err(other) => return Err(other),
     };
-    let (period, week_start, assess) = match request.map(|r| (r.period, r.assessment)) {
-        Some((PayPeriod::Day, a)) => ("day", Weekday::Mon, a),
-        Some((PayPeriod::Week(w), a)) => ("week", w, a),
-        None => ("week", Weekday::Mon, Assessment::Day),
-    };
+    let (period, week_start, assess) =
+        match asked.as_ref().map(|a| (a.rules.period, a.rules.assessment)) {
+            Some((PayPeriod::Day, a)) => ("day", Weekday::Mon, a),
+            Some((PayPeriod::Week(w), a)) => ("week", w, a),
+            None => ("week", Weekday::Mon, Assessment::Day),
+        };
     let week_value = WEEKDAYS[week_start.num_days_from_monday() as usize].0;
     let other_rules = match &payroll {
         Ok(p) => Assessment::ALL
             .into_iter()
             .filter(|&a| a != p.assessment)
-            .map(|a| {
-                format!(
-                    "per {} £{}",
-                    assessment_name(a),
-                    p.totals.topup_by_assessment[&a]
-                )
-            })
+            .map(|a| format!("per {} £{}", a.as_str(), p.totals.topup_by_assessment[&a]))
             .collect::<Vec<_>>()
             .join(", "),
         Err(_) => String::new(),
     };
-    let (from, to) = match request {
-        Some(r) => (r.from.to_string(), r.to.to_string()),
+    let (from, to) = match &asked {
+        Some(a) => (a.from.to_string(), a.to.to_string()),
         None => (query.from.clone(), query.to.clone()),
     };
     let page = PayPage {
         signed_in: Some(user),
         query: format!(
             "from={from}&to={to}&period={period}&week_starts={week_value}&assess={}",
-            assessment_name(assess)
+            assess.as_str()
         ),
         from,
         to,
@@ -217,11 +216,11 @@ async fn page(
                 ("day", "each day"),
                 ("period", "the whole pay period"),
             ],
-            assessment_name(assess),
+            assess.as_str(),
         ),
         payroll,
         other_rules,
-        assessment: assessment_name(assess),
+        assessment: assess.as_str(),
     };
     Ok((status, render(&page)?).into_response())
 }
@@ -244,7 +243,7 @@ async fn xlsx(
 
 /// The payroll the query asks for as a file, named by its range.
 async fn download(state: &AppState, query: &PayQuery, xlsx: bool) -> Result<Response, WebError> {
-    let (request, payroll) = payroll_of(state, query).await?;
+    let (asked, payroll) = payroll_of(state, query).await?;
     let (bytes, content_type, extension) = if xlsx {
         (
             payroll.xlsx()?,
@@ -261,7 +260,7 @@ async fn download(state: &AppState, query: &PayQuery, xlsx: bool) -> Result<Resp
                 header::CONTENT_DISPOSITION,
                 format!(
                     "attachment; filename=\"payroll-{}-to-{}.{extension}\"",
-                    request.from, request.to
+                    asked.from, asked.to
                 ),
             ),
         ],

@@ -78,6 +78,8 @@ fn action_label(action: Action) -> &'static str {
         Action::TokenAdd => "Made an API token",
         Action::TokenRevoke => "Revoked an API token",
         Action::Transport => "Chose tray transport",
+        Action::PayRule => "Changed a pay rule",
+        Action::Hours => "Corrected hours",
     }
 }
 

@@ -247,8 +247,8 @@ async fn range_page(
         return Ok((page, None));
     };
     let version = data_version(&state.db).await?;
-    // The replay scores the top-up at the stored pay rates: new rates, a new review.
-    let pay = settings::pay_rates(&state.db).await?;
+    // The replay scores the top-up at the stored pay rules: new rules, a new review.
+    let pay = settings::pay_rules(&state.db).await?;
     let key = format!(
         "review/{version}/{pay:?}/{}/{}",
         from.map(|d| d.to_string()).unwrap_or_default(),

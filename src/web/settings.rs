@@ -1,30 +1,44 @@
-//! The Settings page (managers only): the farm's pay rates, which the top-up cost of every
-//! plan generated or rescored afterwards, and the Season review, use; and when picking
-//! starts, from which the team pages give the field plan's clock times. `GET /settings`
-//! shows them (the defaults until saved), `POST /settings` checks and stores them.
+//! The Settings page (managers only): the farm's dated pay rules — the minimum wage and each
+//! fruit's piece rate from the date each applies (added, replaced and removed, every change
+//! audited) —, how pay periods run and what the top-up is assessed over, when picking starts,
+//! and whether each piece rate is fair: what the average worker earns by it an hour, from the
+//! worker model's speeds, against the farm's multiple of the minimum; a rate can be checked
+//! (what it would have paid over the season so far) before it is added.
+//!
+//! `GET /settings` shows them; `POST /settings` stores the working day and pay period;
+//! `POST /settings/minimum-wage` and `/settings/piece-rates` add a dated row (`action=check`
+//! only checks a piece rate), and their `/remove` routes remove one.
 
 use askama::Template;
 use axum::Router;
 use axum::extract::{Form, Query, State};
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Redirect, Response};
-use axum::routing::get;
+use axum::routing::{get, post};
+use chrono::{Datelike, NaiveDate, Weekday};
 use importers::Fruit;
 use serde::Deserialize;
 
 use super::auth::Manager;
 use super::error::WebError;
 use super::{AppState, render};
-use crate::db::settings;
+use crate::db::settings::{self, PaySettings};
 use crate::db::users::User;
+use crate::db::{pay as pay_db, worker_model};
+use crate::error::Error;
 use crate::format::hours;
-use crate::planning::{PayRates, UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01};
+use crate::pay::{Assessment, PayPeriod, PayRules, Pence, PieceRate, PieceUnit, weekday_name};
 
 pub(super) fn router() -> Router<AppState> {
-    Router::new().route("/settings", get(show).post(save))
+    Router::new()
+        .route("/settings", get(show).post(save))
+        .route("/settings/minimum-wage", post(add_wage))
+        .route("/settings/minimum-wage/remove", post(remove_wage))
+        .route("/settings/piece-rates", post(add_rate))
+        .route("/settings/piece-rates/remove", post(remove_rate))
 }
 
-/// One input of the form: its name, label, the text shown in it and its problem.
+/// One input of a form: its name, label, the text shown in it and its problem.
 struct Input {
     name: &'static str,
     label: String,
@@ -32,28 +46,259 @@ struct Input {
     error: Option<String>,
 }
 
+impl Input {
+    fn new(name: &'static str, label: &str, value: String) -> Input {
+        Input {
+            name,
+            label: label.to_owned(),
+            value,
+            error: None,
+        }
+    }
+
+    /// This input showing `value` with its problem, if `parsed` has one.
+    fn sent<T>(mut self, value: &str, parsed: &Result<T, String>) -> Input {
+        self.value = value.trim().to_owned();
+        self.error = parsed.as_ref().err().cloned();
+        self
+    }
+}
+
+/// One choice of a menu.
+struct Choice {
+    value: String,
+    label: String,
+    selected: bool,
+}
+
+fn menu(choices: impl IntoIterator<Item = (String, String)>, selected: &str) -> Vec<Choice> {
+    choices
+        .into_iter()
+        .map(|(value, label)| Choice {
+            selected: value == selected,
+            value,
+            label,
+        })
+        .collect()
+}
+
+/// A dated row of the minimum-wage table.
+struct WageRow {
+    from: NaiveDate,
+    pounds: Pence,
+    in_force: bool,
+}
+
+/// A dated piece rate.
+struct RateRow {
+    from: NaiveDate,
+    fruit: Fruit,
+    rate: PieceRate,
+    in_force: bool,
+}
+
+/// Whether a fruit's rate is fair: the average worker's earnings by it an hour against the
+/// farm's multiple of the minimum.
+struct Fairness {
+    fruit: Fruit,
+    rate: String,
+    /// The mean measured speed, g/s, and of how many workers.
+    speed_g_per_s: f64,
+    workers: usize,
+    earns: Pence,
+    target: Pence,
+    fair: bool,
+}
+
+/// A checked piece rate: what it gives, against the rate in force.
+struct Checked {
+    fruit: Fruit,
+    rate: PieceRate,
+    from: NaiveDate,
+    fairness: Option<Fairness>,
+    /// The season so far: kilograms and trays, piece pay at the rate in force and at this one.
+    kg: f64,
+    trays: u64,
+    paid: Pence,
+    would_pay: Pence,
+}
+
 #[derive(Template)]
 #[template(path = "settings.html")]
 struct SettingsPage {
     signed_in: Option<User>,
-    inputs: Vec<Input>,
-    /// When picking starts, `H:MM`.
-    start: Input,
-    default_wage: f64,
     saved: bool,
+    start: Input,
+    periods: Vec<Choice>,
+    week_starts: Vec<Choice>,
+    assessments: Vec<Choice>,
+    fair_pct: Input,
+    /// The day the "in force" marks and the fairness are of.
+    today: NaiveDate,
+    wages: Vec<WageRow>,
+    wage_from: Input,
+    wage_pounds: Input,
+    rates: Vec<RateRow>,
+    rate_from: Input,
+    rate_fruits: Vec<Choice>,
+    rate_pounds: Input,
+    rate_units: Vec<Choice>,
+    rate_punnets: Input,
+    fairness: Vec<Fairness>,
+    checked: Option<Checked>,
+    /// The problem of a form that is not one input's.
+    problem: Option<String>,
 }
 
-/// The form as sent: pounds and the start as text, parsed here so a bad one can be shown
-/// back.
-#[derive(Debug, Deserialize)]
-struct SettingsForm {
-    minimum_wage_per_h: String,
-    strawberry: String,
-    raspberry: String,
-    blackberry: String,
-    cherry: String,
-    #[serde(default)]
-    picking_start: String,
+const PERIODS: [(&str, &str); 2] = [("week", "A week"), ("day", "A day")];
+const ASSESSMENTS: [(&str, &str); 3] = [
+    ("spell", "each clock record (spell)"),
+    ("day", "each day"),
+    ("period", "the whole pay period"),
+];
+const UNITS: [(&str, &str); 3] = [
+    ("kg", "per kg"),
+    ("tray", "per tray"),
+    ("punnet", "per punnet"),
+];
+
+fn choices(list: &[(&str, &str)]) -> Vec<(String, String)> {
+    list.iter()
+        .map(|&(v, l)| (v.to_owned(), l.to_owned()))
+        .collect()
+}
+
+fn weekdays() -> Vec<(String, String)> {
+    (0..7u8)
+        .map(|n| {
+            let day = Weekday::try_from(n).expect("0–6 are weekdays");
+            (n.to_string(), weekday_name(day).to_owned())
+        })
+        .collect()
+}
+
+fn fruits() -> Vec<(String, String)> {
+    Fruit::ALL
+        .iter()
+        .map(|f| (f.as_str().to_owned(), f.as_str().to_owned()))
+        .collect()
+}
+
+/// The page at the stored rules, every form empty or showing the stored values.
+async fn page(state: &AppState, user: User, saved: bool) -> Result<SettingsPage, WebError> {
+    let db = &state.db;
+    let rules = settings::pay_rules(db).await?;
+    let pay = settings::pay_settings(db).await?;
+    let today = pay_db::last_picking_date(db)
+        .await?
+        .unwrap_or_else(|| chrono::Local::now().date_naive());
+    let (period, first) = match pay.period {
+        PayPeriod::Day => ("day", Weekday::Mon),
+        PayPeriod::Week(first) => ("week", first),
+    };
+    let wages = rules
+        .minimum_wage
+        .iter()
+        .map(|&(from, pence)| WageRow {
+            from,
+            pounds: Pence(pence),
+            in_force: rules
+                .minimum_wage
+                .iter()
+                .rev()
+                .find(|(f, _)| *f <= today)
+                .is_some_and(|(f, _)| *f == from),
+        })
+        .collect();
+    let rates = rules
+        .piece_rates
+        .iter()
+        .map(|&(from, fruit, rate)| RateRow {
+            from,
+            fruit,
+            rate,
+            in_force: rules
+                .piece_rates
+                .iter()
+                .rev()
+                .find(|(f, r, _)| *r == fruit && *f <= today)
+                .is_some_and(|(f, _, _)| *f == from),
+        })
+        .collect();
+    let mut fairness = Vec::new();
+    for fruit in Fruit::ALL {
+        if let Some(rate) = rules.piece_rate_on(today, fruit) {
+            fairness.extend(fairness_of(state, &rules, pay.fair_pct, today, fruit, rate).await?);
+        }
+    }
+    Ok(SettingsPage {
+        signed_in: Some(user),
+        saved,
+        start: Input::new(
+            "picking_start",
+            "Picking starts at (hours:minutes)",
+            hours(f64::from(settings::picking_start_s(db).await?)),
+        ),
+        periods: menu(choices(&PERIODS), period),
+        week_starts: menu(weekdays(), &first.num_days_from_monday().to_string()),
+        assessments: menu(choices(&ASSESSMENTS), pay.assessment.as_str()),
+        fair_pct: Input::new(
+            "fair_pct",
+            "A fair piece rate gives the average worker (% of the minimum an hour)",
+            pay.fair_pct.to_string(),
+        ),
+        today,
+        wages,
+        wage_from: Input::new("from", "From", String::new()),
+        wage_pounds: Input::new("pounds", "£ per hour", String::new()),
+        rates,
+        rate_from: Input::new("from", "From", String::new()),
+        rate_fruits: menu(fruits(), ""),
+        rate_pounds: Input::new("pounds", "£ a unit", String::new()),
+        rate_units: menu(choices(&UNITS), "kg"),
+        rate_punnets: Input::new("punnets", "Punnets a tray (per punnet only)", String::new()),
+        fairness,
+        checked: None,
+        problem: None,
+    })
+}
+
+/// What `rate` of `fruit` gives the average worker an hour on `date` (the mean of the measured
+/// speeds of the worker model), against `fair_pct` of the minimum then; `None` when nobody has
+/// a measured speed at the fruit.
+async fn fairness_of(
+    state: &AppState,
+    rules: &PayRules,
+    fair_pct: u32,
+    date: NaiveDate,
+    fruit: Fruit,
+    rate: PieceRate,
+) -> Result<Option<Fairness>, WebError> {
+    let speeds: Vec<f64> = worker_model::stored_details(&state.db, None)
+        .await?
+        .into_iter()
+        .filter(|d| d.fruit == fruit)
+        .filter_map(|d| d.measured_speed_g_per_s)
+        .collect();
+    let Some(minimum) = rules.minimum_on(date) else {
+        return Ok(None);
+    };
+    if speeds.is_empty() {
+        return Ok(None);
+    }
+    let speed = speeds.iter().sum::<f64>() / speeds.len() as f64;
+    let tray_g = settings::mean_tray_g(&state.db, fruit).await?;
+    let earns = Pence(rate.pence_per_h(speed, tray_g).round() as i64);
+    let target = Pence((minimum * i64::from(fair_pct) + 50) / 100);
+    Ok(Some(Fairness {
+        fruit,
+        rate: rate.to_string(),
+        speed_g_per_s: speed,
+        workers: speeds.len(),
+        earns,
+        target,
+        fair: earns >= target,
+    }))
 }
 
 #[derive(Debug, Deserialize)]
@@ -62,54 +307,12 @@ struct Shown {
     saved: String,
 }
 
-/// The form's inputs by name: the wage (no fruit), then each fruit's piece rate.
-const INPUTS: [(&str, Option<Fruit>); 5] = [
-    ("minimum_wage_per_h", None),
-    ("strawberry", Some(Fruit::Strawberry)),
-    ("raspberry", Some(Fruit::Raspberry)),
-    ("blackberry", Some(Fruit::Blackberry)),
-    ("cherry", Some(Fruit::Cherry)),
-];
-
-fn label(fruit: Option<Fruit>) -> String {
-    fruit.map_or_else(
-        || "Minimum wage (£ per hour)".to_owned(),
-        |fruit| format!("{fruit} piece rate (£ per kg)"),
-    )
-}
-
-fn page(user: User, inputs: Vec<Input>, start: Input, saved: bool) -> SettingsPage {
-    SettingsPage {
-        signed_in: Some(user),
-        inputs,
-        start,
-        default_wage: UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01,
-        saved,
-    }
-}
-
-fn inputs_of(pay: &PayRates) -> Vec<Input> {
-    INPUTS
-        .into_iter()
-        .map(|(name, fruit)| Input {
-            name,
-            label: label(fruit),
-            value: format!(
-                "{:.2}",
-                fruit.map_or(pay.minimum_wage_per_h, |f| pay.rate_per_kg(f))
-            ),
-            error: None,
-        })
-        .collect()
-}
-
-fn start_input(value: String, error: Option<String>) -> Input {
-    Input {
-        name: "picking_start",
-        label: "Picking starts at (hours:minutes)".to_owned(),
-        value,
-        error,
-    }
+async fn show(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Query(shown): Query<Shown>,
+) -> Result<Response, WebError> {
+    Ok(render(&page(&state, user, shown.saved == "1").await?)?.into_response())
 }
 
 /// Reads a time of day as `H:MM` or `HH:MM` (24-hour): seconds after midnight.
@@ -131,32 +334,59 @@ fn time_of_day(text: &str) -> Result<u32, String> {
     }
 }
 
-async fn show(
-    State(state): State<AppState>,
-    Manager(user): Manager,
-    Query(shown): Query<Shown>,
-) -> Result<Response, WebError> {
-    let pay = settings::pay_rates(&state.db).await?;
-    let start = start_input(
-        hours(f64::from(settings::picking_start_s(&state.db).await?)),
-        None,
-    );
-    Ok(render(&page(user, inputs_of(&pay), start, shown.saved == "1"))?.into_response())
+/// Reads pounds as whole pence: a number with at most two decimals, more than zero when
+/// `positive`, else zero or more.
+fn pence(text: &str, positive: bool) -> Result<i64, String> {
+    let text = text.trim().trim_start_matches('£');
+    let bad = || format!("'{text}' is not an amount of pounds, e.g. 12.21");
+    let (whole, cents) = text.split_once('.').unwrap_or((text, ""));
+    let digits = |part: &str| part.bytes().all(|b| b.is_ascii_digit());
+    if whole.is_empty() && cents.is_empty()
+        || !digits(whole)
+        || !digits(cents)
+        || cents.len() > 2
+        || whole.len() > 4
+    {
+        return Err(bad());
+    }
+    let whole: i64 = if whole.is_empty() {
+        0
+    } else {
+        whole.parse().map_err(|_| bad())?
+    };
+    let cents: i64 = format!("{cents:0<2}").parse().map_err(|_| bad())?;
+    let pence = whole * 100 + cents;
+    match (positive, pence) {
+        (true, 0) => Err("The minimum wage must be more than £0 per hour.".into()),
+        _ => Ok(pence),
+    }
 }
 
-/// Reads pounds: a number, more than zero for the wage, zero or more for a piece rate.
-fn pounds(text: &str, wage: bool) -> Result<f64, String> {
-    let value: f64 = text
-        .trim()
-        .trim_start_matches('£')
-        .parse()
-        .map_err(|_| format!("'{}' is not an amount of pounds", text.trim()))?;
-    match (value.is_finite(), wage) {
-        (true, true) if value > 0.0 => Ok(value),
-        (true, false) if value >= 0.0 => Ok(value),
-        (_, true) => Err("The minimum wage must be more than £0 per hour.".into()),
-        (_, false) => Err("A piece rate must be £0 per kg or more.".into()),
-    }
+fn date(text: &str) -> Result<NaiveDate, String> {
+    let text = text.trim();
+    NaiveDate::parse_from_str(text, "%Y-%m-%d")
+        .ok()
+        .filter(|d| (2000..=2100).contains(&d.year()))
+        .ok_or_else(|| format!("'{text}' is not a date from 2000 to 2100 (YYYY-MM-DD)"))
+}
+
+/// The working day and pay period as sent.
+#[derive(Debug, Deserialize)]
+struct SettingsForm {
+    #[serde(default)]
+    picking_start: String,
+    #[serde(default)]
+    period: String,
+    #[serde(default)]
+    week_starts: String,
+    #[serde(default)]
+    assess: String,
+    #[serde(default)]
+    fair_pct: String,
+}
+
+fn unprocessable(page: &SettingsPage) -> Result<Response, WebError> {
+    Ok((StatusCode::UNPROCESSABLE_ENTITY, render(page)?).into_response())
 }
 
 async fn save(
@@ -164,42 +394,230 @@ async fn save(
     Manager(user): Manager,
     Form(form): Form<SettingsForm>,
 ) -> Result<Response, WebError> {
-    let sent = [
-        &form.minimum_wage_per_h,
-        &form.strawberry,
-        &form.raspberry,
-        &form.blackberry,
-        &form.cherry,
-    ];
-    let mut pay = PayRates::default();
-    let mut inputs = Vec::with_capacity(INPUTS.len());
-    for ((name, fruit), text) in INPUTS.into_iter().zip(sent) {
-        let parsed = pounds(text, fruit.is_none());
-        match (&parsed, fruit) {
-            (Ok(value), None) => pay.minimum_wage_per_h = *value,
-            (Ok(value), Some(fruit)) => pay.piece_rate_per_kg[fruit.index()] = *value,
-            (Err(_), _) => {}
-        }
-        inputs.push(Input {
-            name,
-            label: label(fruit),
-            value: text.trim().to_owned(),
-            error: parsed.err(),
-        });
-    }
-    let picking_start = time_of_day(&form.picking_start);
-    let start = start_input(
-        form.picking_start.trim().to_owned(),
-        picking_start.as_ref().err().cloned(),
-    );
-    match picking_start {
-        Ok(picking_start_s) if inputs.iter().all(|input| input.error.is_none()) => {
-            settings::save(&state.db, &pay, picking_start_s).await?;
+    let start = time_of_day(&form.picking_start);
+    let first = form
+        .week_starts
+        .trim()
+        .parse::<u8>()
+        .ok()
+        .and_then(|n| Weekday::try_from(n).ok())
+        .unwrap_or(Weekday::Mon);
+    let period = match form.period.trim() {
+        "day" => Ok(PayPeriod::Day),
+        "week" | "" => Ok(PayPeriod::Week(first)),
+        other => Err(format!("'{other}' is not a pay period: a day or a week")),
+    };
+    let assessment = Assessment::parse(form.assess.trim())
+        .ok_or_else(|| format!("'{}' is not an assessment", form.assess.trim()));
+    let fair_pct = form
+        .fair_pct
+        .trim()
+        .trim_end_matches('%')
+        .trim()
+        .parse::<u32>()
+        .ok()
+        .filter(|p| (100..=300).contains(p))
+        .ok_or_else(|| "A whole percentage from 100 to 300, e.g. 120.".to_owned());
+    match (&start, &period, &assessment, &fair_pct) {
+        (Ok(start), Ok(period), Ok(assessment), Ok(fair_pct)) => {
+            let pay = PaySettings {
+                period: *period,
+                assessment: *assessment,
+                fair_pct: *fair_pct,
+            };
+            settings::save(&state.db, *start, &pay, &user.login).await?;
             Ok(Redirect::to("/settings?saved=1").into_response())
         }
         _ => {
-            let page = page(user, inputs, start, false);
-            Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response())
+            let mut page = page(&state, user, false).await?;
+            page.start = page.start.sent(&form.picking_start, &start);
+            page.fair_pct = page.fair_pct.sent(&form.fair_pct, &fair_pct);
+            page.problem = period.err().or(assessment.err());
+            unprocessable(&page)
+        }
+    }
+}
+
+/// A dated minimum wage as sent.
+#[derive(Debug, Deserialize)]
+struct WageForm {
+    #[serde(default)]
+    from: String,
+    #[serde(default)]
+    pounds: String,
+}
+
+async fn add_wage(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Form(form): Form<WageForm>,
+) -> Result<Response, WebError> {
+    let (from, pounds) = (date(&form.from), pence(&form.pounds, true));
+    if let (Ok(from), Ok(pounds)) = (&from, &pounds) {
+        settings::set_minimum_wage(&state.db, *from, *pounds, &user.login).await?;
+        return Ok(Redirect::to("/settings?saved=1#minimum-wage").into_response());
+    }
+    let mut page = page(&state, user, false).await?;
+    page.wage_from = page.wage_from.sent(&form.from, &from);
+    page.wage_pounds = page.wage_pounds.sent(&form.pounds, &pounds);
+    unprocessable(&page)
+}
+
+async fn remove_wage(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Form(form): Form<WageForm>,
+) -> Result<Response, WebError> {
+    let from = date(&form.from).map_err(|e| WebError::App(Error::Invalid(e)))?;
+    settings::remove_minimum_wage(&state.db, from, &user.login).await?;
+    Ok(Redirect::to("/settings?saved=1#minimum-wage").into_response())
+}
+
+/// A dated piece rate as sent; `action=check` only checks it.
+#[derive(Debug, Deserialize)]
+struct RateForm {
+    #[serde(default)]
+    from: String,
+    #[serde(default)]
+    fruit: String,
+    #[serde(default)]
+    pounds: String,
+    #[serde(default)]
+    per: String,
+    #[serde(default)]
+    punnets: String,
+    #[serde(default)]
+    action: String,
+}
+
+async fn add_rate(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Form(form): Form<RateForm>,
+) -> Result<Response, WebError> {
+    let from = date(&form.from);
+    let fruit =
+        Fruit::parse(&form.fruit).ok_or_else(|| format!("'{}' is not a fruit", form.fruit.trim()));
+    let pounds = pence(&form.pounds, false);
+    let punnets = form
+        .punnets
+        .trim()
+        .parse::<u32>()
+        .ok()
+        .filter(|n| (1..=1000).contains(n))
+        .ok_or_else(|| "A punnet rate needs the punnets a tray holds, 1 to 1,000.".to_owned());
+    let per = match form.per.trim() {
+        "kg" | "" => Ok(PieceUnit::Kg),
+        "tray" => Ok(PieceUnit::Tray),
+        "punnet" => punnets.clone().map(PieceUnit::Punnet),
+        other => Err(format!("'{other}' is not a unit: kg, tray or punnet")),
+    };
+    let (Ok(from_date), Ok(fruit_ok), Ok(pence_ok), Ok(per_ok)) = (&from, &fruit, &pounds, &per)
+    else {
+        let mut page = page(&state, user, false).await?;
+        page.rate_from = page.rate_from.sent(&form.from, &from);
+        page.rate_pounds = page.rate_pounds.sent(&form.pounds, &pounds);
+        if form.per.trim() == "punnet" {
+            page.rate_punnets = page.rate_punnets.sent(&form.punnets, &punnets);
+        }
+        page.problem = fruit
+            .err()
+            .or(per.err().filter(|_| form.per.trim() != "punnet"));
+        return unprocessable(&page);
+    };
+    let rate = PieceRate {
+        pence: *pence_ok,
+        per: *per_ok,
+    };
+    if form.action != "check" {
+        settings::set_piece_rate(&state.db, *from_date, *fruit_ok, rate, &user.login).await?;
+        return Ok(Redirect::to("/settings?saved=1#piece-rates").into_response());
+    }
+    let checked = check(&state, *from_date, *fruit_ok, rate).await?;
+    let mut page = page(&state, user, false).await?;
+    page.rate_from.value = form.from.trim().to_owned();
+    page.rate_pounds.value = form.pounds.trim().to_owned();
+    page.rate_punnets.value = form.punnets.trim().to_owned();
+    page.rate_fruits = menu(fruits(), fruit_ok.as_str());
+    page.rate_units = menu(choices(&UNITS), form.per.trim());
+    page.checked = Some(checked);
+    Ok(render(&page)?.into_response())
+}
+
+/// What `rate` would have paid for `fruit` over the season so far (this year's picking up to
+/// the latest day), against the rates in force each day, and what it gives the average
+/// worker an hour.
+async fn check(
+    state: &AppState,
+    from: NaiveDate,
+    fruit: Fruit,
+    rate: PieceRate,
+) -> Result<Checked, WebError> {
+    let db = &state.db;
+    let rules = settings::pay_rules(db).await?;
+    let pay = settings::pay_settings(db).await?;
+    let last = pay_db::last_picking_date(db)
+        .await?
+        .unwrap_or_else(|| chrono::Local::now().date_naive());
+    let season_start = NaiveDate::from_ymd_opt(last.year(), 1, 1).expect("1 January");
+    let picked = pay_db::picked_by_day(db, fruit, season_start, last).await?;
+    let (mut weight_g, mut trays, mut paid, mut would_pay) = (0, 0, 0, 0);
+    for (day, day_g, day_trays) in picked {
+        weight_g += day_g;
+        trays += day_trays;
+        if let Some(in_force) = rules.piece_rate_on(day, fruit) {
+            paid += in_force.pay_for(day_g, day_trays).0;
+        }
+        would_pay += rate.pay_for(day_g, day_trays).0;
+    }
+    Ok(Checked {
+        fruit,
+        rate,
+        from,
+        fairness: fairness_of(state, &rules, pay.fair_pct, last, fruit, rate).await?,
+        kg: weight_g as f64 / 1000.0,
+        trays,
+        paid: Pence(paid),
+        would_pay: Pence(would_pay),
+    })
+}
+
+/// A dated piece rate to remove.
+#[derive(Debug, Deserialize)]
+struct RemoveRate {
+    #[serde(default)]
+    from: String,
+    #[serde(default)]
+    fruit: String,
+}
+
+async fn remove_rate(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Form(form): Form<RemoveRate>,
+) -> Result<Response, WebError> {
+    let invalid = |e: String| WebError::App(Error::Invalid(e));
+    let from = date(&form.from).map_err(invalid)?;
+    let fruit = Fruit::parse(&form.fruit)
+        .ok_or_else(|| invalid(format!("'{}' is not a fruit", form.fruit.trim())))?;
+    settings::remove_piece_rate(&state.db, from, fruit, &user.login).await?;
+    Ok(Redirect::to("/settings?saved=1#piece-rates").into_response())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pounds_are_read_as_whole_pence_or_refused() {
+        assert_eq!(pence("12.21", true), Ok(1221));
+        assert_eq!(pence("£0.8", false), Ok(80));
+        assert_eq!(pence("3", false), Ok(300));
+        assert_eq!(pence(".5", false), Ok(50));
+        assert_eq!(pence("0", false), Ok(0));
+        assert!(pence("0", true).is_err());
+        for bad in ["", "abc", "1.234", "-1", "1e3", "99999", "1.2.3"] {
+            assert!(pence(bad, false).is_err(), "{bad}");
         }
     }
 }

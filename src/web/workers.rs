@@ -412,6 +412,8 @@ struct WorkerPage {
     chart: Option<String>,
     level_error: Option<LevelError>,
     levels: Vec<String>,
+    /// Their pay per period this season (or why it cannot be worked out).
+    pay: Result<crate::payroll::Payroll, String>,
 }
 
 impl WorkerPage {
@@ -475,14 +477,36 @@ async fn worker_page_for(
     let chart = (!series.is_empty())
         .then(|| embed_chart(speed_days_svg(&series)))
         .flatten();
+    let pay = match pay_history(state, worker_id).await {
+        Ok(payroll) => Ok(payroll),
+        Err(crate::error::Error::Invalid(message)) => Err(message),
+        Err(other) => return Err(other.into()),
+    };
     Ok(WorkerPage {
         signed_in: Some(user),
         worker,
         cells,
         chart,
+        pay,
         level_error,
         levels: (0..=highest_level()).map(|l| l.to_string()).collect(),
     })
+}
+
+/// `worker_id`'s pay per period of the farm's rules, this season (the latest year with scans)
+/// up to its last day.
+async fn pay_history(
+    state: &AppState,
+    worker_id: &str,
+) -> crate::error::Result<crate::payroll::Payroll> {
+    use chrono::Datelike;
+    let db = &state.db;
+    let last = crate::db::pay::last_picking_date(db)
+        .await?
+        .unwrap_or_else(|| chrono::Local::now().date_naive());
+    let first = chrono::NaiveDate::from_ymd_opt(last.year(), 1, 1).unwrap_or(last);
+    let rules = crate::db::settings::pay_rules(db).await?;
+    crate::payroll::load(db, first, last, &rules, Some(worker_id)).await
 }
 
 async fn worker_page(

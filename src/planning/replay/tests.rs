@@ -45,6 +45,7 @@ fn season(model: &TableModel) -> Vec<ReplayDay<'_, TableModel>> {
     };
     vec![
         ReplayDay {
+            pay: None,
             date: date(1),
             teams: teams.clone(),
             workers: ids(&["a", "b", "c", "d", "e"]),
@@ -52,6 +53,7 @@ fn season(model: &TableModel) -> Vec<ReplayDay<'_, TableModel>> {
             model,
         },
         ReplayDay {
+            pay: None,
             date: date(2),
             teams: teams.clone(),
             workers: ids(&["a", "b", "c", "d", "e"]),
@@ -59,6 +61,7 @@ fn season(model: &TableModel) -> Vec<ReplayDay<'_, TableModel>> {
             model,
         },
         ReplayDay {
+            pay: None,
             date: date(3),
             teams,
             workers: ids(&["a"]),

@@ -1,5 +1,6 @@
 //! The team leader's page: `/team` (today's, else the next, else the latest published
-//! team; a manager's chooser of published teams) and `/team/{date}`.
+//! team; a manager's chooser of published teams) and `/team/{date}`; and `/team/yesterday`,
+//! what their team did on the latest day with scans: kg, trays and hours per person, not pay.
 
 use super::*;
 
@@ -89,6 +90,86 @@ fn home(
         signed_in: Some(user),
         message,
         chooser,
+    })?
+    .into_response())
+}
+
+/// One person of the team's yesterday.
+struct YesterdayRow {
+    name: String,
+    worker_id: String,
+    trays: u64,
+    kg: f64,
+    hours: f64,
+    estimated: bool,
+}
+
+#[derive(Template)]
+#[template(path = "team_yesterday.html")]
+struct YesterdayPage {
+    signed_in: Option<User>,
+    team_leader: String,
+    date: Option<NaiveDate>,
+    /// After the date: `: 812 kg picked of 900 kg planned, last tray at 12:41`.
+    summary: String,
+    people: Vec<YesterdayRow>,
+}
+
+fn summary_of(team: Option<&crate::day_after::TeamDay>) -> String {
+    let Some(t) = team else {
+        return String::new();
+    };
+    let mut text = format!(": {:.0} kg picked", t.picked_kg);
+    if t.planned_kg > 0.0 {
+        text += &format!(" of {:.0} kg planned", t.planned_kg);
+    }
+    if let Some(s) = t.actual_finish_s {
+        text += &format!(", last tray at {}", hours(f64::from(s)));
+    }
+    text
+}
+
+pub(super) async fn yesterday(
+    State(state): State<AppState>,
+    SignedIn(user): SignedIn,
+) -> Result<Response, WebError> {
+    let Some(name) = user.team_leader.clone() else {
+        let message = match user.role {
+            Role::Manager => "The day after of every team is on the manager's “Yesterday” page.",
+            Role::TeamLeader => "Your login is not linked to a team leader yet; ask the manager.",
+        };
+        return home(user, message.into(), Vec::new());
+    };
+    let date = crate::db::pay::last_picking_date(&state.db).await?;
+    let (summary, people) = match date {
+        None => (String::new(), Vec::new()),
+        Some(date) => {
+            let day = crate::day_after::load(&state.db, date).await?;
+            let people = day
+                .workers
+                .iter()
+                .filter(|w| {
+                    w.picked_for.as_deref().or(w.planned_team.as_deref()) == Some(name.as_str())
+                })
+                .map(|w| YesterdayRow {
+                    name: w.pay.name.clone(),
+                    worker_id: w.pay.worker_id.clone(),
+                    trays: w.trays(),
+                    kg: w.kg(),
+                    hours: w.pay.hours,
+                    estimated: w.pay.hours_estimated,
+                })
+                .collect();
+            let team = day.teams.iter().find(|t| t.team_leader == name);
+            (summary_of(team), people)
+        }
+    };
+    Ok(render(&YesterdayPage {
+        signed_in: Some(user),
+        team_leader: name,
+        date,
+        summary,
+        people,
     })?
     .into_response())
 }

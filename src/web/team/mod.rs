@@ -51,6 +51,7 @@ use crate::team::split;
 pub(super) fn router() -> Router<AppState> {
     Router::new()
         .route("/team", get(leader::my_team))
+        .route("/team/yesterday", get(leader::yesterday))
         .route("/team/{date}", get(leader::my_team_on))
         .route("/plans/{id}/teams/{position}", get(team_page))
         .route("/plans/{id}/teams/{position}/split", post(start_split))
