@@ -134,6 +134,10 @@ load "plan page /plans/$plan_id" "/plans/$plan_id" "$manager_cookie"
 load "plan page + imports" "/plans/$plan_id" "$manager_cookie" "${nightly[@]:2:4}"
 load "team-leader page /team/$plan_date" "/team/$plan_date" "$leader_cookie"
 load "team-leader page + imports" "/team/$plan_date" "$leader_cookie" "${nightly[@]:6:4}"
+# The day after and a week's pay: the latest day with scans (the pushes above moved it).
+day="$(basename "${nightly[9]}" .csv)"; day="${day#checkins_}"
+load "Pay page, the week to $day" "/pay?from=$(date -d "$day -6 days" +%F)&to=$day" "$manager_cookie"
+load "day-after page /day/$day" "/day/$day" "$manager_cookie"
 echo "== one nightly file at a time on the idle server again (rows s): $(push "${nightly[10]}"), $(push "${nightly[11]}")"
 # The price of asking the database for the session on every request (what two servers on one
 # database would need for a logout to be seen at once): the same server, same sessions,

@@ -11,7 +11,7 @@ use serde::Serialize;
 use crate::db::{Db, names, settings};
 use crate::error::{Error, Result};
 use crate::export::csv_text;
-use crate::pay::{Assessment, PayRules, Pence};
+use crate::pay::{Assessment, FruitFairness, PayRules, Pence};
 
 /// One worker's period: a payroll row.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -75,6 +75,9 @@ pub struct Payroll {
     pub workers: Vec<PayrollRow>,
     /// The sums of the rows.
     pub totals: Totals,
+    /// Per period and fruit, the average worker's hourly piece earnings against the fair
+    /// multiple of the minimum.
+    pub fairness: Vec<FruitFairness>,
 }
 
 /// Paid seconds as hours to the hundredth.
@@ -102,6 +105,7 @@ pub async fn load(
     let names = names::worker_names(db).await?;
     let lines =
         crate::pay::pay(&days, rules, start_s).map_err(|e| Error::Invalid(e.to_string()))?;
+    let fairness = crate::pay::fairness(&lines, rules.fair_pct);
     let workers: Vec<PayrollRow> = lines
         .into_iter()
         .map(|line| PayrollRow {
@@ -150,6 +154,7 @@ pub async fn load(
         assessment: rules.assessment,
         workers,
         totals,
+        fairness,
     })
 }
 

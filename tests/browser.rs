@@ -424,3 +424,68 @@ db_test! {
         assert!(estimated.as_i64().is_some_and(|n| n > 0), "some hours are estimated (no timesheet)");
     }
 }
+
+db_test! {
+    async fn a_manager_walks_the_day_after_and_corrects_hours_and_a_team_leader_reads_yesterday_on_a_phone(test: TestDb) {
+        let imported = harvest(&test.url, &["import", SEASON]);
+        assert_eq!(imported.status.code(), Some(0), "{}", String::from_utf8_lossy(&imported.stderr));
+        for args in [["plan", "--date", "2026-06-06"].as_slice(), &["plan", "--date", "2026-06-06", "--publish"]] {
+            let output = harvest(&test.url, args);
+            assert_eq!(output.status.code(), Some(0), "{}", String::from_utf8_lossy(&output.stderr));
+        }
+        let app = TestApp::spawn(&test).await;
+        let password = app.add_user("mira", Role::Manager, None).await;
+        let browser = Browser::start(1366, 1000).await;
+        log_in(&browser, &app, "mira", &password).await;
+
+        crate::timesheets::season_topup_worked_out(&app, &app.manager().await).await;
+        browser.goto(&app.url("/")).await;
+        let topup = browser.text("#season-topup").await;
+        browser.click("#yesterday").await;
+        browser.wait_for("location.pathname == '/day/2026-06-06'", 10).await;
+        let teams = browser.find_all("#team-table tbody th").await.len();
+        let charts = browser.find_all("figure.chart svg").await.len();
+        assert_lays_out(&browser, &format!("day-after-{}", test.backend()), 1366).await;
+        browser.click("#hours-worker option:nth-child(2)").await;
+        browser.fill("#hours-paid", "7:45").await;
+        browser.fill("#hours-reason", "clock out missed").await;
+        browser.click("#hours-save").await;
+        browser.wait_for("location.search.includes('corrected=1')", 10).await;
+        let corrected = browser.text("#worker-table tbody").await;
+        assert_lays_out(&browser, &format!("day-after-corrected-{}", test.backend()), 1366).await;
+
+        browser.goto(&app.url("/settings")).await;
+        browser.fill("#from-r", "2026-06-01").await;
+        browser.fill("#pounds-r", "3.20").await;
+        browser.click("#rate-per option[value='tray']").await;
+        browser.click("#check-rate").await;
+        browser.wait_for("document.querySelector('#rate-check') !== null", 10).await;
+        let checked = browser.text("#rate-check").await;
+        assert_lays_out(&browser, &format!("settings-{}", test.backend()), 1366).await;
+
+        assert!(topup.starts_with('£') && topup.contains("this season"), "{topup}");
+        assert!(teams >= 3, "a row per team: {teams}");
+        assert_eq!(charts, 2, "the finish chart and the top-up chart");
+        assert!(corrected.contains("7.75†") && corrected.contains("clock out missed"), "{corrected}");
+        assert!(checked.contains("would have paid £") && checked.contains("Nothing was saved"), "{checked}");
+
+        // A team leader on a phone: their team's latest day, kg and hours, no money.
+        let leader: String = harvest::on_pool!(&test.db, pool => {
+            sqlx::query_scalar("SELECT team_leader FROM plan_teams ORDER BY position LIMIT 1")
+                .fetch_one(pool)
+                .await
+                .expect("a leader")
+        });
+        let leader_password = app.add_user("lead", Role::TeamLeader, Some(&leader)).await;
+        let phone = Browser::start(360, 800).await;
+        log_in(&phone, &app, "lead", &leader_password).await;
+        phone.goto(&app.url("/team")).await;
+        phone.click("#team-yesterday").await;
+        phone.wait_for("location.pathname == '/team/yesterday'", 10).await;
+        let people = phone.find_all("#yesterday-table tbody tr").await.len();
+        let text = phone.text("main").await;
+        assert_lays_out(&phone, &format!("team-yesterday-{}", test.backend()), 360).await;
+        assert!(people > 3, "the team's people: {people}");
+        assert!(!text.contains('£'), "no pay for a team leader: {text}");
+    }
+}

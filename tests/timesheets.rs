@@ -207,6 +207,9 @@ db_test! {
         assert!(page.contains(&format!("href=\"/pay.csv?{}\"", query.replace('&', "&#38;"))), "{page}");
         assert!(page.contains(&format!("href=\"/pay.xlsx?{}\"", query.replace('&', "&#38;"))), "{page}");
         assert!(page.contains("2.50*"), "estimated hours are marked: {page}");
+        // Fairness: W1 earned £32.00 in 6 h (£5.33 an hour), W2 £12.80 in 2.5 h (£5.12): the
+        // average worker £5.23 an hour (522.5p, half up), against 120 % × £12.21 = £14.65.
+        assert!(page.contains("<td class=\"num\">£5.23</td><td class=\"num\">£14.65</td><td><strong>below fair</strong>"), "{page}");
         assert_eq!(download.status(), reqwest::StatusCode::OK);
         assert_eq!(download.bytes().await.expect("CSV").as_ref(), std::fs::read(&csv).expect("payroll").as_slice());
         assert_eq!(api.status(), reqwest::StatusCode::OK);
@@ -304,7 +307,7 @@ db_test! {
         // The worker's page has their pay history; the overview the season's top-up.
         let worker_page = manager.get(app.url(&format!("/workers/{worker}"))).send().await.expect("GET").text().await.expect("page");
         assert!(worker_page.contains("Pay this season") && worker_page.contains("id=\"pay-history-table\""), "{worker_page}");
-        let overview = manager.get(app.url("/")).send().await.expect("GET").text().await.expect("page");
+        let overview = season_topup_worked_out(&app, &manager).await;
         let season: serde_json::Value = serde_json::from_str(&run_ok(&test, &["pay", "--from", "2026-05-04", "--to", "2026-06-06", "--json"])).expect("JSON");
         let topup = season["totals"]["topup"].as_str().expect("top-up");
         assert!(overview.contains(&format!("£{topup} this season")), "the overview's top-up is the season's payroll's: {topup}");
@@ -324,4 +327,30 @@ db_test! {
         let refused = client.get(app.url(&format!("/day/{DAY}"))).send().await.expect("GET");
         assert_eq!(refused.status(), reqwest::StatusCode::FORBIDDEN, "the day after is the manager's");
     }
+}
+
+/// The overview once its season top-up is worked out (in the background, on the first look).
+pub(crate) async fn season_topup_worked_out(
+    app: &crate::web::TestApp,
+    manager: &reqwest::Client,
+) -> String {
+    for _ in 0..200 {
+        let page = manager
+            .get(app.url("/"))
+            .send()
+            .await
+            .expect("GET")
+            .text()
+            .await
+            .expect("page");
+        if page.contains(" this season (") {
+            return page;
+        }
+        assert!(
+            page.contains("being worked out") || page.contains("being worked in"),
+            "{page}"
+        );
+        tokio::time::sleep(std::time::Duration::from_millis(100)).await;
+    }
+    panic!("the season's top-up was not worked out in 20 s");
 }

@@ -52,14 +52,7 @@ pub fn finish_svg(teams: &[Finish], start_h: f64) -> Result<String, ChartError> 
             .configure_mesh()
             .disable_x_mesh()
             .x_labels(teams.len())
-            .x_label_formatter(&|x| {
-                let i = x.round();
-                if (x - i).abs() < 0.01 && i >= 0.0 {
-                    labels.get(i as usize).cloned().unwrap_or_default()
-                } else {
-                    String::new()
-                }
-            })
+            .x_label_formatter(&|x| super::category_label(&labels, *x))
             .y_label_formatter(&|h| clock(*h))
             .y_desc("finished at")
             .draw()?;

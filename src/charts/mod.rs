@@ -39,3 +39,13 @@ impl<E: std::error::Error + Send + Sync> From<plotters::drawing::DrawingAreaErro
         ChartError::Draw(error.to_string())
     }
 }
+
+/// The label of category `x` on an axis of `labels` at 0, 1, 2…: empty between them.
+fn category_label(labels: &[String], x: f64) -> String {
+    let i = x.round();
+    if (x - i).abs() < 0.01 && i >= 0.0 {
+        labels.get(i as usize).cloned().unwrap_or_default()
+    } else {
+        String::new()
+    }
+}

@@ -40,14 +40,7 @@ pub fn transport_comparison_svg(comparison: &Comparison) -> Result<String, Chart
             .configure_mesh()
             .disable_x_mesh()
             .x_labels(rows.len())
-            .x_label_formatter(&|x| {
-                let i = x.round();
-                if (x - i).abs() < 0.01 && i >= 0.0 {
-                    labels.get(i as usize).cloned().unwrap_or_default()
-                } else {
-                    String::new()
-                }
-            })
+            .x_label_formatter(&|x| super::category_label(&labels, *x))
             .y_desc("crew trays per hour")
             .draw()?;
         for (i, row) in rows.iter().enumerate() {

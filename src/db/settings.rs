@@ -242,6 +242,7 @@ pub async fn pay_rules(db: &Db) -> Result<PayRules> {
             .collect::<Result<_>>()?,
         period: settings.period,
         assessment: settings.assessment,
+        fair_pct: settings.fair_pct,
     })
 }
 

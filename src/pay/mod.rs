@@ -181,6 +181,9 @@ pub struct PayRules {
     pub period: PayPeriod,
     /// What the piece pay is held against the minimum over.
     pub assessment: Assessment,
+    /// A fair piece rate gives the average worker this percentage of the minimum an hour
+    /// (the UK's rated output work: 120; Australia's Horticulture Award: 115).
+    pub fair_pct: u32,
 }
 
 impl PayRules {
@@ -204,6 +207,7 @@ impl PayRules {
                 .collect(),
             period: PayPeriod::Day,
             assessment: Assessment::Day,
+            fair_pct: 120,
         }
     }
 
@@ -399,13 +403,51 @@ impl WorkerDay {
     }
 }
 
-/// The kilograms and trays of one fruit.
+/// The kilograms and trays of one fruit, its piece pay, and the paid time spent on it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct Picked {
     /// Net weight, grams.
     pub weight_g: u64,
     /// Trays.
     pub trays: u64,
+    /// The piece pay for them, rounded once.
+    pub piece_pay: Pence,
+    /// The paid seconds spent on the fruit: each day's paid time shared among its fruits by
+    /// their trays' fill times (the gap since the tray before; the first tray of a day counts
+    /// the day's median gap, or [`ONE_TRAY_S`] alone).
+    pub paid_s: u64,
+}
+
+/// A day's paid seconds shared among the fruits of its `trays` (in time order) by fill time,
+/// as [`Picked::paid_s`] says; the shares add up to `paid_s`.
+fn fruit_seconds(trays: &[Tray], paid_s: u64) -> BTreeMap<Fruit, u64> {
+    let mut gaps: Vec<u32> = trays
+        .windows(2)
+        .map(|t| t[1].time_s - t[0].time_s)
+        .collect();
+    let mut sorted = gaps.clone();
+    sorted.sort_unstable();
+    let first = sorted.get(sorted.len() / 2).copied().unwrap_or(ONE_TRAY_S);
+    gaps.insert(0, first);
+    let mut fill: BTreeMap<Fruit, u64> = BTreeMap::new();
+    for (tray, gap) in trays.iter().zip(gaps) {
+        *fill.entry(tray.fruit).or_default() += u64::from(gap.max(1));
+    }
+    let total: u64 = fill.values().sum();
+    let mut shares: BTreeMap<Fruit, u64> = fill
+        .iter()
+        .map(|(&f, &w)| {
+            (
+                f,
+                (u128::from(paid_s) * u128::from(w) / u128::from(total.max(1))) as u64,
+            )
+        })
+        .collect();
+    let left = paid_s - shares.values().sum::<u64>();
+    if let Some((&most, _)) = fill.iter().max_by_key(|&(_, w)| *w) {
+        *shares.entry(most).or_default() += left;
+    }
+    shares
 }
 
 /// One worker's pay for one period: a payroll line.
@@ -490,6 +532,7 @@ fn line(
     picking_start_s: u32,
 ) -> Result<PayLine, PayError> {
     let mut picked: BTreeMap<Fruit, Picked> = BTreeMap::new();
+    let mut piece_by_fruit: BTreeMap<Fruit, Exact> = BTreeMap::new();
     let (mut paid_s, mut estimated, mut corrected) = (0, false, false);
     let mut spells: Vec<Window> = Vec::new();
     let mut by_day: Vec<Window> = Vec::new();
@@ -509,7 +552,11 @@ fn line(
                 minimum: Exact::time(s.paid_s(), wage),
             })
             .collect();
-        paid_s += day_spells.iter().map(|s| s.paid_s()).sum::<u64>();
+        let day_paid_s: u64 = day_spells.iter().map(|s| s.paid_s()).sum();
+        paid_s += day_paid_s;
+        for (fruit, seconds) in fruit_seconds(&day.trays, day_paid_s) {
+            picked.entry(fruit).or_default().paid_s += seconds;
+        }
         for tray in &day.trays {
             let entry = picked.entry(tray.fruit).or_default();
             entry.weight_g += u64::from(tray.weight_g);
@@ -524,6 +571,8 @@ fn line(
                 .or_else(|| day_spells.iter().rposition(|s| s.start_s <= tray.time_s))
                 .unwrap_or(0);
             windows[at].piece = windows[at].piece + value;
+            let fruit_piece = piece_by_fruit.entry(tray.fruit).or_default();
+            *fruit_piece = *fruit_piece + value;
         }
         by_day.push(Window {
             piece: windows.iter().map(|w| w.piece).sum(),
@@ -542,6 +591,9 @@ fn line(
         (Assessment::Period, topup_of(&[period])),
     ]
     .into();
+    for (fruit, piece) in piece_by_fruit {
+        picked.entry(fruit).or_default().piece_pay = piece.rounded();
+    }
     let piece_pay = period.piece.rounded();
     let topup = topup_by_assessment[&rules.assessment];
     Ok(PayLine {
@@ -557,4 +609,55 @@ fn line(
         total: Pence(piece_pay.0 + topup.0),
         topup_by_assessment,
     })
+}
+
+/// Whether a fruit's piece rate was fair in a period: what the average worker who picked it
+/// earned by it an hour, against the fair multiple of the minimum.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FruitFairness {
+    /// The period.
+    pub period_start: NaiveDate,
+    /// The fruit.
+    pub fruit: Fruit,
+    /// The workers who picked it.
+    pub workers: usize,
+    /// The mean over them of their piece pay at the fruit per paid hour spent on it.
+    pub earns_per_h: Pence,
+    /// The rules' fair percentage of the mean of their minimum wages an hour.
+    pub fair_per_h: Pence,
+    /// Whether the average worker earned at least that.
+    pub fair: bool,
+}
+
+/// Per period and fruit of `lines`, the average worker's hourly piece earnings at the fruit
+/// (the mean over its workers of [`Picked::piece_pay`] per [`Picked::paid_s`]) against
+/// `fair_pct` of the mean of their hourly minimum (a line's minimum pay per paid hour, so a
+/// rate change inside the period counts by its hours). Figures are rounded to pence once.
+pub fn fairness(lines: &[PayLine], fair_pct: u32) -> Vec<FruitFairness> {
+    let mut groups: BTreeMap<(NaiveDate, Fruit), (usize, f64, f64)> = BTreeMap::new();
+    for line in lines.iter().filter(|l| l.paid_s > 0) {
+        let minimum_per_h = line.minimum_pay.0 as f64 * 3600.0 / line.paid_s as f64;
+        for (&fruit, picked) in line.picked.iter().filter(|(_, p)| p.paid_s > 0) {
+            let group = groups.entry((line.period_start, fruit)).or_default();
+            group.0 += 1;
+            group.1 += picked.piece_pay.0 as f64 * 3600.0 / picked.paid_s as f64;
+            group.2 += minimum_per_h;
+        }
+    }
+    groups
+        .into_iter()
+        .map(|((period_start, fruit), (workers, earns, minimum))| {
+            let earns_per_h = Pence((earns / workers as f64).round() as i64);
+            let fair_per_h =
+                Pence((minimum / workers as f64 * f64::from(fair_pct) / 100.0).round() as i64);
+            FruitFairness {
+                period_start,
+                fruit,
+                workers,
+                earns_per_h,
+                fair_per_h,
+                fair: earns_per_h >= fair_per_h,
+            }
+        })
+        .collect()
 }

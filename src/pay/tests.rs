@@ -71,7 +71,9 @@ fn six_and_a_half_hours_less_a_half_hour_break_and_40_kg_at_80p_are_topped_up_to
         line.picked[&Fruit::Strawberry],
         Picked {
             weight_g: 40_000,
-            trays: 10
+            trays: 10,
+            piece_pay: Pence(3200),
+            paid_s: 6 * 3600,
         }
     );
     assert_eq!(line.piece_pay, Pence(3200));
@@ -338,4 +340,51 @@ fn a_piece_rate_that_changes_inside_a_week_pays_each_day_at_its_own_and_none_bef
         pay(&days, &rules, hm(6, 0)),
         Err(PayError::NoPieceRate(date(2025, 6, 10), Fruit::Strawberry))
     );
+}
+
+#[test]
+fn a_mixed_day_shares_its_hours_by_fill_time_and_fairness_is_the_average_workers_hour() {
+    // W1, 2025-06-09, 6 h paid: strawberry trays at 7:00, 7:30, 8:00 (the first counts the
+    // median gap, 30 min: 90 min in all), cherry trays at 9:30 and 10:00 (90 and 30 min):
+    // strawberries 90 of 210 fill minutes → 6 h × 3/7 = 9 257 s, cherries the other 12 343 s.
+    let tray = |time_s, fruit, weight_g| Tray {
+        time_s,
+        fruit,
+        weight_g,
+    };
+    let trays = vec![
+        tray(hm(7, 0), Fruit::Strawberry, 4000),
+        tray(hm(7, 30), Fruit::Strawberry, 4000),
+        tray(hm(8, 0), Fruit::Strawberry, 4000),
+        tray(hm(9, 30), Fruit::Cherry, 5000),
+        tray(hm(10, 0), Fruit::Cherry, 5000),
+    ];
+    let monday = day(
+        date(2025, 6, 9),
+        vec![spell(hm(6, 0), hm(12, 30), 30)],
+        trays,
+    );
+    let mut rules = rules(PayPeriod::Day, Assessment::Day);
+    rules.fair_pct = 120;
+    let lines = pay(&[monday], &rules, hm(6, 0)).unwrap();
+    let picked = &lines[0].picked;
+    assert_eq!(picked[&Fruit::Strawberry].paid_s, 21_600 * 3 / 7);
+    assert_eq!(
+        picked[&Fruit::Strawberry].paid_s + picked[&Fruit::Cherry].paid_s,
+        21_600
+    );
+    // Strawberries: 12 kg × 80p = £9.60 over 9 257 s = £3.73 an hour. Cherries: 10 kg × £1.10
+    // = £11.00 over 12 343 s = £3.21 an hour. Fair is 120 % × £12.21 = £14.65: neither is.
+    assert_eq!(picked[&Fruit::Cherry].piece_pay, Pence(1100));
+    let fair = fairness(&lines, rules.fair_pct);
+    assert_eq!(fair.len(), 2);
+    assert_eq!(
+        (fair[0].fruit, fair[0].earns_per_h, fair[0].fair_per_h),
+        (Fruit::Strawberry, Pence(373), Pence(1465))
+    );
+    assert_eq!(
+        (fair[1].fruit, fair[1].earns_per_h),
+        (Fruit::Cherry, Pence(321))
+    );
+    assert!(!fair[0].fair && !fair[1].fair);
 }

@@ -1,13 +1,15 @@
 //! The day-after page (managers only), "Yesterday" on the overview and the plan: a date's teams,
 //! fields and workers against the plan (`crate::day_after`) with two charts, and the form that
 //! corrects a worker's hours for the day (kept, shown as a correction, audited).
-//! `GET /day` opens the latest day with scans; `GET /api/v1/day/{date}` gives the same facts as
+//! The page is kept by what it was worked out from (`kept`). `GET /day` opens the latest day
+//! with scans; `GET /api/v1/day/{date}` gives the same facts as
 //! JSON, by API token.
 
 use askama::Template;
+use axum::body::Bytes;
 use axum::extract::{Form, Path, State};
 use axum::http::StatusCode;
-use axum::response::{IntoResponse, Redirect, Response};
+use axum::response::{Html, IntoResponse, Redirect, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
 use chrono::NaiveDate;
@@ -15,6 +17,7 @@ use serde::Deserialize;
 
 use super::auth::{ApiManager, Manager};
 use super::error::{ApiError, WebError};
+use super::kept::pay_fingerprint;
 use super::{AppState, embed_chart, render};
 use crate::charts::{Finish, finish_svg, topup_svg};
 use crate::day_after::{self, DayAfter};
@@ -138,9 +141,20 @@ async fn page(
     Path(date): Path<String>,
     axum::extract::Query(shown): axum::extract::Query<Shown>,
 ) -> Result<Response, WebError> {
-    let mut page = view(&state, user, date_of(&date)?).await?;
-    page.corrected = shown.corrected == "1";
-    Ok(render(&page)?.into_response())
+    let date = date_of(&date)?;
+    let corrected = shown.corrected == "1";
+    let fingerprint = pay_fingerprint(&state.db).await?;
+    let key = format!("day/{}/{date}/{corrected}", user.login);
+    if let Some(html) = state.pay_pages.get(&key, &fingerprint) {
+        return Ok(Html(html).into_response());
+    }
+    let mut page = view(&state, user, date).await?;
+    page.corrected = corrected;
+    let html = render(&page)?.0;
+    state
+        .pay_pages
+        .put(key, fingerprint, Bytes::from(html.clone()));
+    Ok(Html(html).into_response())
 }
 
 /// A correction as sent: the worker, their paid time for the day (`H:MM`, or hours as a
@@ -161,23 +175,14 @@ struct CorrectionForm {
 fn paid_s(text: &str) -> Result<u32, String> {
     let text = text.trim();
     let bad = || format!("'{text}' is not a time worked: write hours:minutes, e.g. 7:30");
-    let seconds = match text.split_once(':') {
-        Some((h, m)) if m.len() == 2 => {
-            let h: u32 = h.parse().map_err(|_| bad())?;
-            let m: u32 = m.parse().map_err(|_| bad())?;
-            if m >= 60 {
-                return Err(bad());
-            }
-            h * 3600 + m * 60
+    let seconds = if text.contains(':') {
+        super::settings::hours_minutes(text).ok_or_else(bad)?
+    } else {
+        let h: f64 = text.parse().map_err(|_| bad())?;
+        if !(0.0..=24.0).contains(&h) {
+            return Err(bad());
         }
-        Some(_) => return Err(bad()),
-        None => {
-            let h: f64 = text.parse().map_err(|_| bad())?;
-            if !(0.0..=24.0).contains(&h) {
-                return Err(bad());
-            }
-            (h * 3600.0).round() as u32
-        }
+        (h * 3600.0).round() as u32
     };
     if seconds > pay_db::LONGEST_CORRECTED_S {
         return Err("A day holds at most 16 hours.".into());

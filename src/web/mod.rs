@@ -33,6 +33,7 @@ mod hashing;
 pub mod headers;
 mod health;
 mod imports;
+mod kept;
 mod login;
 mod login_rate;
 mod overview;
@@ -117,8 +118,10 @@ pub struct AppState {
     pub jobs: Jobs,
     /// What the plan page shows of stored field plans (finish, runners), read once each.
     split_facts: split_facts::SplitFacts,
-    /// The season's top-up so far, kept by what it was worked out from (see `overview`).
+    /// The season's top-up so far, worked out in the background (see `overview`).
     season_topup: overview::SeasonTopup,
+    /// Rendered Pay and day-after pages, kept by what they were worked out from.
+    pay_pages: kept::Kept<axum::body::Bytes>,
     /// Rendered plan and team pages by the plan version they show.
     pages: page_cache::PageCache,
     /// Sessions seen recently (see [`auth::SessionCache`]).
@@ -145,6 +148,7 @@ impl AppState {
             hasher,
             split_facts: split_facts::SplitFacts::default(),
             season_topup: overview::SeasonTopup::default(),
+            pay_pages: kept::Kept::default(),
             pages: page_cache::PageCache::default(),
             sessions,
             login_rate: login_rate::LoginRate::default(),

@@ -11,16 +11,18 @@ use axum::{Json, Router};
 use chrono::NaiveDate;
 use serde::Serialize;
 
-use std::sync::{Arc, Mutex, PoisonError};
-
 use super::auth::{ApiManager, Manager};
 use super::error::{ApiError, WebError};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use super::kept::{Kept, pay_fingerprint};
 use super::{AppState, embed_chart, render};
 use crate::charts::daily_kg_svg;
-use crate::db::overview::{Overview, data_version, overview};
+use crate::db::overview::{Overview, overview};
 use crate::db::stats::{TableCount, table_counts};
 use crate::db::users::User;
-use crate::db::{Db, audit, settings};
+use crate::db::{Db, settings};
 use crate::pay::Pence;
 
 pub(super) fn router() -> Router<AppState> {
@@ -42,46 +44,8 @@ struct OverviewPage {
     backend: &'static str,
     /// The kilograms-per-day chart (SVG from plotters), when there are check-ins.
     daily_chart: Option<String>,
-    /// The season's top-up so far under the farm's rules, or why it cannot be worked out.
-    season_topup: Result<Pence, String>,
-}
-
-/// The season's top-up so far, kept with the fingerprint it was worked out from: the data's
-/// version (`db::overview::data_version`: the newest import and the overrides) and the newest
-/// audit event (every pay rule and hours correction writes one). A season's payroll reads
-/// every check-in, a second or more on a large farm; the overview is opened far more often
-/// than either changes.
-#[derive(Clone, Debug, Default)]
-pub(super) struct SeasonTopup(Arc<Mutex<Option<(String, Pence)>>>);
-
-impl SeasonTopup {
-    async fn get(&self, db: &Db, overview: &Overview) -> crate::error::Result<Pence> {
-        let (Some(first), Some(last)) = (overview.first_date, overview.last_date) else {
-            return Ok(Pence(0));
-        };
-        let newest_event = audit::latest(db, None, 1)
-            .await?
-            .first()
-            .map_or(0, |e| e.id);
-        let fingerprint = format!("{}/{newest_event}/{first}/{last}", data_version(db).await?);
-        let kept = self
-            .0
-            .lock()
-            .unwrap_or_else(PoisonError::into_inner)
-            .clone();
-        if let Some((kept_for, topup)) = kept
-            && kept_for == fingerprint
-        {
-            return Ok(topup);
-        }
-        let rules = settings::pay_rules(db).await?;
-        let topup = crate::payroll::load(db, first, last, &rules, None)
-            .await?
-            .totals
-            .topup;
-        *self.0.lock().unwrap_or_else(PoisonError::into_inner) = Some((fingerprint, topup));
-        Ok(topup)
-    }
+    /// The season's top-up so far under the farm's rules, as far as it is known.
+    season_topup: Shown,
 }
 
 /// Workers without data listed by name on the page; the rest are counted.
@@ -113,6 +77,71 @@ impl OverviewPage {
     }
 }
 
+/// The season's top-up so far (every day from the first with data to the last, at the farm's
+/// rules), or why it cannot be worked out. A season's payroll reads every check-in — 5 s for
+/// the 180-day, 600-worker bench season — so it is worked out in the background, one at a
+/// time, and kept by what it was worked out from (`kept`); meanwhile the page shows the last
+/// figure, marked as out of date, or that it is being worked out.
+#[derive(Clone, Debug, Default)]
+pub(super) struct SeasonTopup {
+    kept: Kept<std::result::Result<Pence, String>>,
+    working: Arc<AtomicBool>,
+}
+
+/// The one key the season's figure is kept under.
+const SEASON: &str = "season";
+
+/// What the overview shows of the season's top-up.
+enum Shown {
+    /// Up to date.
+    Fresh(std::result::Result<Pence, String>),
+    /// From before the latest change, being brought up to date.
+    Stale(std::result::Result<Pence, String>),
+    /// Not worked out yet.
+    Working,
+}
+
+impl SeasonTopup {
+    async fn shown(&self, state: &AppState, overview: &Overview) -> crate::error::Result<Shown> {
+        let (Some(first), Some(last)) = (overview.first_date, overview.last_date) else {
+            return Ok(Shown::Fresh(Ok(Pence(0))));
+        };
+        let fingerprint = format!("{}/{first}/{last}", pay_fingerprint(&state.db).await?);
+        let kept = self.kept.latest(SEASON);
+        if let Some((at, topup)) = &kept
+            && *at == fingerprint
+        {
+            return Ok(Shown::Fresh(topup.clone()));
+        }
+        self.work_out(state.db.clone(), first, last, fingerprint);
+        Ok(kept.map_or(Shown::Working, |(_, topup)| Shown::Stale(topup)))
+    }
+
+    /// Starts working the figure out unless a run is under way.
+    fn work_out(&self, db: Db, first: NaiveDate, last: NaiveDate, fingerprint: String) {
+        if self.working.swap(true, Ordering::AcqRel) {
+            return;
+        }
+        let this = self.clone();
+        tokio::spawn(async move {
+            let topup = async {
+                let rules = settings::pay_rules(&db).await?;
+                let payroll = crate::payroll::load(&db, first, last, &rules, None).await?;
+                crate::error::Result::Ok(payroll.totals.topup)
+            }
+            .await;
+            match topup {
+                Ok(topup) => this.kept.put(SEASON.into(), fingerprint, Ok(topup)),
+                Err(crate::error::Error::Invalid(message)) => {
+                    this.kept.put(SEASON.into(), fingerprint, Err(message));
+                }
+                Err(error) => tracing::warn!(%error, "the season's top-up was not worked out"),
+            }
+            this.working.store(false, Ordering::Release);
+        });
+    }
+}
+
 async fn page(
     State(state): State<AppState>,
     Manager(user): Manager,
@@ -122,11 +151,7 @@ async fn page(
     let daily_chart = (!days.is_empty())
         .then(|| embed_chart(daily_kg_svg(&days)))
         .flatten();
-    let season_topup = match state.season_topup.get(&state.db, &overview).await {
-        Ok(topup) => Ok(topup),
-        Err(crate::error::Error::Invalid(message)) => Err(message),
-        Err(other) => return Err(other.into()),
-    };
+    let season_topup = state.season_topup.shown(&state, &overview).await?;
     let backend = match state.db.backend() {
         crate::db::Backend::Sqlite => "SQLite",
         crate::db::Backend::Postgres => "PostgreSQL",

@@ -4,9 +4,10 @@
 //! `harvest pay --json`, by API token.
 
 use askama::Template;
+use axum::body::Bytes;
 use axum::extract::{Query, State};
 use axum::http::{StatusCode, header};
-use axum::response::{IntoResponse, Response};
+use axum::response::{Html, IntoResponse, Response};
 use axum::routing::get;
 use axum::{Json, Router};
 use chrono::{Days, NaiveDate, Weekday};
@@ -14,6 +15,7 @@ use serde::Deserialize;
 
 use super::auth::{ApiManager, Manager};
 use super::error::{ApiError, WebError};
+use super::kept::pay_fingerprint;
 use super::{AppState, render};
 use crate::db::settings;
 use crate::db::users::User;
@@ -172,7 +174,35 @@ async fn page(
     Manager(user): Manager,
     Query(query): Query<PayQuery>,
 ) -> Result<Response, WebError> {
-    let outcome = payroll_of(&state, &query).await;
+    let fingerprint = pay_fingerprint(&state.db).await?;
+    let key = format!(
+        "pay/{}/{}|{}|{}|{}|{}",
+        user.login,
+        query.from.trim(),
+        query.to.trim(),
+        query.period.trim(),
+        query.week_starts.trim(),
+        query.assess.trim()
+    );
+    if let Some(html) = state.pay_pages.get(&key, &fingerprint) {
+        return Ok(Html(html).into_response());
+    }
+    let (status, html) = rendered(&state, user, &query).await?;
+    if status == StatusCode::OK {
+        state
+            .pay_pages
+            .put(key, fingerprint, Bytes::from(html.clone()));
+    }
+    Ok((status, Html(html)).into_response())
+}
+
+/// The page `query` asks for, with its status: a query with a problem is shown back with it.
+async fn rendered(
+    state: &AppState,
+    user: User,
+    query: &PayQuery,
+) -> Result<(StatusCode, String), WebError> {
+    let outcome = payroll_of(state, query).await;
     let (status, payroll, asked) = match outcome {
         Ok((asked, payroll)) => (StatusCode::OK, Ok(payroll), Some(asked)),
         Err(WebError::App(Error::Invalid(message))) => {
@@ -222,7 +252,7 @@ async fn page(
         other_rules,
         assessment: assess.as_str(),
     };
-    Ok((status, render(&page)?).into_response())
+    Ok((status, render(&page)?.0))
 }
 
 async fn csv(

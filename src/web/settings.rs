@@ -315,23 +315,27 @@ async fn show(
     Ok(render(&page(&state, user, shown.saved == "1").await?)?.into_response())
 }
 
-/// Reads a time of day as `H:MM` or `HH:MM` (24-hour): seconds after midnight.
-fn time_of_day(text: &str) -> Result<u32, String> {
-    let text = text.trim();
-    let bad = || format!("'{text}' is not a time of day: write it as hours:minutes, e.g. 6:00");
-    let (h, m) = text.split_once(':').ok_or_else(bad)?;
+/// Reads `H:MM` or `HH:MM` (hours below 24): seconds.
+pub(super) fn hours_minutes(text: &str) -> Option<u32> {
+    let (h, m) = text.trim().split_once(':')?;
     let digits = |part: &str, most: usize| {
         (1..=most).contains(&part.len()) && part.bytes().all(|b| b.is_ascii_digit())
     };
-    if !digits(h, 2) || !digits(m, 2) || m.len() != 2 {
-        return Err(bad());
+    if !digits(h, 2) || m.len() != 2 || !digits(m, 2) {
+        return None;
     }
-    let (h, m): (u32, u32) = (h.parse().map_err(|_| bad())?, m.parse().map_err(|_| bad())?);
-    if h < 24 && m < 60 {
-        Ok(h * 3600 + m * 60)
-    } else {
-        Err(bad())
-    }
+    let (h, m): (u32, u32) = (h.parse().ok()?, m.parse().ok()?);
+    (h < 24 && m < 60).then_some(h * 3600 + m * 60)
+}
+
+/// Reads a time of day as `H:MM` or `HH:MM` (24-hour): seconds after midnight.
+fn time_of_day(text: &str) -> Result<u32, String> {
+    hours_minutes(text).ok_or_else(|| {
+        format!(
+            "'{}' is not a time of day: write it as hours:minutes, e.g. 6:00",
+            text.trim()
+        )
+    })
 }
 
 /// Reads pounds as whole pence: a number with at most two decimals, more than zero when

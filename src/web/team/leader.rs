@@ -97,7 +97,6 @@ fn home(
 /// One person of the team's yesterday.
 struct YesterdayRow {
     name: String,
-    worker_id: String,
     trays: u64,
     kg: f64,
     hours: f64,
@@ -153,7 +152,6 @@ pub(super) async fn yesterday(
                 })
                 .map(|w| YesterdayRow {
                     name: w.pay.name.clone(),
-                    worker_id: w.pay.worker_id.clone(),
                     trays: w.trays(),
                     kg: w.kg(),
                     hours: w.pay.hours,
