@@ -11,7 +11,8 @@
 //!
 //! **Cost per kg** apportions each worker's pay for the day to the fields they scanned trays
 //! on, by kilograms; a worker with no trays (a runner) is apportioned to their planned team's
-//! fields by what each field yielded. It is an apportionment for comparing teams and fields,
+//! fields by what each field yielded (one planned nowhere, with no trays, to no field: their
+//! pay is in the totals only). It is an apportionment for comparing teams and fields,
 //! not a payment: the payroll's lines are the money.
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};

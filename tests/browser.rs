@@ -169,8 +169,11 @@ db_test! {
         let options = browser.find_all(&format!("{form} select[name=to] option")).await;
         assert!(options.len() >= 2, "a move needs another team to go to");
         browser.click_element(&options[1]).await;
+        // A mark on this document, so that the wait below reads the page the move loads, whole,
+        // and not this one while it goes.
+        browser.script("window.beforeTheMove = true; return null;").await;
         browser.click(&format!("{form} button")).await;
-        browser.wait_for(&format!("document.querySelector('#metrics') && document.querySelector('#metrics').innerText !== {}", serde_json::Value::String(before.clone())), 30).await;
+        browser.wait_for(&format!("!window.beforeTheMove && document.readyState === 'complete' && document.querySelector('#metrics') && document.querySelector('#metrics').innerText !== {}", serde_json::Value::String(before.clone())), 30).await;
         let after = browser.text("#metrics").await;
         browser.screenshot(&shot("3-moved")).await;
         assert_ne!(before, after);

@@ -227,7 +227,11 @@ pub async fn run(database_url: &str, args: &PayCommandArgs) -> Result<()> {
     );
     for w in &payroll.workers {
         let kg: f64 = w.kg.values().sum();
-        let mark = if w.hours_estimated { "*" } else { " " };
+        let mark = match (w.hours_corrected, w.hours_estimated) {
+            (true, _) => "†",
+            (false, true) => "*",
+            (false, false) => " ",
+        };
         outln!(
             "{:<8} {:<22} {:<10} {:>6.2}{mark} {:>8.1} {:>9} {:>9} {:>8} {:>9}",
             w.worker_id,
@@ -260,7 +264,7 @@ pub async fn run(database_url: &str, args: &PayCommandArgs) -> Result<()> {
         .map(|a| format!("per {} £{}", a.as_str(), t.topup_by_assessment[&a]))
         .collect();
     outln!(
-        "Top-up assessed per {}; {} (* hours estimated from the scans).",
+        "Top-up assessed per {}; {} (* hours estimated from the scans, † a correction).",
         payroll.assessment.as_str(),
         other.join(", ")
     );

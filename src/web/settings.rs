@@ -188,28 +188,36 @@ fn fruits() -> Vec<(String, String)> {
 async fn page(state: &AppState, user: User, saved: bool) -> Result<SettingsPage, WebError> {
     let db = &state.db;
     let rules = settings::pay_rules(db).await?;
-    let pay = settings::pay_settings(db).await?;
     let today = pay_db::last_picking_date(db)
         .await?
         .unwrap_or_else(|| chrono::Local::now().date_naive());
-    let (period, first) = match pay.period {
+    let (period, first) = match rules.period {
         PayPeriod::Day => ("day", Weekday::Mon),
         PayPeriod::Week(first) => ("week", first),
     };
+    let wage_in_force = rules
+        .minimum_wage
+        .iter()
+        .rev()
+        .find(|(f, _)| *f <= today)
+        .map(|&(f, _)| f);
     let wages = rules
         .minimum_wage
         .iter()
         .map(|&(from, pence)| WageRow {
             from,
             pounds: Pence(pence),
-            in_force: rules
-                .minimum_wage
-                .iter()
-                .rev()
-                .find(|(f, _)| *f <= today)
-                .is_some_and(|(f, _)| *f == from),
+            in_force: wage_in_force == Some(from),
         })
         .collect();
+    let rate_in_force = |fruit: Fruit| {
+        rules
+            .piece_rates
+            .iter()
+            .rev()
+            .find(|(f, r, _)| *r == fruit && *f <= today)
+            .map(|&(f, _, _)| f)
+    };
     let rates = rules
         .piece_rates
         .iter()
@@ -217,18 +225,14 @@ async fn page(state: &AppState, user: User, saved: bool) -> Result<SettingsPage,
             from,
             fruit,
             rate,
-            in_force: rules
-                .piece_rates
-                .iter()
-                .rev()
-                .find(|(f, r, _)| *r == fruit && *f <= today)
-                .is_some_and(|(f, _, _)| *f == from),
+            in_force: rate_in_force(fruit) == Some(from),
         })
         .collect();
+    let speeds = measured_speeds(state).await?;
     let mut fairness = Vec::new();
     for fruit in Fruit::ALL {
         if let Some(rate) = rules.piece_rate_on(today, fruit) {
-            fairness.extend(fairness_of(state, &rules, pay.fair_pct, today, fruit, rate).await?);
+            fairness.extend(fairness_of(state, &rules, &speeds, today, fruit, rate).await?);
         }
     }
     Ok(SettingsPage {
@@ -241,11 +245,11 @@ async fn page(state: &AppState, user: User, saved: bool) -> Result<SettingsPage,
         ),
         periods: menu(choices(&PERIODS), period),
         week_starts: menu(weekdays(), &first.num_days_from_monday().to_string()),
-        assessments: menu(choices(&ASSESSMENTS), pay.assessment.as_str()),
+        assessments: menu(choices(&ASSESSMENTS), rules.assessment.as_str()),
         fair_pct: Input::new(
             "fair_pct",
             "A fair piece rate gives the average worker (% of the minimum an hour)",
-            pay.fair_pct.to_string(),
+            rules.fair_pct.to_string(),
         ),
         today,
         wages,
@@ -263,22 +267,30 @@ async fn page(state: &AppState, user: User, saved: bool) -> Result<SettingsPage,
     })
 }
 
-/// What `rate` of `fruit` gives the average worker an hour on `date` (the mean of the measured
-/// speeds of the worker model), against `fair_pct` of the minimum then; `None` when nobody has
-/// a measured speed at the fruit.
+/// Every measured speed of the worker model, g/s, by fruit.
+async fn measured_speeds(state: &AppState) -> Result<Vec<(Fruit, f64)>, WebError> {
+    Ok(worker_model::stored_details(&state.db, None)
+        .await?
+        .into_iter()
+        .filter_map(|d| Some((d.fruit, d.measured_speed_g_per_s?)))
+        .collect())
+}
+
+/// What `rate` of `fruit` gives the average worker an hour on `date` (the mean of the
+/// worker model's measured `speeds` at the fruit), against the rules' fair percentage of the
+/// minimum then; `None` when nobody has a measured speed at the fruit.
 async fn fairness_of(
     state: &AppState,
     rules: &PayRules,
-    fair_pct: u32,
+    speeds: &[(Fruit, f64)],
     date: NaiveDate,
     fruit: Fruit,
     rate: PieceRate,
 ) -> Result<Option<Fairness>, WebError> {
-    let speeds: Vec<f64> = worker_model::stored_details(&state.db, None)
-        .await?
-        .into_iter()
-        .filter(|d| d.fruit == fruit)
-        .filter_map(|d| d.measured_speed_g_per_s)
+    let speeds: Vec<f64> = speeds
+        .iter()
+        .filter(|(f, _)| *f == fruit)
+        .map(|&(_, speed)| speed)
         .collect();
     let Some(minimum) = rules.minimum_on(date) else {
         return Ok(None);
@@ -289,7 +301,7 @@ async fn fairness_of(
     let speed = speeds.iter().sum::<f64>() / speeds.len() as f64;
     let tray_g = settings::mean_tray_g(&state.db, fruit).await?;
     let earns = Pence(rate.pence_per_h(speed, tray_g).round() as i64);
-    let target = Pence((minimum * i64::from(fair_pct) + 50) / 100);
+    let target = Pence((minimum * i64::from(rules.fair_pct) + 50) / 100);
     Ok(Some(Fairness {
         fruit,
         rate: rate.to_string(),
@@ -559,7 +571,6 @@ async fn check(
 ) -> Result<Checked, WebError> {
     let db = &state.db;
     let rules = settings::pay_rules(db).await?;
-    let pay = settings::pay_settings(db).await?;
     let last = pay_db::last_picking_date(db)
         .await?
         .unwrap_or_else(|| chrono::Local::now().date_naive());
@@ -578,7 +589,15 @@ async fn check(
         fruit,
         rate,
         from,
-        fairness: fairness_of(state, &rules, pay.fair_pct, last, fruit, rate).await?,
+        fairness: fairness_of(
+            state,
+            &rules,
+            &measured_speeds(state).await?,
+            last,
+            fruit,
+            rate,
+        )
+        .await?,
         kg: weight_g as f64 / 1000.0,
         trays,
         paid: Pence(paid),
