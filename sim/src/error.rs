@@ -17,6 +17,9 @@ pub enum SimError {
     /// A strategy name or combination the paper does not define (e.g. P-SSI, §3.3.4).
     #[error("unknown or undefined strategy: {0}")]
     InvalidStrategy(String),
+    /// A number of the setup out of its range (a fill ratio, a speed, an error, the runs).
+    #[error("invalid setting: {0}")]
+    InvalidSetting(String),
     /// Two places of the field are not connected by any walkable path.
     #[error("no path from ({0}, {1}) to ({2}, {3}) on the field grid")]
     Unreachable(i32, i32, i32, i32),

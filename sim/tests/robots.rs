@@ -253,3 +253,81 @@ fn metrics_follow_their_equations() {
     assert!((m.trays_per_hour - out.trays.len() as f64 * 3600.0 / out.block_time_s).abs() < 1e-9);
     assert_eq!(m.mean_wait_s, 0.0);
 }
+
+#[test]
+fn each_kind_of_mistake_is_refused_with_its_own_reason_and_fill_ratio_0_runs() {
+    let block = Block {
+        furrows: 4,
+        ..one_furrow()
+    };
+    let crew = constant_crew(100.0, 0.1, 1.0, 6.0);
+    let harvest = Harvest::draw(&crew, 3, 10, 1);
+    let reason = |setup: RunSetup| run(&block, &harvest, &setup, 1).unwrap_err().to_string();
+    let predictive = |fill_ratio| Policy::Predictive {
+        fill_ratio,
+        solver: Solver::SrptConvert,
+    };
+    // The thesis sweeps the fill ratio from 0: every request then enters as its tray begins.
+    let from_the_start = run(
+        &block,
+        &harvest,
+        &RunSetup::new(predictive(0.0), robots(1, 1.5)),
+        1,
+    );
+    assert!(from_the_start.is_ok_and(|out| !out.trays.is_empty()));
+    assert!(
+        reason(RunSetup::new(predictive(1.5), robots(1, 1.5)))
+            .starts_with("invalid setting: the fill ratio must be from 0 to 1, not 1.5")
+    );
+    let noisy = MsaSettings {
+        location_noise_m: -0.5,
+        ..MsaSettings::PAPER
+    };
+    assert_eq!(
+        reason(RunSetup::new(Policy::Msa(noisy), robots(1, 0.5))),
+        "invalid setting: the location noise must be a number of 0 or more, not -0.5"
+    );
+    assert!(
+        reason(RunSetup::new(Policy::REACTIVE, robots(1, 0.0)))
+            .starts_with("invalid setting: robot speeds must be positive")
+    );
+    assert!(
+        reason(RunSetup::new(Policy::REACTIVE, Carriers::None))
+            .starts_with("unknown or undefined strategy: policy reactive needs robots or runners")
+    );
+    let manual = RunSetup::new(Policy::Manual, Carriers::None);
+    for runs in [0, sim::robots::MOST_RUNS + 1] {
+        let refused = monte_carlo(&block, &crew, 3, &manual, runs, 1, &|| {}).unwrap_err();
+        assert_eq!(
+            refused.to_string(),
+            format!("invalid setting: the runs must be from 1 to 100000, not {runs}")
+        );
+    }
+}
+
+#[test]
+fn a_crew_larger_than_the_blocks_furrows_starts_its_extra_pickers_in_the_upper_halves() {
+    // Three pickers on two furrows: two in the lower halves, the third in an upper half, and
+    // each of the three picks (before, the third was silently left out).
+    let block = Block {
+        furrows: 2,
+        ..one_furrow()
+    };
+    let crew = constant_crew(100.0, 0.1, 1.0, 6.0);
+    let harvest = Harvest::draw(&crew, 3, trays_per_picker(&block, &crew, 3), 1);
+    let manual = RunSetup::new(Policy::Manual, Carriers::None);
+    let out = run(&block, &harvest, &manual, 1).unwrap();
+    assert_eq!(out.pickers, 3);
+    for p in 0..3 {
+        assert!(
+            out.trays.iter().any(|t| t.picker == p),
+            "picker {p} picked nothing"
+        );
+    }
+    // Five are more than one in each half of each furrow: refused, saying so.
+    let five = Harvest::draw(&crew, 5, 10, 1);
+    assert_eq!(
+        run(&block, &five, &manual, 1).unwrap_err().to_string(),
+        "invalid team: a crew of 5 pickers on a block of 2 furrows: at most two a furrow, one in each half"
+    );
+}

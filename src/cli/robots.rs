@@ -220,8 +220,15 @@ pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCod
             planned.pickers.len()
         }
     };
-    if pickers == 0 || args.runs == 0 {
-        return Err(invalid("--pickers and --runs must be at least 1"));
+    if pickers == 0 {
+        return Err(invalid("--pickers must be at least 1"));
+    }
+    if !(1..=sim::robots::MOST_RUNS).contains(&args.runs) {
+        return Err(invalid(format!(
+            "--runs must be from 1 to {}, not {}",
+            sim::robots::MOST_RUNS,
+            args.runs
+        )));
     }
     let setups = setups(args, pickers)?;
     let bar = progress_bar((setups.len() * args.runs) as u64);
@@ -269,10 +276,14 @@ fn setups(args: &RobotsArgs, pickers: usize) -> Result<Vec<RunSetup>> {
         (Some(h), Some(f)) => (h, f),
         _ => (args.robot_speed, args.robot_speed),
     };
+    if args.robots.contains(&0) {
+        return Err(invalid(
+            "--robots 0: a harvest without robots is --policy manual (it is in the table by default), or --runners K",
+        ));
+    }
     let mut carriers: Vec<Carriers> = args
         .robots
         .iter()
-        .filter(|&&n| n > 0)
         .map(|&count| Carriers::Robots {
             count,
             headland_speed_m_per_s: headland,

@@ -116,6 +116,22 @@ pub fn trays_per_picker(block: &Block, crew: &CrewDistributions, pickers: usize)
     (3.0 * block_m / (per_tray_m * pickers.max(1) as f64)).ceil() as usize + 10
 }
 
+/// The most Monte Carlo runs of one setup a caller may ask for: beyond it a count is a typing
+/// mistake rather than a wish for precision (a 95 % interval's half-width falls only with
+/// the square root of the runs).
+pub const MOST_RUNS: usize = 100_000;
+
+/// Refuses no runs and more than [`MOST_RUNS`].
+pub(super) fn check_runs(runs: usize) -> Result<(), SimError> {
+    if (1..=MOST_RUNS).contains(&runs) {
+        Ok(())
+    } else {
+        Err(SimError::InvalidSetting(format!(
+            "the runs must be from 1 to {MOST_RUNS}, not {runs}"
+        )))
+    }
+}
+
 /// Runs `runs` harvests in parallel (rayon) with seeds `seed`, `seed + 1`, …; run i draws
 /// its [`Harvest`] from seed + i for a crew of `pickers`, so every setup given the same seed
 /// sees the same harvests. `progress` is called once per finished run.
@@ -129,11 +145,7 @@ pub fn monte_carlo(
     progress: &(dyn Fn() + Sync),
 ) -> Result<RobotsReport, SimError> {
     crew.validate()?;
-    if runs == 0 {
-        return Err(SimError::InvalidStrategy(
-            "at least one run is needed".into(),
-        ));
-    }
+    check_runs(runs)?;
     let per_picker = trays_per_picker(block, crew, pickers);
     let metrics: Vec<RunMetrics> = (0..runs)
         .into_par_iter()

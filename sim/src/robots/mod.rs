@@ -27,7 +27,7 @@ pub mod schedule;
 
 pub use block::{Block, Place, Route, Section};
 pub use crew::{CrewDistributions, Distribution, Harvest, TrayDraw};
-pub use metrics::{RobotsReport, RunMetrics, monte_carlo, summarise, trays_per_picker};
+pub use metrics::{MOST_RUNS, RobotsReport, RunMetrics, monte_carlo, summarise, trays_per_picker};
 pub use msa::{MsaContext, OpenRequest, msa_decision};
 pub use planned::{PlannedCrew, monte_carlo_planned};
 pub use policy::{Carriers, MsaSettings, Policy, RunSetup, Solver};

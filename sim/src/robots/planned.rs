@@ -79,11 +79,7 @@ pub fn monte_carlo_planned(
     progress: &(dyn Fn() + Sync),
 ) -> Result<RobotsReport, SimError> {
     crew.validate()?;
-    if runs == 0 {
-        return Err(SimError::InvalidStrategy(
-            "at least one run is needed".into(),
-        ));
-    }
+    super::metrics::check_runs(runs)?;
     let per_picker = crew.trays_per_picker(block);
     let metrics: Vec<RunMetrics> = (0..runs)
         .into_par_iter()

@@ -183,15 +183,28 @@ impl RunSetup {
             }
             _ => {}
         }
+        let out_of_range = |m: String| Err(SimError::InvalidSetting(m));
         if let Some(fr) = self.policy.fill_ratio()
-            && !(fr > 0.0 && fr <= 1.0)
+            && !(0.0..=1.0).contains(&fr)
         {
-            return bad(format!("fill ratio must be in (0, 1], not {fr}"));
+            return out_of_range(format!("the fill ratio must be from 0 to 1, not {fr}"));
         }
-        if let Policy::Msa(m) = self.policy
-            && (m.scenarios == 0 || m.bias_fraction < 0.0 || m.sigma_s < 0.0 || m.safety_m < 0.0)
-        {
-            return bad("MSA needs at least one scenario and non-negative errors".into());
+        if let Policy::Msa(m) = self.policy {
+            if m.scenarios == 0 {
+                return out_of_range("MSA needs at least one scenario".into());
+            }
+            for (name, value) in [
+                ("the bias fraction", m.bias_fraction),
+                ("the prediction error", m.sigma_s),
+                ("the safety distance", m.safety_m),
+                ("the location noise", m.location_noise_m),
+            ] {
+                if !(value.is_finite() && value >= 0.0) {
+                    return out_of_range(format!(
+                        "{name} must be a number of 0 or more, not {value}"
+                    ));
+                }
+            }
         }
         if let Carriers::Robots {
             headland_speed_m_per_s: h,
@@ -200,7 +213,7 @@ impl RunSetup {
         } = self.carriers
             && !(h > 0.0 && f > 0.0 && h.is_finite() && f.is_finite())
         {
-            return bad(format!(
+            return out_of_range(format!(
                 "robot speeds must be positive, not {h} and {f} m/s"
             ));
         }
@@ -211,7 +224,9 @@ impl RunSetup {
             )));
         }
         if !(self.step_s > 0.0 && self.load_s >= 0.0 && self.unload_s >= 0.0) {
-            return bad("the step must be positive and the tray times non-negative".into());
+            return out_of_range(
+                "the step must be positive and the tray times non-negative".into(),
+            );
         }
         Ok(())
     }

@@ -297,12 +297,25 @@ pub fn run(
         vec![FurrowState::Open; block.furrows],
         vec![FurrowState::Open; block.furrows],
     ];
-    let pickers = (0..crew.min(block.furrows))
+    // One picker a furrow half: the lower halves first, then (a crew larger than the block's
+    // furrows) the upper halves, as two pickers share a row from either end.
+    if crew > 2 * block.furrows {
+        return Err(SimError::InvalidTeam(format!(
+            "a crew of {crew} pickers on a block of {} furrows: at most two a furrow, one in each half",
+            block.furrows
+        )));
+    }
+    let pickers = (0..crew)
         .map(|p| {
-            furrows[0][p] = FurrowState::Taken;
+            let (section, furrow) = if p < block.furrows {
+                (Section::Lower, p)
+            } else {
+                (Section::Upper, p - block.furrows)
+            };
+            furrows[section.index()][furrow] = FurrowState::Taken;
             Picker {
                 mode: PickerMode::Picking,
-                spot: block.place(Section::Lower, p, block.split_depth_m()),
+                spot: block.place(section, furrow, block.split_depth_m()),
                 tray: 0,
                 picked_s: 0.0,
                 tray_started_s: 0.0,
