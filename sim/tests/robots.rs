@@ -331,3 +331,41 @@ fn a_crew_larger_than_the_blocks_furrows_starts_its_extra_pickers_in_the_upper_h
         "invalid team: a crew of 5 pickers on a block of 2 furrows: at most two a furrow, one in each half"
     );
 }
+
+#[test]
+fn branch_and_bound_says_how_many_of_its_decisions_it_proved_optimal() {
+    // A few open requests at a time: every search ends, so every decision is proven.
+    let block = Block {
+        furrows: 4,
+        ..one_furrow()
+    };
+    let crew = constant_crew(100.0, 0.1, 1.0, 6.0);
+    let harvest = Harvest::draw(&crew, 3, trays_per_picker(&block, &crew, 3), 1);
+    let setup = |solver| {
+        RunSetup::new(
+            Policy::Predictive {
+                fill_ratio: 0.8,
+                solver,
+            },
+            robots(1, 1.5),
+        )
+    };
+    let bab = run(&block, &harvest, &setup(Solver::BranchAndBound), 1).unwrap();
+    assert!(bab.searches.decisions > 0);
+    assert_eq!(bab.searches.proven, bab.searches.decisions);
+    let report = monte_carlo(
+        &block,
+        &crew,
+        3,
+        &setup(Solver::BranchAndBound),
+        2,
+        1,
+        &|| {},
+    )
+    .unwrap();
+    assert_eq!(report.proven_optimal_pct(), Some(100.0));
+    // SRPT-CONVERT is a heuristic: it makes no searches, and says nothing of proof.
+    let srpt = monte_carlo(&block, &crew, 3, &setup(Solver::SrptConvert), 2, 1, &|| {}).unwrap();
+    assert_eq!(srpt.searches.decisions, 0);
+    assert_eq!(srpt.proven_optimal_pct(), None);
+}

@@ -133,6 +133,10 @@ struct Row {
     block_time_s: f64,
     rejected_pct: f64,
     relative_precision: f64,
+    /// Branch and bound only: the share of its decisions searched to the end (proven
+    /// optimal); the rest stopped at the node limit with the best schedule found.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    proven_optimal_pct: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -364,6 +368,7 @@ fn row(report: &RobotsReport, crew: usize) -> Row {
         block_time_s: report.block_time_s.mean,
         rejected_pct: report.rejected_pct.mean,
         relative_precision: report.relative_precision,
+        proven_optimal_pct: report.proven_optimal_pct(),
     }
 }
 
@@ -526,5 +531,14 @@ fn print_text(rows: &[Row], args: &RobotsArgs, pickers: usize, title: &str) {
             r.rejected_pct,
             100.0 * r.relative_precision
         );
+    }
+    for r in rows {
+        if let Some(pct) = r.proven_optimal_pct {
+            outln!(
+                "branch and bound at FR {} with {} robots: {pct:.1} % of its decisions proven optimal (the rest stopped at the node limit with the best schedule found)",
+                r.fr.map_or("-".into(), |f| format!("{f}")),
+                r.robots
+            );
+        }
     }
 }

@@ -6,7 +6,7 @@ use serde::Serialize;
 use super::block::Block;
 use super::crew::{CrewDistributions, Harvest};
 use super::policy::RunSetup;
-use super::run::{CarriedBy, RunOutcome, run};
+use super::run::{CarriedBy, RunOutcome, Searches, run};
 use crate::error::SimError;
 use crate::stats::Summary;
 
@@ -33,6 +33,8 @@ pub struct RunMetrics {
     pub mean_distance_m: f64,
     /// Mean Δt_ef, s.
     pub mean_productive_s: f64,
+    /// Branch and bound's decisions, and those proven optimal.
+    pub searches: Searches,
 }
 
 impl RunMetrics {
@@ -69,6 +71,7 @@ impl RunMetrics {
             rejected_pct: 100.0 * trays.iter().filter(|t| t.rejected).count() as f64 / n,
             mean_distance_m: trays.iter().map(|t| t.distance_m).sum::<f64>() / n,
             mean_productive_s: productive / n,
+            searches: outcome.searches,
         })
     }
 }
@@ -105,6 +108,17 @@ pub struct RobotsReport {
     /// mean wait; the non-productive time is used here because it is the headline figure and
     /// is never zero (an all-manual run has no wait at all).
     pub relative_precision: f64,
+    /// Branch and bound's decisions over every run, and those proven optimal.
+    pub searches: Searches,
+}
+
+impl RobotsReport {
+    /// The share of branch and bound's decisions proven optimal, %; `None` without any (the
+    /// other policies).
+    pub fn proven_optimal_pct(&self) -> Option<f64> {
+        let s = self.searches;
+        (s.decisions > 0).then(|| 100.0 * s.proven as f64 / s.decisions as f64)
+    }
 }
 
 /// The number of trays drawn per picker: three times the expected share of the block, and
@@ -184,5 +198,9 @@ pub fn summarise(setup: RunSetup, metrics: &[RunMetrics]) -> RobotsReport {
         distance_m: of(|m| m.mean_distance_m),
         productive_s: of(|m| m.mean_productive_s),
         relative_precision,
+        searches: Searches {
+            decisions: metrics.iter().map(|m| m.searches.decisions).sum(),
+            proven: metrics.iter().map(|m| m.searches.proven).sum(),
+        },
     }
 }

@@ -31,5 +31,5 @@ pub use metrics::{MOST_RUNS, RobotsReport, RunMetrics, monte_carlo, summarise, t
 pub use msa::{MsaContext, OpenRequest, msa_decision};
 pub use planned::{PlannedCrew, monte_carlo_planned};
 pub use policy::{Carriers, MsaSettings, Policy, RunSetup, Solver};
-pub use run::{CarriedBy, RunOutcome, TrayRecord, run};
+pub use run::{CarriedBy, RunOutcome, Searches, TrayRecord, run};
 pub use scenario::{PENG_2021_PICKERS, peng_2021_crew};

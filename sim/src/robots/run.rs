@@ -104,6 +104,19 @@ pub struct RunOutcome {
     pub block_time_s: f64,
     /// Pickers who picked (the crew less its runners).
     pub pickers: usize,
+    /// Branch and bound's decisions (none under the other policies), and how many of them
+    /// searched to the end, so that their schedule is proven optimal; the others stopped at
+    /// the node limit with the best schedule found.
+    pub searches: Searches,
+}
+
+/// How many branch-and-bound decisions a run made, and how many were proven optimal.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Searches {
+    /// Decisions made by branch and bound.
+    pub decisions: u64,
+    /// Of those, the ones that searched to the end.
+    pub proven: u64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -264,6 +277,7 @@ struct World<'a> {
     last_event_s: f64,
     rng: ChaCha8Rng,
     t: f64,
+    searches: Searches,
 }
 
 /// Harvests `block` with the first `harvest.pickers() − runners` pickers of `harvest` under
@@ -352,6 +366,7 @@ pub fn run(
         last_event_s: 0.0,
         rng: ChaCha8Rng::seed_from_u64(seed),
         t: 0.0,
+        searches: Searches::default(),
     };
     world.simulate()?;
     let pickers = world.pickers.len();
@@ -359,6 +374,7 @@ pub fn run(
         trays: world.trays,
         block_time_s: world.last_event_s,
         pickers,
+        searches: world.searches,
     })
 }
 

@@ -62,7 +62,10 @@ impl World<'_> {
         let schedule = match solver {
             Solver::SrptConvert => schedule::srpt_convert(&jobs, available),
             Solver::BranchAndBound => {
-                schedule::branch_and_bound_limited(&jobs, available, BAB_NODE_LIMIT).schedule
+                let search = schedule::branch_and_bound_limited(&jobs, available, BAB_NODE_LIMIT);
+                self.searches.decisions += 1;
+                self.searches.proven += u64::from(search.proven_optimal);
+                search.schedule
             }
         };
         self.table = schedule
