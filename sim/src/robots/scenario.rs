@@ -33,7 +33,9 @@ impl Block {
 /// all-manual run gives the field measurements the thesis quotes: mean tray fill 275.5 s (Fig.
 /// 12), mean non-productive time 84.5 s (§7.3), mean station-to-full-tray distance ≈ 39.7 m
 /// (Fig. 15). The histograms themselves are not printed in the thesis, so the shapes are
-/// chosen: normals cut to plausible ranges.
+/// chosen: normals cut to plausible ranges. The walking speed is such a fit, and it lies above
+/// every picker's mean speed that Ch. 4 Table 17 measured (0.49–1.02 m/s): RESULTS.md ("The
+/// walking speed against Ch. 4 Table 17") gives the figures at Table 17's speeds.
 pub fn peng_2021_crew() -> CrewDistributions {
     CrewDistributions {
         pick_s: Distribution::Normal {
