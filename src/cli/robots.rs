@@ -18,6 +18,8 @@ use sim::robots::{
 
 use crate::charts::{self, TransportLine};
 use crate::error::{Error, Result};
+use crate::pay::Pence;
+use crate::team::costs::{self, Candidate, PickerPay, TransportCosts};
 use crate::team::transport::ROBOT_SPEED_M_PER_S;
 
 /// A scheduling policy as `--policy` names it.
@@ -112,6 +114,19 @@ pub struct RobotsArgs {
     /// a level line (Peng Fig. 14), as SVG.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
+    /// A planned team only: a robot's cost an hour in use, in pounds; with
+    /// `--robot-cost-per-day`, every row is priced and the cheapest in time recommended.
+    #[arg(long, value_name = "POUNDS", requires_all = ["plan_date", "robot_cost_per_day"])]
+    pub robot_cost_per_h: Option<f64>,
+    /// A robot's cost a day hired, in pounds.
+    #[arg(long, value_name = "POUNDS", requires = "robot_cost_per_h")]
+    pub robot_cost_per_day: Option<f64>,
+    /// A runner's wage an hour, in pounds [default: the minimum wage in force on the day].
+    #[arg(long, value_name = "POUNDS", requires = "robot_cost_per_h")]
+    pub runner_wage: Option<f64>,
+    /// When the fruit must be picked by, `HH:MM` [default: no deadline].
+    #[arg(long, value_name = "HH:MM", requires = "robot_cost_per_h")]
+    pub picked_by: Option<String>,
 }
 
 /// One row of the `--json` document.
@@ -137,11 +152,43 @@ struct Row {
     /// optimal); the rest stopped at the node limit with the best schedule found.
     #[serde(skip_serializing_if = "Option::is_none")]
     proven_optimal_pct: Option<f64>,
+    /// Priced rows only (`--robot-cost-per-h`): the pickers' and runners' pay, the robots'
+    /// cost, their sum per kg (pounds) and whether the mean finish is by `--picked-by`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    labour_cost: Option<Pence>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    robot_cost: Option<Pence>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cost_per_kg: Option<Pence>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    finishes_by_deadline: Option<bool>,
+    #[serde(skip)]
+    block_time_ci95_s: [f64; 2],
 }
 
 #[derive(Serialize)]
 struct Document<'a> {
     results: &'a [Row],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    recommended: Option<Recommended>,
+}
+
+/// The recommended row of a priced comparison.
+#[derive(Debug, Serialize)]
+struct Recommended {
+    policy: &'static str,
+    fr: Option<f64>,
+    robots: usize,
+    runners: usize,
+    reason: String,
+}
+
+/// What a planned team's rows are priced with.
+struct Pricing {
+    costs: TransportCosts,
+    pay: PickerPay,
+    start_s: u32,
+    kg: f64,
 }
 
 /// Whose harvest is run: the scenario's crew of equals (and its size), or a planned team's
@@ -157,7 +204,7 @@ async fn planned_team(
     date: NaiveDate,
     team: &str,
     args: &RobotsArgs,
-) -> Result<(Block, Crew, String)> {
+) -> Result<(Block, Crew, String, Option<Pricing>)> {
     if args.pickers.is_some() {
         return Err(invalid(
             "--pickers is the scenario's crew size; a planned team has its own members",
@@ -165,6 +212,8 @@ async fn planned_team(
     }
     let db = super::connect(database_url).await?;
     let planned = crate::db::plans::planned_team_field(&db, date, team).await?;
+    let rates = crate::db::settings::pay_rates_on(&db, date).await?;
+    let start_s = crate::db::settings::picking_start_s(&db).await?;
     db.close().await;
     let (status, planned) = planned.ok_or_else(|| {
         invalid(format!(
@@ -182,12 +231,45 @@ async fn planned_team(
         "plan #{} ({status}) for {date}: {team}'s team on field {} ({} furrows of {} m)",
         planned.plan_id, planned.field_id, block.furrows, block.furrow_length_m
     );
-    Ok((block, Crew::Planned(crew), title))
+    let pricing = match (args.robot_cost_per_h, args.robot_cost_per_day) {
+        (Some(per_h), Some(per_day)) => {
+            let pounds = |name: &str, value: f64| {
+                if value.is_finite() && (0.0..=10_000.0).contains(&value) {
+                    Ok(value * 100.0)
+                } else {
+                    Err(invalid(format!(
+                        "{name} must be from £0 to £10,000, not {value}"
+                    )))
+                }
+            };
+            let kg = planned.estimated_yield_g as f64 / 1000.0;
+            let rate = planned.fruit.map_or(0.0, |f| rates.rate_per_kg(f));
+            Some(Pricing {
+                costs: TransportCosts {
+                    runner_pence_per_h: match args.runner_wage {
+                        Some(wage) => pounds("--runner-wage", wage)?,
+                        None => rates.minimum_wage_per_h * 100.0,
+                    },
+                    robot_pence_per_h: pounds("--robot-cost-per-h", per_h)?,
+                    robot_pence_per_day: pounds("--robot-cost-per-day", per_day)?,
+                    picked_by_s: args.picked_by.as_deref().map(clock).transpose()?,
+                },
+                pay: PickerPay {
+                    minimum_pence_per_h: rates.minimum_wage_per_h * 100.0,
+                    piece_pence: kg * rate * 100.0,
+                },
+                start_s,
+                kg,
+            })
+        }
+        _ => None,
+    };
+    Ok((block, Crew::Planned(crew), title, pricing))
 }
 
 /// Runs the comparison and prints and draws what was asked for.
 pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCode> {
-    let (block, crew, title) = match (
+    let (block, crew, title, pricing) = match (
         args.scenario.as_deref(),
         args.plan_date,
         args.team.as_deref(),
@@ -202,6 +284,7 @@ pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCod
                 Block::peng_2021(),
                 Crew::Equal(crew, pickers),
                 "peng-2021".to_owned(),
+                None,
             )
         }
         (Some(other), None, None) => {
@@ -257,16 +340,83 @@ pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCod
         reports.push(report);
     }
     bar.finish_and_clear();
-    let rows: Vec<Row> = reports.iter().map(|r| row(r, pickers)).collect();
+    let mut rows: Vec<Row> = reports.iter().map(|r| row(r, pickers)).collect();
+    let recommended = pricing.as_ref().and_then(|p| price(&mut rows, p));
     if let Some(path) = &args.svg {
         write(path, &chart(&rows, args)?)?;
     }
     if args.json {
-        super::json_line(&Document { results: &rows })?;
+        super::json_line(&Document {
+            results: &rows,
+            recommended,
+        })?;
     } else {
         print_text(&rows, args, pickers, &title);
+        print_costs(&rows, recommended.as_ref());
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Reads `HH:MM` as seconds after midnight.
+fn clock(text: &str) -> Result<u32> {
+    let bad = || {
+        invalid(format!(
+            "--picked-by {text:?}: write hours:minutes, e.g. 11:30"
+        ))
+    };
+    let (h, m) = text.trim().split_once(':').ok_or_else(bad)?;
+    let (h, m): (u32, u32) = (h.parse().map_err(|_| bad())?, m.parse().map_err(|_| bad())?);
+    if h < 24 && m < 60 && text.trim().len() <= 5 {
+        Ok(h * 3600 + m * 60)
+    } else {
+        Err(bad())
+    }
+}
+
+/// The priced rows' costs, and the recommendation, under the table.
+fn print_costs(rows: &[Row], recommended: Option<&Recommended>) {
+    let Some(recommended) = recommended else {
+        return;
+    };
+    outln!();
+    outln!(
+        "{:<9} {:>5} {:>6} {:>5} {:>10} {:>10} {:>8} {:>8}",
+        "policy",
+        "FR",
+        "robots",
+        "run",
+        "labour £",
+        "robots £",
+        "£/kg",
+        "in time"
+    );
+    for r in rows {
+        outln!(
+            "{:<9} {:>5} {:>6} {:>5} {:>10} {:>10} {:>8} {:>8}",
+            r.policy,
+            r.fr.map_or("-".into(), |f| format!("{f}")),
+            r.robots,
+            r.runners,
+            r.labour_cost.map(|p| p.to_string()).unwrap_or_default(),
+            r.robot_cost.map(|p| p.to_string()).unwrap_or_default(),
+            r.cost_per_kg.map(|p| p.to_string()).unwrap_or_default(),
+            match r.finishes_by_deadline {
+                Some(true) => "yes",
+                Some(false) => "no",
+                None => "-",
+            }
+        );
+    }
+    outln!(
+        "Recommended: {} with {} robots and {} runners{} — {}.",
+        recommended.policy,
+        recommended.robots,
+        recommended.runners,
+        recommended
+            .fr
+            .map_or(String::new(), |f| format!(" at FR {f}")),
+        recommended.reason
+    );
 }
 
 fn invalid(message: impl std::fmt::Display) -> Error {
@@ -369,7 +519,52 @@ fn row(report: &RobotsReport, crew: usize) -> Row {
         rejected_pct: report.rejected_pct.mean,
         relative_precision: report.relative_precision,
         proven_optimal_pct: report.proven_optimal_pct(),
+        labour_cost: None,
+        robot_cost: None,
+        cost_per_kg: None,
+        finishes_by_deadline: None,
+        block_time_ci95_s: report.block_time_s.ci95,
     }
+}
+
+impl Row {
+    fn candidate(&self) -> Candidate {
+        Candidate {
+            pickers: self.pickers,
+            runners: self.runners,
+            robots: self.robots,
+            block_time_s: self.block_time_s,
+            block_time_ci95_s: self.block_time_ci95_s,
+        }
+    }
+}
+
+/// Prices every row and says which to recommend (`crate::team::costs`).
+fn price(rows: &mut [Row], pricing: &Pricing) -> Option<Recommended> {
+    let pence = |p: f64| Pence(p.round() as i64);
+    for row in rows.iter_mut() {
+        let c = costs::cost(
+            &row.candidate(),
+            &pricing.costs,
+            &pricing.pay,
+            pricing.start_s,
+            pricing.kg,
+        );
+        row.labour_cost = Some(pence(c.labour_pence));
+        row.robot_cost = Some(pence(c.robot_pence));
+        row.cost_per_kg = Some(pence(c.per_kg_pence));
+        row.finishes_by_deadline = c.finishes_by_deadline;
+    }
+    let candidates: Vec<Candidate> = rows.iter().map(Row::candidate).collect();
+    let chosen = costs::recommend(&candidates, &pricing.costs, &pricing.pay, pricing.start_s)?;
+    let row = &rows[chosen.index];
+    Some(Recommended {
+        policy: row.policy,
+        fr: row.fr,
+        robots: row.robots,
+        runners: row.runners,
+        reason: chosen.reason,
+    })
 }
 
 /// Reads a `--distributions` file into `crew`, naming the file and line of any problem.

@@ -6,6 +6,7 @@
 //! `jobs` is the one room of the wing that reads and writes the store, draws the charts and
 //! runs on `crate::jobs::Jobs`; `harvest simulate`, `harvest robots` and the web call it.
 
+pub mod costs;
 pub mod field_plan;
 pub mod jobs;
 pub mod split;
