@@ -394,7 +394,7 @@ fn print_costs(rows: &[Row], recommended: Option<&Recommended>) {
         outln!(
             "{:<9} {:>5} {:>6} {:>5} {:>10} {:>10} {:>8} {:>8}",
             r.policy,
-            r.fr.map_or("-".into(), |f| format!("{f}")),
+            r.fr_text(),
             r.robots,
             r.runners,
             r.labour_cost.map(|p| p.to_string()).unwrap_or_default(),
@@ -528,6 +528,11 @@ fn row(report: &RobotsReport, crew: usize) -> Row {
 }
 
 impl Row {
+    /// The fill ratio as the text tables write it: `0.8`, or `-` for none.
+    fn fr_text(&self) -> String {
+        self.fr.map_or("-".into(), |f| format!("{f}"))
+    }
+
     fn candidate(&self) -> Candidate {
         Candidate {
             pickers: self.pickers,
@@ -712,7 +717,7 @@ fn print_text(rows: &[Row], args: &RobotsArgs, pickers: usize, title: &str) {
         outln!(
             "{:<9} {:>5} {:>6} {:>5} {:>9.1} {:>15} {:>7.1} {:>6.3} {:>6.3} {:>6.0} {:>8.1} {:>8.2} {:>6.1} {:>5.1}%",
             r.policy,
-            r.fr.map_or("-".into(), |f| format!("{f}")),
+            r.fr_text(),
             r.robots,
             r.runners,
             r.mean_nonproductive_s,
@@ -731,7 +736,7 @@ fn print_text(rows: &[Row], args: &RobotsArgs, pickers: usize, title: &str) {
         if let Some(pct) = r.proven_optimal_pct {
             outln!(
                 "branch and bound at FR {} with {} robots: {pct:.1} % of its decisions proven optimal (the rest stopped at the node limit with the best schedule found)",
-                r.fr.map_or("-".into(), |f| format!("{f}")),
+                r.fr_text(),
                 r.robots
             );
         }
