@@ -487,6 +487,18 @@ for (const input of document.querySelectorAll('input, select, textarea, button')
     problems.push(`${name(input)} [${box.left}, ${box.right}] is outside the window (${window.innerWidth} px)`);
   }
 }
+// The page itself never scrolls sideways (a wide table scrolls in its own box): name the widest
+// element that sticks out, so the report says what to fix.
+const viewport = document.documentElement.clientWidth;
+if (document.documentElement.scrollWidth > viewport + slack) {
+  let widest = null;
+  for (const el of document.body.querySelectorAll('*')) {
+    if (el.parentElement && el.parentElement.closest('.scroll, .table-scroll')) { continue; }
+    const box = el.getBoundingClientRect();
+    if (box.right > viewport + slack && (!widest || box.right > widest.box.right)) { widest = { el, box }; }
+  }
+  problems.push(`the page is ${document.documentElement.scrollWidth} px wide in a ${viewport} px viewport` + (widest ? `: ${name(widest.el)} reaches ${widest.box.right}` : ''));
+}
 // A word broken over lines inside a table cell (a squeezed column under `overflow-wrap:
 // anywhere` sets its letters one under another): more line boxes than the text has words.
 for (const cell of document.querySelectorAll('td, th')) {
