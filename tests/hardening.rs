@@ -55,20 +55,28 @@ db_test! {
 
         // All from one address, whose first 30 pass the rate limit; the right password is
         // the 20th sent. Before the attempts were counted ahead of the hash, every guess let
-        // through was checked, and the right one got a session.
+        // through was checked, and the right one got a session. The requests run in
+        // parallel, so which arrive first is the scheduler's: the right one may land among
+        // the free attempts and rightly get its session; what must hold is that at most the
+        // free attempts are checked, the right one among them or not.
+        const RIGHT: usize = 19;
         let attempts = (0..100)
-            .map(|i| ("anna".to_owned(), if i == 19 { password.clone() } else { format!("guess {i}") }))
+            .map(|i| ("anna".to_owned(), if i == RIGHT { password.clone() } else { format!("guess {i}") }))
             .collect();
         let responses = parallel_logins(&app, attempts).await;
 
-        assert!(responses.iter().all(|r| !has_session(r)), "a session was given during the storm");
-        let checked = responses.iter().filter(|r| r.status() == StatusCode::UNAUTHORIZED).count();
+        for (i, response) in responses.iter().enumerate().filter(|&(i, _)| i != RIGHT) {
+            assert!(!has_session(response), "guess {i} was given a session");
+        }
+        let right_checked = has_session(&responses[RIGHT]);
+        let checked = responses.iter().filter(|r| r.status() == StatusCode::UNAUTHORIZED).count()
+            + usize::from(right_checked);
         assert!(checked as i64 <= users::FREE_FAILURES, "{checked} passwords were checked");
-        for response in &responses {
+        for (i, response) in responses.iter().enumerate() {
+            let allowed = [StatusCode::UNAUTHORIZED, StatusCode::TOO_MANY_REQUESTS, StatusCode::SERVICE_UNAVAILABLE];
             assert!(
-                [StatusCode::UNAUTHORIZED, StatusCode::TOO_MANY_REQUESTS, StatusCode::SERVICE_UNAVAILABLE]
-                    .contains(&response.status()),
-                "{}",
+                allowed.contains(&response.status()) || (i == RIGHT && right_checked),
+                "{i}: {}",
                 response.status()
             );
         }

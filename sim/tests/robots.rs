@@ -369,3 +369,22 @@ fn branch_and_bound_says_how_many_of_its_decisions_it_proved_optimal() {
     assert_eq!(srpt.searches.decisions, 0);
     assert_eq!(srpt.proven_optimal_pct(), None);
 }
+
+#[test]
+fn under_the_exact_predictive_policies_pickers_always_wait_no_tray_is_carried() {
+    // Before the fix, 0.04 % of trays filled at a furrow's end without a request (the stepped
+    // walk reaching the end and the fill in one step) and were carried: about 30 of the
+    // ~74 000 trays of these 200 runs. 200 is the fewest runs that expected 30 (a test that
+    // could not pass by luck), well under a second.
+    let block = Block::peng_2021();
+    let crew = peng_2021_crew();
+    let setup = RunSetup::new(
+        Policy::Predictive {
+            fill_ratio: 0.8,
+            solver: Solver::SrptConvert,
+        },
+        robots(8, 1.5),
+    );
+    let report = monte_carlo(&block, &crew, PENG_2021_PICKERS, &setup, 200, 1, &|| {}).unwrap();
+    assert_eq!(report.rejected_pct.mean, 0.0);
+}

@@ -128,8 +128,15 @@ impl World<'_> {
             }
             _ => remaining_s,
         };
+        // A tray predicted to fill less than one step's walk past the furrow's end fills at the
+        // end in this stepped model (the step that reaches the end also fills it, `step_picker`
+        // clamps the depth to 0): its request is entered there. Without this slack such a tray
+        // had no request and was carried as "rejected", 0.04 % of trays under the exact
+        // predictive policies. A request whose tray does not fill in the furrow after all is
+        // closed at the end, and the next furrow asks again.
+        let slack_m = draw.pick_speed_m_per_s * self.setup.step_s;
         let depth = picker.spot.depth_m - draw.pick_speed_m_per_s * predicted_s;
-        if depth < -1e-6 {
+        if depth < -slack_m - 1e-6 {
             return;
         }
         let mut place = picker.spot;
