@@ -159,15 +159,12 @@ async fn page(
 
 /// A correction as sent: the worker, their paid time for the day (`H:MM`, or hours as a
 /// decimal), why; `action=remove` removes the worker's correction.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Default, Deserialize)]
+#[serde(default)]
 struct CorrectionForm {
-    #[serde(default)]
     worker_id: String,
-    #[serde(default)]
     paid: String,
-    #[serde(default)]
     reason: String,
-    #[serde(default)]
     action: String,
 }
 

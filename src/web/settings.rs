@@ -387,17 +387,13 @@ fn date(text: &str) -> Result<NaiveDate, String> {
 }
 
 /// The working day and pay period as sent.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Default, Deserialize)]
+#[serde(default)]
 struct SettingsForm {
-    #[serde(default)]
     picking_start: String,
-    #[serde(default)]
     period: String,
-    #[serde(default)]
     week_starts: String,
-    #[serde(default)]
     assess: String,
-    #[serde(default)]
     fair_pct: String,
 }
 
@@ -455,11 +451,10 @@ async fn save(
 }
 
 /// A dated minimum wage as sent.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Default, Deserialize)]
+#[serde(default)]
 struct WageForm {
-    #[serde(default)]
     from: String,
-    #[serde(default)]
     pounds: String,
 }
 
@@ -490,19 +485,14 @@ async fn remove_wage(
 }
 
 /// A dated piece rate as sent; `action=check` only checks it.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Default, Deserialize)]
+#[serde(default)]
 struct RateForm {
-    #[serde(default)]
     from: String,
-    #[serde(default)]
     fruit: String,
-    #[serde(default)]
     pounds: String,
-    #[serde(default)]
     per: String,
-    #[serde(default)]
     punnets: String,
-    #[serde(default)]
     action: String,
 }
 
@@ -606,11 +596,10 @@ async fn check(
 }
 
 /// A dated piece rate to remove.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Default, Deserialize)]
+#[serde(default)]
 struct RemoveRate {
-    #[serde(default)]
     from: String,
-    #[serde(default)]
     fruit: String,
 }
 
