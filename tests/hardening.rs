@@ -53,33 +53,27 @@ db_test! {
         let app = TestApp::spawn(&test).await;
         let password = app.add_user("anna", Role::Manager, None).await;
 
-        // All from one address, whose first 30 pass the rate limit; the right password is
-        // the 20th sent. Before the attempts were counted ahead of the hash, every guess let
-        // through was checked, and the right one got a session. The requests run in
-        // parallel, so which arrive first is the scheduler's: the right one may land among
-        // the free attempts and rightly get its session; what must hold is that at most the
-        // free attempts are checked, the right one among them or not.
-        const RIGHT: usize = 19;
-        let attempts = (0..100)
-            .map(|i| ("anna".to_owned(), if i == RIGHT { password.clone() } else { format!("guess {i}") }))
-            .collect();
+        // All from one address, whose first 30 pass the rate limit. Before the attempts were
+        // counted ahead of the hash, every guess let through was checked. The right password
+        // comes after the storm: which of parallel requests arrives first is the scheduler's,
+        // and a right one checked early would rightly log in and clear the failures.
+        let attempts = (0..100).map(|i| ("anna".to_owned(), format!("guess {i}"))).collect();
         let responses = parallel_logins(&app, attempts).await;
 
-        for (i, response) in responses.iter().enumerate().filter(|&(i, _)| i != RIGHT) {
-            assert!(!has_session(response), "guess {i} was given a session");
-        }
-        let right_checked = has_session(&responses[RIGHT]);
-        let checked = responses.iter().filter(|r| r.status() == StatusCode::UNAUTHORIZED).count()
-            + usize::from(right_checked);
+        assert!(responses.iter().all(|r| !has_session(r)), "a session was given during the storm");
+        let checked = responses.iter().filter(|r| r.status() == StatusCode::UNAUTHORIZED).count();
         assert!(checked as i64 <= users::FREE_FAILURES, "{checked} passwords were checked");
-        for (i, response) in responses.iter().enumerate() {
-            let allowed = [StatusCode::UNAUTHORIZED, StatusCode::TOO_MANY_REQUESTS, StatusCode::SERVICE_UNAVAILABLE];
+        for response in &responses {
             assert!(
-                allowed.contains(&response.status()) || (i == RIGHT && right_checked),
-                "{i}: {}",
+                [StatusCode::UNAUTHORIZED, StatusCode::TOO_MANY_REQUESTS, StatusCode::SERVICE_UNAVAILABLE]
+                    .contains(&response.status()),
+                "{}",
                 response.status()
             );
         }
+        // The right password right after: the login is locked, so it is not checked either.
+        let after = parallel_logins(&app, vec![("anna".to_owned(), password)]).await;
+        assert!(!has_session(&after[0]), "the right password got a session while locked");
     }
 }
 
