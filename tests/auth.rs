@@ -35,7 +35,7 @@ pub(crate) const MANAGER_PAGES: [&str; 19] = [
 ];
 
 /// Every manager form other than the upload (POST, with a form body).
-pub(crate) const MANAGER_FORMS: [&str; 21] = [
+pub(crate) const MANAGER_FORMS: [&str; 24] = [
     "/people",
     "/people/tokens",
     "/people/tokens/1/revoke",
@@ -56,6 +56,9 @@ pub(crate) const MANAGER_FORMS: [&str; 21] = [
     "/settings/minimum-wage/remove",
     "/settings/piece-rates",
     "/settings/piece-rates/remove",
+    "/settings/transport-costs",
+    "/settings/transport-costs/remove",
+    "/settings/field-picked-by",
     "/day/2026-06-06/hours",
 ];
 

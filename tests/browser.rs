@@ -193,7 +193,7 @@ db_test! {
         browser.click("#compare-transport").await;
         browser.wait_for("document.querySelector('#transport-table') !== null", 300).await;
         let transport_rows = browser.find_all("#transport-table tbody tr").await.len();
-        let best = browser.text("#transport-best").await;
+        let best = browser.text("#transport-recommended").await;
         assert!(transport_rows >= 3, "self-transport, runners and robots: {transport_rows} rows");
         assert_eq!(browser.find_all("#transport-chart svg").await.len(), 1, "the chart");
         assert_lays_out(&browser, &shot("4-transport"), 1366).await;

@@ -109,9 +109,9 @@ db_test! {
         assert!(!before.contains("self-transport</strong>"), "{before}");
         assert_eq!(refused.status(), StatusCode::FORBIDDEN);
         assert!(!after.contains("id=\"transport-table\""), "{after}");
-        let best = managers.split("id=\"transport-best\">").nth(1)
+        let best = managers.split("id=\"transport-recommended\">").nth(1)
             .and_then(|s| s.split("</strong>").next()).expect("the manager's best");
-        assert!(after.contains(&format!("Tray transport: <strong>{best}</strong>\n    (the fastest in the transport comparison).")), "{best}: {after}");
+        assert!(after.contains(&format!("Tray transport: <strong>{best}</strong>\n    (recommended by the transport comparison).")), "{best}: {after}");
     }
 }
 
@@ -134,6 +134,29 @@ db_test! {
             assert_eq!(row["pickers"].as_u64().unwrap() + carriers.1, 5, "{row}");
             assert!(row["trays"].as_f64().unwrap() > 0.0, "{row}");
         }
+        assert!(doc.get("recommended").is_none() && rows[0].get("labour_cost").is_none(), "unpriced without costs: {doc}");
+        // With the farm's transport costs set, the same command prices its rows; a flag
+        // overrides one cost for its run.
+        let rule = harvest::team::costs::TransportCostRule {
+            from: "2026-01-01".parse().expect("date"),
+            runner_pence_per_h: Some(1500),
+            robot_pence_per_h: 300,
+            robot_pence_per_day: 4000,
+            picked_by_s: None,
+        };
+        harvest::db::transport_costs::set_rule(&test.db, &rule, "test").await.expect("costs");
+        let priced = harvest(&test.url, &[
+            "robots", "--plan-date", DATE, "--team", SMALL_TEAM, "--policy", "manual,srpt",
+            "--robots", "2", "--runners", "1", "--fr", "0.8", "--runs", "2", "--json", "--robot-cost-per-day", "0",
+        ]);
+        assert_eq!(priced.status.code(), Some(0), "{}", String::from_utf8_lossy(&priced.stderr));
+        let doc: serde_json::Value = serde_json::from_slice(&priced.stdout).expect("JSON");
+        let robots_row = doc["results"].as_array().expect("results").iter()
+            .find(|r| r["robots"] == 2).expect("the robots' row").clone();
+        let hours = robots_row["block_time_s"].as_f64().expect("block time") / 3600.0;
+        let robot_cost: f64 = robots_row["robot_cost"].as_str().expect("robot cost").parse().expect("pounds");
+        assert!((robot_cost - 2.0 * 3.0 * hours).abs() <= 0.006, "2 robots at £3 an hour and (the flag) £0 a day: {robots_row}");
+        assert!(doc["recommended"]["reason"].as_str().expect("reason").contains("no picked-by time"), "{doc}");
         let unknown = harvest(&test.url, &["robots", "--plan-date", DATE, "--team", "Nobody"]);
         assert_eq!(unknown.status.code(), Some(1));
         assert!(String::from_utf8_lossy(&unknown.stderr).contains("has a team led by \"Nobody\""));
@@ -167,6 +190,8 @@ fn comparison(members: Vec<String>, rows: &[(Transport, f64)]) -> Comparison {
         runners_from_split: true,
         runs: 20,
         first_seed: 1,
+        fruit: Some(importers::Fruit::Strawberry),
+        kg: 600.0,
     }
 }
 
@@ -235,7 +260,7 @@ db_test! {
 
         assert!(!runners.is_empty() && runners.len() == k, "{split}");
         assert!(fastest.contains("<strong>4 robots carry the trays</strong>: everyone picks"), "{fastest}");
-        assert!(fastest.contains("Tray transport: <strong>4 robots</strong>\n    (the fastest in the transport comparison)"), "{fastest}");
+        assert!(fastest.contains("Tray transport: <strong>4 robots</strong>\n    (recommended by the transport comparison)"), "{fastest}");
         for view in [&fastest, &with_robots, &print] {
             assert!(!view.contains("Runs the trays"), "{view}");
             assert!(!view.contains("class=\"runner\"") && !view.contains("class=\"print-runners\""), "{view}");
@@ -311,4 +336,152 @@ async fn page_text(app: &TestApp, client: &Client, path: &str) -> String {
         .text()
         .await
         .expect("body")
+}
+
+db_test! {
+    async fn the_recommendation_is_the_cheapest_option_in_time_at_the_farms_costs_and_the_pages_follow_them(test: TestDb) {
+        use harvest::db::transport_costs;
+        use harvest::team::costs::TransportCostRule;
+        let Day { plan_id, small, .. } = arrange(&test).await;
+        harvest::db::plans::publish(&test.db, plan_id, "test").await.expect("publish");
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let leader = app.team_leader(SMALL_TEAM).await;
+        let token = app.api_token(Role::Manager).await;
+        let url = format!("/plans/{plan_id}/teams/{small}");
+        let json = team_json(&app, &token, plan_id, small).await;
+        let mut members: Vec<String> = json["members"].as_array().expect("members").iter()
+            .map(|m| m["worker_id"].as_str().expect("id").to_owned()).collect();
+        members.sort();
+        let team = members.len();
+        assert!(team <= 15, "the hand-worked figures below assume piece pay over the minimum: {team}");
+        let field = json["fields"][0].as_str().expect("a field").to_owned();
+        // From 6:00: self-transport ends 8:30, 1 runner 8:46, 2 robots 8:13, 4 robots 8:00.
+        let mut stored = comparison(members, &[
+            (Transport::SelfTransport, 9000.0),
+            (Transport::Runners(1), 10_000.0),
+            (Transport::Robots(2), 8000.0),
+            (Transport::Robots(4), 7200.0),
+        ]);
+        stored.field_id = field.clone();
+        harvest::db::transport::store(&test.db, plan_id, small, &stored, "<svg></svg>").await.expect("store");
+        let page = |client: &Client| {
+            let request = client.get(app.url(&url)).send();
+            async move { request.await.expect("GET").text().await.expect("body") }
+        };
+
+        // No costs: the fastest, said so, and nothing priced.
+        let unpriced = page(&leader).await;
+        let unpriced_json = team_json(&app, &token, plan_id, small).await;
+        let unpriced_manager = page(&manager).await;
+        assert!(unpriced.contains("Tray transport: <strong>4 robots</strong>\n    (recommended by the transport comparison)"), "{unpriced}");
+        assert_eq!(unpriced_json["comparison"]["priced"], false, "{unpriced_json}");
+        assert_eq!(unpriced_json["comparison"]["recommended"]["robots"], 4);
+        assert!(unpriced_json["comparison"]["recommended"]["reason"].as_str().expect("reason").contains("fastest"));
+        assert!(unpriced_json["comparison"]["rows"][0]["labour_cost"].is_null());
+        assert!(unpriced_manager.contains("id=\"transport-unpriced\""), "{unpriced_manager}");
+
+        // A robot at £3 an hour and £40 a day, picked by 8:20. The pickers of self-transport
+        // and of the robots cost their piece pay, 600 kg × 80p = £480.00: a team of at most 15
+        // is owed at most 15 × £12.71 × 2.5 h = £476.63 by the minimum. 2 robots cost 2 ×
+        // (8000/3600 h × £3 + £40) = £93.33, (£480.00 + £93.33) / 600 = £0.96 a kg; 4 robots
+        // 4 × (2 h × £3 + £40) = £184.00. Self-transport and the runner end after 8:20: the
+        // cheapest in time is 2 robots.
+        let rule = TransportCostRule {
+            from: "2026-01-01".parse().expect("date"),
+            runner_pence_per_h: None,
+            robot_pence_per_h: 300,
+            robot_pence_per_day: 4000,
+            picked_by_s: Some(8 * 3600 + 20 * 60),
+        };
+        transport_costs::set_rule(&test.db, &rule, "test").await.expect("costs");
+        let priced = page(&leader).await;
+        let priced_json = team_json(&app, &token, plan_id, small).await;
+        let priced_manager = page(&manager).await;
+        let comparison_json = &priced_json["comparison"];
+        assert!(priced.contains("Tray transport: <strong>2 robots</strong>"), "the kept page went with the costs: {priced}");
+        assert_eq!(priced_json["transport"]["carriers"], 2, "{priced_json}");
+        assert_eq!(comparison_json["priced"], true);
+        assert_eq!(comparison_json["picked_by"], "8:20");
+        let rows = comparison_json["rows"].as_array().expect("rows");
+        assert_eq!(rows[0]["labour_cost"], "480.00", "{comparison_json}");
+        assert_eq!(rows[0]["robot_cost"], "0.00");
+        assert_eq!(rows[0]["finishes_by_deadline"], false);
+        assert_eq!(rows[1]["finishes_by_deadline"], false);
+        assert_eq!((rows[2]["robots"].as_u64(), &rows[2]["robot_cost"]), (Some(2), &serde_json::json!("93.33")));
+        assert_eq!(rows[2]["finishes_by_deadline"], true);
+        assert_eq!(rows[3]["robot_cost"], "184.00");
+        let recommended = &comparison_json["recommended"];
+        assert_eq!((recommended["robots"].as_u64(), recommended["runners"].as_u64()), (Some(2), Some(0)), "{comparison_json}");
+        assert_eq!(recommended["reason"], "the cheapest that finishes by the picked-by time");
+        assert!(priced_manager.contains("Recommended: <strong id=\"transport-recommended\">2 robots</strong>, the cheapest that finishes by the picked-by time."), "{priced_manager}");
+        assert!(priced_manager.contains("data-label=\"Per kg\">£0.96<"), "{priced_manager}");
+
+        // The field's own picked-by time, 9:00, wins over the farm's: everything is in time and
+        // self-transport, with no carrier to pay, is the cheapest.
+        transport_costs::set_field_picked_by(&test.db, &field, Some(9 * 3600), "test").await.expect("field");
+        let late = page(&leader).await;
+        assert!(late.contains("Tray transport: <strong>self-transport</strong>"), "{late}");
+        // Nothing in time (7:00): the fastest, said so.
+        transport_costs::set_field_picked_by(&test.db, &field, Some(7 * 3600), "test").await.expect("field");
+        let early = team_json(&app, &token, plan_id, small).await;
+        assert_eq!(early["comparison"]["recommended"]["robots"], 4, "{early}");
+        assert!(early["comparison"]["recommended"]["reason"].as_str().expect("reason").starts_with("no option finishes by the picked-by time"));
+        // Refused changes store nothing; every change is in the audit trail.
+        assert!(transport_costs::set_field_picked_by(&test.db, "no-such-field", Some(3600), "test").await.is_err());
+        assert!(transport_costs::set_rule(&test.db, &TransportCostRule { robot_pence_per_h: -1, ..rule }, "test").await.is_err());
+        assert_eq!(app.count("SELECT COUNT(*) FROM audit_events WHERE action = 'transport_cost'").await, 3);
+        // The manager's choice still wins.
+        let chose = manager.post(app.url(&format!("{url}/transport/choice")))
+            .form(&[("kind", "runners"), ("carriers", "1")]).send().await.expect("POST");
+        assert_eq!(chose.status(), StatusCode::SEE_OTHER);
+        assert!(page(&leader).await.contains("Tray transport: <strong>1 runner</strong>\n    (chosen by the manager)"));
+    }
+}
+
+db_test! {
+    async fn the_settings_page_keeps_dated_transport_costs_and_each_fields_picked_by_time(test: TestDb) {
+        arrange(&test).await;
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let post = |path: &'static str, form: Vec<(&'static str, &'static str)>| {
+            let request = manager.post(app.url(path)).form(&form).send();
+            async move { request.await.expect("POST") }
+        };
+
+        let bad = post("/settings/transport-costs", vec![
+            ("from", "2026-05-01"), ("runner", "0"), ("robot_per_h", "abc"), ("robot_per_day", "40"), ("picked_by", "25:00"),
+        ]).await;
+        assert_eq!(bad.status(), StatusCode::UNPROCESSABLE_ENTITY);
+        let bad = bad.text().await.expect("body");
+        assert!(bad.contains("wage must be more than £0; leave it empty for the minimum wage"), "{bad}");
+        assert!(bad.contains("is not an amount of pounds") && bad.contains("is not a time of day"), "{bad}");
+        assert_eq!(app.count("SELECT COUNT(*) FROM transport_costs").await, 0, "nothing stored");
+
+        let saved = post("/settings/transport-costs", vec![
+            ("from", "2026-05-01"), ("runner", ""), ("robot_per_h", "3.50"), ("robot_per_day", "45"), ("picked_by", "11:30"),
+        ]).await;
+        assert_eq!(saved.status(), StatusCode::SEE_OTHER);
+        let rules = harvest::db::transport_costs::rules(&test.db).await.expect("rules");
+        assert_eq!(rules.len(), 1);
+        assert_eq!((rules[0].runner_pence_per_h, rules[0].robot_pence_per_h, rules[0].robot_pence_per_day, rules[0].picked_by_s),
+            (None, 350, 4500, Some(11 * 3600 + 30 * 60)));
+        let fields = harvest::db::transport_costs::fields(&test.db).await.expect("fields");
+        let field: &'static str = Box::leak(fields[0].field_id.clone().into_boxed_str());
+        let bad_field = post("/settings/field-picked-by", vec![("field", field), ("picked_by", "noon")]).await;
+        assert_eq!(bad_field.status(), StatusCode::UNPROCESSABLE_ENTITY);
+        assert!(bad_field.text().await.expect("body").contains("id=\"picked-by-error\""));
+        let set = post("/settings/field-picked-by", vec![("field", field), ("picked_by", "10:15")]).await;
+        assert_eq!(set.status(), StatusCode::SEE_OTHER);
+        let shown = manager.get(app.url("/settings")).send().await.expect("GET").text().await.expect("body");
+        assert!(shown.contains("id=\"cost-table\"") && shown.contains("£3.50") && shown.contains("11:30"), "{shown}");
+        assert!(shown.contains("value=\"10:15\""), "{shown}");
+        let cleared = post("/settings/field-picked-by", vec![("field", field), ("picked_by", "")]).await;
+        assert_eq!(cleared.status(), StatusCode::SEE_OTHER);
+        assert_eq!(app.count("SELECT COUNT(*) FROM field_picked_by").await, 0);
+        let removed = post("/settings/transport-costs/remove", vec![("from", "2026-05-01")]).await;
+        assert_eq!(removed.status(), StatusCode::SEE_OTHER);
+        assert_eq!(app.count("SELECT COUNT(*) FROM transport_costs").await, 0);
+        assert_eq!(app.count("SELECT COUNT(*) FROM audit_events WHERE action = 'transport_cost'").await, 4);
+    }
 }

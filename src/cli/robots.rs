@@ -19,7 +19,7 @@ use sim::robots::{
 use crate::charts::{self, TransportLine};
 use crate::error::{Error, Result};
 use crate::pay::Pence;
-use crate::team::costs::{self, Candidate, PickerPay, TransportCosts};
+use crate::team::costs::{Candidate, PickerPay, Pricing, TransportCosts};
 use crate::team::transport::ROBOT_SPEED_M_PER_S;
 
 /// A scheduling policy as `--policy` names it.
@@ -114,18 +114,21 @@ pub struct RobotsArgs {
     /// a level line (Peng Fig. 14), as SVG.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
-    /// A planned team only: a robot's cost an hour in use, in pounds; with
-    /// `--robot-cost-per-day`, every row is priced and the cheapest in time recommended.
-    #[arg(long, value_name = "POUNDS", requires_all = ["plan_date", "robot_cost_per_day"])]
+    /// A planned team only: a robot's cost an hour in use, in pounds [default: the transport
+    /// costs in force on the date, set on Settings]. A planned team's rows are priced when
+    /// the farm set transport costs or both robot costs are given here, and the cheapest
+    /// that finishes in time is recommended.
+    #[arg(long, value_name = "POUNDS", requires = "plan_date")]
     pub robot_cost_per_h: Option<f64>,
-    /// A robot's cost a day hired, in pounds.
-    #[arg(long, value_name = "POUNDS", requires = "robot_cost_per_h")]
+    /// A robot's cost a day hired, in pounds [default: the farm's].
+    #[arg(long, value_name = "POUNDS", requires = "plan_date")]
     pub robot_cost_per_day: Option<f64>,
-    /// A runner's wage an hour, in pounds [default: the minimum wage in force on the day].
-    #[arg(long, value_name = "POUNDS", requires = "robot_cost_per_h")]
+    /// A runner's wage an hour, in pounds [default: the farm's, else the minimum wage in force
+    /// on the day].
+    #[arg(long, value_name = "POUNDS", requires = "plan_date")]
     pub runner_wage: Option<f64>,
-    /// When the fruit must be picked by, `HH:MM` [default: no deadline].
-    #[arg(long, value_name = "HH:MM", requires = "robot_cost_per_h")]
+    /// When the fruit must be picked by, `HH:MM` [default: the field's, else the farm's].
+    #[arg(long, value_name = "HH:MM", requires = "plan_date")]
     pub picked_by: Option<String>,
 }
 
@@ -183,14 +186,6 @@ struct Recommended {
     reason: String,
 }
 
-/// What a planned team's rows are priced with.
-struct Pricing {
-    costs: TransportCosts,
-    pay: PickerPay,
-    start_s: u32,
-    kg: f64,
-}
-
 /// Whose harvest is run: the scenario's crew of equals (and its size), or a planned team's
 /// pickers, each with their own fill time (`crate::team::transport`).
 enum Crew {
@@ -212,14 +207,18 @@ async fn planned_team(
     }
     let db = super::connect(database_url).await?;
     let planned = crate::db::plans::planned_team_field(&db, date, team).await?;
-    let rates = crate::db::settings::pay_rates_on(&db, date).await?;
-    let start_s = crate::db::settings::picking_start_s(&db).await?;
-    db.close().await;
     let (status, planned) = planned.ok_or_else(|| {
         invalid(format!(
             "no plan for {date} has a team led by {team:?}: run `harvest plan --date {date}` first"
         ))
     })?;
+    let rates = crate::db::settings::pay_rates_on(&db, date).await?;
+    let start_s = crate::db::settings::picking_start_s(&db).await?;
+    let kg = planned.estimated_yield_g as f64 / 1000.0;
+    let stored_pricing =
+        crate::db::transport_costs::pricing(&db, date, &planned.field_id, planned.fruit, kg)
+            .await?;
+    db.close().await;
     let block = crate::team::transport::block(&planned).map_err(invalid)?;
     let (mut crew, _) = crate::team::transport::crew(&planned, &block).map_err(invalid)?;
     if let Some(path) = &args.distributions {
@@ -231,40 +230,72 @@ async fn planned_team(
         "plan #{} ({status}) for {date}: {team}'s team on field {} ({} furrows of {} m)",
         planned.plan_id, planned.field_id, block.furrows, block.furrow_length_m
     );
-    let pricing = match (args.robot_cost_per_h, args.robot_cost_per_day) {
-        (Some(per_h), Some(per_day)) => {
-            let pounds = |name: &str, value: f64| {
-                if value.is_finite() && (0.0..=10_000.0).contains(&value) {
-                    Ok(value * 100.0)
-                } else {
-                    Err(invalid(format!(
-                        "{name} must be from £0 to £10,000, not {value}"
-                    )))
-                }
-            };
+    let pricing = price_with_flags(stored_pricing, &planned, &rates, start_s, args)?;
+    Ok((block, Crew::Planned(crew), title, pricing))
+}
+
+/// The farm's pricing of the day (`stored`, when it set transport costs), with what the
+/// flags override; `None` when neither the farm nor the flags give both robot costs.
+fn price_with_flags(
+    stored: Option<Pricing>,
+    planned: &crate::team::PlannedTeamField,
+    rates: &crate::planning::PayRates,
+    start_s: u32,
+    args: &RobotsArgs,
+) -> Result<Option<Pricing>> {
+    let pounds = |name: &str, value: f64| {
+        if value.is_finite() && (0.0..=10_000.0).contains(&value) {
+            Ok(value * 100.0)
+        } else {
+            Err(invalid(format!(
+                "{name} must be from £0 to £10,000, not {value}"
+            )))
+        }
+    };
+    let minimum = rates.minimum_wage_per_h * 100.0;
+    let mut pricing = match (stored, args.robot_cost_per_h, args.robot_cost_per_day) {
+        (Some(stored), _, _) => stored,
+        (None, Some(_), Some(_)) => {
             let kg = planned.estimated_yield_g as f64 / 1000.0;
             let rate = planned.fruit.map_or(0.0, |f| rates.rate_per_kg(f));
-            Some(Pricing {
+            Pricing {
                 costs: TransportCosts {
-                    runner_pence_per_h: match args.runner_wage {
-                        Some(wage) => pounds("--runner-wage", wage)?,
-                        None => rates.minimum_wage_per_h * 100.0,
-                    },
-                    robot_pence_per_h: pounds("--robot-cost-per-h", per_h)?,
-                    robot_pence_per_day: pounds("--robot-cost-per-day", per_day)?,
-                    picked_by_s: args.picked_by.as_deref().map(clock).transpose()?,
+                    runner_pence_per_h: minimum,
+                    robot_pence_per_h: 0.0,
+                    robot_pence_per_day: 0.0,
+                    picked_by_s: None,
                 },
                 pay: PickerPay {
-                    minimum_pence_per_h: rates.minimum_wage_per_h * 100.0,
+                    minimum_pence_per_h: minimum,
                     piece_pence: kg * rate * 100.0,
                 },
                 start_s,
                 kg,
-            })
+            }
         }
-        _ => None,
+        (None, None, None) if args.runner_wage.is_none() && args.picked_by.is_none() => {
+            return Ok(None);
+        }
+        (None, _, _) => {
+            return Err(invalid(
+                "no transport costs are set for the date: give both --robot-cost-per-h and \
+                 --robot-cost-per-day, or set them on the Settings page",
+            ));
+        }
     };
-    Ok((block, Crew::Planned(crew), title, pricing))
+    if let Some(per_h) = args.robot_cost_per_h {
+        pricing.costs.robot_pence_per_h = pounds("--robot-cost-per-h", per_h)?;
+    }
+    if let Some(per_day) = args.robot_cost_per_day {
+        pricing.costs.robot_pence_per_day = pounds("--robot-cost-per-day", per_day)?;
+    }
+    if let Some(wage) = args.runner_wage {
+        pricing.costs.runner_pence_per_h = pounds("--runner-wage", wage)?;
+    }
+    if let Some(by) = &args.picked_by {
+        pricing.costs.picked_by_s = Some(clock(by)?);
+    }
+    Ok(Some(pricing))
 }
 
 /// Runs the comparison and prints and draws what was asked for.
@@ -548,20 +579,14 @@ impl Row {
 fn price(rows: &mut [Row], pricing: &Pricing) -> Option<Recommended> {
     let pence = |p: f64| Pence(p.round() as i64);
     for row in rows.iter_mut() {
-        let c = costs::cost(
-            &row.candidate(),
-            &pricing.costs,
-            &pricing.pay,
-            pricing.start_s,
-            pricing.kg,
-        );
+        let c = pricing.cost(&row.candidate());
         row.labour_cost = Some(pence(c.labour_pence));
         row.robot_cost = Some(pence(c.robot_pence));
         row.cost_per_kg = Some(pence(c.per_kg_pence));
         row.finishes_by_deadline = c.finishes_by_deadline;
     }
     let candidates: Vec<Candidate> = rows.iter().map(Row::candidate).collect();
-    let chosen = costs::recommend(&candidates, &pricing.costs, &pricing.pay, pricing.start_s)?;
+    let chosen = pricing.recommend(&candidates)?;
     let row = &rows[chosen.index];
     Some(Recommended {
         policy: row.policy,

@@ -45,10 +45,12 @@ pub enum Action {
     PayRule,
     /// A manager corrected a worker's hours for a day.
     Hours,
+    /// A manager changed the transport costs or a picked-by time.
+    TransportCost,
 }
 
 impl Action {
-    const ALL: [Action; 16] = [
+    const ALL: [Action; 17] = [
         Action::Import,
         Action::Replace,
         Action::Plan,
@@ -65,6 +67,7 @@ impl Action {
         Action::Transport,
         Action::PayRule,
         Action::Hours,
+        Action::TransportCost,
     ];
 
     /// The name stored in `audit_events.action`.
@@ -86,6 +89,7 @@ impl Action {
             Action::Transport => "transport",
             Action::PayRule => "pay_rule",
             Action::Hours => "hours",
+            Action::TransportCost => "transport_cost",
         }
     }
 

@@ -27,7 +27,7 @@ use crate::error::{Error, Result};
 use crate::on_pool;
 
 /// Every stored table, parents before children (the order rows are written and restored in).
-pub const TABLES: [&str; 31] = [
+pub const TABLES: [&str; 33] = [
     "workers",
     "fields",
     "imports",
@@ -55,6 +55,8 @@ pub const TABLES: [&str; 31] = [
     "minimum_wages",
     "piece_rates",
     "hours_corrections",
+    "transport_costs",
+    "field_picked_by",
     "transport_comparisons",
     "transport_choices",
     "audit_events",

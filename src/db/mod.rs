@@ -33,6 +33,7 @@ pub mod speed_tallies;
 pub mod stats;
 pub mod teams;
 pub mod transport;
+pub mod transport_costs;
 pub mod users;
 pub mod worker_model;
 

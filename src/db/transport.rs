@@ -1,11 +1,15 @@
 //! Stored transport comparisons (migration 0011): a planned team's self-transport, runner
 //! split and robots compared, with its chart, for the members it was computed for; and the
 //! manager's choice among its options (migration 0016, `transport_choices`: a kind and a
-//! count, not a label). Without a choice the comparison's fastest option is in use.
+//! count, not a label). Without a choice the comparison's recommended option is in use: the
+//! cheapest that finishes in time at the transport costs in force on the plan's date
+//! ([`crate::team::costs`], [`super::transport_costs::pricing`]), or the fastest when the farm
+//! set no costs.
 
 use super::audit::{self, Action, NewEvent};
 use crate::db::{Db, join_list};
 use crate::error::{Error, Result};
+use crate::team::costs::Pricing;
 use crate::team::transport::{Comparison, Transport, TransportRow};
 use crate::{on_pool, on_tx};
 
@@ -31,12 +35,18 @@ pub struct StoredComparison {
     pub chart_svg: String,
     /// When, RFC 3339.
     pub computed_at: String,
+    /// What its options are priced with on the plan's date; `None` when unpriced.
+    pub pricing: Option<Pricing>,
 }
 
 impl StoredComparison {
-    /// The transport in use: the manager's choice, else the fastest option.
+    /// The transport in use: the manager's choice, else the recommended option.
     pub fn chosen(&self) -> Option<ChosenTransport> {
-        ChosenTransport::of(&self.comparison, self.choice.as_ref().map(|c| c.transport))
+        ChosenTransport::of(
+            &self.comparison,
+            self.choice.as_ref().map(|c| c.transport),
+            self.pricing.as_ref(),
+        )
     }
 }
 
@@ -47,15 +57,24 @@ pub struct ChosenTransport {
     pub members: Vec<String>,
     /// Who carries the trays.
     pub transport: Transport,
-    /// Whether a manager chose it; otherwise it is the comparison's fastest option.
+    /// Whether a manager chose it; otherwise it is the comparison's recommended option.
     pub by_manager: bool,
     /// Its row of the comparison (block time, trays per hour).
     pub row: Option<TransportRow>,
 }
 
 impl ChosenTransport {
-    fn of(comparison: &Comparison, choice: Option<Transport>) -> Option<Self> {
-        let transport = choice.or_else(|| comparison.best().map(|row| row.transport))?;
+    fn of(
+        comparison: &Comparison,
+        choice: Option<Transport>,
+        pricing: Option<&Pricing>,
+    ) -> Option<Self> {
+        let recommended = || {
+            comparison
+                .recommended(pricing)
+                .map(|(i, _)| comparison.rows[i].transport)
+        };
+        let transport = choice.or_else(recommended)?;
         Some(ChosenTransport {
             members: comparison.members.clone(),
             transport,
@@ -71,6 +90,7 @@ impl ChosenTransport {
 
 #[derive(sqlx::FromRow)]
 struct ComparisonRow {
+    date: chrono::NaiveDate,
     comparison: String,
     chart_svg: String,
     computed_at: String,
@@ -137,9 +157,10 @@ pub async fn store(
 pub async fn find(db: &Db, plan_id: i64, position: i32) -> Result<Option<StoredComparison>> {
     let row: Option<ComparisonRow> = on_pool!(db, pool => {
         sqlx::query_as(
-            "SELECT c.comparison, c.chart_svg, c.computed_at,
+            "SELECT p.date, c.comparison, c.chart_svg, c.computed_at,
                     ch.kind, CAST(ch.carriers AS BIGINT) AS carriers, ch.chosen_by, ch.chosen_at
              FROM transport_comparisons c
+             JOIN plans p ON p.id = c.plan_id
              LEFT JOIN transport_choices ch
                ON ch.plan_id = c.plan_id AND ch.team_position = c.team_position
              WHERE c.plan_id = $1 AND c.team_position = $2",
@@ -149,33 +170,51 @@ pub async fn find(db: &Db, plan_id: i64, position: i32) -> Result<Option<StoredC
         .fetch_optional(pool)
         .await?
     });
-    row.map(|row| {
-        let choice = match (row.kind, row.carriers, row.chosen_by, row.chosen_at) {
-            (Some(kind), Some(carriers), Some(chosen_by), Some(chosen_at)) => Some(Choice {
-                transport: parse_transport(&kind, carriers)?,
-                chosen_by,
-                chosen_at,
-            }),
-            _ => None,
-        };
-        Ok(StoredComparison {
-            comparison: parse_comparison(&row.comparison)?,
-            choice,
-            chart_svg: row.chart_svg,
-            computed_at: row.computed_at,
-        })
-    })
-    .transpose()
+    let Some(row) = row else {
+        return Ok(None);
+    };
+    let choice = match (row.kind, row.carriers, row.chosen_by, row.chosen_at) {
+        (Some(kind), Some(carriers), Some(chosen_by), Some(chosen_at)) => Some(Choice {
+            transport: parse_transport(&kind, carriers)?,
+            chosen_by,
+            chosen_at,
+        }),
+        _ => None,
+    };
+    let comparison = parse_comparison(&row.comparison)?;
+    Ok(Some(StoredComparison {
+        pricing: pricing_of(db, row.date, &comparison).await?,
+        comparison,
+        choice,
+        chart_svg: row.chart_svg,
+        computed_at: row.computed_at,
+    }))
+}
+
+async fn pricing_of(
+    db: &Db,
+    date: chrono::NaiveDate,
+    comparison: &Comparison,
+) -> Result<Option<Pricing>> {
+    super::transport_costs::pricing(
+        db,
+        date,
+        &comparison.field_id,
+        comparison.fruit,
+        comparison.kg,
+    )
+    .await
 }
 
 /// The transport in use for a plan's team, without the chart: `None` when no comparison was
 /// run (the runner split is then the plan).
 #[tracing::instrument(skip(db))]
 pub async fn chosen(db: &Db, plan_id: i64, position: i32) -> Result<Option<ChosenTransport>> {
-    let row: Option<(String, Option<String>, Option<i64>)> = on_pool!(db, pool => {
+    let row: Option<(chrono::NaiveDate, String, Option<String>, Option<i64>)> = on_pool!(db, pool => {
         sqlx::query_as(
-            "SELECT c.comparison, ch.kind, CAST(ch.carriers AS BIGINT)
+            "SELECT p.date, c.comparison, ch.kind, CAST(ch.carriers AS BIGINT)
              FROM transport_comparisons c
+             JOIN plans p ON p.id = c.plan_id
              LEFT JOIN transport_choices ch
                ON ch.plan_id = c.plan_id AND ch.team_position = c.team_position
              WHERE c.plan_id = $1 AND c.team_position = $2",
@@ -185,14 +224,19 @@ pub async fn chosen(db: &Db, plan_id: i64, position: i32) -> Result<Option<Chose
         .fetch_optional(pool)
         .await?
     });
-    let Some((json, kind, carriers)) = row else {
+    let Some((date, json, kind, carriers)) = row else {
         return Ok(None);
     };
     let choice = match (kind, carriers) {
         (Some(kind), Some(carriers)) => Some(parse_transport(&kind, carriers)?),
         _ => None,
     };
-    Ok(ChosenTransport::of(&parse_comparison(&json)?, choice))
+    let comparison = parse_comparison(&json)?;
+    let pricing = match choice {
+        Some(_) => None,
+        None => pricing_of(db, date, &comparison).await?,
+    };
+    Ok(ChosenTransport::of(&comparison, choice, pricing.as_ref()))
 }
 
 /// A manager's choice of `transport` for a plan's team, which must be one of the options of

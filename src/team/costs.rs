@@ -34,6 +34,66 @@ pub struct TransportCosts {
     pub picked_by_s: Option<u32>,
 }
 
+/// A dated row of the farm's transport costs (migration 0023, `transport_costs`): in force
+/// from its date until the next row's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct TransportCostRule {
+    /// The first day it applies.
+    pub from: chrono::NaiveDate,
+    /// A runner's wage an hour, pence; `None`: the minimum wage in force on the day.
+    pub runner_pence_per_h: Option<i64>,
+    /// A robot's cost an hour in use, pence.
+    pub robot_pence_per_h: i64,
+    /// A robot's cost a day hired, pence.
+    pub robot_pence_per_day: i64,
+    /// The farm's picked-by time, seconds after midnight; `None`: no deadline.
+    pub picked_by_s: Option<u32>,
+}
+
+impl TransportCostRule {
+    /// The costs of a day whose minimum wage is `minimum_pence_per_h`, on a field whose own
+    /// picked-by time (if it has one) wins over the farm's.
+    pub fn costs(
+        &self,
+        minimum_pence_per_h: f64,
+        field_picked_by_s: Option<u32>,
+    ) -> TransportCosts {
+        TransportCosts {
+            runner_pence_per_h: self
+                .runner_pence_per_h
+                .map_or(minimum_pence_per_h, |p| p as f64),
+            robot_pence_per_h: self.robot_pence_per_h as f64,
+            robot_pence_per_day: self.robot_pence_per_day as f64,
+            picked_by_s: field_picked_by_s.or(self.picked_by_s),
+        }
+    }
+}
+
+/// Everything one team's day is priced with.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Pricing {
+    /// The transport costs in force.
+    pub costs: TransportCosts,
+    /// The pickers' pay.
+    pub pay: PickerPay,
+    /// When picking starts, seconds after midnight.
+    pub start_s: u32,
+    /// The block's kilograms.
+    pub kg: f64,
+}
+
+impl Pricing {
+    /// What `option` costs.
+    pub fn cost(&self, option: &Candidate) -> Cost {
+        cost(option, &self.costs, &self.pay, self.start_s, self.kg)
+    }
+
+    /// The option to recommend among `options`.
+    pub fn recommend(&self, options: &[Candidate]) -> Option<Recommendation> {
+        recommend(options, &self.costs, &self.pay, self.start_s)
+    }
+}
+
 /// What the pickers are paid on the day, pence.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct PickerPay {

@@ -30,6 +30,7 @@ use sim::robots::{
     Solver, monte_carlo_planned, peng_2021_crew,
 };
 
+use super::costs::{Candidate, Pricing};
 use super::{PlannedTeamField, TeamError};
 
 /// A picker's tray-to-tray spread of fill time, as a coefficient of variation: our choice
@@ -234,6 +235,22 @@ pub struct TransportRow {
 }
 
 impl TransportRow {
+    /// The option as [`crate::team::costs`] prices it.
+    pub fn candidate(&self) -> Candidate {
+        let (runners, robots) = match self.transport {
+            Transport::SelfTransport => (0, 0),
+            Transport::Runners(k) => (k, 0),
+            Transport::Robots(r) => (0, r),
+        };
+        Candidate {
+            pickers: self.pickers,
+            runners,
+            robots,
+            block_time_s: self.block_time_s,
+            block_time_ci95_s: self.block_time_ci95_s,
+        }
+    }
+
     fn of(transport: Transport, pickers: usize, report: &RobotsReport) -> Self {
         TransportRow {
             transport,
@@ -264,9 +281,33 @@ pub struct Comparison {
     pub runs: usize,
     /// First seed (run i of every option uses seed + i: the same harvests).
     pub first_seed: u64,
+    /// The simulated field's fruit, which its pickers' piece rate is of.
+    #[serde(default)]
+    pub fruit: Option<importers::Fruit>,
+    /// The simulated field's estimated kilograms, which the options are priced over (0 in a
+    /// comparison stored before issue 27: it is then not priced until run again).
+    #[serde(default)]
+    pub kg: f64,
 }
 
 impl Comparison {
+    /// The option to use unless a manager chose: with `pricing`, the recommendation
+    /// ([`crate::team::costs`]: the cheapest that finishes in time, ties to fewer carriers);
+    /// without, the fastest. Its index and the reason.
+    pub fn recommended(&self, pricing: Option<&Pricing>) -> Option<(usize, String)> {
+        if let Some(pricing) = pricing {
+            let candidates: Vec<Candidate> =
+                self.rows.iter().map(TransportRow::candidate).collect();
+            return pricing.recommend(&candidates).map(|r| (r.index, r.reason));
+        }
+        let fastest = (0..self.rows.len()).min_by(|&a, &b| {
+            self.rows[a]
+                .block_time_s
+                .total_cmp(&self.rows[b].block_time_s)
+        })?;
+        Some((fastest, "the fastest (no transport costs are set)".into()))
+    }
+
     /// The option that picks the block soonest (the highest crew trays per hour).
     pub fn best(&self) -> Option<&TransportRow> {
         self.rows
@@ -360,6 +401,8 @@ pub fn compare(
         runners_from_split: options.runners.is_some(),
         runs: options.runs,
         first_seed: options.first_seed,
+        fruit: planned.fruit,
+        kg: planned.estimated_yield_g as f64 / 1000.0,
     })
 }
 

@@ -80,6 +80,7 @@ fn action_label(action: Action) -> &'static str {
         Action::Transport => "Chose tray transport",
         Action::PayRule => "Changed a pay rule",
         Action::Hours => "Corrected hours",
+        Action::TransportCost => "Changed transport costs",
     }
 }
 

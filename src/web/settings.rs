@@ -7,7 +7,10 @@
 //!
 //! `GET /settings` shows them; `POST /settings` stores the working day and pay period;
 //! `POST /settings/minimum-wage` and `/settings/piece-rates` add a dated row (`action=check`
-//! only checks a piece rate), and their `/remove` routes remove one.
+//! only checks a piece rate), and their `/remove` routes remove one. The transport costs
+//! (issue 27: a runner's wage, a robot's cost an hour and a day, the farm's picked-by time)
+//! are dated the same way (`/settings/transport-costs`, `…/remove`), and each field may have
+//! its own picked-by time (`/settings/field-picked-by`).
 
 use askama::Template;
 use axum::Router;
@@ -23,11 +26,13 @@ use super::auth::Manager;
 use super::error::WebError;
 use super::{AppState, render};
 use crate::db::settings::{self, PaySettings};
+use crate::db::transport_costs;
 use crate::db::users::User;
 use crate::db::{pay as pay_db, worker_model};
 use crate::error::Error;
 use crate::format::hours;
 use crate::pay::{Assessment, PayPeriod, PayRules, Pence, PieceRate, PieceUnit, weekday_name};
+use crate::team::costs::TransportCostRule;
 
 pub(super) fn router() -> Router<AppState> {
     Router::new()
@@ -36,6 +41,9 @@ pub(super) fn router() -> Router<AppState> {
         .route("/settings/minimum-wage/remove", post(remove_wage))
         .route("/settings/piece-rates", post(add_rate))
         .route("/settings/piece-rates/remove", post(remove_rate))
+        .route("/settings/transport-costs", post(add_costs))
+        .route("/settings/transport-costs/remove", post(remove_costs))
+        .route("/settings/field-picked-by", post(set_field_picked_by))
 }
 
 /// One input of a form: its name, label, the text shown in it and its problem.
@@ -87,6 +95,23 @@ struct WageRow {
     from: NaiveDate,
     pounds: Pence,
     in_force: bool,
+}
+
+/// A dated row of the transport costs, as shown.
+struct CostRow {
+    from: NaiveDate,
+    runner: String,
+    robot_per_h: Pence,
+    robot_per_day: Pence,
+    picked_by: String,
+    in_force: bool,
+}
+
+/// A field and its own picked-by time (`H:MM`, empty: the farm's).
+struct FieldRow {
+    field_id: String,
+    name: Option<String>,
+    picked_by: String,
 }
 
 /// A dated piece rate.
@@ -146,6 +171,15 @@ struct SettingsPage {
     rate_punnets: Input,
     fairness: Vec<Fairness>,
     checked: Option<Checked>,
+    costs: Vec<CostRow>,
+    cost_from: Input,
+    cost_runner: Input,
+    cost_robot_h: Input,
+    cost_robot_day: Input,
+    cost_picked_by: Input,
+    fields: Vec<FieldRow>,
+    /// The field whose picked-by time was sent and refused, with why.
+    field_problem: Option<(String, String)>,
     /// The problem of a form that is not one input's.
     problem: Option<String>,
 }
@@ -228,6 +262,23 @@ async fn page(state: &AppState, user: User, saved: bool) -> Result<SettingsPage,
             in_force: rate_in_force(fruit) == Some(from),
         })
         .collect();
+    let cost_rules = transport_costs::rules(db).await?;
+    let costs_in_force = transport_costs::rule_on(&cost_rules, today).map(|r| r.from);
+    let costs = cost_rules
+        .iter()
+        .map(|rule| CostRow {
+            from: rule.from,
+            runner: rule
+                .runner_pence_per_h
+                .map_or("the minimum wage".to_owned(), |p| format!("£{}", Pence(p))),
+            robot_per_h: Pence(rule.robot_pence_per_h),
+            robot_per_day: Pence(rule.robot_pence_per_day),
+            picked_by: rule
+                .picked_by_s
+                .map_or("—".to_owned(), |s| hours(f64::from(s))),
+            in_force: costs_in_force == Some(rule.from),
+        })
+        .collect();
     let speeds = measured_speeds(state).await?;
     let mut fairness = Vec::new();
     for fruit in Fruit::ALL {
@@ -263,6 +314,30 @@ async fn page(state: &AppState, user: User, saved: bool) -> Result<SettingsPage,
         rate_punnets: Input::new("punnets", "Punnets a tray (per punnet only)", String::new()),
         fairness,
         checked: None,
+        costs,
+        cost_from: Input::new("from", "From", String::new()),
+        cost_runner: Input::new(
+            "runner",
+            "A runner £ an hour (empty: the minimum wage)",
+            String::new(),
+        ),
+        cost_robot_h: Input::new("robot_per_h", "A robot £ an hour in use", String::new()),
+        cost_robot_day: Input::new("robot_per_day", "A robot £ a day hired", String::new()),
+        cost_picked_by: Input::new(
+            "picked_by",
+            "Picked by (hours:minutes; empty: no deadline)",
+            String::new(),
+        ),
+        fields: transport_costs::fields(db)
+            .await?
+            .into_iter()
+            .map(|f| FieldRow {
+                picked_by: f.picked_by_s.map_or(String::new(), |s| hours(f64::from(s))),
+                field_id: f.field_id,
+                name: f.name,
+            })
+            .collect(),
+        field_problem: None,
         problem: None,
     })
 }
@@ -614,6 +689,104 @@ async fn remove_rate(
         .ok_or_else(|| invalid(format!("'{}' is not a fruit", form.fruit.trim())))?;
     settings::remove_piece_rate(&state.db, from, fruit, &user.login).await?;
     Ok(Redirect::to("/settings?saved=1#piece-rates").into_response())
+}
+
+/// A dated row of transport costs as sent.
+#[derive(Debug, Default, Deserialize)]
+#[serde(default)]
+struct CostsForm {
+    from: String,
+    runner: String,
+    robot_per_h: String,
+    robot_per_day: String,
+    picked_by: String,
+}
+
+/// An optional input: `None` when empty, else what `read` makes of it.
+fn optional<T>(text: &str, read: impl Fn(&str) -> Result<T, String>) -> Result<Option<T>, String> {
+    if text.trim().is_empty() {
+        Ok(None)
+    } else {
+        read(text).map(Some)
+    }
+}
+
+async fn add_costs(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Form(form): Form<CostsForm>,
+) -> Result<Response, WebError> {
+    let from = date(&form.from);
+    let runner = optional(&form.runner, |text| {
+        pence(text, false).and_then(|p| match p {
+            0 => Err(
+                "A runner's wage must be more than £0; leave it empty for the minimum wage.".into(),
+            ),
+            p => Ok(p),
+        })
+    });
+    let (per_h, per_day) = (
+        pence(&form.robot_per_h, false),
+        pence(&form.robot_per_day, false),
+    );
+    let picked_by = optional(&form.picked_by, time_of_day);
+    if let (Ok(from), Ok(runner), Ok(per_h), Ok(per_day), Ok(picked_by)) =
+        (&from, &runner, &per_h, &per_day, &picked_by)
+    {
+        let rule = TransportCostRule {
+            from: *from,
+            runner_pence_per_h: *runner,
+            robot_pence_per_h: *per_h,
+            robot_pence_per_day: *per_day,
+            picked_by_s: *picked_by,
+        };
+        transport_costs::set_rule(&state.db, &rule, &user.login).await?;
+        return Ok(Redirect::to("/settings?saved=1#transport-costs").into_response());
+    }
+    let mut page = page(&state, user, false).await?;
+    page.cost_from = page.cost_from.sent(&form.from, &from);
+    page.cost_runner = page.cost_runner.sent(&form.runner, &runner);
+    page.cost_robot_h = page.cost_robot_h.sent(&form.robot_per_h, &per_h);
+    page.cost_robot_day = page.cost_robot_day.sent(&form.robot_per_day, &per_day);
+    page.cost_picked_by = page.cost_picked_by.sent(&form.picked_by, &picked_by);
+    unprocessable(&page)
+}
+
+async fn remove_costs(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Form(form): Form<WageForm>,
+) -> Result<Response, WebError> {
+    let from = date(&form.from).map_err(|e| WebError::App(Error::Invalid(e)))?;
+    transport_costs::remove_rule(&state.db, from, &user.login).await?;
+    Ok(Redirect::to("/settings?saved=1#transport-costs").into_response())
+}
+
+/// A field's own picked-by time as sent; empty follows the farm's.
+#[derive(Debug, Default, Deserialize)]
+#[serde(default)]
+struct FieldPickedByForm {
+    field: String,
+    picked_by: String,
+}
+
+async fn set_field_picked_by(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Form(form): Form<FieldPickedByForm>,
+) -> Result<Response, WebError> {
+    match optional(&form.picked_by, time_of_day) {
+        Ok(picked_by) => {
+            transport_costs::set_field_picked_by(&state.db, &form.field, picked_by, &user.login)
+                .await?;
+            Ok(Redirect::to("/settings?saved=1#picked-by").into_response())
+        }
+        Err(problem) => {
+            let mut page = page(&state, user, false).await?;
+            page.field_problem = Some((form.field.trim().to_owned(), problem));
+            unprocessable(&page)
+        }
+    }
 }
 
 #[cfg(test)]

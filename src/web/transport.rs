@@ -3,7 +3,8 @@
 //! the page reads only the stored comparison (a table of self-transport, the runner split and
 //! each robot count, with its chart, "out of date" after the team changed) and the job's
 //! status. Each row has a "Use this" (`POST …/transport/choice`, managers only): the transport
-//! in use is the manager's choice, else the comparison's fastest, and the team pages follow
+//! in use is the manager's choice, else the comparison's recommendation (by cost and the
+//! picked-by time, [`crate::team::costs`]; the fastest without costs), and the team pages follow
 //! it ([`crate::team::transport::Transport::every_member_picks`]); the team leader's page says it in
 //! one line.
 
@@ -21,6 +22,11 @@ use crate::db::jobs::TeamJob;
 use crate::db::teams::{self, PlanTeam};
 use crate::db::transport::{self, ChosenTransport};
 use crate::format::{hours, instant};
+
+/// A time of day, `H:MM`.
+fn clock(seconds_after_midnight: u32) -> String {
+    hours(f64::from(seconds_after_midnight))
+}
 use crate::jobs::Status;
 use crate::team::jobs;
 use crate::team::transport::Transport;
@@ -42,13 +48,24 @@ pub(super) struct RowView {
     pub(super) block_time: String,
     pub(super) nonproductive_s: String,
     pub(super) wait_s: String,
-    /// The fastest option.
-    pub(super) best: bool,
-    /// The transport in use (the manager's choice, else the fastest).
+    /// Its cost when priced: pickers and runners, robots, per kg, and whether it finishes by
+    /// the picked-by time ("yes", "no", or "—" without one).
+    pub(super) cost: Option<CostView>,
+    /// The recommended option.
+    pub(super) recommended: bool,
+    /// The transport in use (the manager's choice, else the recommended).
     pub(super) in_use: bool,
     /// The option as the "Use this" form posts it: [`Transport::kind`] and its count.
     pub(super) kind: &'static str,
     pub(super) carriers: usize,
+}
+
+/// An option's cost as shown, to the penny.
+pub(super) struct CostView {
+    pub(super) labour: String,
+    pub(super) robots: String,
+    pub(super) per_kg: String,
+    pub(super) in_time: &'static str,
 }
 
 /// The stored comparison as a manager sees it.
@@ -58,9 +75,13 @@ pub(super) struct TableView {
     pub(super) runs: usize,
     pub(super) computed_at: String,
     pub(super) chart_svg: String,
-    /// The fastest option, e.g. "4 robots".
-    pub(super) best: String,
-    /// "chosen by ana on …" when a manager chose; `None` while the fastest is in use.
+    /// The recommended option, e.g. "4 robots".
+    pub(super) recommended: String,
+    /// Why: "the cheapest that finishes by the picked-by time", or the fastest without costs.
+    pub(super) reason: String,
+    /// What the options are priced with, when they are: "picked by 11:30, over 612 kg".
+    pub(super) priced: Option<String>,
+    /// "chosen by ana on …" when a manager chose; `None` while the recommended is in use.
     pub(super) chosen_by: Option<String>,
 }
 
@@ -116,12 +137,30 @@ pub(super) async fn view(
     };
     let chosen = stored.chosen();
     let comparison = &stored.comparison;
-    let best = comparison.best().map(|row| row.transport);
+    let pricing = stored.pricing.as_ref();
+    let (recommended, reason) = comparison
+        .recommended(pricing)
+        .map(|(i, reason)| (Some(comparison.rows[i].transport), reason))
+        .unwrap_or_default();
     let in_use = chosen.as_ref().map(|c| c.transport);
+    let pounds = |pence: f64| format!("£{:.2}", pence / 100.0);
     let rows = comparison
         .rows
         .iter()
         .map(|row| RowView {
+            cost: pricing.map(|pricing| {
+                let cost = pricing.cost(&row.candidate());
+                CostView {
+                    labour: pounds(cost.labour_pence),
+                    robots: pounds(cost.robot_pence),
+                    per_kg: pounds(cost.per_kg_pence),
+                    in_time: match cost.finishes_by_deadline {
+                        Some(true) => "yes",
+                        Some(false) => "no",
+                        None => "—",
+                    },
+                }
+            }),
             label: row.transport.label(),
             pickers: row.pickers,
             trays_per_hour: format!(
@@ -131,7 +170,7 @@ pub(super) async fn view(
             block_time: hours(row.block_time_s),
             nonproductive_s: format!("{:.0}", row.mean_nonproductive_s),
             wait_s: format!("{:.0}", row.mean_wait_s),
-            best: Some(row.transport) == best,
+            recommended: Some(row.transport) == recommended,
             in_use: Some(row.transport) == in_use,
             kind: row.transport.kind(),
             carriers: row.transport.carrier_count(),
@@ -148,7 +187,21 @@ pub(super) async fn view(
             runs: comparison.runs,
             computed_at: instant(&stored.computed_at),
             chart_svg: stored.chart_svg.clone(),
-            best: best.map(|t| t.label()).unwrap_or_default(),
+            recommended: recommended.map(|t| t.label()).unwrap_or_default(),
+            reason,
+            priced: pricing.map(|p| {
+                let by = p
+                    .costs
+                    .picked_by_s
+                    .map_or("no picked-by time".to_owned(), |s| {
+                        format!("picked by {}", clock(s))
+                    });
+                format!(
+                    "from {} with {by}, over the field's {:.0} kg",
+                    clock(p.start_s),
+                    p.kg
+                )
+            }),
             chosen_by: stored
                 .choice
                 .as_ref()

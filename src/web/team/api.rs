@@ -1,6 +1,8 @@
 //! `GET /api/v1/plans/{id}/teams/{position}`: a team with its job, split and transport as JSON.
 
 use super::*;
+use crate::db::transport::StoredComparison;
+use crate::pay::Pence;
 
 /// `GET /api/v1/plans/{id}/teams/{position}`.
 #[derive(Serialize)]
@@ -11,6 +13,94 @@ pub(super) struct TeamJson {
     split: Option<SplitJson>,
     /// The transport in use; `null` when none was compared (the split is the plan).
     transport: Option<TransportJson>,
+    /// The stored comparison's options, priced when the farm set transport costs; `null`
+    /// when none was compared.
+    comparison: Option<ComparisonJson>,
+}
+
+/// The stored comparison, as the API gives it.
+#[derive(Serialize)]
+struct ComparisonJson {
+    field_id: String,
+    runs: usize,
+    computed_at: String,
+    /// Whether the rows carry costs (the farm set transport costs in force on the date).
+    priced: bool,
+    /// The picked-by time in force, `H:MM`; `null` without one.
+    picked_by: Option<String>,
+    rows: Vec<ComparisonRowJson>,
+    /// The recommended row's counts and why: the cheapest that finishes in time, ties to
+    /// fewer carriers; the fastest when unpriced.
+    recommended: Option<RecommendedJson>,
+}
+
+#[derive(Serialize)]
+struct ComparisonRowJson {
+    kind: &'static str,
+    label: String,
+    pickers: usize,
+    runners: usize,
+    robots: usize,
+    trays_per_hour: f64,
+    block_time_s: f64,
+    block_time_ci95_s: [f64; 2],
+    labour_cost: Option<Pence>,
+    robot_cost: Option<Pence>,
+    cost_per_kg: Option<Pence>,
+    finishes_by_deadline: Option<bool>,
+}
+
+#[derive(Serialize)]
+struct RecommendedJson {
+    robots: usize,
+    runners: usize,
+    reason: String,
+}
+
+fn comparison_json(stored: &StoredComparison) -> ComparisonJson {
+    let comparison = &stored.comparison;
+    let pricing = stored.pricing.as_ref();
+    let pence = |p: f64| Pence(p.round() as i64);
+    let rows: Vec<ComparisonRowJson> = comparison
+        .rows
+        .iter()
+        .map(|row| {
+            let candidate = row.candidate();
+            let cost = pricing.map(|p| p.cost(&candidate));
+            ComparisonRowJson {
+                kind: row.transport.kind(),
+                label: row.transport.label(),
+                pickers: row.pickers,
+                runners: candidate.runners,
+                robots: candidate.robots,
+                trays_per_hour: row.trays_per_hour,
+                block_time_s: row.block_time_s,
+                block_time_ci95_s: row.block_time_ci95_s,
+                labour_cost: cost.map(|c| pence(c.labour_pence)),
+                robot_cost: cost.map(|c| pence(c.robot_pence)),
+                cost_per_kg: cost.map(|c| pence(c.per_kg_pence)),
+                finishes_by_deadline: cost.and_then(|c| c.finishes_by_deadline),
+            }
+        })
+        .collect();
+    let recommended = comparison
+        .recommended(pricing)
+        .map(|(i, reason)| RecommendedJson {
+            robots: rows[i].robots,
+            runners: rows[i].runners,
+            reason,
+        });
+    ComparisonJson {
+        field_id: comparison.field_id.clone(),
+        runs: comparison.runs,
+        computed_at: stored.computed_at.clone(),
+        priced: pricing.is_some(),
+        picked_by: pricing
+            .and_then(|p| p.costs.picked_by_s)
+            .map(|s| crate::format::hours(f64::from(s))),
+        rows,
+        recommended,
+    }
 }
 
 /// The transport in use, as the API gives it.
@@ -22,7 +112,7 @@ struct TransportJson {
     carriers: usize,
     /// `8 robots`.
     label: String,
-    /// A manager chose it; otherwise it is the comparison's fastest option.
+    /// A manager chose it; otherwise it is the comparison's recommended option.
     chosen_by_manager: bool,
     /// Whether every member picks (robots or self-transport): the members' roles are then
     /// all `picker`, though the stored split still has its runners.
@@ -73,7 +163,9 @@ pub(super) async fn api_team(
         }),
         None => None,
     };
-    let chosen = transport::chosen(&state.db, plan_id, position).await?;
+    let stored = transport::find(&state.db, plan_id, position).await?;
+    let comparison = stored.as_ref().map(comparison_json);
+    let chosen = stored.as_ref().and_then(StoredComparison::chosen);
     let transport = chosen.map(|c| TransportJson {
         kind: c.transport.kind(),
         carriers: c.transport.carrier_count(),
@@ -92,5 +184,6 @@ pub(super) async fn api_team(
         team,
         split,
         transport,
+        comparison,
     }))
 }
