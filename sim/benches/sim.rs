@@ -96,6 +96,7 @@ fn robot_decisions(c: &mut Criterion) {
         .map(|i| OpenRequest {
             id: i,
             mean_fill_s: 10.0 + 8.0 * i as f64,
+            sd_fill_s: 30.0,
             picker_at: block.place(Section::Lower, i, 50.0 - (i % 5) as f64 * 8.0),
             pick_speed_m_per_s: 0.095,
         })

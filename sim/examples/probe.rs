@@ -1,7 +1,8 @@
 //! A quick probe of `sim::robots` on peng-2021 without the CLI: `cargo run --release -p sim
 //! --example probe -- POLICY ROBOTS FR RUNS [HEADLAND FURROW]` (POLICY manual, srpt, bab, msa,
 //! perfect = MSA without prediction error); env VP, VW, PS override the picking speed, walking
-//! speed and fill-time spread, UL the robots' unload time Δt_UL (s). Prints the Monte Carlo
+//! speed and fill-time spread, UL the robots' unload time Δt_UL (s),
+//! IQ the mean of a picker's station service (s; sd and range in proportion), PICKERS the crew size (25). Prints the Monte Carlo
 //! means (seed 1) and, with robots, the mean time between two trays a robot carries
 //! ("cycle": robots × block time / carried trays).
 use sim::robots::*;
@@ -79,13 +80,27 @@ fn main() {
     if let Ok(v) = std::env::var("UL") {
         setup.unload_s = v.parse().unwrap();
     }
-    let r = monte_carlo(&Block::peng_2021(), &crew, 25, &setup, runs, 1, &|| {}).unwrap();
+    let pickers: usize = std::env::var("PICKERS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(25);
+    if let Ok(v) = std::env::var("IQ") {
+        let v: f64 = v.parse().unwrap();
+        crew.queue_s = Distribution::Normal {
+            mean: v,
+            sd: 0.375 * v,
+            min: 0.25 * v,
+            max: 2.5 * v,
+        };
+    }
+    let r = monte_carlo(&Block::peng_2021(), &crew, pickers, &setup, runs, 1, &|| {}).unwrap();
     println!(
-        "{policy} r={robots} fr={fr}: fe {:.1} [{:.1},{:.1}] wait {:.1} eff {:.3} pooled {:.3} trays {:.0} tph {:.1} block {:.0} rej {:.1} D {:.1} ef {:.1} rp {:.4} cycle {:.1} ({:.2?})",
+        "{policy} r={robots} fr={fr}: fe {:.1} [{:.1},{:.1}] wait {:.1} qwait {:.2} eff {:.3} pooled {:.3} trays {:.0} tph {:.1} block {:.0} rej {:.1} D {:.1} ef {:.1} rp {:.4} cycle {:.1} ({:.2?})",
         r.nonproductive_s.mean,
         r.nonproductive_s.ci95[0],
         r.nonproductive_s.ci95[1],
         r.wait_s.mean,
+        r.station_wait_s.mean,
         r.efficiency.mean,
         r.efficiency_pooled.mean,
         r.trays.mean,

@@ -2,7 +2,7 @@
 //! tray, common random numbers, and the peng-2021 calibration.
 
 use sim::robots::{
-    Block, CarriedBy, Carriers, CrewDistributions, Distribution, Harvest, MsaSettings,
+    Block, CarriedBy, Carriers, CrewDistributions, Distribution, FillPrior, Harvest, MsaSettings,
     PENG_2021_PICKERS, Policy, RunMetrics, RunSetup, Solver, monte_carlo, peng_2021_crew, run,
     trays_per_picker,
 };
@@ -25,6 +25,7 @@ fn constant_crew(pick_s: f64, pick_speed: f64, walk_speed: f64, queue_s: f64) ->
         pick_speed_m_per_s: Distribution::Constant(pick_speed),
         walk_speed_m_per_s: Distribution::Constant(walk_speed),
         queue_s: Distribution::Constant(queue_s),
+        fill_prior: None,
     }
 }
 
@@ -387,4 +388,122 @@ fn under_the_exact_predictive_policies_pickers_always_wait_no_tray_is_carried() 
     );
     let report = monte_carlo(&block, &crew, PENG_2021_PICKERS, &setup, 200, 1, &|| {}).unwrap();
     assert_eq!(report.rejected_pct.mean, 0.0);
+}
+
+#[test]
+fn two_pickers_reaching_the_station_together_the_second_waits_exactly_the_first_ones_service() {
+    // Two furrows with the station on the headland between them: both pickers fill their
+    // first tray at the same depth at the same instant and walk the same distance at the same
+    // speed, so they reach the station in the same step. The first is served at once; the
+    // second waits the first one's 8 s service, so its tray's non-productive time is 8 s longer.
+    let block = Block {
+        furrows: 2,
+        furrow_spacing_m: 2.0,
+        furrow_length_m: 40.0,
+        lower_stations_y_m: vec![2.0],
+        upper_stations_y_m: vec![2.0],
+        station_setback_m: 0.0,
+    };
+    let crew = constant_crew(100.0, 0.1, 1.0, 8.0);
+    let harvest = Harvest::draw(&crew, 2, 20, 1);
+    let out = run(
+        &block,
+        &harvest,
+        &RunSetup::new(Policy::Manual, Carriers::None),
+        1,
+    )
+    .unwrap();
+    let first = |p: usize| out.trays.iter().find(|t| t.picker == p).unwrap();
+    let (a, b) = (first(0), first(1));
+    assert_eq!(a.full_s, b.full_s);
+    assert_eq!(a.station_wait_s, 0.0, "{a:?}");
+    assert_eq!(b.station_wait_s, 8.0, "{b:?}");
+    assert!((b.nonproductive_s() - a.nonproductive_s() - 8.0).abs() < 1e-9);
+}
+
+#[test]
+fn more_pickers_at_one_station_wait_longer_in_its_line() {
+    // Peng's block and crew by hand: every picker of a section delivers to its one active
+    // station, so a larger crew makes a longer line.
+    let station_wait = |pickers: usize| {
+        monte_carlo(
+            &Block::peng_2021(),
+            &peng_2021_crew(),
+            pickers,
+            &RunSetup::new(Policy::Manual, Carriers::None),
+            2,
+            1,
+            &|| {},
+        )
+        .unwrap()
+        .station_wait_s
+        .mean
+    };
+    let (few, peng, more) = (station_wait(5), station_wait(25), station_wait(40));
+    assert!(few < peng && peng < more, "{few} {peng} {more}");
+    assert!(more > peng + 1.0, "{peng} {more}");
+}
+
+#[test]
+fn runs_with_the_station_line_and_the_msa_estimates_are_the_same_for_the_same_seed() {
+    let block = Block {
+        furrows: 12,
+        ..Block::peng_2021()
+    };
+    let crew = peng_2021_crew();
+    let harvest = Harvest::draw(&crew, 8, trays_per_picker(&block, &crew, 8), 4);
+    let msa = RunSetup::new(Policy::Msa(MsaSettings::PAPER), robots(2, 1.0));
+    let manual = RunSetup::new(Policy::Manual, Carriers::None);
+    for setup in [manual, msa] {
+        assert_eq!(
+            run(&block, &harvest, &setup, 4).unwrap(),
+            run(&block, &harvest, &setup, 4).unwrap(),
+            "{setup:?}"
+        );
+    }
+    // The prior reaches the scheduler: a very different one changes MSA's decisions.
+    let mut misled = harvest.clone();
+    misled.fill_priors = vec![
+        FillPrior {
+            mean_s: 900.0,
+            sd_s: 20.0,
+            trays: 50,
+        };
+        8
+    ];
+    assert_ne!(
+        run(&block, &harvest, &msa, 4).unwrap(),
+        run(&block, &misled, &msa, 4).unwrap()
+    );
+    // Without prediction error the load cells decide alone and the prior changes nothing.
+    let perfect = RunSetup::new(
+        Policy::Msa(MsaSettings {
+            bias_fraction: 0.0,
+            sigma_s: 0.0,
+            location_noise_m: 0.0,
+            scenarios: 1,
+            ..MsaSettings::PAPER
+        }),
+        robots(2, 1.0),
+    );
+    assert_eq!(
+        run(&block, &harvest, &perfect, 4).unwrap(),
+        run(&block, &misled, &perfect, 4).unwrap()
+    );
+}
+
+#[test]
+fn a_fill_prior_that_makes_no_sense_is_refused() {
+    let block = one_furrow();
+    let mut crew = constant_crew(100.0, 0.1, 1.0, 6.0);
+    crew.fill_prior = Some(FillPrior {
+        mean_s: 100.0,
+        sd_s: 10.0,
+        trays: 0,
+    });
+    assert!(crew.validate().is_err());
+    let mut harvest = Harvest::draw(&peng_2021_crew(), 1, 10, 1);
+    harvest.fill_priors.clear();
+    let setup = RunSetup::new(Policy::Manual, Carriers::None);
+    assert!(run(&block, &harvest, &setup, 1).is_err());
 }

@@ -191,6 +191,15 @@ impl Block {
         }
     }
 
+    /// The index in [`Block::stations_y_m`] of the station `place` stands at (a place from
+    /// [`Block::active_station`]); the first station for any other place.
+    pub fn station_index(&self, place: Place) -> usize {
+        self.stations_y_m(place.section)
+            .iter()
+            .position(|y| *y == place.y_m)
+            .unwrap_or(0)
+    }
+
     /// The Manhattan route from `a` to `b` (Peng Ch. 2 Fig. 5). Within one furrow and section
     /// it is the stretch between them; from the lower section to the upper one a walker goes
     /// along the lower headland and up the (harvested) lower half of the arrival furrow.

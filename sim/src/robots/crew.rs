@@ -7,6 +7,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
+use super::estimate::{DEFAULT_PRIOR_TRAYS, FillPrior};
 use crate::error::SimError;
 
 /// A distribution of one parameter: a constant, a normal cut to a range, or a histogram of
@@ -85,6 +86,31 @@ impl Distribution {
         }
     }
 
+    /// The distribution's standard deviation (for a cut normal, that of the uncut one, as
+    /// [`Distribution::mean`] does).
+    pub fn sd(&self) -> f64 {
+        match self {
+            Distribution::Constant(_) => 0.0,
+            Distribution::Normal { sd, .. } => *sd,
+            Distribution::Histogram { low, high, weights } => {
+                let width = (high - low) / weights.len() as f64;
+                let total: f64 = weights.iter().sum();
+                // A bin is uniform: its second moment is its centre squared plus width² / 12.
+                let second: f64 = weights
+                    .iter()
+                    .enumerate()
+                    .map(|(i, w)| {
+                        let centre = low + (i as f64 + 0.5) * width;
+                        w * (centre * centre + width * width / 12.0)
+                    })
+                    .sum::<f64>()
+                    / total;
+                let mean = self.mean();
+                (second - mean * mean).max(0.0).sqrt()
+            }
+        }
+    }
+
     /// One draw.
     pub fn sample(&self, rng: &mut impl Rng) -> f64 {
         match self {
@@ -135,9 +161,17 @@ pub struct CrewDistributions {
     /// v^w: walking speed with the cart and a tray — relocating, carrying a full tray, going
     /// back with an empty one, m/s (Peng Fig. 11; Seyyedhasani's V_W and V_T are one here).
     pub walk_speed_m_per_s: Distribution,
-    /// Δt_iq: time at the collection station in all-manual harvest (queue, delivery, a new
-    /// empty tray), s (Seyyedhasani §4.2.1).
+    /// The service part of Δt_iq, the time at the collection station (Seyyedhasani §4.2.1):
+    /// the station's worker taking the full tray and handing an empty one, s. The wait in the
+    /// station's line before it is not drawn but happens in the run (the name is kept for the
+    /// `--distributions` files that set it).
     pub queue_s: Distribution,
+    /// What the stochastic scheduler (MSA) knows of the picker's fill time before the run, e.g.
+    /// from their stored check-ins; `None`: the mean and spread of `pick_s` counted as
+    /// [`DEFAULT_PRIOR_TRAYS`] trays ([`CrewDistributions::fill_prior_or_default`]). The
+    /// scheduler updates it with the picker's trays as the run goes
+    /// ([`super::FillEstimate`]); the harvest itself is drawn from `pick_s` whatever it says.
+    pub fill_prior: Option<FillPrior>,
 }
 
 impl CrewDistributions {
@@ -163,7 +197,20 @@ impl CrewDistributions {
         positive("pick_s", &self.pick_s)?;
         positive("pick_speed_m_per_s", &self.pick_speed_m_per_s)?;
         positive("walk_speed_m_per_s", &self.walk_speed_m_per_s)?;
+        if let Some(prior) = &self.fill_prior {
+            prior.validate("fill_prior")?;
+        }
         Ok(())
+    }
+
+    /// The prior of the picker's fill time: `fill_prior`, or else `pick_s`'s mean and
+    /// standard deviation with the weight of [`DEFAULT_PRIOR_TRAYS`] trays.
+    pub fn fill_prior_or_default(&self) -> FillPrior {
+        self.fill_prior.unwrap_or(FillPrior {
+            mean_s: self.pick_s.mean(),
+            sd_s: self.pick_s.sd(),
+            trays: DEFAULT_PRIOR_TRAYS,
+        })
     }
 
     /// The distributions with the names the CLI's `--distributions` file uses.
@@ -197,7 +244,7 @@ pub struct TrayDraw {
     pub pick_speed_m_per_s: f64,
     /// v^w, m/s.
     pub walk_speed_m_per_s: f64,
-    /// Δt_iq, s.
+    /// The service part of Δt_iq, s.
     pub queue_s: f64,
     /// A uniform draw in [−1, 1]: the tray's prediction bias in units of p_e · mean Δt_pick
     /// (Peng Ch. 3 §4), drawn with the rest so that the stochastic policy's errors are part of
@@ -205,11 +252,15 @@ pub struct TrayDraw {
     pub bias_unit: f64,
 }
 
-/// Every picker's [`TrayDraw`]s for one run: `trays[picker][tray]`.
+/// Every picker's [`TrayDraw`]s for one run: `trays[picker][tray]`, and what the stochastic
+/// scheduler knows of each picker's fill time before it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Harvest {
     /// One row per picker of the crew, in crew order.
     pub trays: Vec<Vec<TrayDraw>>,
+    /// One fill-time prior per picker, in crew order
+    /// ([`CrewDistributions::fill_prior_or_default`]).
+    pub fill_priors: Vec<FillPrior>,
 }
 
 impl Harvest {
@@ -237,7 +288,10 @@ impl Harvest {
                     .collect()
             })
             .collect();
-        Self { trays }
+        Self {
+            trays,
+            fill_priors: vec![crew.fill_prior_or_default(); pickers],
+        }
     }
 
     /// Number of pickers drawn for.

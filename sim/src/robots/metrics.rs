@@ -17,6 +17,8 @@ pub struct RunMetrics {
     pub mean_nonproductive_s: f64,
     /// ΔT_w: mean wait for a carrier over the trays a carrier took (0 when none did), s.
     pub mean_wait_s: f64,
+    /// Mean wait in the station's line over the trays pickers carried (0 when none did), s.
+    pub mean_station_wait_s: f64,
     /// E_ff, Peng Eq. 20: the mean over trays of Δt_ef / (Δt_ef + Δt_fe).
     pub efficiency: f64,
     /// Ē, Seyyedhasani Eq. 8: Σ Δt_ef / (Σ Δt_ef + Σ Δt_fe), pooled over trays.
@@ -52,13 +54,22 @@ impl RunMetrics {
             .filter(|t| t.carried_by == CarriedBy::Carrier)
             .map(|t| t.wait_s)
             .collect();
-        Some(Self {
-            mean_nonproductive_s: nonproductive / n,
-            mean_wait_s: if carried.is_empty() {
+        let queued: Vec<f64> = trays
+            .iter()
+            .filter(|t| t.carried_by == CarriedBy::Picker)
+            .map(|t| t.station_wait_s)
+            .collect();
+        let mean_or_0 = |v: &[f64]| {
+            if v.is_empty() {
                 0.0
             } else {
-                carried.iter().sum::<f64>() / carried.len() as f64
-            },
+                v.iter().sum::<f64>() / v.len() as f64
+            }
+        };
+        Some(Self {
+            mean_nonproductive_s: nonproductive / n,
+            mean_wait_s: mean_or_0(&carried),
+            mean_station_wait_s: mean_or_0(&queued),
             efficiency: trays
                 .iter()
                 .map(|t| t.productive_s() / (t.productive_s() + t.nonproductive_s()))
@@ -87,6 +98,8 @@ pub struct RobotsReport {
     pub nonproductive_s: Summary,
     /// ΔT_w over runs, s.
     pub wait_s: Summary,
+    /// Mean wait in a station's line of the trays pickers carried, over runs.
+    pub station_wait_s: Summary,
     /// E_ff (Peng Eq. 20) over runs.
     pub efficiency: Summary,
     /// Ē (Seyyedhasani Eq. 8) over runs.
@@ -189,6 +202,7 @@ pub fn summarise(setup: RunSetup, metrics: &[RunMetrics]) -> RobotsReport {
         runs: metrics.len(),
         nonproductive_s,
         wait_s: of(|m| m.mean_wait_s),
+        station_wait_s: of(|m| m.mean_station_wait_s),
         efficiency: of(|m| m.efficiency),
         efficiency_pooled: of(|m| m.efficiency_pooled),
         trays: of(|m| m.trays as f64),

@@ -11,12 +11,15 @@
 //!   a planned team's fill time per tray is its tray weight over the picker's modelled speed);
 //! - a [`RunSetup`]: the [`Policy`] (manual, predictive at a fill ratio with a [`Solver`], or
 //!   MSA with [`MsaSettings`]) and the [`Carriers`] (robots or runners);
+//! - for MSA, each picker's [`FillPrior`] (`CrewDistributions::fill_prior`), which the run
+//!   updates with the picker's trays ([`FillEstimate`]);
 //! - [`run`] one [`Harvest`] (drawn per picker and tray before the run) to a [`RunOutcome`] of
 //!   [`TrayRecord`]s, measured by [`RunMetrics`]; or [`monte_carlo`] many in parallel to a
 //!   [`RobotsReport`] of means with 95 % intervals.
 
 mod block;
 mod crew;
+mod estimate;
 mod metrics;
 mod msa;
 mod planned;
@@ -27,6 +30,7 @@ pub mod schedule;
 
 pub use block::{Block, Place, Route, Section};
 pub use crew::{CrewDistributions, Distribution, Harvest, TrayDraw};
+pub use estimate::{DEFAULT_PRIOR_TRAYS, FillEstimate, FillPrior};
 pub use metrics::{MOST_RUNS, RobotsReport, RunMetrics, monte_carlo, summarise, trays_per_picker};
 pub use msa::{MsaContext, OpenRequest, msa_decision};
 pub use planned::{PlannedCrew, monte_carlo_planned};

@@ -5,7 +5,7 @@
 use rand::Rng;
 
 use super::block::{Block, Place};
-use super::crew::standard_normal;
+use super::crew::Distribution;
 use super::policy::MsaSettings;
 use super::schedule::{self, Job, ScenarioJob};
 
@@ -14,8 +14,12 @@ use super::schedule::{self, Job, ScenarioJob};
 pub struct OpenRequest {
     /// The request's id.
     pub id: usize,
-    /// The predicted (biased) mean time until the tray is full, s from now.
+    /// The believed mean time until the tray is full, s from now: the load cells' biased
+    /// prediction combined with the picker's fill-time estimate
+    /// ([`super::FillEstimate::remaining_belief`]).
     pub mean_fill_s: f64,
+    /// The standard deviation of that belief, s (σ_e when the estimate adds nothing).
+    pub sd_fill_s: f64,
     /// Where the picker is now (the furrow and depth the tray fills along).
     pub picker_at: Place,
     /// The picker's picking speed, m/s (the GPS-estimated v_y).
@@ -42,7 +46,8 @@ pub struct MsaContext<'a> {
 }
 
 /// The consensus serving order of one decision: each scenario draws every request's fill time
-/// from N(mean, σ_e) (cut at 0) and its full-tray point from the picker's speed plus
+/// from its belief N(`mean_fill_s`, `sd_fill_s`) cut at 0 (the tray is not full yet; redrawn
+/// as [`Distribution::Normal`] does) and its full-tray point from the picker's speed plus
 /// U(±l) along the furrow; a robot would wait `safety_m` short of that point and drive the
 /// rest once the tray is full; a picker carrying the tray walks there and back and stops
 /// Δt_UL at the station (Eq. 23); a point nearer than `safety_m` to the furrow's end is
@@ -60,7 +65,13 @@ pub fn msa_decision(
             requests
                 .iter()
                 .map(|req| {
-                    let fill_s = (req.mean_fill_s + m.sigma_s * standard_normal(rng)).max(0.0);
+                    let fill_s = Distribution::Normal {
+                        mean: req.mean_fill_s,
+                        sd: req.sd_fill_s,
+                        min: 0.0,
+                        max: f64::INFINITY,
+                    }
+                    .sample(rng);
                     let noise = if m.location_noise_m > 0.0 {
                         rng.gen_range(-m.location_noise_m..=m.location_noise_m)
                     } else {

@@ -64,7 +64,14 @@ impl PlannedCrew {
                 drawn.trays.swap_remove(p)
             })
             .collect();
-        Harvest { trays }
+        Harvest {
+            trays,
+            fill_priors: self
+                .pickers
+                .iter()
+                .map(CrewDistributions::fill_prior_or_default)
+                .collect(),
+        }
     }
 }
 
@@ -121,6 +128,27 @@ mod tests {
         assert!(harvest.trays[1].iter().all(|t| t.pick_s == 400.0));
         let alone = Harvest::draw(&crew.pickers[1], 2, 5, 7);
         assert_eq!(harvest.trays[1], alone.trays[1]);
+    }
+
+    #[test]
+    fn each_pickers_own_fill_prior_reaches_the_harvest_and_the_others_get_the_default() {
+        let mut crew = crew_of(&[200.0, 400.0]);
+        let stored = crate::robots::FillPrior {
+            mean_s: 380.0,
+            sd_s: 45.0,
+            trays: 12,
+        };
+        crew.pickers[1].fill_prior = Some(stored);
+        let harvest = crew.harvest(5, 7);
+        assert_eq!(harvest.fill_priors[1], stored);
+        assert_eq!(
+            harvest.fill_priors[0],
+            crate::robots::FillPrior {
+                mean_s: 200.0,
+                sd_s: 0.0,
+                trays: crate::robots::DEFAULT_PRIOR_TRAYS,
+            }
+        );
     }
 
     #[test]

@@ -146,22 +146,26 @@ pub struct RunSetup {
     pub carriers: Carriers,
     /// Δt_L: tray exchange between picker and robot, s (Peng Ch. 2 §7.3: 5 s).
     pub load_s: f64,
-    /// Δt_UL: a robot's stop at the station to unload and take an empty tray, s. The papers give
-    /// no value; Peng Ch. 4 §4.3.1 observed pickers spend about 8 s at the station sticking a
-    /// barcode on the tray and taking an empty one, so 8 s.
+    /// Δt_UL: the station worker's service of a robot's tray (unloading it and loading an
+    /// empty one), s; a robot that finds the station busy waits in its line first (the line is
+    /// shared with pickers carrying trays). Peng Ch. 2 §3 takes Δt_UL "based on idle time of
+    /// pickers at collection station" in manual harvest, and Ch. 4 §4.3.1 observed about 8 s;
+    /// with the line modelled that idle time is a service plus a wait, and the picker's service
+    /// fitted to the 84.5 s manual figure has a mean of 6 s (with its 2.1 s mean wait, 8.1 s at
+    /// the station; [`super::peng_2021_crew`]). The same worker serves a robot's tray: 6 s.
     pub unload_s: f64,
     /// Δt: the time step, s (Peng and Seyyedhasani: 0.5 s).
     pub step_s: f64,
 }
 
 impl RunSetup {
-    /// The papers' constants (Δt_L 5 s, Δt_UL 8 s, Δt 0.5 s) with this policy and carriers.
+    /// The papers' constants (Δt_L 5 s, Δt 0.5 s) and Δt_UL 6 s with this policy and carriers.
     pub fn new(policy: Policy, carriers: Carriers) -> Self {
         Self {
             policy,
             carriers,
             load_s: 5.0,
-            unload_s: 8.0,
+            unload_s: 6.0,
             step_s: 0.5,
         }
     }

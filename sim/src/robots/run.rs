@@ -27,19 +27,24 @@
 //!   from the station straight to the next furrow; that walk is non-productive (Seyyedhasani
 //!   Eq. 9 counts states 1–3 and 7–8).
 //! - A tray partly full when the block is finished is not counted.
-//! - Robots unload one at a time in Δt_UL with no queue (Peng Ch. 2 §2 assumes very few arrive
-//!   together).
+//! - Each collection station is a line served by one worker, shared by pickers carrying
+//!   their trays and robots ([`station`]): a tray's time at the station is its wait in the
+//!   line plus its service (a picker's drawn Δt_iq service part, a robot's Δt_UL). Before,
+//!   a picker's Δt_iq was drawn whole and robots never queued (Peng Ch. 2 §2 assumes "very few
+//!   – if any – robots arrive together"), so a larger crew never waited longer.
 //! - The scheduler runs when a robot is available and, since its last run, a request entered
 //!   or a robot came back (Peng Ch. 2 §5.2 names the first; without the second a robot that
 //!   returns after the last run would stand idle beside open requests). A due dispatch goes to
 //!   any available robot: robots are identical.
 //!
 //! The run is one [`World`] stepped at Δt: its pickers' automaton is in [`picker`], its robots'
-//! in [`robot`], and the scheduling and dispatch of requests in [`scheduling`].
+//! in [`robot`], the scheduling and dispatch of requests in [`scheduling`], the stations'
+//! lines in [`station`].
 
 mod picker;
 mod robot;
 mod scheduling;
+mod station;
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -47,6 +52,7 @@ use serde::Serialize;
 
 use super::block::{Block, Place, Route, Section};
 use super::crew::{Harvest, TrayDraw};
+use super::estimate::FillEstimate;
 use super::policy::{Carriers, RunSetup};
 use crate::error::SimError;
 
@@ -75,6 +81,9 @@ pub struct TrayRecord {
     pub resumed_s: f64,
     /// Time the picker waited for a carrier (0 when carrying it), s.
     pub wait_s: f64,
+    /// Time the picker carrying it waited in the station's line before its service (0 when a
+    /// carrier took it), s.
+    pub station_wait_s: f64,
     /// Who carried it.
     pub carried_by: CarriedBy,
     /// Carried by the picker although a carrier policy was in force (a rejected request).
@@ -184,9 +193,9 @@ enum PickerMode {
     WaitingForRobot,
     /// Exchange-Trays (timed by the robot).
     Exchanging,
-    /// Transport-Full-Tray-Furrow/Headland.
-    CarryingFull(Leg),
-    /// Idle-In-Queue.
+    /// Transport-Full-Tray-Furrow/Headland, to this station.
+    CarryingFull { leg: Leg, station: Place },
+    /// Idle-In-Queue: the wait in the station's line and the service still to come.
     IdleInQueue { left_s: f64 },
     /// Empty-Tray-Back-Headland/Furrow (to the fill point or to a new furrow).
     EmptyTrayBack(Leg),
@@ -208,6 +217,8 @@ struct Picker {
     asked_in: Option<(Section, usize)>,
     request: Option<usize>,
     rejected: bool,
+    /// This tray's wait in the station's line.
+    station_wait_s: f64,
 }
 
 /// Robot states of Peng Table 9.
@@ -223,11 +234,11 @@ enum RobotMode {
     DriveToTray { leg: Leg, request: usize },
     /// Exchange-Trays.
     Exchanging { left_s: f64, request: usize },
-    /// Transp-Full-Tray-Back.
-    FullTrayBack(Leg),
+    /// Transp-Full-Tray-Back, to this station.
+    FullTrayBack { leg: Leg, station: Place },
     /// Empty-Tray-Back.
     EmptyTrayBack(Leg),
-    /// Idle-In-Queue (unloading, Δt_UL).
+    /// Idle-In-Queue: the wait in the station's line and the unloading (Δt_UL) still to come.
     IdleInQueue { left_s: f64 },
 }
 
@@ -246,11 +257,15 @@ enum RequestState {
 }
 
 /// A tray-transport request: the picker, the predicted fill instant and place (exact for the
-/// deterministic policies, the biased mean for MSA).
+/// deterministic policies; for MSA the belief combining the load cells' biased prediction and
+/// the picker's fill-time estimate, [`FillEstimate::remaining_belief`]).
 #[derive(Clone, Copy, Debug)]
 struct Request {
     picker: usize,
     fill_at_s: f64,
+    /// MSA: the standard deviation of the belief about the fill instant (0 for the
+    /// deterministic policies).
+    fill_sd_s: f64,
     place: Place,
     state: RequestState,
 }
@@ -266,6 +281,8 @@ struct World<'a> {
     /// The crew's mean walking speed: runners' speed and the MSA's self-transport estimate.
     mean_walk_speed: f64,
     mean_pick_s: f64,
+    /// MSA's running estimate of each picker's fill time.
+    fill: Vec<FillEstimate>,
     furrows: [Vec<FurrowState>; 2],
     pickers: Vec<Picker>,
     robots: Vec<Robot>,
@@ -274,6 +291,7 @@ struct World<'a> {
     table: Vec<(usize, f64)>,
     dirty: bool,
     trays: Vec<TrayRecord>,
+    stations: station::Stations,
     last_event_s: f64,
     rng: ChaCha8Rng,
     t: f64,
@@ -294,6 +312,16 @@ pub fn run(
     let crew = harvest.pickers() - setup.carriers.runners();
     if crew == 0 || harvest.trays.iter().any(|t| t.is_empty()) {
         return Err(SimError::InvalidTeam("no pickers or no trays drawn".into()));
+    }
+    if harvest.fill_priors.len() != harvest.pickers() {
+        return Err(SimError::InvalidTeam(format!(
+            "{} fill-time priors for {} pickers",
+            harvest.fill_priors.len(),
+            harvest.pickers()
+        )));
+    }
+    for prior in &harvest.fill_priors {
+        prior.validate("fill_prior")?;
     }
     let all: Vec<&TrayDraw> = harvest.trays.iter().flatten().collect();
     let mean_walk_speed = all.iter().map(|d| d.walk_speed_m_per_s).sum::<f64>() / all.len() as f64;
@@ -338,6 +366,7 @@ pub fn run(
                 asked_in: None,
                 request: None,
                 rejected: false,
+                station_wait_s: 0.0,
             }
         })
         .collect();
@@ -350,6 +379,10 @@ pub fn run(
         furrow_speed,
         mean_walk_speed,
         mean_pick_s,
+        fill: harvest.fill_priors[..crew]
+            .iter()
+            .map(|&prior| FillEstimate::new(prior))
+            .collect(),
         furrows,
         pickers,
         robots: vec![
@@ -363,6 +396,7 @@ pub fn run(
         table: Vec::new(),
         dirty: false,
         trays: Vec::new(),
+        stations: station::Stations::new(block),
         last_event_s: 0.0,
         rng: ChaCha8Rng::seed_from_u64(seed),
         t: 0.0,

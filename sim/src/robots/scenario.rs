@@ -31,8 +31,8 @@ impl Block {
 
 /// Peng's crew distributions, calibrated (RESULTS.md, "Crop-transport robots") so that the
 /// all-manual run gives the field measurements the thesis quotes: mean tray fill 275.5 s (Fig.
-/// 12), mean non-productive time 84.5 s (§7.3), mean station-to-full-tray distance ≈ 39.7 m
-/// (Fig. 15). The histograms themselves are not printed in the thesis, so the shapes are
+/// 12), mean non-productive time 84.5 s (§7.3; the station service `queue_s` is what is
+/// fitted to it), mean station-to-full-tray distance ≈ 39.7 m (Fig. 15). The histograms themselves are not printed in the thesis, so the shapes are
 /// chosen: normals cut to plausible ranges. The walking speed is such a fit, and it lies above
 /// every picker's mean speed that Ch. 4 Table 17 measured (0.49–1.02 m/s): RESULTS.md ("The
 /// walking speed against Ch. 4 Table 17") gives the figures at Table 17's speeds.
@@ -56,11 +56,17 @@ pub fn peng_2021_crew() -> CrewDistributions {
             min: 0.66,
             max: 1.46,
         },
+        // The station's service of a picker's tray (the wait in its line comes on top, in the
+        // run): fitted so that 25 pickers by hand give Peng's ΔT_fe of 84.5 s (Ch. 2 §7.3)
+        // with the stations as shared lines (run/station.rs). Mean 6 s, the shape of the
+        // former whole-Δt_iq N(8, 3) in [2, 20] scaled to it; the mean wait that emerges is
+        // 2.1 s, so a picker spends 8.1 s at the station, Ch. 4 §4.3.1's "around 8 seconds".
         queue_s: Distribution::Normal {
-            mean: 8.0,
-            sd: 3.0,
-            min: 2.0,
-            max: 20.0,
+            mean: 6.0,
+            sd: 2.25,
+            min: 1.5,
+            max: 15.0,
         },
+        fill_prior: None,
     }
 }

@@ -24,6 +24,9 @@ impl World<'_> {
                 self.pickers[p] = picker;
                 if full {
                     self.consider_request(p, draw);
+                    // The tray's fill time is now known to the scheduler (load cells, or the
+                    // check-in).
+                    self.fill[p].observe(picker.picked_s);
                     self.on_full(p)?;
                 } else if end {
                     self.finish_furrow(picker.spot);
@@ -39,10 +42,13 @@ impl World<'_> {
                     picker.mode = PickerMode::Picking;
                 }
             }
-            PickerMode::CarryingFull(leg) => {
+            PickerMode::CarryingFull { leg, station } => {
                 if leg.advance(dt) {
+                    let service_s = self.draw(p)?.queue_s;
+                    let wait_s = self.stations.arrive(self.block, *station, t, service_s);
+                    picker.station_wait_s = wait_s;
                     picker.mode = PickerMode::IdleInQueue {
-                        left_s: self.draw(p)?.queue_s,
+                        left_s: wait_s + service_s,
                     };
                 }
             }
@@ -122,11 +128,17 @@ impl World<'_> {
         }
         self.pickers[p].asked_in = here;
         let remaining_s = (draw.pick_s - picker.picked_s).max(0.0);
-        let predicted_s = match self.setup.policy {
+        let (predicted_s, fill_sd_s) = match self.setup.policy {
             Policy::Msa(m) => {
-                (remaining_s + draw.bias_unit * m.bias_fraction * self.mean_pick_s).max(0.0)
+                // The load cells' prediction: the truth with its bias (Peng Ch. 3 §4), combined
+                // with what the picker's earlier trays say.
+                let cells_s =
+                    (remaining_s + draw.bias_unit * m.bias_fraction * self.mean_pick_s).max(0.0);
+                let (mean_s, sd_s) =
+                    self.fill[p].remaining_belief(picker.picked_s, cells_s, m.sigma_s);
+                (mean_s.max(0.0), sd_s)
             }
-            _ => remaining_s,
+            _ => (remaining_s, 0.0),
         };
         // A tray predicted to fill less than one step's walk past the furrow's end fills at the
         // end in this stepped model (the step that reaches the end also fills it, `step_picker`
@@ -144,6 +156,7 @@ impl World<'_> {
         self.requests.push(Request {
             picker: p,
             fill_at_s: self.t + predicted_s,
+            fill_sd_s,
             place,
             state: RequestState::Open,
         });
@@ -169,7 +182,10 @@ impl World<'_> {
             self.close_request(p);
             self.pickers[p].rejected = !matches!(self.setup.policy, Policy::Manual);
             let speed = self.draw(p)?.walk_speed_m_per_s;
-            self.pickers[p].mode = PickerMode::CarryingFull(self.walk_leg(spot, station, speed));
+            self.pickers[p].mode = PickerMode::CarryingFull {
+                leg: self.walk_leg(spot, station, speed),
+                station,
+            };
         } else {
             self.pickers[p].mode = PickerMode::WaitingForRobot;
         }
@@ -185,6 +201,7 @@ impl World<'_> {
             full_s: picker.full_s,
             resumed_s: self.t,
             wait_s,
+            station_wait_s: picker.station_wait_s,
             carried_by: if by_carrier {
                 CarriedBy::Carrier
             } else {
@@ -199,6 +216,7 @@ impl World<'_> {
         picker.asked_in = None;
         picker.request = None;
         picker.rejected = false;
+        picker.station_wait_s = 0.0;
     }
 }
 

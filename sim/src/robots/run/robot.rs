@@ -42,7 +42,10 @@ impl World<'_> {
                     let p = self.requests[request].picker;
                     let spot = self.pickers[p].spot;
                     let station = self.station(spot.section);
-                    robot.mode = RobotMode::FullTrayBack(self.carrier_leg(spot, station));
+                    robot.mode = RobotMode::FullTrayBack {
+                        leg: self.carrier_leg(spot, station),
+                        station,
+                    };
                     self.robots[r] = robot;
                     self.requests[request].state = RequestState::Closed;
                     let wait_s = self.pickers[p].request_wait_s(self.t, self.setup.load_s);
@@ -60,10 +63,14 @@ impl World<'_> {
                     return;
                 }
             }
-            RobotMode::FullTrayBack(leg) => {
+            RobotMode::FullTrayBack { leg, station } => {
                 if leg.advance(dt) {
+                    let service_s = self.setup.unload_s;
+                    let wait_s = self
+                        .stations
+                        .arrive(self.block, *station, self.t, service_s);
                     robot.mode = RobotMode::IdleInQueue {
-                        left_s: self.setup.unload_s,
+                        left_s: wait_s + service_s,
                     };
                 }
             }
@@ -140,7 +147,7 @@ impl World<'_> {
             }
             RobotMode::DriveToTray { leg, request } => leg.remaining_s() + l + back(request) + ul,
             RobotMode::Exchanging { left_s, request } => left_s + back(request) + ul,
-            RobotMode::FullTrayBack(leg) => leg.remaining_s() + ul,
+            RobotMode::FullTrayBack { leg, .. } => leg.remaining_s() + ul,
             RobotMode::EmptyTrayBack(leg) => leg.remaining_s(),
             RobotMode::IdleInQueue { left_s } => left_s,
         }

@@ -88,6 +88,7 @@ impl World<'_> {
                 OpenRequest {
                     id,
                     mean_fill_s: (req.fill_at_s - self.t).max(0.0),
+                    sd_fill_s: req.fill_sd_s,
                     picker_at: picker.spot,
                     pick_speed_m_per_s: self.draws[req.picker][picker.tray].pick_speed_m_per_s,
                 }
