@@ -2,7 +2,8 @@
 //! --example probe -- POLICY ROBOTS FR RUNS [HEADLAND FURROW]` (POLICY manual, srpt, bab, msa,
 //! perfect = MSA without prediction error); env VP, VW, PS override the picking speed, walking
 //! speed and fill-time spread, UL the robots' unload time Δt_UL (s),
-//! IQ the mean of a picker's station service (s; sd and range in proportion), PICKERS the crew size (25). Prints the Monte Carlo
+//! IQ the mean of a picker's station service (s; sd and range in proportion), PICKERS the crew size (25),
+//! PRIOR=MEAN,SD,TRAYS every picker's fill-time prior for MSA. Prints the Monte Carlo
 //! means (seed 1) and, with robots, the mean time between two trays a robot carries
 //! ("cycle": robots × block time / carried trays).
 use sim::robots::*;
@@ -92,6 +93,14 @@ fn main() {
             min: 0.25 * v,
             max: 2.5 * v,
         };
+    }
+    if let Ok(v) = std::env::var("PRIOR") {
+        let v: Vec<f64> = v.split(',').map(|x| x.parse().unwrap()).collect();
+        crew.fill_prior = Some(FillPrior {
+            mean_s: v[0],
+            sd_s: v[1],
+            trays: v[2] as usize,
+        });
     }
     let r = monte_carlo(&Block::peng_2021(), &crew, pickers, &setup, runs, 1, &|| {}).unwrap();
     println!(
