@@ -485,3 +485,56 @@ db_test! {
         assert_eq!(app.count("SELECT COUNT(*) FROM audit_events WHERE action = 'transport_cost'").await, 4);
     }
 }
+
+db_test! {
+    async fn harvest_robots_season_sizes_a_fleet_over_actual_and_planned_days_at_the_farms_costs(test: TestDb) {
+        arrange(&test).await;
+        // 2026-06-05 has check-ins (the farm's actual teams); 2026-06-06 is made a day not
+        // picked yet, with only its draft plan.
+        on_pool!(&test.db, pool => sqlx::query("DELETE FROM worker_field_days WHERE date = '2026-06-06'")
+            .execute(pool).await.expect("a day not picked yet").rows_affected());
+        let args = ["robots", "--season", "--from", "2026-06-05", "--to", DATE, "--robots", "0,4", "--json"];
+
+        let unpriced = harvest(&test.url, &args);
+        assert_eq!(unpriced.status.code(), Some(1));
+        let message = String::from_utf8_lossy(&unpriced.stderr);
+        assert!(message.contains("no transport costs are in force on 2026-06-05"), "{message}");
+        let too_many = harvest(&test.url, &["robots", "--season", "--robots", "0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16"]);
+        assert_eq!(too_many.status.code(), Some(1));
+        assert!(String::from_utf8_lossy(&too_many.stderr).contains("at most 16 fleet sizes"));
+
+        let rule = harvest::team::costs::TransportCostRule {
+            from: "2026-01-01".parse().expect("date"),
+            runner_pence_per_h: None,
+            robot_pence_per_h: 300,
+            robot_pence_per_day: 4000,
+            picked_by_s: Some(14 * 3600),
+        };
+        harvest::db::transport_costs::set_rule(&test.db, &rule, "test").await.expect("costs");
+        let output = harvest(&test.url, &args);
+        assert_eq!(output.status.code(), Some(0), "{}", String::from_utf8_lossy(&output.stderr));
+        let doc: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+        assert_eq!((doc["days"].as_u64(), doc["actual_days"].as_u64()), (Some(2), Some(1)), "{doc}");
+        let rows = doc["rows"].as_array().expect("rows");
+        assert_eq!(rows.len(), 2);
+        let (none, four) = (&rows[0], &rows[1]);
+        assert_eq!((none["robots"].as_u64(), four["robots"].as_u64()), (Some(0), Some(4)));
+        assert_eq!(none["robot_pence"].as_f64(), Some(0.0));
+        // Four robots hired on both days (£40 a day each) and £3 an hour for every hour in use.
+        let hire = 2.0 * 4.0 * 4000.0;
+        let in_use = four["robot_hours"].as_f64().expect("hours") * 300.0;
+        assert!((four["robot_pence"].as_f64().expect("pence") - hire - in_use).abs() < 1e-6, "{four}");
+        // A team uses its robots only when they make it faster, so no fleet is slower.
+        assert!(four["team_hours"].as_f64() <= none["team_hours"].as_f64(), "{doc}");
+        let kg = doc["kg"].as_f64().expect("kg");
+        for row in rows {
+            let total = row["labour_pence"].as_f64().expect("labour") + row["robot_pence"].as_f64().expect("robots");
+            assert!((row["per_kg_pence"].as_f64().expect("per kg") - total / kg).abs() < 1e-6, "{row}");
+        }
+        let recommended = doc["recommended"].as_u64().expect("recommended") as usize;
+        assert!(recommended < 2 && doc["reason"].as_str().is_some(), "{doc}");
+        // The same seed gives the same sizing.
+        let again = harvest(&test.url, &args);
+        assert_eq!(again.stdout, output.stdout);
+    }
+}

@@ -33,6 +33,7 @@ mod backup;
 mod demo;
 mod evaluate;
 mod export;
+mod fleet;
 mod import;
 mod model;
 mod pay;

@@ -61,8 +61,9 @@ pub struct RobotsArgs {
     #[arg(long, value_enum, ignore_case = true, value_delimiter = ',',
           default_values_t = [PolicyName::Manual, PolicyName::Srpt])]
     pub policy: Vec<PolicyName>,
-    /// Robot counts to try.
-    #[arg(long, value_delimiter = ',', default_values_t = [4usize, 5, 6, 8, 10, 12, 14])]
+    /// Robot counts to try [default: 4,5,6,8,10,12,14]; with --season, the fleet sizes
+    /// (0 is no robot: everyone carries their own trays) [default: 0,2,4,6,8,10,12,14].
+    #[arg(long, value_delimiter = ',')]
     pub robots: Vec<usize>,
     /// Runner counts to try, taken from the crew instead of robots (0 = none).
     #[arg(long, value_delimiter = ',', default_values_t = [0usize])]
@@ -101,9 +102,10 @@ pub struct RobotsArgs {
     /// MSA: scenarios per decision.
     #[arg(long, value_name = "M", default_value_t = MsaSettings::PAPER.scenarios)]
     pub scenarios: usize,
-    /// Monte Carlo runs per row.
-    #[arg(long, default_value_t = 100, value_name = "N")]
-    pub runs: usize,
+    /// Monte Carlo runs per row [default: 100]; with --season, per team-day and robot count
+    /// [default: 1].
+    #[arg(long, value_name = "N")]
+    pub runs: Option<usize>,
     /// First seed; run i of every row uses seed S + i (the same harvests for every row).
     #[arg(long, default_value_t = 1, value_name = "S")]
     pub seed: u64,
@@ -114,21 +116,32 @@ pub struct RobotsArgs {
     /// a level line (Peng Fig. 14), as SVG.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
+    /// Size a robot fleet for the season instead: every day from --from to --to with a plan
+    /// or check-ins, simulated with each fleet size of --robots shared between the day's
+    /// teams, priced at the farm's transport costs (or the cost flags).
+    #[arg(long, conflicts_with_all = ["scenario", "plan_date", "team", "policy", "runners", "fr", "svg"])]
+    pub season: bool,
+    /// With --season: the first day [default: the first with yield estimates].
+    #[arg(long, value_name = "D", requires = "season")]
+    pub from: Option<NaiveDate>,
+    /// With --season: the last day [default: the last with yield estimates].
+    #[arg(long, value_name = "D", requires = "season")]
+    pub to: Option<NaiveDate>,
     /// A planned team only: a robot's cost an hour in use, in pounds [default: the transport
     /// costs in force on the date, set on Settings]. A planned team's rows are priced when
     /// the farm set transport costs or both robot costs are given here, and the cheapest
     /// that finishes in time is recommended.
-    #[arg(long, value_name = "POUNDS", requires = "plan_date")]
+    #[arg(long, value_name = "POUNDS")]
     pub robot_cost_per_h: Option<f64>,
     /// A robot's cost a day hired, in pounds [default: the farm's].
-    #[arg(long, value_name = "POUNDS", requires = "plan_date")]
+    #[arg(long, value_name = "POUNDS")]
     pub robot_cost_per_day: Option<f64>,
     /// A runner's wage an hour, in pounds [default: the farm's, else the minimum wage in force
     /// on the day].
-    #[arg(long, value_name = "POUNDS", requires = "plan_date")]
+    #[arg(long, value_name = "POUNDS")]
     pub runner_wage: Option<f64>,
     /// When the fruit must be picked by, `HH:MM` [default: the field's, else the farm's].
-    #[arg(long, value_name = "HH:MM", requires = "plan_date")]
+    #[arg(long, value_name = "HH:MM")]
     pub picked_by: Option<String>,
 }
 
@@ -243,15 +256,6 @@ fn price_with_flags(
     start_s: u32,
     args: &RobotsArgs,
 ) -> Result<Option<Pricing>> {
-    let pounds = |name: &str, value: f64| {
-        if value.is_finite() && (0.0..=10_000.0).contains(&value) {
-            Ok(value * 100.0)
-        } else {
-            Err(invalid(format!(
-                "{name} must be from £0 to £10,000, not {value}"
-            )))
-        }
-    };
     let minimum = rates.minimum_wage_per_h * 100.0;
     let mut pricing = match (stored, args.robot_cost_per_h, args.robot_cost_per_day) {
         (Some(stored), _, _) => stored,
@@ -298,8 +302,34 @@ fn price_with_flags(
     Ok(Some(pricing))
 }
 
+/// A cost flag's pounds as pence, from £0 to £10,000.
+pub(super) fn pounds(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && (0.0..=10_000.0).contains(&value) {
+        Ok(value * 100.0)
+    } else {
+        Err(invalid(format!(
+            "{name} must be from £0 to £10,000, not {value}"
+        )))
+    }
+}
+
+/// Monte Carlo runs per row of a comparison unless `--runs` says.
+const RUNS: usize = 100;
+
 /// Runs the comparison and prints and draws what was asked for.
 pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCode> {
+    if args.season {
+        return super::fleet::run(database_url, args).await;
+    }
+    let priced = args.robot_cost_per_h.is_some()
+        || args.robot_cost_per_day.is_some()
+        || args.runner_wage.is_some()
+        || args.picked_by.is_some();
+    if priced && args.scenario.is_some() {
+        return Err(invalid(
+            "the cost flags price a planned team (--plan-date D --team L) or a season (--season), not a scenario",
+        ));
+    }
     let (block, crew, title, pricing) = match (
         args.scenario.as_deref(),
         args.plan_date,
@@ -341,30 +371,24 @@ pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCod
     if pickers == 0 {
         return Err(invalid("--pickers must be at least 1"));
     }
-    if !(1..=sim::robots::MOST_RUNS).contains(&args.runs) {
+    let runs = args.runs.unwrap_or(RUNS);
+    if !(1..=sim::robots::MOST_RUNS).contains(&runs) {
         return Err(invalid(format!(
-            "--runs must be from 1 to {}, not {}",
+            "--runs must be from 1 to {}, not {runs}",
             sim::robots::MOST_RUNS,
-            args.runs
         )));
     }
     let setups = setups(args, pickers)?;
-    let bar = progress_bar((setups.len() * args.runs) as u64);
+    let bar = progress_bar((setups.len() * runs) as u64);
     let mut reports = Vec::with_capacity(setups.len());
     for setup in &setups {
         let step = || bar.inc(1);
         let report = match &crew {
-            Crew::Equal(distributions, n) => monte_carlo(
-                &block,
-                distributions,
-                *n,
-                setup,
-                args.runs,
-                args.seed,
-                &step,
-            ),
+            Crew::Equal(distributions, n) => {
+                monte_carlo(&block, distributions, *n, setup, runs, args.seed, &step)
+            }
             Crew::Planned(planned) => {
-                monte_carlo_planned(&block, planned, setup, args.runs, args.seed, &step)
+                monte_carlo_planned(&block, planned, setup, runs, args.seed, &step)
             }
         }
         .map_err(invalid)?;
@@ -389,7 +413,7 @@ pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCod
 }
 
 /// Reads `HH:MM` as seconds after midnight.
-fn clock(text: &str) -> Result<u32> {
+pub(super) fn clock(text: &str) -> Result<u32> {
     let bad = || {
         invalid(format!(
             "--picked-by {text:?}: write hours:minutes, e.g. 11:30"
@@ -450,7 +474,7 @@ fn print_costs(rows: &[Row], recommended: Option<&Recommended>) {
     );
 }
 
-fn invalid(message: impl std::fmt::Display) -> Error {
+pub(super) fn invalid(message: impl std::fmt::Display) -> Error {
     Error::Invalid(format!("robots: {message}"))
 }
 
@@ -461,13 +485,17 @@ fn setups(args: &RobotsArgs, pickers: usize) -> Result<Vec<RunSetup>> {
         (Some(h), Some(f)) => (h, f),
         _ => (args.robot_speed, args.robot_speed),
     };
-    if args.robots.contains(&0) {
+    let robots = if args.robots.is_empty() {
+        vec![4, 5, 6, 8, 10, 12, 14]
+    } else {
+        args.robots.clone()
+    };
+    if robots.contains(&0) {
         return Err(invalid(
             "--robots 0: a harvest without robots is --policy manual (it is in the table by default), or --runners K",
         ));
     }
-    let mut carriers: Vec<Carriers> = args
-        .robots
+    let mut carriers: Vec<Carriers> = robots
         .iter()
         .map(|&count| Carriers::Robots {
             count,
@@ -658,7 +686,7 @@ fn read_distributions(path: &Path, crew: &mut CrewDistributions) -> Result<()> {
     Ok(())
 }
 
-fn progress_bar(len: u64) -> ProgressBar {
+pub(super) fn progress_bar(len: u64) -> ProgressBar {
     let target = if std::io::stderr().is_terminal() {
         ProgressDrawTarget::stderr()
     } else {
@@ -717,7 +745,7 @@ fn write(path: &Path, svg: &str) -> Result<()> {
 fn print_text(rows: &[Row], args: &RobotsArgs, pickers: usize, title: &str) {
     outln!(
         "{title}: {pickers} pickers, {} runs per row (seeds {}…), 95 % intervals of the mean",
-        args.runs,
+        args.runs.unwrap_or(RUNS),
         args.seed
     );
     outln!();

@@ -19,6 +19,7 @@ pub mod backup;
 pub mod days;
 mod edited_foundation;
 pub mod field_days;
+pub mod fleet;
 pub mod imports;
 pub mod jobs;
 pub mod names;

@@ -8,6 +8,7 @@
 
 pub mod costs;
 pub mod field_plan;
+pub mod fleet;
 pub mod jobs;
 pub mod split;
 pub mod transport;
@@ -59,6 +60,9 @@ pub enum TeamError {
     /// A sweep without a seed.
     #[error("no seeds")]
     NoSeeds,
+    /// A fleet sizing over no day.
+    #[error("no day in the range has teams to simulate (a plan, or check-ins, and a mapped field)")]
+    NoDays,
     /// The simulator refused the field or the team on it.
     #[error("field {field_id}: {source}")]
     Field {

@@ -202,7 +202,9 @@ impl Transport {
         }
     }
 
-    fn setup(&self) -> RunSetup {
+    /// How the robots' model runs this option: self-transport by hand, runners and robots
+    /// by [`policy`].
+    pub fn setup(&self) -> RunSetup {
         let policy = match self {
             Transport::SelfTransport => Policy::Manual,
             _ => policy(),

@@ -274,24 +274,32 @@ impl Harvest {
         seed: u64,
     ) -> Self {
         let trays = (0..pickers)
-            .map(|p| {
-                let mut rng = ChaCha8Rng::seed_from_u64(seed);
-                rng.set_stream(p as u64);
-                (0..trays_per_picker)
-                    .map(|_| TrayDraw {
-                        pick_s: crew.pick_s.sample(&mut rng),
-                        pick_speed_m_per_s: crew.pick_speed_m_per_s.sample(&mut rng),
-                        walk_speed_m_per_s: crew.walk_speed_m_per_s.sample(&mut rng),
-                        queue_s: crew.queue_s.sample(&mut rng).max(0.0),
-                        bias_unit: rng.gen_range(-1.0..=1.0),
-                    })
-                    .collect()
-            })
+            .map(|p| Self::picker_trays(crew, p, trays_per_picker, seed))
             .collect();
         Self {
             trays,
             fill_priors: vec![crew.fill_prior_or_default(); pickers],
         }
+    }
+
+    /// Picker `p`'s trays of [`Harvest::draw`]: its own stream of `seed`, drawn from `crew`.
+    pub fn picker_trays(
+        crew: &CrewDistributions,
+        p: usize,
+        trays_per_picker: usize,
+        seed: u64,
+    ) -> Vec<TrayDraw> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        rng.set_stream(p as u64);
+        (0..trays_per_picker)
+            .map(|_| TrayDraw {
+                pick_s: crew.pick_s.sample(&mut rng),
+                pick_speed_m_per_s: crew.pick_speed_m_per_s.sample(&mut rng),
+                walk_speed_m_per_s: crew.walk_speed_m_per_s.sample(&mut rng),
+                queue_s: crew.queue_s.sample(&mut rng).max(0.0),
+                bias_unit: rng.gen_range(-1.0..=1.0),
+            })
+            .collect()
     }
 
     /// Number of pickers drawn for.

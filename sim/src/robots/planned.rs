@@ -56,13 +56,7 @@ impl PlannedCrew {
             .pickers
             .iter()
             .enumerate()
-            .map(|(p, crew)| {
-                // Harvest::draw seeds picker p's stream independently of the others, so
-                // drawing p + 1 pickers and keeping the last is picker p's draw; a team has
-                // tens of pickers, so the extra draws cost nothing that matters.
-                let mut drawn = Harvest::draw(crew, p + 1, trays_per_picker, seed);
-                drawn.trays.swap_remove(p)
-            })
+            .map(|(p, crew)| Harvest::picker_trays(crew, p, trays_per_picker, seed))
             .collect();
         Harvest {
             trays,

@@ -8,35 +8,20 @@ use crate::robots::policy::Policy;
 
 impl World<'_> {
     pub(super) fn step_picker(&mut self, p: usize) -> Result<(), SimError> {
+        // The states a picker spends most steps in are handled in place: copying the picker
+        // each step was a third of a long block's run time.
+        match self.pickers[p].mode {
+            PickerMode::WaitingForRobot | PickerMode::Exchanging | PickerMode::Stopped => {
+                return Ok(());
+            }
+            PickerMode::Picking => return self.step_picking(p),
+            _ => {}
+        }
         let dt = self.setup.step_s;
         let t = self.t;
         let mut picker = self.pickers[p];
         match &mut picker.mode {
-            PickerMode::Picking => {
-                let draw = self.draw(p)?;
-                picker.picked_s += dt;
-                picker.spot.depth_m -= draw.pick_speed_m_per_s * dt;
-                let full = picker.picked_s >= draw.pick_s - 1e-9;
-                let end = picker.spot.depth_m <= 1e-9;
-                if end {
-                    picker.spot.depth_m = 0.0;
-                }
-                self.pickers[p] = picker;
-                if full {
-                    self.consider_request(p, draw);
-                    // The tray's fill time is now known to the scheduler (load cells, or the
-                    // check-in).
-                    self.fill[p].observe(picker.picked_s);
-                    self.on_full(p)?;
-                } else if end {
-                    self.finish_furrow(picker.spot);
-                    self.close_request(p);
-                    self.relocate(p)?;
-                } else {
-                    self.consider_request(p, draw);
-                }
-                return Ok(());
-            }
+            PickerMode::Picking => unreachable!("handled above"),
             PickerMode::Relocating(leg) => {
                 if leg.advance(dt) {
                     picker.mode = PickerMode::Picking;
@@ -93,6 +78,35 @@ impl World<'_> {
         Ok(())
     }
 
+    /// One step of picking.
+    fn step_picking(&mut self, p: usize) -> Result<(), SimError> {
+        let dt = self.setup.step_s;
+        let draw = self.draw(p)?;
+        let picker = &mut self.pickers[p];
+        picker.picked_s += dt;
+        picker.spot.depth_m -= draw.pick_speed_m_per_s * dt;
+        let full = picker.picked_s >= draw.pick_s - 1e-9;
+        let end = picker.spot.depth_m <= 1e-9;
+        if end {
+            picker.spot.depth_m = 0.0;
+        }
+        let (picked_s, spot) = (picker.picked_s, picker.spot);
+        if full {
+            self.consider_request(p, draw);
+            // The tray's fill time is now known to the scheduler (load cells, or the
+            // check-in).
+            self.fill[p].observe(picked_s);
+            self.on_full(p)?;
+        } else if end {
+            self.finish_furrow(spot);
+            self.close_request(p);
+            self.relocate(p)?;
+        } else {
+            self.consider_request(p, draw);
+        }
+        Ok(())
+    }
+
     fn stop(&mut self, p: usize) {
         self.pickers[p].mode = PickerMode::Stopped;
         self.last_event_s = self.last_event_s.max(self.t);
@@ -118,24 +132,26 @@ impl World<'_> {
         let Some(fr) = self.setup.policy.fill_ratio() else {
             return;
         };
-        let picker = self.pickers[p];
-        let here = picker.spot.furrow.map(|f| (picker.spot.section, f));
-        if picker.request.is_some()
-            || picker.asked_in == here
-            || picker.picked_s < fr * draw.pick_s - 1e-9
-        {
+        let picker = &self.pickers[p];
+        let (spot, request, asked_in, picked_s) = (
+            picker.spot,
+            picker.request,
+            picker.asked_in,
+            picker.picked_s,
+        );
+        let here = spot.furrow.map(|f| (spot.section, f));
+        if request.is_some() || asked_in == here || picked_s < fr * draw.pick_s - 1e-9 {
             return;
         }
         self.pickers[p].asked_in = here;
-        let remaining_s = (draw.pick_s - picker.picked_s).max(0.0);
+        let remaining_s = (draw.pick_s - picked_s).max(0.0);
         let (predicted_s, fill_sd_s) = match self.setup.policy {
             Policy::Msa(m) => {
                 // The load cells' prediction: the truth with its bias (Peng Ch. 3 §4), combined
                 // with what the picker's earlier trays say.
                 let cells_s =
                     (remaining_s + draw.bias_unit * m.bias_fraction * self.mean_pick_s).max(0.0);
-                let (mean_s, sd_s) =
-                    self.fill[p].remaining_belief(picker.picked_s, cells_s, m.sigma_s);
+                let (mean_s, sd_s) = self.fill[p].remaining_belief(picked_s, cells_s, m.sigma_s);
                 (mean_s.max(0.0), sd_s)
             }
             _ => (remaining_s, 0.0),
@@ -147,11 +163,11 @@ impl World<'_> {
         // predictive policies. A request whose tray does not fill in the furrow after all is
         // closed at the end, and the next furrow asks again.
         let slack_m = draw.pick_speed_m_per_s * self.setup.step_s;
-        let depth = picker.spot.depth_m - draw.pick_speed_m_per_s * predicted_s;
+        let depth = spot.depth_m - draw.pick_speed_m_per_s * predicted_s;
         if depth < -slack_m - 1e-6 {
             return;
         }
-        let mut place = picker.spot;
+        let mut place = spot;
         place.depth_m = depth.max(0.0);
         self.requests.push(Request {
             picker: p,
