@@ -12,7 +12,7 @@ use crate::util::{harvest, harvest_with_stdin};
 use crate::web::TestApp;
 
 /// Every page only a manager may open (GET).
-pub(crate) const MANAGER_PAGES: [&str; 19] = [
+pub(crate) const MANAGER_PAGES: [&str; 20] = [
     "/",
     "/imports",
     "/imports/1",
@@ -25,6 +25,7 @@ pub(crate) const MANAGER_PAGES: [&str; 19] = [
     "/workers",
     "/workers/W001",
     "/review",
+    "/robots",
     "/settings",
     "/people",
     "/pay",
@@ -35,7 +36,7 @@ pub(crate) const MANAGER_PAGES: [&str; 19] = [
 ];
 
 /// Every manager form other than the upload (POST, with a form body).
-pub(crate) const MANAGER_FORMS: [&str; 24] = [
+pub(crate) const MANAGER_FORMS: [&str; 25] = [
     "/people",
     "/people/tokens",
     "/people/tokens/1/revoke",
@@ -59,6 +60,7 @@ pub(crate) const MANAGER_FORMS: [&str; 24] = [
     "/settings/transport-costs",
     "/settings/transport-costs/remove",
     "/settings/field-picked-by",
+    "/robots",
     "/day/2026-06-06/hours",
 ];
 

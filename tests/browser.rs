@@ -492,3 +492,39 @@ db_test! {
         assert!(!text.contains('£'), "no pay for a team leader: {text}");
     }
 }
+
+db_test! {
+    async fn a_manager_sets_transport_costs_and_sizes_a_robot_fleet_for_the_season(test: TestDb) {
+        let imported = harvest(&test.url, &["import", SEASON]);
+        assert_eq!(imported.status.code(), Some(0), "{}", String::from_utf8_lossy(&imported.stderr));
+        let app = TestApp::spawn(&test).await;
+        let password = app.add_user("mira", Role::Manager, None).await;
+        let browser = Browser::start(1366, 1000).await;
+        log_in(&browser, &app, "mira", &password).await;
+
+        browser.goto(&app.url("/settings#transport-costs")).await;
+        browser.fill("#from-c", "2026-01-01").await;
+        browser.fill("#robot_per_h-c", "3").await;
+        browser.fill("#robot_per_day-c", "40").await;
+        browser.fill("#picked_by-c", "15:00").await;
+        browser.click("#add-costs").await;
+        browser.wait_for("location.search.includes('saved=1')", 10).await;
+        let costs = browser.text("#cost-table tbody").await;
+        assert_lays_out(&browser, &format!("settings-costs-{}", test.backend()), 1366).await;
+
+        browser.goto(&app.url("/robots")).await;
+        browser.script("document.querySelector('#from').value = '2026-06-04'; document.querySelector('#to').value = '2026-06-06'; return null;").await;
+        browser.fill("#fleets", "0,4,8").await;
+        browser.click("#size-fleet").await;
+        browser.wait_for("document.querySelector('#fleet-table') !== null || document.querySelector('#fleet-failed') !== null", 300).await;
+        let rows = browser.find_all("#fleet-table tbody tr").await.len();
+        let recommended = browser.text("#fleet-recommended").await;
+        let charts = browser.find_all("#fleet-chart svg").await.len();
+        assert_lays_out(&browser, &format!("robots-{}", test.backend()), 1366).await;
+
+        assert!(costs.contains("2026-01-01") && costs.contains("£3.00") && costs.contains("15:00"), "{costs}");
+        assert_eq!(rows, 3, "one row per fleet size");
+        assert!(recommended.starts_with("Recommended: "), "{recommended}");
+        assert_eq!(charts, 1);
+    }
+}

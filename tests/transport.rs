@@ -538,3 +538,67 @@ db_test! {
         assert_eq!(again.stdout, output.stdout);
     }
 }
+
+db_test! {
+    async fn the_robots_page_sizes_the_fleet_in_the_background_and_keeps_the_result(test: TestDb) {
+        arrange(&test).await;
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let form = [("from", "2026-06-05"), ("to", DATE), ("fleets", "4, 0")];
+        let url = "/robots?from=2026-06-05&to=2026-06-06&fleets=40";
+        let look = |client: &Client| {
+            let request = client.get(app.url("/robots?from=2026-06-05&to=2026-06-06&fleets=4,0")).send();
+            async move { request.await.expect("GET").text().await.expect("body") }
+        };
+        let until_done = |client: &Client| {
+            let client = client.clone();
+            async move {
+                let mut page = look(&client).await;
+                // The page reloads itself while the job runs; so does the test (bounded, not timed).
+                for _ in 0..600 {
+                    if !page.contains("Simulating the season") {
+                        break;
+                    }
+                    tokio::time::sleep(Duration::from_millis(200)).await;
+                    page = look(&client).await;
+                }
+                page
+            }
+        };
+
+        // A look starts nothing.
+        let idle = look(&manager).await;
+        assert!(idle.contains("No fleet has been sized yet"), "{idle}");
+        // Without transport costs the job fails and says why.
+        let started = manager.post(app.url("/robots")).form(&form).send().await.expect("POST");
+        assert_eq!(started.status(), StatusCode::SEE_OTHER);
+        assert_eq!(started.headers()["location"], "/robots?from=2026-06-05&to=2026-06-06&fleets=4,0");
+        let failed = until_done(&manager).await;
+        assert!(failed.contains("no transport costs are in force on 2026-06-05"), "{failed}");
+        // With them, a new sizing (the costs are part of what it was computed from).
+        let rule = harvest::team::costs::TransportCostRule {
+            from: "2026-01-01".parse().expect("date"),
+            runner_pence_per_h: None,
+            robot_pence_per_h: 300,
+            robot_pence_per_day: 4000,
+            picked_by_s: None,
+        };
+        harvest::db::transport_costs::set_rule(&test.db, &rule, "test").await.expect("costs");
+        manager.post(app.url("/robots")).form(&form).send().await.expect("POST");
+        let done = until_done(&manager).await;
+        assert!(done.contains("id=\"fleet-table\"") && done.contains("id=\"fleet-recommended\""), "{done}");
+        assert_eq!(done.matches("<th scope=\"row\" class=\"num\">").count(), 2, "fleets 0 and 4: {done}");
+        assert!(done.contains("<svg"), "the chart: {done}");
+        assert!(done.contains("the cheapest per kg with every day picked by its picked-by time"), "no picked-by time, no late day: {done}");
+        assert_eq!(app.count("SELECT COUNT(*) FROM fleet_sizings").await, 1);
+        // Kept: a second POST starts nothing new, and a look shows it at once.
+        manager.post(app.url("/robots")).form(&form).send().await.expect("POST");
+        assert!(look(&manager).await.contains("id=\"fleet-table\""));
+        assert_eq!(app.count("SELECT COUNT(*) FROM fleet_sizings").await, 1);
+        let bad = manager.get(app.url(url)).send().await.expect("GET");
+        assert_eq!(bad.status(), StatusCode::OK, "40 robots is a valid fleet");
+        let bad = manager.post(app.url("/robots")).form(&[("fleets", "0,two")]).send().await.expect("POST");
+        assert_eq!(bad.status(), StatusCode::UNPROCESSABLE_ENTITY);
+        assert!(bad.text().await.expect("body").contains("two&#39; is not a fleet of 0 to 500 robots"));
+    }
+}

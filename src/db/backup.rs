@@ -78,8 +78,13 @@ pub const SEEDED: [&str; 2] = ["minimum_wages", "piece_rates"];
 /// their state (`db::speed_tallies`), a cache that a restore forgets (rebuilding the
 /// aggregate tells it to) and the next model rebuild fills again; and the Season review's
 /// finished results (`db::reviews`), which a restore deletes (their keys name the data of
-/// the database they were computed on).
-pub const CACHES: [&str; 3] = ["speed_tallies", "speed_tallies_state", "season_reviews"];
+/// the database they were computed on), and the fleet sizings likewise (`fleet_sizings`).
+pub const CACHES: [&str; 4] = [
+    "speed_tallies",
+    "speed_tallies_state",
+    "season_reviews",
+    "fleet_sizings",
+];
 
 /// The `format` of the header line.
 const FORMAT: &str = "harvest-backup";
@@ -565,6 +570,7 @@ pub async fn restore(
     super::speed_tallies::changed_from(&mut tx, None).await?;
     crate::on_tx!(&mut tx, conn => {
         sqlx::query("DELETE FROM season_reviews").execute(&mut *conn).await?;
+        sqlx::query("DELETE FROM fleet_sizings").execute(&mut *conn).await?;
     });
     if let super::Tx::Postgres(transaction) = &mut tx {
         // Serial ids continue after the restored rows.

@@ -124,9 +124,7 @@ pub async fn season(
     };
     for (date, teams) in work {
         // Members and speeds per team, aligned with `teams`.
-        let (is_actual, members): (bool, Vec<Members>) = match actual
-            .remove(&date)
-        {
+        let (is_actual, members): (bool, Vec<Members>) = match actual.remove(&date) {
             Some(field_days) if !field_days.is_empty() => {
                 let allocation = actual_teams_of(&teams, &field_days).allocation;
                 let members = allocation
@@ -257,4 +255,24 @@ async fn plan_members(
         }
     }
     Ok(plans)
+}
+
+/// What a fleet sizing read of the plans and the costs, as one text: the plans' ids and
+/// versions, the transport costs and each field's picked-by time. With the data version and
+/// the pay rules it names a sizing (`web::fleet`): any change, a new sizing.
+#[tracing::instrument(skip(db))]
+pub async fn inputs_version(db: &Db) -> Result<String> {
+    let plans: (Option<i64>, Option<i64>) = on_pool!(db, pool => {
+        sqlx::query_as("SELECT MAX(id), CAST(SUM(version) AS BIGINT) FROM plans")
+            .fetch_one(pool)
+            .await?
+    });
+    let rules = transport_costs::rules(db).await?;
+    let picked_by: Vec<(String, Option<u32>)> = transport_costs::fields(db)
+        .await?
+        .into_iter()
+        .filter(|f| f.picked_by_s.is_some())
+        .map(|f| (f.field_id, f.picked_by_s))
+        .collect();
+    Ok(format!("{plans:?}/{rules:?}/{picked_by:?}"))
 }

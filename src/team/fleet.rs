@@ -36,7 +36,7 @@ use std::collections::BTreeMap;
 
 use chrono::NaiveDate;
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use sim::robots::{RunSetup, monte_carlo_planned};
 
 use super::costs::{Candidate, PickerPay, TransportCosts, cost};
@@ -117,7 +117,7 @@ pub const MOST_ROBOTS: usize = 500;
 pub const MOST_RUNS: usize = 20;
 
 /// One fleet size over the season.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FleetRow {
     /// Robots hired.
     pub robots: usize,
@@ -147,7 +147,7 @@ impl FleetRow {
 }
 
 /// A season's fleet sizing.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FleetReport {
     /// The first and last day simulated.
     pub from: NaiveDate,

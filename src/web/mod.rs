@@ -29,6 +29,7 @@ pub mod auth;
 mod control_characters;
 mod day_after;
 pub mod error;
+mod fleet;
 mod hashing;
 pub mod headers;
 mod health;
@@ -164,6 +165,7 @@ pub fn app(state: AppState) -> Router {
         .merge(overview::router())
         .merge(workers::router())
         .merge(review::router())
+        .merge(fleet::router())
         .merge(imports::router())
         .merge(plan::router())
         .merge(team::router())
@@ -308,6 +310,14 @@ fn render(template: &impl askama::Template) -> Result<Html<String>> {
 
 /// A chart to embed in a page as it is (plotters escapes its text); a chart that cannot be
 /// drawn is logged and left out rather than failing the page.
+/// A form's text made safe for a query string: letters, digits, dashes and commas (a valid
+/// date or list of counts is these already).
+fn query_text(text: &str) -> String {
+    text.chars()
+        .filter(|c| c.is_ascii_alphanumeric() || *c == '-' || *c == ',')
+        .collect()
+}
+
 fn embed_chart(chart: std::result::Result<String, crate::charts::ChartError>) -> Option<String> {
     chart
         .inspect_err(|error| tracing::warn!(%error, "chart left out"))

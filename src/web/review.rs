@@ -25,7 +25,7 @@ use super::error::WebError;
 use super::{AppState, render};
 use crate::charts::{BoxGroup, box_plot_svg};
 use crate::db::overview::data_version;
-use crate::db::reviews;
+use crate::db::reviews::{self, Kept};
 use crate::db::settings;
 use crate::db::users::User;
 use crate::error::Error;
@@ -60,14 +60,14 @@ const SHOWN: [(Metric, &str, &str, f64); 5] = [
 /// The review stored under `key`. One that no longer reads (stored by an older layout) is
 /// as good as none: the page offers to run it again.
 async fn stored(db: &crate::db::Db, key: &str) -> Result<Option<Review>, Error> {
-    Ok(reviews::get(db, key)
+    Ok(reviews::get(db, Kept::Review, key)
         .await?
         .and_then(|json| serde_json::from_str(&json).ok()))
 }
 
 /// The review finished last, whatever its range or data.
 async fn last_stored(db: &crate::db::Db) -> Result<Option<Review>, Error> {
-    Ok(reviews::last(db)
+    Ok(reviews::last(db, Kept::Review)
         .await?
         .and_then(|json| serde_json::from_str(&json).ok()))
 }
@@ -305,22 +305,18 @@ async fn run(
     let Some(range) = range else {
         return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
     };
-    if reviews::get(&state.db, &range.key).await?.is_none() {
+    if reviews::get(&state.db, Kept::Review, &range.key)
+        .await?
+        .is_none()
+    {
         start(&state, range.key, range.from, range.to).await?;
     }
     Ok(Redirect::to(&format!(
         "/review?from={}&to={}",
-        url_text(&page.from_text),
-        url_text(&page.to_text)
+        super::query_text(&page.from_text),
+        super::query_text(&page.to_text)
     ))
     .into_response())
-}
-
-/// A date as typed, made safe for a query string (a valid one is digits and dashes already).
-fn url_text(text: &str) -> String {
-    text.chars()
-        .filter(|c| c.is_ascii_alphanumeric() || *c == '-')
-        .collect()
 }
 
 /// Starts the replay of both modes over the range as a background job, unless it is
@@ -361,7 +357,7 @@ async fn start(
                 .map_err(|e| Error::Invalid(format!("the replay stopped: {e}")))??;
                 let json = serde_json::to_string(&review)
                     .map_err(|e| Error::Invalid(format!("the review as JSON: {e}")))?;
-                reviews::store(&db, &key, &json, crate::db::now().unix_s()).await?;
+                reviews::store(&db, Kept::Review, &key, &json, crate::db::now().unix_s()).await?;
                 Ok::<_, Error>(())
             };
             run.await.map_err(|e| match e {
