@@ -3,7 +3,7 @@
 //! perfect = MSA without prediction error); env VP, VW, PS override the picking speed, walking
 //! speed and fill-time spread, UL the robots' unload time Δt_UL (s),
 //! IQ the mean of a picker's station service (s; sd and range in proportion), PICKERS the crew size (25),
-//! PRIOR=MEAN,SD,TRAYS every picker's fill-time prior for MSA. Prints the Monte Carlo
+//! PRIOR=MEAN,SD,TRAYS every picker's fill-time prior for MSA, STEP the time step (s, 0.5). Prints the Monte Carlo
 //! means (seed 1) and, with robots, the mean time between two trays a robot carries
 //! ("cycle": robots × block time / carried trays).
 use sim::robots::*;
@@ -78,6 +78,9 @@ fn main() {
         };
     }
     let mut setup = RunSetup::new(p, c);
+    if let Ok(v) = std::env::var("STEP") {
+        setup.step_s = v.parse().unwrap();
+    }
     if let Ok(v) = std::env::var("UL") {
         setup.unload_s = v.parse().unwrap();
     }

@@ -1,5 +1,6 @@
 //! Small statistics for repeated runs: mean, Student-t 95 % interval, Welch's t-test.
 
+use rand::Rng;
 use serde::Serialize;
 
 /// Mean and 95 % confidence interval of the mean over repeated runs.
@@ -153,6 +154,13 @@ fn ln_gamma(x: f64) -> f64 {
     }
     let t = x + 7.5;
     0.5 * (2.0 * std::f64::consts::PI).ln() + (x + 0.5) * t.ln() - t + sum.ln()
+}
+
+/// A standard normal draw (Box–Muller; two uniforms per draw).
+pub(crate) fn standard_normal(rng: &mut impl Rng) -> f64 {
+    let u1: f64 = rng.r#gen::<f64>().max(f64::MIN_POSITIVE);
+    let u2: f64 = rng.r#gen();
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
 #[cfg(test)]

@@ -224,6 +224,7 @@ async fn run(cli: Cli) -> Result<ExitCode> {
         Command::Simulate(args) => simulate::run(&cli.database_url, &args).await,
         Command::Status(args) => status::run(&cli.database_url, args).await,
         Command::Export(args) => export::run(&cli.database_url, &args).await,
+        Command::Robots(args) if args.season => fleet::run(&cli.database_url, &args).await,
         Command::Robots(args) => robots::run(&cli.database_url, &args).await,
         Command::Pay(args) => pay::run(&cli.database_url, &args)
             .await

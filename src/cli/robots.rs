@@ -318,9 +318,6 @@ const RUNS: usize = 100;
 
 /// Runs the comparison and prints and draws what was asked for.
 pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCode> {
-    if args.season {
-        return super::fleet::run(database_url, args).await;
-    }
     let priced = args.robot_cost_per_h.is_some()
         || args.robot_cost_per_day.is_some()
         || args.runner_wage.is_some()

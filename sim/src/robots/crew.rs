@@ -116,12 +116,12 @@ impl Distribution {
         match self {
             Distribution::Constant(v) => *v,
             Distribution::Normal { mean, sd, min, max } => {
-                let mut v = mean + sd * standard_normal(rng);
+                let mut v = mean + sd * crate::stats::standard_normal(rng);
                 for _ in 0..16 {
                     if (*min..=*max).contains(&v) {
                         break;
                     }
-                    v = mean + sd * standard_normal(rng);
+                    v = mean + sd * crate::stats::standard_normal(rng);
                 }
                 v.clamp(*min, *max)
             }
@@ -141,13 +141,6 @@ impl Distribution {
             }
         }
     }
-}
-
-/// A standard normal draw (Box–Muller; two uniforms per draw).
-pub(crate) fn standard_normal(rng: &mut impl Rng) -> f64 {
-    let u1: f64 = rng.r#gen::<f64>().max(f64::MIN_POSITIVE);
-    let u2: f64 = rng.r#gen();
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
 /// The crew's parameters, each a [`Distribution`] sampled per picker and tray before the tray

@@ -139,7 +139,7 @@ impl FillEstimate {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::robots::crew::standard_normal;
+    use crate::stats::standard_normal;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
 
