@@ -182,13 +182,20 @@ pub async fn season(
                         .map_or(0.0, |m| m.speed_g_per_s(id, field.fruit))
                 })
             };
-            let (worker_ids, speeds_g_per_s): (Vec<String>, Vec<f64>) = members
-                .into_iter()
-                .map(|(id, planned)| {
-                    let s = speed(&id, planned);
-                    (id, s)
-                })
-                .unzip();
+            let trays = |id: &str| {
+                model
+                    .as_ref()
+                    .and_then(|m| m.detail(id, field.fruit))
+                    .map_or(0, |d| d.trays_used)
+            };
+            let mut worker_ids = Vec::with_capacity(members.len());
+            let mut speeds_g_per_s = Vec::with_capacity(members.len());
+            let mut trays_measured = Vec::with_capacity(members.len());
+            for (id, planned) in members {
+                speeds_g_per_s.push(speed(&id, planned));
+                trays_measured.push(trays(&id));
+                worker_ids.push(id);
+            }
             let kg = field.estimated_yield_g as f64 / 1000.0;
             let mut fleet_team = FleetTeam {
                 team: PlannedTeamField {
@@ -201,6 +208,7 @@ pub async fn season(
                     estimated_yield_g: field.estimated_yield_g as i64,
                     worker_ids,
                     speeds_g_per_s,
+                    trays_measured,
                 },
                 team_leader: team.team_leader.clone(),
                 pay: PickerPay {

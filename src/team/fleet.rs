@@ -79,6 +79,10 @@ impl FleetTeam {
             .map(|&i| self.team.worker_ids[i].clone())
             .collect();
         self.team.speeds_g_per_s = kept.iter().map(|&i| self.team.speeds_g_per_s[i]).collect();
+        self.team.trays_measured = kept
+            .iter()
+            .map(|&i| self.team.trays_measured.get(i).copied().unwrap_or(0))
+            .collect();
         Ok(true)
     }
 }
@@ -463,6 +467,7 @@ mod tests {
             estimated_yield_g: 400_000,
             worker_ids: (1..=10).map(|i| format!("w{i:02}")).collect(),
             speeds_g_per_s: (1..=10).map(f64::from).collect(),
+            trays_measured: vec![0; 10],
         };
         let mut fleet_team = FleetTeam {
             team,

@@ -121,6 +121,9 @@ pub struct PlannedTeamField {
     pub worker_ids: Vec<String>,
     /// The members' modelled speeds at the team's fruit, in g/s, beside `worker_ids`.
     pub speeds_g_per_s: Vec<f64>,
+    /// The trays the worker model measured each speed on, beside `worker_ids` (0 where the
+    /// speed is the level's default): how much MSA trusts it ([`transport::crew`]).
+    pub trays_measured: Vec<u32>,
 }
 
 /// Depth of the headland beyond each row end, in metres, where the field map gives none.

@@ -15,7 +15,10 @@
 //!   They stand as far out on the headland as the map puts them (its `along` before the rows).
 //! - **Fill time** of a picker's tray: the tray weight `sim::TRAY_G` over their modelled speed
 //!   (g/s), varying from tray to tray by a normal with a coefficient of variation of
-//!   [`FILL_CV`] (the papers give the crew's spread, not one picker's).
+//!   [`FILL_CV`] (the papers give the crew's spread, not one picker's). MSA's prior of it
+//!   (Peng Ch. 3: estimated from the picker's earlier trays) is that mean and spread counted
+//!   as the trays the model measured the speed on, at most [`MOST_PRIOR_TRAYS`]; a speed the
+//!   model did not measure (the level's default) gets `sim`'s default weight.
 //! - **Picking walk speed**: their speed over the field's yield per metre of furrow (the
 //!   estimated yield spread evenly over every furrow), so that a tray covers
 //!   `TRAY_G` ÷ (yield per metre) of furrow and the block holds the day's yield.
@@ -26,8 +29,8 @@
 
 use serde::{Deserialize, Serialize};
 use sim::robots::{
-    Block, Carriers, CrewDistributions, Distribution, PlannedCrew, Policy, RobotsReport, RunSetup,
-    Solver, monte_carlo_planned, peng_2021_crew,
+    Block, Carriers, CrewDistributions, Distribution, FillPrior, PlannedCrew, Policy,
+    RobotsReport, RunSetup, Solver, monte_carlo_planned, peng_2021_crew,
 };
 
 use super::costs::{Candidate, Pricing};
@@ -36,6 +39,11 @@ use super::{PlannedTeamField, TeamError};
 /// A picker's tray-to-tray spread of fill time, as a coefficient of variation: our choice
 /// (Peng's crew spread, 70 s of 275.5 s, mixes pickers; one picker is steadier).
 pub const FILL_CV: f64 = 0.15;
+
+/// The most trays MSA's prior of a picker's fill time counts as (Peng Ch. 3: the picker's own
+/// earlier trays). The model's speed comes from a whole season's trays, but a day's fill times
+/// drift with the crop: capped so that the day's own trays still move the estimate.
+pub const MOST_PRIOR_TRAYS: u32 = 30;
 
 /// Robot counts compared, kept to those no larger than the team.
 pub const ROBOT_COUNTS: [usize; 4] = [2, 4, 6, 8];
@@ -106,7 +114,13 @@ pub fn crew(
             });
         }
         let fill_s = sim::TRAY_G / speed;
+        let trays = planned.trays_measured.get(i).copied().unwrap_or(0);
         pickers.push(CrewDistributions {
+            fill_prior: (trays > 0).then(|| FillPrior {
+                mean_s: fill_s,
+                sd_s: FILL_CV * fill_s,
+                trays: trays.min(MOST_PRIOR_TRAYS) as usize,
+            }),
             pick_s: Distribution::Normal {
                 mean: fill_s,
                 sd: FILL_CV * fill_s,
@@ -433,6 +447,7 @@ mod tests {
             estimated_yield_g: 13 * 40 * 200,
             worker_ids: ["w5", "w1", "w3", "w2", "w4"].map(String::from).to_vec(),
             speeds_g_per_s: vec![1.0, 3.0, 2.0, 2.5, 1.5],
+            trays_measured: vec![40, 12, 0, 5, 7],
         }
     }
 
@@ -454,6 +469,14 @@ mod tests {
         let (crew, ids) = crew(&team, &block).unwrap();
         assert_eq!(ids, ["w1", "w2", "w3", "w4", "w5"]);
         assert_eq!(crew.pickers[0].pick_s.mean(), sim::TRAY_G / 3.0);
+        // MSA's prior: the modelled fill time, counted as the trays the speed was measured on
+        // (w1: 12), at most MOST_PRIOR_TRAYS (w5: 40 → 30); w3's speed was not measured.
+        let prior = |i: usize| crew.pickers[i].fill_prior.map(|p| (p.mean_s, p.trays));
+        assert_eq!(prior(0), Some((sim::TRAY_G / 3.0, 12)));
+        assert_eq!(prior(4), Some((sim::TRAY_G / 1.0, 30)));
+        assert_eq!(prior(2), None);
+        let sd = crew.pickers[0].fill_prior.map_or(0.0, |p| p.sd_s);
+        assert!((sd - FILL_CV * sim::TRAY_G / 3.0).abs() < 1e-9, "{sd}");
         // 200 g per metre of furrow: a 3 g/s picker walks 1.5 cm/s, a tray is 20 m.
         assert_eq!(
             crew.pickers[0].pick_speed_m_per_s,

@@ -91,14 +91,6 @@ pub async fn planned_team_at(
         .await?;
         let Some((date, fields)) = team else { return Ok(None) };
         let fields = split_list(&fields);
-        let members: Vec<(String, f64)> = sqlx::query_as(
-            "SELECT worker_id, speed_g_per_s FROM plan_members
-             WHERE plan_id = $1 AND team_position = $2 ORDER BY worker_id",
-        )
-        .bind(plan_id)
-        .bind(position)
-        .fetch_all(pool)
-        .await?;
         let mut largest: Option<(&String, SimulatedFieldRow)> = None;
         for field_id in &fields {
             let row: SimulatedFieldRow = sqlx::query_as(
@@ -122,13 +114,34 @@ pub async fn planned_team_at(
             }
         }
         let largest = largest.map(|(id, row)| (id.clone(), row));
+        // The trays the worker model measured each member's speed at the field's fruit on
+        // (0 where the speed is its level's): the weight of MSA's prior of their fill time.
+        let fruit = largest.as_ref().and_then(|(_, row)| row.fruit.clone());
+        let members: Vec<(String, f64, i32)> = sqlx::query_as(
+            "SELECT m.worker_id, m.speed_g_per_s, COALESCE(s.trays_used, 0)
+             FROM plan_members m
+             LEFT JOIN worker_skills s ON s.worker_id = m.worker_id AND s.fruit = $3
+             WHERE m.plan_id = $1 AND m.team_position = $2 ORDER BY m.worker_id",
+        )
+        .bind(plan_id)
+        .bind(position)
+        .bind(fruit)
+        .fetch_all(pool)
+        .await?;
         (fields, members, largest)
     });
     let (fields, members, largest) = found;
     let Some((field_id, row)) = largest else {
         return Ok(None);
     };
-    let (worker_ids, speeds_g_per_s) = members.into_iter().unzip();
+    let mut worker_ids = Vec::with_capacity(members.len());
+    let mut speeds_g_per_s = Vec::with_capacity(members.len());
+    let mut trays_measured = Vec::with_capacity(members.len());
+    for (id, speed, trays) in members {
+        worker_ids.push(id);
+        speeds_g_per_s.push(speed);
+        trays_measured.push(u32::try_from(trays).unwrap_or(0));
+    }
     Ok(Some(PlannedTeamField {
         plan_id,
         position,
@@ -139,5 +152,6 @@ pub async fn planned_team_at(
         estimated_yield_g: row.estimated_yield_g,
         worker_ids,
         speeds_g_per_s,
+        trays_measured,
     }))
 }
