@@ -29,8 +29,8 @@
 
 use serde::{Deserialize, Serialize};
 use sim::robots::{
-    Block, Carriers, CrewDistributions, Distribution, FillPrior, PlannedCrew, Policy,
-    RobotsReport, RunSetup, Solver, monte_carlo_planned, peng_2021_crew,
+    Block, Carriers, CrewDistributions, Distribution, FillPrior, PlannedCrew, Policy, RobotsReport,
+    RunSetup, Solver, monte_carlo_planned, peng_2021_crew,
 };
 
 use super::costs::{Candidate, Pricing};

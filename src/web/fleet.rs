@@ -20,13 +20,13 @@ use serde::{Deserialize, Serialize};
 
 use super::auth::Manager;
 use super::error::WebError;
+use super::job_page::Shown;
 use super::{AppState, render};
 use crate::db::reviews::{self, Kept};
 use crate::db::users::User;
 use crate::db::{days, fleet, overview::data_version, settings};
 use crate::error::Error;
 use crate::format::hours;
-use crate::jobs::Status;
 use crate::team::fleet::{FleetOptions, FleetReport, MOST_FLEETS, MOST_ROBOTS};
 
 /// Fleet sizes the form starts with.
@@ -69,21 +69,6 @@ struct RowView {
     recommended: bool,
 }
 
-/// What the page shows under the form.
-enum Shown {
-    Result(Sizing),
-    Progress {
-        percent: u64,
-        done: u64,
-        total: u64,
-    },
-    Failed(String),
-    /// Not run for this form (or its inputs changed since): the last sizing, if any.
-    NotRun(Option<Sizing>),
-    /// The form was refused; nothing runs.
-    Nothing,
-}
-
 #[derive(Template)]
 #[template(path = "fleet.html")]
 struct FleetPage {
@@ -94,12 +79,12 @@ struct FleetPage {
     from_error: Option<String>,
     to_error: Option<String>,
     fleets_error: Option<String>,
-    shown: Shown,
+    shown: Shown<Sizing>,
 }
 
 impl FleetPage {
     fn refreshing(&self) -> bool {
-        matches!(self.shown, Shown::Progress { .. })
+        self.shown.running()
     }
 
     fn rows(&self, sizing: &Sizing) -> Vec<RowView> {
@@ -247,21 +232,12 @@ async fn page(
         return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
     };
     let status = state.jobs.status(&request.key).await?;
-    page.shown = match (stored(&state.db, Some(&request.key)).await?, status) {
-        (Some(sizing), _) => Shown::Result(sizing),
-        (None, Some(Status::Failed { message })) => Shown::Failed(message),
-        (None, Some(Status::Running { done, total })) => Shown::Progress {
-            percent: Status::Running { done, total }.percent(),
-            done,
-            total,
-        },
-        (None, Some(Status::Queued)) => Shown::Progress {
-            percent: 0,
-            done: 0,
-            total: 0,
-        },
-        (None, _) => Shown::NotRun(stored(&state.db, None).await?),
-    };
+    page.shown = Shown::of(
+        stored(&state.db, Some(&request.key)).await?,
+        status,
+        stored(&state.db, None),
+    )
+    .await?;
     Ok(render(&page)?.into_response())
 }
 

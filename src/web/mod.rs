@@ -34,6 +34,7 @@ mod hashing;
 pub mod headers;
 mod health;
 mod imports;
+mod job_page;
 mod kept;
 mod login;
 mod login_rate;

@@ -22,6 +22,7 @@ use serde::{Deserialize, Serialize};
 
 use super::auth::Manager;
 use super::error::WebError;
+use super::job_page::Shown;
 use super::{AppState, render};
 use crate::charts::{BoxGroup, box_plot_svg};
 use crate::db::overview::data_version;
@@ -29,7 +30,6 @@ use crate::db::reviews::{self, Kept};
 use crate::db::settings;
 use crate::db::users::User;
 use crate::error::Error;
-use crate::jobs::Status;
 use crate::planning::{DataMode, Method, Metric};
 use crate::season::{self, ReplayRequest, SeasonReplay};
 
@@ -177,21 +177,6 @@ struct RangeQuery {
     to: String,
 }
 
-/// What the page shows besides the range form.
-enum Shown {
-    Result(Review),
-    Progress {
-        percent: u64,
-        done: u64,
-        total: u64,
-    },
-    Failed(String),
-    /// Not run for this range (or its data changed since): the last review computed, if any.
-    NotRun(Option<Review>),
-    /// The range was refused; nothing runs.
-    Nothing,
-}
-
 #[derive(Template)]
 #[template(path = "review.html")]
 struct ReviewPage {
@@ -200,12 +185,12 @@ struct ReviewPage {
     to_text: String,
     from_error: Option<String>,
     to_error: Option<String>,
-    shown: Shown,
+    shown: Shown<Review>,
 }
 
 impl ReviewPage {
     fn refreshing(&self) -> bool {
-        matches!(self.shown, Shown::Progress { .. })
+        self.shown.running()
     }
 }
 
@@ -276,21 +261,12 @@ async fn page(
         return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
     };
     let status = state.jobs.status(&range.key).await?;
-    page.shown = match (stored(&state.db, &range.key).await?, status) {
-        (Some(review), _) => Shown::Result(review),
-        (None, Some(Status::Failed { message })) => Shown::Failed(message),
-        (None, Some(Status::Running { done, total })) => Shown::Progress {
-            percent: Status::Running { done, total }.percent(),
-            done,
-            total,
-        },
-        (None, Some(Status::Queued)) => Shown::Progress {
-            percent: 0,
-            done: 0,
-            total: 0,
-        },
-        (None, _) => Shown::NotRun(last_stored(&state.db).await?),
-    };
+    page.shown = Shown::of(
+        stored(&state.db, &range.key).await?,
+        status,
+        last_stored(&state.db),
+    )
+    .await?;
     Ok(render(&page)?.into_response())
 }
 
