@@ -184,7 +184,15 @@ db_test! {
         browser.screenshot(&shot("4-published")).await;
 
         // The manager compares tray transport for the team: self-transport, runners, robots,
-        // and puts robots in use.
+        // priced at the farm's transport costs, and puts robots in use.
+        let costs = harvest::team::costs::TransportCostRule {
+            from: "2026-01-01".parse().expect("date"),
+            runner_pence_per_h: None,
+            robot_pence_per_h: 300,
+            robot_pence_per_day: 4000,
+            picked_by_s: Some(15 * 3600),
+        };
+        harvest::db::transport_costs::set_rule(&test.db, &costs, "test").await.expect("costs");
         let team_link = browser.script(&format!(
             "return [...document.querySelectorAll('article.team')].find(a => a.querySelector('h3').innerText.startsWith({})).querySelector('.runner-split a').getAttribute('href');",
             serde_json::Value::String(LEADER.into())
@@ -193,9 +201,12 @@ db_test! {
         browser.click("#compare-transport").await;
         browser.wait_for("document.querySelector('#transport-table') !== null", 300).await;
         let transport_rows = browser.find_all("#transport-table tbody tr").await.len();
+        let priced = browser.find_all("#transport-table td[data-label='Per kg']").await.len();
+        assert_eq!(priced, transport_rows, "every option priced");
         let best = browser.text("#transport-recommended").await;
         assert!(transport_rows >= 3, "self-transport, runners and robots: {transport_rows} rows");
         assert_eq!(browser.find_all("#transport-chart svg").await.len(), 1, "the chart");
+        browser.script("document.querySelector('#transport').scrollIntoView(); return null;").await;
         assert_lays_out(&browser, &shot("4-transport"), 1366).await;
         // The manager puts robots in use with a row's "Use this" (one the fastest is not).
         let use_robots = browser.script("return [...document.querySelectorAll('#transport-table button[id^=use-robots-]')].map(b => b.id).pop() || null;").await;

@@ -414,7 +414,7 @@ db_test! {
         let recommended = &comparison_json["recommended"];
         assert_eq!((recommended["robots"].as_u64(), recommended["runners"].as_u64()), (Some(2), Some(0)), "{comparison_json}");
         assert_eq!(recommended["reason"], "the cheapest that finishes by the picked-by time");
-        assert!(priced_manager.contains("Recommended: <strong id=\"transport-recommended\">2 robots</strong>, the cheapest that finishes by the picked-by time."), "{priced_manager}");
+        assert!(priced_manager.contains("Recommended (★): <strong id=\"transport-recommended\">2 robots</strong>, the cheapest that finishes by the picked-by time."), "{priced_manager}");
         assert!(priced_manager.contains("data-label=\"Per kg\">£0.96<"), "{priced_manager}");
 
         // The field's own picked-by time, 9:00, wins over the farm's: everything is in time and
