@@ -81,7 +81,7 @@ pub enum Command {
     Status(status::StatusArgs),
     /// Write a date's published plan as CSV or XLSX, one row per member.
     Export(export::ExportArgs),
-    /// Compare human runners with crop-transport robots under predictive scheduling.
+    /// Compare self-transport, human runners and crop-transport robots (priced at the farm's costs), or size a robot fleet for the season (--season).
     Robots(robots::RobotsArgs),
     /// Each worker's hours, piece pay, minimum wage and top-up per pay period, and the payroll CSV.
     Pay(pay::PayCommandArgs),

@@ -117,6 +117,23 @@ impl FleetPage {
     fn recommended(&self, sizing: &Sizing) -> usize {
         sizing.report.rows[sizing.report.recommended].robots
     }
+
+    /// The days the recommended fleet would not finish in time, the first twenty and how
+    /// many more.
+    fn late_days(&self, sizing: &Sizing) -> String {
+        const SHOWN: usize = 20;
+        let late = &sizing.report.rows[sizing.report.recommended].late_days;
+        let mut text = late
+            .iter()
+            .take(SHOWN)
+            .map(|d| d.to_string())
+            .collect::<Vec<_>>()
+            .join(", ");
+        if late.len() > SHOWN {
+            text.push_str(&format!(" and {} more", late.len() - SHOWN));
+        }
+        text
+    }
 }
 
 fn parse_date(text: &str, which: &str) -> Result<Option<NaiveDate>, String> {
