@@ -78,6 +78,40 @@ fn json_of(output: &std::process::Output) -> Value {
 db_test! {
     async fn a_backup_restored_into_the_other_backend_serves_the_same_plans(test: TestDb) {
         let plan_id = a_small_season(&test);
+        // A compared team and the farm's transport costs: restoring the costs fires the
+        // triggers that bump compared plans' versions (migration 0023), which must not stop
+        // the restore or change what it restores.
+        let comparison = harvest::team::transport::Comparison {
+            field_id: "F01".into(),
+            members: vec![],
+            rows: vec![harvest::team::transport::TransportRow {
+                transport: harvest::team::transport::Transport::SelfTransport,
+                pickers: 5,
+                trays_per_hour: 10.0,
+                trays_per_hour_ci95: [9.0, 11.0],
+                block_time_s: 3600.0,
+                block_time_ci95_s: [3500.0, 3700.0],
+                mean_nonproductive_s: 60.0,
+                mean_wait_s: 0.0,
+                trays: 10.0,
+            }],
+            runners_from_split: false,
+            runs: 2,
+            first_seed: 1,
+            fruit: None,
+            kg: 40.0,
+        };
+        harvest::db::transport::store(&test.db, plan_id, 0, &comparison, "<svg></svg>").await.expect("a comparison");
+        let rule = harvest::team::costs::TransportCostRule {
+            from: "2026-01-01".parse().expect("date"),
+            runner_pence_per_h: Some(1300),
+            robot_pence_per_h: 300,
+            robot_pence_per_day: 4000,
+            picked_by_s: Some(12 * 3600),
+        };
+        harvest::db::transport_costs::set_rule(&test.db, &rule, "test").await.expect("costs");
+        let field = harvest::db::transport_costs::fields(&test.db).await.expect("fields")[0].field_id.clone();
+        harvest::db::transport_costs::set_field_picked_by(&test.db, &field, Some(11 * 3600), "test").await.expect("picked by");
         let dir = tempfile::tempdir().expect("temporary folder");
         let file = dir.path().join("farm.backup");
         let file = file.to_str().expect("path");
@@ -96,6 +130,11 @@ db_test! {
         let original = plans::load(&test.db, plan_id).await.expect("read").expect("the plan");
         let copy = plans::load(&target.db, plan_id).await.expect("read").expect("the plan");
         assert_eq!(serde_json::to_value(&copy).expect("JSON"), serde_json::to_value(&original).expect("JSON"));
+        assert_eq!(harvest::db::transport_costs::rules(&target.db).await.expect("rules"), vec![rule]);
+        assert_eq!(
+            harvest::db::transport_costs::fields(&target.db).await.expect("fields"),
+            harvest::db::transport_costs::fields(&test.db).await.expect("fields")
+        );
         // The copy is a working store: its ids go on after the restored ones, and its
         // checks (the same plan shown) pass.
         let shown = run_ok(&target, &["plan", "--show", &plan_id.to_string(), "--json"]);

@@ -533,9 +533,15 @@ db_test! {
         }
         let recommended = doc["recommended"].as_u64().expect("recommended") as usize;
         assert!(recommended < 2 && doc["reason"].as_str().is_some(), "{doc}");
-        // The same seed gives the same sizing.
-        let again = harvest(&test.url, &args);
+        // The same seed gives the same sizing; --svg draws it.
+        let dir = tempfile::tempdir().expect("temporary folder");
+        let svg = dir.path().join("fleet.svg");
+        let mut with_chart = args.to_vec();
+        with_chart.extend(["--svg", svg.to_str().expect("path")]);
+        let again = harvest(&test.url, &with_chart);
         assert_eq!(again.stdout, output.stdout);
+        let chart = std::fs::read_to_string(&svg).expect("the chart");
+        assert!(chart.starts_with("<svg") && chart.contains("cost per kg by fleet size"), "{chart}");
     }
 }
 

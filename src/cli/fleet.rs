@@ -6,7 +6,7 @@ use std::process::ExitCode;
 
 use serde::Serialize;
 
-use super::robots::{RobotsArgs, clock, invalid, pounds, progress_bar};
+use super::robots::{RobotsArgs, clock, invalid, pounds, progress_bar, write};
 use crate::db::days;
 use crate::db::fleet::{self, Season};
 use crate::error::Result;
@@ -107,6 +107,9 @@ pub(super) async fn run(database_url: &str, args: &RobotsArgs) -> Result<ExitCod
     .map_err(|e| invalid(format!("the fleet sizing stopped: {e}")))?
     .map_err(invalid)?;
     bar.finish_and_clear();
+    if let Some(path) = &args.svg {
+        write(path, &crate::charts::fleet_svg(&report).map_err(invalid)?)?;
+    }
     if args.json {
         super::json_line(&Document {
             report: &report,

@@ -113,13 +113,14 @@ pub struct RobotsArgs {
     #[arg(long)]
     pub json: bool,
     /// Draw mean non-productive time against robots, one line per fill ratio, all-manual as
-    /// a level line (Peng Fig. 14), as SVG.
+    /// a level line (Peng Fig. 14), as SVG; with --season, the cost per kg and the late days
+    /// against the fleet size.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
     /// Size a robot fleet for the season instead: every day from --from to --to with a plan
     /// or check-ins, simulated with each fleet size of --robots shared between the day's
     /// teams, priced at the farm's transport costs (or the cost flags).
-    #[arg(long, conflicts_with_all = ["scenario", "plan_date", "team", "policy", "runners", "fr", "svg"])]
+    #[arg(long, conflicts_with_all = ["scenario", "plan_date", "team", "policy", "runners", "fr"])]
     pub season: bool,
     /// With --season: the first day [default: the first with yield estimates].
     #[arg(long, value_name = "D", requires = "season")]
@@ -735,7 +736,7 @@ fn chart(rows: &[Row], args: &RobotsArgs) -> Result<String> {
     .map_err(invalid)
 }
 
-fn write(path: &Path, svg: &str) -> Result<()> {
+pub(super) fn write(path: &Path, svg: &str) -> Result<()> {
     std::fs::write(path, svg).map_err(|e| Error::io(path, e))
 }
 
