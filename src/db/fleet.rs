@@ -106,7 +106,13 @@ pub async fn season(
             chosen.insert(date, (id, published));
         }
     }
-    let planned = plan_members(db, chosen.values().map(|&(id, _)| id).collect()).await?;
+    // Only the plans of days without check-ins are read: the others' teams are the actual.
+    let unpicked = chosen
+        .iter()
+        .filter(|(date, _)| actual.get(*date).is_none_or(|days| days.is_empty()))
+        .map(|(_, &(id, _))| id)
+        .collect();
+    let planned = plan_members(db, unpicked).await?;
     let model = worker_model::stored(db, &WorkerModelParams::new()).await?;
     let rules = transport_costs::rules(db).await?;
     let picked_by: HashMap<String, u32> = transport_costs::fields(db)
