@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 use chrono::NaiveDate;
 use criterion::{Criterion, criterion_group, criterion_main};
 use harvest::planning::{
-    FieldWork, Method, PlanOptions, TeamWork, allocate, plan, relaxed_bound_s,
+    FieldWork, Method, PlanOptions, TeamWork, allocate, best_possible_s, plan, relaxed_bound_s,
 };
 use harvest::workforce::{PickingDay, WorkerModel, WorkerModelParams};
 use importers::Fruit;
@@ -102,21 +102,31 @@ fn opt(c: &mut Criterion) {
         gap(relaxed),
         start.elapsed().as_secs_f64() * 1e3
     );
+    let start = Instant::now();
+    let best = best_possible_s(&teams, &workers, &model).unwrap();
+    eprintln!(
+        "the best possible (issue 28): {best:.0} s, {:.2} % above the LP bound ({:.1} ms)",
+        gap(best),
+        start.elapsed().as_secs_f64() * 1e3
+    );
     let row = |label: String, options: &PlanOptions| {
         let start = Instant::now();
         let opt = plan(date, Method::Opt, &teams, &workers, &model, options).unwrap();
         let wall = start.elapsed().as_secs_f64() * 1e3;
         let search = opt.search.unwrap();
         eprintln!(
-            "{label:>14} | {wall:>7.1} | {:>5.2} | {:>11} | {:>7} | {}",
+            "{label:>14} | {wall:>7.1} | {:>5.2} | {:>6.3} | {:>11} | {:>7} | {}",
             gap(opt.metrics.execution_time_s),
+            100.0 * opt.metrics.gap_to_bound().unwrap_or(f64::NAN),
             search.evaluations,
             search.changes,
             search.stopped_early
         );
     };
     // The deterministic budget, with a wall-clock cap far away.
-    eprintln!("   evaluations | wall ms | gap % | evaluations | changes | stopped early");
+    eprintln!(
+        "   evaluations | wall ms | gap % | to best % | evaluations | changes | stopped early"
+    );
     for evaluations in [
         10_000,
         30_000,
@@ -132,7 +142,9 @@ fn opt(c: &mut Criterion) {
         row(evaluations.to_string(), &budget(60_000, Some(evaluations)));
     }
     // The wall-clock cap alone (the gap depends on the machine and its load).
-    eprintln!("     budget ms | wall ms | gap % | evaluations | changes | stopped early");
+    eprintln!(
+        "     budget ms | wall ms | gap % | to best % | evaluations | changes | stopped early"
+    );
     for ms in [1, 2, 5, 10, 20, 50, 100, 200, 500, 2000] {
         row(format!("{ms} ms"), &budget(ms, Some(u64::MAX)));
     }

@@ -14,8 +14,8 @@ use crate::db::{Db, settings, worker_model};
 use crate::error::{Error, Result};
 use crate::format::hours;
 use crate::planning::{
-    Allocation, DataMode, FieldWork, Method, PayRates, Plan, PlanOptions, TeamWork, plan_each,
-    score,
+    Allocation, DataMode, FieldWork, Method, Metrics, PayRates, Plan, PlanOptions, SearchOutcome,
+    TeamWork, plan_each, score,
 };
 use crate::workforce::WorkerModel;
 
@@ -387,7 +387,31 @@ pub fn method_note(method: Method, comparison: &[MethodMetrics]) -> Option<Strin
             )
         });
     }
+    if let Some(quality) = quality(&own.metrics, own.search.as_ref()) {
+        note.push(' ');
+        note.push_str(&quality);
+    }
     Some(note)
+}
+
+/// What is known of a plan's quality, in a sentence: proven optimal, or at most how far above
+/// the best possible ([`Metrics::bound_s`], issue 28). `None` for a plan stored before the
+/// bound was computed, or one that cannot finish.
+pub fn quality(metrics: &Metrics, search: Option<&SearchOutcome>) -> Option<String> {
+    if search.is_some_and(|s| s.proved_optimal) {
+        return Some("Proven optimal: no allocation of these workers is faster.".to_owned());
+    }
+    let gap = metrics.gap_to_bound()?;
+    Some(format!(
+        "At most {} above the best possible (no allocation of these workers finishes before {}).",
+        gap_text(gap),
+        hours(metrics.bound_s?)
+    ))
+}
+
+/// A gap to the bound as a percentage with two decimals, e.g. `0.42 %`.
+pub fn gap_text(gap: f64) -> String {
+    format!("{:.2} %", 100.0 * gap)
 }
 
 /// Why a move was not made.

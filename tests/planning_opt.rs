@@ -44,6 +44,25 @@ db_test! {
         assert!(number(&opt["metrics"]["unskilled_pct"]) <= number(&rr3["metrics"]["unskilled_pct"]));
         assert!(opt["search"]["changes"].is_u64() && opt["search"]["stopped_early"].is_boolean(), "{opt}");
         assert!(rr3.get("search").is_none(), "only opt searches: {rr3}");
+
+        // The plan says how good it is: the best possible lies under every method's plan,
+        // above the paper's LP bound, and opt states its gap to it (issue 28).
+        let best = number(&opt["search"]["bound_s"]);
+        assert!(opt["search"]["proved_optimal"].is_boolean(), "{opt}");
+        let gap = number(&opt["search"]["gap_to_bound"]);
+        assert!((time(opt) / best - 1.0 - gap).abs() < 1e-9 || (gap == 0.0 && opt["search"]["proved_optimal"] == true), "{opt}");
+        assert!(best >= bound * (1.0 - 1e-3), "the best possible {best} under the LP bound {bound}");
+        for c in comparison {
+            assert_eq!(number(&c["metrics"]["bound_s"]), best, "one bound for the day: {c}");
+            assert!(best <= time(c) * (1.0 + 1e-9), "{c}");
+        }
+        // On the sample season's days of a hundred-odd workers opt is within 1 % of it.
+        assert!(gap <= 0.01, "opt {:.3} % above the best possible", 100.0 * gap);
+        let text = run_ok(&test, &["plan", "--date", "2026-05-20", "--method", "opt"]);
+        assert!(
+            text.contains("Proven optimal") || text.contains("above the best possible"),
+            "{text}"
+        );
     }
 }
 
@@ -84,6 +103,11 @@ db_test! {
                 "--from", "2026-05-11", "--to", "2026-05-24", "--json",
             ]));
             let rows = report["rows"].as_array().expect("rows");
+            let summary = report["summary"].as_array().expect("summary");
+            let opt_summary = summary.iter().find(|s| s["method"] == "opt").expect("opt");
+            let median_gap = opt_summary["metrics"].as_array().expect("metrics").iter()
+                .find(|m| m["metric"] == "gap_to_bound_pct").expect("the gap's quartiles");
+            assert!(number(&median_gap["median"]) <= 1.0, "{mode}: {median_gap}");
             let days: std::collections::BTreeSet<&str> = rows.iter().map(|r| r["date"].as_str().expect("date")).collect();
             assert!(days.len() >= 10, "{mode}: {} days", days.len());
             for day in days {
@@ -97,6 +121,9 @@ db_test! {
                     number(&rr3["execution_time_s"]),
                 );
                 assert!(bound <= opt_s * (1.0 + 1e-9), "{mode} {day}: bound {bound} > opt {opt_s}");
+                let best = number(&opt["bound_s"]);
+                assert!(best <= opt_s * (1.0 + 1e-9), "{mode} {day}: best possible {best} > opt {opt_s}");
+                assert_eq!(number(&rr3["bound_s"]), best, "{mode} {day}: one bound a day");
                 assert!(opt_s <= rr3_s, "{mode} {day}: opt {opt_s} > rr3 {rr3_s}");
                 assert!(number(&opt["unskilled_pct"]) <= number(&rr3["unskilled_pct"]), "{mode} {day}");
             }

@@ -308,8 +308,16 @@ fn metrics_line(m: &Metrics, before: Option<&Metrics>) -> String {
             format!(" ({})", hours_change(now - then(b)))
         })
     };
+    let best = match m.gap_to_bound() {
+        Some(gap) => format!(
+            "at most {} above the best possible {}, ",
+            planner::gap_text(gap),
+            hours(m.bound_s.unwrap_or(f64::NAN))
+        ),
+        None => String::new(),
+    };
     format!(
-        "Execution time {}{} (lower bound {}), staff time {}{}, unskilled {:.1} %, max−min ept {}, \
+        "Execution time {}{} ({best}LP bound {}), staff time {}{}, unskilled {:.1} %, max−min ept {}, \
          mean speed entropy {:.2} bits, minimum-wage top-up £{:.2}",
         hours(m.execution_time_s),
         change(m.execution_time_s, |b| b.execution_time_s),

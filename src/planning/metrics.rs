@@ -74,17 +74,48 @@ pub struct Metrics {
     pub max_min_ept_s: f64,
     /// The mean over staffed teams of the Shannon entropy (bits) of the members' levels.
     pub mean_speed_entropy: f64,
-    /// The least execution time if workers could split their time across teams, in seconds.
+    /// The paper's LP bound: the least execution time if every worker could split their time
+    /// across the day's fields freely, ignoring teams, in seconds (§4.2).
     pub lower_bound_s: f64,
+    /// The best possible: no allocation of the day's workers that staffs every team finishes
+    /// sooner than this, in seconds ([`super::bound`], issue 28). `None` in plans stored
+    /// before it was computed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bound_s: Option<f64>,
     /// The expected minimum-wage top-up over all workers, in pounds.
     pub topup_cost: f64,
 }
 
-/// The metrics of `members` on the roster, given the day's lower bound.
+impl Metrics {
+    /// How far the execution time is above the best possible, as a fraction (0.01 is 1 %):
+    /// the plan is at most this far from the best allocation. `None` without a bound, or
+    /// when nothing can finish.
+    pub fn gap_to_bound(&self) -> Option<f64> {
+        let bound = self.bound_s?;
+        if !(self.execution_time_s.is_finite() && bound.is_finite()) {
+            return None;
+        }
+        Some(if bound > 0.0 {
+            (self.execution_time_s / bound - 1.0).max(0.0)
+        } else {
+            0.0
+        })
+    }
+}
+
+/// The day's two lower bounds on the execution time, in seconds: the paper's LP and the best
+/// possible.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Bounds {
+    pub lp_s: f64,
+    pub best_s: f64,
+}
+
+/// The metrics of `members` on the roster, given the day's lower bounds.
 pub(super) fn metrics(
     roster: &Roster,
     members: &[Vec<usize>],
-    lower_bound_s: f64,
+    bounds: Bounds,
     pay: &PayRates,
 ) -> Metrics {
     let epts: Vec<f64> = members
@@ -118,7 +149,8 @@ pub(super) fn metrics(
         unskilled_pct: percentage(unskilled, workers),
         max_min_ept_s: gap(longest, shortest),
         mean_speed_entropy: mean(&staffed),
-        lower_bound_s,
+        lower_bound_s: bounds.lp_s,
+        bound_s: Some(bounds.best_s),
         topup_cost: topup_cost(roster, members, pay),
     }
 }

@@ -21,6 +21,7 @@
 //! - Entropy is over expertise levels −1..5 as 7 bins, in bits (§4.2).
 
 mod actual;
+mod bound;
 mod input;
 mod lower_bound;
 mod metrics;
@@ -35,6 +36,7 @@ mod stats;
 pub use actual::{
     ActualTeams, FieldDay, ObservedMetrics, actual_teams, actual_teams_of, field_days,
 };
+pub use bound::best_possible_s;
 pub use input::{DataMode, FieldWork, SpeedModel, TeamWork};
 pub use metrics::{Metrics, PayRates, UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01};
 pub use optimise::{

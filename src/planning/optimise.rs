@@ -52,6 +52,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+use super::bound::{Dual, Relaxation};
 use super::roster::{PerFruit, Roster, field_time_s};
 use super::smoothing::gap;
 use super::{PlanError, SpeedModel, TeamWork};
@@ -75,6 +76,16 @@ pub const DEFAULT_EVALUATIONS: u64 = 20_000_000;
 /// three teams, or 20 in two.
 pub const EXHAUSTIVE_LIMIT: u64 = 1_594_323;
 
+/// The most workers of a day whose every allocation the branch and bound searches when the
+/// relaxation's dual bounds its nodes (more than [`EXHAUSTIVE_LIMIT`] allows without it): a
+/// farm of a few small teams, where one worker is a large part of a team and the relaxation
+/// alone lies well under the best plan. Larger days rarely finish within the budget.
+pub const MOST_BRANCHED_WORKERS: usize = 60;
+
+/// The nodes an attempt at a proof past [`EXHAUSTIVE_LIMIT`] may visit: a few tens of
+/// milliseconds, within the plan's budget.
+pub const MOST_PROOF_NODES: u64 = 500_000;
+
 /// Restarts in a row from the best plan that find nothing better, after which stage 1 ends.
 pub const IDLE_KICKS: u32 = 30;
 
@@ -91,7 +102,7 @@ const SEED: u64 = 13;
 const UNFINISHED_S: f64 = 1e15;
 
 /// What the search did.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SearchOutcome {
     /// Workers the plan has in another team than RR3 put them in.
     pub changes: usize,
@@ -104,6 +115,14 @@ pub struct SearchOutcome {
     /// before it was counted).
     #[serde(default)]
     pub evaluations: u64,
+    /// The best possible execution time's lower bound the search stopped at, in seconds: the
+    /// plan's [`super::Metrics::bound_s`] (absent in plans stored before it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bound_s: Option<f64>,
+    /// How far the plan is above that bound, as a fraction: [`super::Metrics::gap_to_bound`];
+    /// 0 when [`SearchOutcome::proved_optimal`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gap_to_bound: Option<f64>,
 }
 
 /// What the search may spend.
@@ -171,26 +190,38 @@ pub fn relaxed_bound_s<M: SpeedModel + ?Sized>(
 }
 
 /// Improves `members` (RR3's teams) in place; `unskilled_limit` is the most workers the plan
-/// may have on a team whose fruits they have no data for (RR3's count).
+/// may have on a team whose fruits they have no data for (RR3's count); `relaxation` is the
+/// day's ([`super::bound`]): its rounded split plan is a start, and stage 1 ends once the
+/// plan is within [`LAST_STEP`] of its bound (a plan on it is optimal).
 pub(super) fn optimise(
     roster: &Roster,
     members: &mut [Vec<usize>],
     unskilled_limit: usize,
+    relaxation: &Relaxation,
     budget: Budget,
 ) -> SearchOutcome {
+    let bound_s = relaxation.bound_s;
     let mut meter = Meter::new(budget);
     let rr3 = team_of(roster.workers.len(), members);
     // RR3's plan unsearched is the floor: a search cut short never returns worse. The
     // relaxation is solved only while there is budget (it costs no evaluations).
-    let mut best = Search::new(roster, &rr3, unskilled_limit);
+    let mut best = Search::new(roster, &rr3, unskilled_limit, bound_s);
     let relaxed = if meter.exhausted() {
         None
     } else {
         relaxed::relaxed_start(roster, unskilled_limit)
     };
+    let split = relaxation
+        .team_of
+        .clone()
+        .zip(relaxation.dual.as_ref())
+        .filter(|_| !meter.exhausted())
+        .and_then(|(team_of, dual)| {
+            relaxed::repaired(roster, team_of, &dual.shares(), unskilled_limit)
+        });
     let mut finished = true;
-    for start in [relaxed, Some(rr3.clone())].into_iter().flatten() {
-        let mut search = Search::new(roster, &start, unskilled_limit);
+    for start in [split, relaxed, Some(rr3.clone())].into_iter().flatten() {
+        let mut search = Search::new(roster, &start, unskilled_limit, bound_s);
         finished = search.lower_longest(&mut meter) && search.lower_spread(&mut meter);
         if Key::of(&search.epts).better_than(&Key::of(&best.epts)) {
             best = search;
@@ -200,25 +231,61 @@ pub(super) fn optimise(
         }
     }
     best.write(members);
+    let on_bound = |longest: f64| longest <= bound_s * (1.0 + 1e-9);
     let mut outcome = SearchOutcome {
         changes: 0,
-        proved_optimal: false,
+        proved_optimal: on_bound(best.longest()),
         stopped_early: !finished,
         evaluations: 0,
+        bound_s: Some(bound_s),
+        gap_to_bound: None,
     };
     let teams = roster.teams.len() as u32;
-    let small = (teams as u64).checked_pow(roster.workers.len() as u32);
-    if finished && small.is_some_and(|n| n <= EXHAUSTIVE_LIMIT) {
-        let mut exhaustive = Exhaustive::new(roster, members, unskilled_limit, &mut meter);
+    let small = (teams as u64)
+        .checked_pow(roster.workers.len() as u32)
+        .is_some_and(|n| n <= EXHAUSTIVE_LIMIT);
+    // Past the exhaustive limit the branch and bound is an attempt at a proof, with nodes of
+    // its own: giving up leaves the search's plan, which did finish.
+    let attempt =
+        !small && relaxation.dual.is_some() && roster.workers.len() <= MOST_BRANCHED_WORKERS;
+    if finished && !outcome.proved_optimal && (small || attempt) {
+        let mut exhaustive = Exhaustive::new(
+            roster,
+            members,
+            unskilled_limit,
+            relaxation.dual.as_ref(),
+            &mut meter,
+        );
+        if attempt {
+            exhaustive.most_nodes = MOST_PROOF_NODES;
+        }
         let finished = exhaustive.run();
         exhaustive.write(members);
         outcome.proved_optimal = finished;
-        outcome.stopped_early = !finished;
+        outcome.stopped_early = !finished && !attempt;
     }
     let now = team_of(roster.workers.len(), members);
     outcome.changes = rr3.iter().zip(&now).filter(|(a, b)| a != b).count();
     outcome.evaluations = meter.spent;
+    let longest = Key::of(&members_epts(roster, members)).longest_s;
+    outcome.proved_optimal |= on_bound(longest);
+    outcome.gap_to_bound = if outcome.proved_optimal {
+        Some(0.0)
+    } else if longest.is_finite() && bound_s.is_finite() && bound_s > 0.0 {
+        Some((longest / bound_s - 1.0).max(0.0))
+    } else {
+        None
+    };
     outcome
+}
+
+/// Each team's ept with `members`.
+fn members_epts(roster: &Roster, members: &[Vec<usize>]) -> Vec<f64> {
+    members
+        .iter()
+        .enumerate()
+        .map(|(t, m)| roster.ept_s(t, &roster.speed_sums(m)))
+        .collect()
 }
 
 /// Each worker's team.
@@ -326,10 +393,12 @@ struct Search<'r, 'a> {
     skilled: Vec<bool>,
     unskilled: usize,
     unskilled_limit: usize,
+    /// The best possible: a plan this close to it is not improved further.
+    bound_s: f64,
 }
 
 impl<'r, 'a> Search<'r, 'a> {
-    fn new(roster: &'r Roster<'a>, start: &[usize], unskilled_limit: usize) -> Self {
+    fn new(roster: &'r Roster<'a>, start: &[usize], unskilled_limit: usize, bound_s: f64) -> Self {
         let teams = roster.teams.len();
         let workers = roster.workers.len();
         let work = (0..teams)
@@ -355,6 +424,7 @@ impl<'r, 'a> Search<'r, 'a> {
             skilled,
             unskilled: 0,
             unskilled_limit,
+            bound_s,
         };
         search.restore(start);
         search
@@ -457,6 +527,11 @@ impl<'r, 'a> Search<'r, 'a> {
         let mut step = FIRST_STEP;
         let mut idle = 0;
         loop {
+            // Within the smallest step of the best possible: nothing left to chase.
+            if best_longest <= self.bound_s * (1.0 + LAST_STEP) {
+                self.restore(&best);
+                return true;
+            }
             let high = if best_longest.is_finite() {
                 best_longest * (1.0 - step)
             } else {
@@ -701,6 +776,13 @@ struct Exhaustive<'r, 'a, 'c> {
     best_placing: Option<Vec<usize>>,
     nodes: u64,
     out_of_time: bool,
+    /// The relaxation's weights: with some workers placed, N over D with their values in
+    /// their teams in place of their best bounds every allocation below the node.
+    dual: Option<&'r Dual>,
+    /// Per worker, the teams in the order they are tried: the one the dual values most first.
+    tries: Vec<Vec<usize>>,
+    /// The nodes it may visit before it gives up, besides the budget.
+    most_nodes: u64,
 }
 
 impl<'r, 'a, 'c> Exhaustive<'r, 'a, 'c> {
@@ -708,6 +790,7 @@ impl<'r, 'a, 'c> Exhaustive<'r, 'a, 'c> {
         roster: &'r Roster<'a>,
         members: &[Vec<usize>],
         unskilled_limit: usize,
+        dual: Option<&'r Dual>,
         meter: &'c mut Meter,
     ) -> Self {
         let workers = roster.workers.len();
@@ -728,14 +811,23 @@ impl<'r, 'a, 'c> Exhaustive<'r, 'a, 'c> {
                 remaining[i][fruit.index()] += roster.speed(order[i], *fruit);
             }
         }
-        let epts: Vec<f64> = members
-            .iter()
-            .enumerate()
-            .map(|(t, m)| roster.ept_s(t, &roster.speed_sums(m)))
+        let epts = members_epts(roster, members);
+        let tries = (0..workers)
+            .map(|w| {
+                let mut teams: Vec<usize> = (0..teams).collect();
+                if let Some(dual) = dual {
+                    let row = &dual.values[w];
+                    teams.sort_by(|&a, &b| row[b].total_cmp(&row[a]).then(a.cmp(&b)));
+                }
+                teams
+            })
             .collect();
         Exhaustive {
             roster,
             meter,
+            dual,
+            tries,
+            most_nodes: u64::MAX,
             skilled: (0..workers)
                 .map(|w| (0..teams).map(|t| roster.skilled(w, t)).collect())
                 .collect(),
@@ -755,16 +847,20 @@ impl<'r, 'a, 'c> Exhaustive<'r, 'a, 'c> {
         let teams = self.roster.teams.len();
         let sums = vec![[0.0; 4]; teams];
         let sizes = vec![0; teams];
-        self.branch(&sums, &sizes, 0);
+        let d = self.dual.map_or(0.0, |dual| {
+            (0..self.order.len()).map(|w| dual.best(w)).sum::<f64>() + dual.constant
+        });
+        self.branch(&sums, &sizes, 0, d);
         self.meter.spend(self.nodes % 4096);
         !self.out_of_time
     }
 
-    fn branch(&mut self, sums: &[PerFruit<f64>], sizes: &[usize], unskilled: usize) {
+    /// `d`: the dual's D with the workers placed so far in their teams.
+    fn branch(&mut self, sums: &[PerFruit<f64>], sizes: &[usize], unskilled: usize, d: f64) {
         self.nodes += 1;
         if self.nodes.is_multiple_of(4096) {
             self.meter.spend(4096);
-            if self.meter.exhausted() {
+            if self.meter.exhausted() || self.nodes >= self.most_nodes {
                 self.out_of_time = true;
             }
         }
@@ -780,7 +876,7 @@ impl<'r, 'a, 'c> Exhaustive<'r, 'a, 'c> {
         }
         // Each team's ept if every worker not yet placed joined it: no plan below this node
         // does better than the largest of these.
-        let bound = (0..teams)
+        let all_join = (0..teams)
             .map(|t| {
                 let mut all = sums[t];
                 for (sum, extra) in all.iter_mut().zip(self.remaining[placed]) {
@@ -789,6 +885,9 @@ impl<'r, 'a, 'c> Exhaustive<'r, 'a, 'c> {
                 roster.ept_s(t, &all)
             })
             .fold(f64::NEG_INFINITY, f64::max);
+        let bound = self
+            .dual
+            .map_or(all_join, |dual| all_join.max(dual.bound_s(d)));
         let floor = Key {
             longest_s: bound,
             spread_s: f64::NEG_INFINITY,
@@ -806,7 +905,8 @@ impl<'r, 'a, 'c> Exhaustive<'r, 'a, 'c> {
             return;
         }
         let worker = self.order[placed];
-        for team in 0..teams {
+        for i in 0..teams {
+            let team = self.tries[worker][i];
             let unskilled = unskilled + usize::from(!self.skilled[worker][team]);
             if unskilled > self.unskilled_limit {
                 continue;
@@ -817,8 +917,11 @@ impl<'r, 'a, 'c> Exhaustive<'r, 'a, 'c> {
             }
             let mut next_sizes = sizes.to_vec();
             next_sizes[team] += 1;
+            let d = self.dual.map_or(0.0, |dual| {
+                d - dual.best(worker) + dual.values[worker][team]
+            });
             self.placing.push(team);
-            self.branch(&next, &next_sizes, unskilled);
+            self.branch(&next, &next_sizes, unskilled, d);
             self.placing.pop();
         }
     }

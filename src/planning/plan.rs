@@ -5,8 +5,9 @@ use std::time::Duration;
 use chrono::NaiveDate;
 use serde::{Deserialize, Serialize};
 
+use super::bound::{Relaxation, relax};
 use super::lower_bound::lower_bound_s;
-use super::metrics::{Metrics, PayRates, metrics};
+use super::metrics::{Bounds, Metrics, PayRates, metrics};
 use super::optimise::{Budget, DEFAULT_BUDGET, DEFAULT_EVALUATIONS, SearchOutcome, optimise};
 use super::roster::Roster;
 use super::round_robin::{Preference, deal};
@@ -160,7 +161,13 @@ pub fn allocate<M: SpeedModel + ?Sized>(
     options: &PlanOptions,
 ) -> Result<Allocation, PlanError> {
     let roster = Roster::new(teams, workers.iter().map(String::as_str), model)?;
-    let (members, _) = allocate_on(&roster, method, options)?;
+    // `opt` starts from the relaxation and stops at its bound; the others do not read it.
+    let relaxation = if method == Method::Opt {
+        day_relaxation(&roster, options)
+    } else {
+        Relaxation::none()
+    };
+    let (members, _) = allocate_on(&roster, method, &relaxation, options)?;
     Ok(allocation_of(&roster, &members))
 }
 
@@ -173,16 +180,14 @@ pub fn plan<M: SpeedModel + ?Sized>(
     model: &M,
     options: &PlanOptions,
 ) -> Result<Plan, PlanError> {
-    let roster = Roster::new(teams, workers.iter().map(String::as_str), model)?;
-    let (members, search) = allocate_on(&roster, method, options)?;
-    let mut plan = score_on(date, method, &roster, &members, &options.pay)?;
-    plan.search = search;
-    Ok(plan)
+    plan_each(date, &[method], teams, workers, model, options)
+        .pop()
+        .expect("one plan per method")
 }
 
 /// Plans the day by each of `methods` (RR0–RR3, `opt`), as [`plan`] does one by one but with
-/// one lower bound for them all (it depends only on the day's workers and fields); one result
-/// per method, in order.
+/// one pair of lower bounds for them all (they depend only on the day's workers and fields);
+/// one result per method, in order.
 pub fn plan_each<M: SpeedModel + ?Sized>(
     date: NaiveDate,
     methods: &[Method],
@@ -191,19 +196,29 @@ pub fn plan_each<M: SpeedModel + ?Sized>(
     model: &M,
     options: &PlanOptions,
 ) -> Vec<Result<Plan, PlanError>> {
-    let day = Roster::new(teams, workers.iter().map(String::as_str), model)
-        .and_then(|roster| Ok((lower_bound_s(&roster)?, roster)));
-    let (bound, roster) = match day {
+    let day = Roster::new(teams, workers.iter().map(String::as_str), model).and_then(|roster| {
+        let relaxation = day_relaxation(&roster, options);
+        Ok((lower_bound_s(&roster)?, relaxation, roster))
+    });
+    let (lp_s, relaxation, roster) = match day {
         Ok(day) => day,
         Err(error) => return methods.iter().map(|_| Err(error.clone())).collect(),
     };
     methods
         .iter()
         .map(|&method| {
-            let (members, search) = allocate_on(&roster, method, options)?;
+            let (members, search) = allocate_on(&roster, method, &relaxation, options)?;
             Ok(Plan {
                 search,
-                ..scored(date, method, &roster, &members, bound, &options.pay)
+                ..scored(
+                    date,
+                    method,
+                    &roster,
+                    &members,
+                    lp_s,
+                    &relaxation,
+                    &options.pay,
+                )
             })
         })
         .collect()
@@ -232,65 +247,102 @@ pub fn score<M: SpeedModel + ?Sized>(
         .iter()
         .map(|team| team.iter().filter_map(|w| roster.worker_index(w)).collect())
         .collect();
-    score_on(date, method, &roster, &members, &options.pay)
+    score_on(date, method, &roster, &members, options)
 }
 
-/// The members of each team by `method`, and what `opt`'s search did.
+/// The members of each team by `method`, and what `opt`'s search did; `opt` starts from the
+/// day's `relaxation` and stops at its bound.
 fn allocate_on(
     roster: &Roster,
     method: Method,
+    relaxation: &Relaxation,
     options: &PlanOptions,
 ) -> Result<(Vec<Vec<usize>>, Option<SearchOutcome>), PlanError> {
     let (workers, teams) = (roster.workers.len(), roster.teams.len());
     if workers < teams {
         return Err(PlanError::TooFewWorkers { workers, teams });
     }
-    let historic: &[Preference] = match options.mode {
-        DataMode::Historic => &[Preference::Picked],
-        DataMode::Live => &[],
-    };
-    let repaired: Vec<Preference> = std::iter::once(Preference::Skilled)
-        .chain(historic.iter().copied())
-        .collect();
-    let max_moves = options.max_moves.unwrap_or(workers * teams);
     let members = match method {
         Method::Actual => return Err(PlanError::NotAnAllocationMethod(method)),
-        Method::Rr0 => deal(roster, historic),
-        Method::Rr1 => deal(roster, &repaired),
+        Method::Rr0 => deal(roster, historic(options)),
+        Method::Rr1 => deal(roster, &repaired(options)),
         Method::Rr2 => {
-            let mut members = deal(roster, historic);
+            let mut members = deal(roster, historic(options));
             smooth(
                 roster,
                 &mut members,
                 CandidateRule::MostReduction,
-                max_moves,
+                max_moves(roster, options),
             );
             members
         }
         Method::Rr3 | Method::Opt => {
-            let mut members = deal(roster, &repaired);
-            smooth(
-                roster,
-                &mut members,
-                CandidateRule::RepairedBalanced,
-                max_moves,
-            );
+            let mut members = rr3(roster, options);
             if method == Method::Opt {
-                // A team RR3 left empty (a tiny day) never finishes: staffing it may take a
-                // worker new to its fruit, so each such team allows one more.
-                let empty = members.iter().filter(|m| m.is_empty()).count();
-                let unskilled = unskilled_count(roster, &members) + empty;
+                let unskilled = opt_limit(roster, &members);
                 let budget = Budget {
                     wall: options.opt_budget.unwrap_or(DEFAULT_BUDGET),
                     evaluations: options.opt_evaluations.unwrap_or(DEFAULT_EVALUATIONS),
                 };
-                let search = optimise(roster, &mut members, unskilled, budget);
+                let search = optimise(roster, &mut members, unskilled, relaxation, budget);
                 return Ok((members, Some(search)));
             }
             members
         }
     };
     Ok((members, None))
+}
+
+/// RR0's preferences: on historic data, teams whose fruit the worker picked (§4.3).
+fn historic(options: &PlanOptions) -> &'static [Preference] {
+    match options.mode {
+        DataMode::Historic => &[Preference::Picked],
+        DataMode::Live => &[],
+    }
+}
+
+/// The repaired deal's preferences: skilled, then (historic) picked (§3.2.1.2).
+fn repaired(options: &PlanOptions) -> Vec<Preference> {
+    std::iter::once(Preference::Skilled)
+        .chain(historic(options).iter().copied())
+        .collect()
+}
+
+/// The most moves smoothing may make.
+fn max_moves(roster: &Roster, options: &PlanOptions) -> usize {
+    options
+        .max_moves
+        .unwrap_or(roster.workers.len() * roster.teams.len())
+}
+
+/// RR3's teams: the repaired deal, then the repaired and balanced smoothing (§3.2.2.3).
+fn rr3(roster: &Roster, options: &PlanOptions) -> Vec<Vec<usize>> {
+    let mut members = deal(roster, &repaired(options));
+    smooth(
+        roster,
+        &mut members,
+        CandidateRule::RepairedBalanced,
+        max_moves(roster, options),
+    );
+    members
+}
+
+/// The most workers `opt` may place on teams whose fruits they have no data for: as many as
+/// RR3's `members` do. A team RR3 left empty (a tiny day) never finishes: staffing it may
+/// take a worker new to its fruit, so each such team allows one more.
+fn opt_limit(roster: &Roster, members: &[Vec<usize>]) -> usize {
+    let empty = members.iter().filter(|m| m.is_empty()).count();
+    unskilled_count(roster, members) + empty
+}
+
+/// The day relaxed under `opt`'s rules ([`opt_limit`] of RR3's teams; no team empty): its
+/// bound holds for every plan that keeps them, and, without the limit's price, for every
+/// allocation ([`Relaxation::bound_for`]). A day too small to deal is relaxed without the
+/// limit.
+fn day_relaxation(roster: &Roster, options: &PlanOptions) -> Relaxation {
+    let limit = (roster.workers.len() >= roster.teams.len())
+        .then(|| opt_limit(roster, &rr3(roster, options)));
+    relax(roster, limit)
 }
 
 /// Workers on a team whose fruits they have no data for.
@@ -316,21 +368,35 @@ fn score_on(
     method: Method,
     roster: &Roster,
     members: &[Vec<usize>],
-    pay: &PayRates,
+    options: &PlanOptions,
 ) -> Result<Plan, PlanError> {
-    let lower_bound = lower_bound_s(roster)?;
-    Ok(scored(date, method, roster, members, lower_bound, pay))
+    let lp_s = lower_bound_s(roster)?;
+    let relaxation = day_relaxation(roster, options);
+    Ok(scored(
+        date,
+        method,
+        roster,
+        members,
+        lp_s,
+        &relaxation,
+        &options.pay,
+    ))
 }
 
-/// The plan of `members` with the day's lower bound already computed.
+/// The plan of `members` with the day's LP bound and relaxation already computed.
 fn scored(
     date: NaiveDate,
     method: Method,
     roster: &Roster,
     members: &[Vec<usize>],
-    lower_bound: f64,
+    lp_s: f64,
+    relaxation: &Relaxation,
     pay: &PayRates,
 ) -> Plan {
+    let bounds = Bounds {
+        lp_s,
+        best_s: relaxation.bound_for(roster, members),
+    };
     let teams = roster
         .teams
         .iter()
@@ -354,7 +420,7 @@ fn scored(
         date,
         method,
         teams,
-        metrics: metrics(roster, members, lower_bound, pay),
+        metrics: metrics(roster, members, bounds, pay),
         search: None,
     }
 }

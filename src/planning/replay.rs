@@ -51,11 +51,13 @@ pub enum Metric {
     LowerBoundS,
     /// [`Metrics::topup_cost`].
     TopupCost,
+    /// [`Metrics::gap_to_bound`] as a percentage (days without a finite bound are left out).
+    GapToBoundPct,
 }
 
 impl Metric {
     /// Every metric, in the order of [`Metrics`].
-    pub const ALL: [Metric; 7] = [
+    pub const ALL: [Metric; 8] = [
         Metric::ExecutionTimeS,
         Metric::StaffTimeS,
         Metric::UnskilledPct,
@@ -63,6 +65,7 @@ impl Metric {
         Metric::MeanSpeedEntropy,
         Metric::LowerBoundS,
         Metric::TopupCost,
+        Metric::GapToBoundPct,
     ];
 
     /// The metric's JSON name.
@@ -75,10 +78,11 @@ impl Metric {
             Metric::MeanSpeedEntropy => "mean_speed_entropy",
             Metric::LowerBoundS => "lower_bound_s",
             Metric::TopupCost => "topup_cost",
+            Metric::GapToBoundPct => "gap_to_bound_pct",
         }
     }
 
-    /// The metric's value in `metrics`.
+    /// The metric's value in `metrics`; NaN for a gap without a bound.
     pub fn of(self, metrics: &Metrics) -> f64 {
         match self {
             Metric::ExecutionTimeS => metrics.execution_time_s,
@@ -88,6 +92,7 @@ impl Metric {
             Metric::MeanSpeedEntropy => metrics.mean_speed_entropy,
             Metric::LowerBoundS => metrics.lower_bound_s,
             Metric::TopupCost => metrics.topup_cost,
+            Metric::GapToBoundPct => metrics.gap_to_bound().map_or(f64::NAN, |g| 100.0 * g),
         }
     }
 }
@@ -197,6 +202,7 @@ pub fn replay<M: SpeedModel + Sync + ?Sized>(
         rows.iter()
             .filter(|r| r.method == method)
             .map(|r| metric.of(&r.metrics))
+            .filter(|v| !v.is_nan())
             .collect()
     };
     let summary = methods

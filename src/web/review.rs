@@ -30,11 +30,13 @@ use crate::db::reviews::{self, Kept};
 use crate::db::settings;
 use crate::db::users::User;
 use crate::error::Error;
-use crate::planning::{DataMode, Method, Metric};
+use crate::planner::{gap_text, quality};
+use crate::planning::{DataMode, Method, Metric, quartiles};
 use crate::season::{self, ReplayRequest, SeasonReplay};
 
-/// The metrics of the paper's Figs. 3–7, how to show them: (metric, title, unit, scale).
-const SHOWN: [(Metric, &str, &str, f64); 5] = [
+/// The metrics of the paper's Figs. 3–7, then each plan's gap to the best possible (issue 28),
+/// how to show them: (metric, title, unit, scale).
+const SHOWN: [(Metric, &str, &str, f64); 6] = [
     (Metric::ExecutionTimeS, "Execution time", "min", 1.0 / 60.0),
     (Metric::StaffTimeS, "Staff time", "h", 1.0 / 3600.0),
     (
@@ -53,6 +55,12 @@ const SHOWN: [(Metric, &str, &str, f64); 5] = [
         Metric::MeanSpeedEntropy,
         "Mean picking-speed entropy",
         "entropy",
+        1.0,
+    ),
+    (
+        Metric::GapToBoundPct,
+        "Above the best possible (at most)",
+        "%",
         1.0,
     ),
 ];
@@ -88,6 +96,22 @@ struct ModeReview {
     days: usize,
     skipped: usize,
     metrics: Vec<MetricReview>,
+    /// What is known of each method's plans' quality (absent in reviews stored before).
+    #[serde(default)]
+    quality: Vec<QualityRow>,
+    /// `opt`'s quality day by day.
+    #[serde(default)]
+    opt_days: Vec<(NaiveDate, String)>,
+}
+
+/// One method's plans against the best possible over the season.
+#[derive(Debug, Serialize, Deserialize)]
+struct QualityRow {
+    method: String,
+    median: String,
+    worst: String,
+    /// Days proven optimal, of the days planned.
+    proven: String,
 }
 
 /// One metric: its box plot and its test.
@@ -124,6 +148,7 @@ fn mode_review(result: &SeasonReplay) -> ModeReview {
                         .iter()
                         .filter(|r| r.method == method)
                         .map(|r| metric.of(&r.metrics) * scale)
+                        .filter(|v| !v.is_nan())
                         .collect(),
                 })
                 .collect();
@@ -145,6 +170,43 @@ fn mode_review(result: &SeasonReplay) -> ModeReview {
             }
         })
         .collect();
+    let rows_of = |method: Method| {
+        result
+            .replay
+            .rows
+            .iter()
+            .filter(move |r| r.method == method)
+    };
+    let quality_rows = methods
+        .iter()
+        .map(|&method| {
+            let gaps: Vec<f64> = rows_of(method)
+                .filter_map(|r| r.metrics.gap_to_bound())
+                .collect();
+            let proven = rows_of(method)
+                .filter(|r| r.search.is_some_and(|s| s.proved_optimal))
+                .count();
+            let shown = |gap: Option<f64>| gap.map_or_else(|| "—".to_owned(), gap_text);
+            QualityRow {
+                method: method.as_str().to_uppercase(),
+                median: shown(quartiles(&gaps).map(|q| q.median)),
+                worst: shown(gaps.iter().copied().reduce(f64::max)),
+                proven: if method == Method::Opt {
+                    format!("{proven} of {}", rows_of(method).count())
+                } else {
+                    "—".to_owned()
+                },
+            }
+        })
+        .collect();
+    let opt_days = rows_of(Method::Opt)
+        .map(|r| {
+            (
+                r.date,
+                quality(&r.metrics, r.search.as_ref()).unwrap_or_else(|| "No bound.".to_owned()),
+            )
+        })
+        .collect();
     ModeReview {
         name: name.to_owned(),
         explanation: explanation.to_owned(),
@@ -153,6 +215,8 @@ fn mode_review(result: &SeasonReplay) -> ModeReview {
         days: result.days,
         skipped: result.replay.skipped.len(),
         metrics,
+        quality: quality_rows,
+        opt_days,
     }
 }
 

@@ -129,19 +129,32 @@ fn solve(roster: &Roster, unskilled_limit: Option<usize>) -> Option<(f64, Vec<Ve
 /// worker with the largest share in it from a team of more than one. `None` if a rule is
 /// still broken.
 fn rounded(roster: &Roster, shares: &[Vec<f64>], unskilled_limit: usize) -> Option<Vec<usize>> {
-    let teams = roster.teams.len();
-    let largest = |row: &[f64], allowed: &dyn Fn(usize) -> bool| -> Option<usize> {
-        (0..teams)
-            .filter(|&t| allowed(t))
-            .fold(None, |best: Option<usize>, t| match best {
-                Some(b) if row[b] + 1e-9 >= row[t] => Some(b),
-                _ => Some(t),
-            })
-    };
-    let mut team_of: Vec<usize> = shares
+    let team_of: Vec<usize> = shares
         .iter()
         .map(|row| largest(row, &|_| true).unwrap_or(0))
         .collect();
+    repaired(roster, team_of, shares, unskilled_limit)
+}
+
+/// The team of `row`'s largest share among the `allowed` ones (ties to the lower team).
+fn largest(row: &[f64], allowed: &dyn Fn(usize) -> bool) -> Option<usize> {
+    (0..row.len())
+        .filter(|&t| allowed(t))
+        .fold(None, |best: Option<usize>, t| match best {
+            Some(b) if row[b] + 1e-9 >= row[t] => Some(b),
+            _ => Some(t),
+        })
+}
+
+/// `team_of` with the rules kept, moving workers by their `shares` as [`rounded`] does;
+/// `None` if a rule is still broken.
+pub(super) fn repaired(
+    roster: &Roster,
+    mut team_of: Vec<usize>,
+    shares: &[Vec<f64>],
+    unskilled_limit: usize,
+) -> Option<Vec<usize>> {
+    let teams = roster.teams.len();
     let new_to_fruit = |team_of: &[usize]| {
         (0..team_of.len())
             .filter(|&w| !roster.skilled(w, team_of[w]))

@@ -304,6 +304,7 @@ fn a_plan_serialises_with_the_json_names_of_the_cli() {
         "max_min_ept_s",
         "mean_speed_entropy",
         "lower_bound_s",
+        "bound_s",
         "topup_cost",
     ] {
         assert!(json["metrics"][key].is_number(), "{key}");

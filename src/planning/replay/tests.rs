@@ -155,6 +155,19 @@ fn metric_names_are_the_json_names_of_the_metrics() {
     let replay = replay(&days[..1], &[Method::Rr1], &PlanOptions::default());
     let json = serde_json::to_value(replay.rows[0].metrics).unwrap();
     for metric in Metric::ALL {
+        if metric == Metric::GapToBoundPct {
+            // Derived: how far the execution time is above the best possible.
+            let (time, bound) = (
+                json["execution_time_s"].as_f64().unwrap(),
+                json["bound_s"].as_f64().unwrap(),
+            );
+            let gap = metric.of(&replay.rows[0].metrics);
+            assert!(
+                (gap - 100.0 * (time / bound - 1.0).max(0.0)).abs() < 1e-9,
+                "{gap}"
+            );
+            continue;
+        }
         assert_eq!(
             json[metric.as_str()].as_f64(),
             Some(metric.of(&replay.rows[0].metrics))

@@ -182,9 +182,30 @@ const fn time_metric(
     }
 }
 
-const METRICS: [MetricDef; 7] = [
+const METRICS: [MetricDef; 8] = [
     time_metric("Execution time", "execution-time", |m| m.execution_time_s),
-    time_metric("Lower bound", "lower-bound", |m| m.lower_bound_s),
+    MetricDef {
+        name: "Above the best possible (at most)",
+        cell_id: "gap-to-bound",
+        get: |m| m.gap_to_bound().map_or(f64::NAN, |g| 100.0 * g),
+        show: |v| {
+            if v.is_nan() {
+                "—".to_owned()
+            } else {
+                format!("{v:.2} %")
+            }
+        },
+        change: |d| {
+            if d.is_nan() {
+                String::new()
+            } else {
+                signed(d, 2, " pp")
+            }
+        },
+    },
+    time_metric("LP bound (workers free across teams)", "lower-bound", |m| {
+        m.lower_bound_s
+    }),
     time_metric("Staff time", "staff-time", |m| m.staff_time_s),
     MetricDef {
         name: "Pickers new to their fruit",
