@@ -1,6 +1,5 @@
 //! The best possible: a lower bound on a day's execution time that keeps workers in their
-//! teams and holds on mixed-fruit days (issue 28), for every allocation of the day's workers
-//! in which no team with fruit to pick is empty.
+//! teams and holds on mixed-fruit days (issue 28), and the allocation it points to.
 //!
 //! **Why a new bound.** A team's ept is Eq. 1 summed over its fields, Σ_f Y_f / S_f, with
 //! S_f the team's summed speed at fruit f (§3.2, §4.1.1). For a team of one fruit that is
@@ -15,42 +14,54 @@
 //! is at most T has Σ_f λ_tf S_tf ≥ (Σ_f √(λ_tf Y_tf))² / T: the least of the left side over
 //! the speeds with Σ_f Y_f / S_f ≤ T is reached at S_f ∝ √(Y_f / λ_f) and is the right side.
 //! Summed over the teams, the left side is Σ_w c_{w,t(w)}, each worker's value
-//! c_wt = Σ_f λ_tf s_wf in their own team, at most Σ_w max_t c_wt. So every plan with
-//! execution time T has
+//! c_wt = Σ_f λ_tf s_wf in their own team. So every plan with execution time T has
 //!
-//! T ≥ N(λ) / D(λ),  N = Σ_t (Σ_f √(λ_tf Y_tf))²,  D = Σ_w max_t (c_wt + β_t) − Σ_t β_t,
+//! T ≥ N / D,  N = Σ_t (Σ_f √(λ_tf Y_tf))²,  D = Σ_w max_t (c_wt + β_t − α u_wt) + α L − Σ_t β_t,
 //!
-//! where β_t ≥ 0 prices the rule that no team is empty (a plan with an empty team that has
-//! fruit never finishes, so the rule costs no plan its bound; every worker in a team adds β_t
-//! to the left side and each team has at least one). The bound holds for *every* λ and β, so
-//! it never depends on how well they were chosen: choosing them well only raises it. The best
-//! choice is the dual of the day's allocation with each worker's time split freely between
-//! teams under the exact Eq. 1 (convex), which it equals (strong duality); with teams of
-//! 20 or more workers that relaxation is within a fraction of a per cent of the best plan,
-//! and on small days `opt`'s branch and bound proves the optimum outright.
+//! for any β_t ≥ 0 and α ≥ 0, where u_wt is 1 when worker w has no data for one of team t's
+//! fruits: the terms price the two rules `opt` keeps (§3.2.1.2). β prices "no team is empty"
+//! (every worker adds β of their team to the left side, and each team has one at least; a plan
+//! with an empty team that has fruit never finishes, so the rule costs no plan its bound). α
+//! prices "at most L workers on fruits they have no data for" (L is RR3's count): with α > 0
+//! the bound holds for the plans that keep that rule, with α = 0 for every allocation
+//! ([`Relaxation::bound_for`] gives each plan the one that holds for it). The bound holds for
+//! *every* choice of λ, β and α, so it never depends on how well they were chosen: choosing
+//! them well only raises it. The best choice is the dual of the day's allocation with each
+//! worker's time split freely between teams under the exact Eq. 1 (convex), which it equals;
+//! with teams of 20 or more workers that relaxation lies within a fraction of a per cent of
+//! the best plan (RESULTS.md). With some workers placed, the same N over D with their values
+//! in their teams in place of their best bounds every allocation that keeps them there: the
+//! node bound of `opt`'s branch and bound ([`Dual`]).
 //!
-//! The rule that `opt` places no more workers on fruits they have no data for than RR3 did
-//! (§3.2.1.2) is not in the bound: the bound is over every allocation, so it holds for every
-//! method's plan and for the farm's own teams alike. Such workers pick at the model's default
-//! speed, a fraction of the fruit's slowest level, so the best plans rarely want more of them.
-//!
-//! **Choosing λ and β.** The ascent maximises log N − log D with D's max smoothed (a
+//! **Choosing λ, β and α.** The ascent maximises log N − log D with D's max smoothed (a
 //! log-sum-exp at a temperature lowered step by step towards the exact max), by multiplicative
 //! steps that move each λ_tf towards where its share of N equals its share of D (the
-//! optimality condition), with a step that grows while it helps and halves when it does not.
-//! Every iterate's exact N / D is a valid bound; the best is kept. Workers with the same
-//! speeds at the day's fruits (the model gives each worker their level's centre, so there are
-//! few distinct speed vectors) are one group, weighted by its size. Deterministic: no random
-//! choice, a fixed number of steps.
+//! optimality condition), β_t up while its team holds less than one worker and α up while the
+//! split plan has more than L workers new to their fruits, with a step that grows while it
+//! helps and halves when it does not. Every iterate's exact N / D is a valid bound; the best
+//! is kept. Workers with the same speeds at the day's fruits and the same rules (the model
+//! gives each worker their level's centre, so there are few distinct speed vectors) are one
+//! group, weighted by its size. Deterministic: no random choice, a fixed number of steps for
+//! the day's size.
+//!
+//! **The allocation it points to** ([`Day::pointed`]) is `opt`'s first start: at the best
+//! weights a worker in an optimal split plan is only in the teams they value most, so teams
+//! that draft their most devoted workers, the slowest team first, follow it. On the bench day
+//! it starts 3 % above the bound where RR3 starts 16 % above.
 
 use std::collections::BTreeMap;
 
 use super::roster::Roster;
 use super::{PlanError, SpeedModel, TeamWork};
 
-/// Steps of the ascent. Each costs two passes over groups × teams; on the 600-worker,
-/// 20-team day the ascent has settled well before (BENCHMARKS.md).
-const STEPS: usize = 300;
+/// The ascent's work, in group × term products (each step costs one pass over them): 300
+/// steps on the 600-worker, 20-team bench day (about 13 ms, BENCHMARKS.md), more on smaller
+/// days, between [`FEWEST_STEPS`] and [`MOST_STEPS`].
+const WORK: usize = 4_000_000;
+/// The fewest steps of the ascent.
+const FEWEST_STEPS: usize = 300;
+/// The most steps of the ascent: on small days it settles within them.
+const MOST_STEPS: usize = 3_000;
 /// The first smoothing temperature, as a fraction of a worker's mean value.
 const FIRST_TEMPERATURE: f64 = 0.05;
 /// The last, the same way.
@@ -372,10 +383,12 @@ impl Day {
             price: price.clone(),
         };
         let mut temperature = FIRST_TEMPERATURE * scale;
-        let cooling = (LAST_TEMPERATURE / FIRST_TEMPERATURE).powf(1.0 / STEPS as f64);
+        let steps =
+            (WORK / (self.groups.len() * self.terms.len()).max(1)).clamp(FEWEST_STEPS, MOST_STEPS);
+        let cooling = (LAST_TEMPERATURE / FIRST_TEMPERATURE).powf(1.0 / steps as f64);
         let mut step = FIRST_STEP;
         let mut here = self.evaluate(&log_weight, &price, temperature);
-        for _ in 0..STEPS {
+        for _ in 0..steps {
             if here.d_smooth <= 0.0 {
                 break;
             }

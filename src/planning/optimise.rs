@@ -91,6 +91,10 @@ pub const IDLE_KICKS: u32 = 30;
 
 /// The first target of stage 1 is this fraction under the best longest ept.
 const FIRST_STEP: f64 = 0.01;
+/// A plan this close to the best possible (as a fraction: 0.2 %, a minute of an 8-hour day,
+/// far inside the yield estimates' error) is not improved further: stage 1 ends there and
+/// no further start is searched (issue 28).
+pub const CLOSE_ENOUGH: f64 = 2e-3;
 /// The smallest step: gains under 0.01 % of the execution time are not chased further.
 const LAST_STEP: f64 = 1e-4;
 /// The step after a restart.
@@ -191,8 +195,8 @@ pub fn relaxed_bound_s<M: SpeedModel + ?Sized>(
 
 /// Improves `members` (RR3's teams) in place; `unskilled_limit` is the most workers the plan
 /// may have on a team whose fruits they have no data for (RR3's count); `relaxation` is the
-/// day's ([`super::bound`]): its rounded split plan is a start, and stage 1 ends once the
-/// plan is within [`LAST_STEP`] of its bound (a plan on it is optimal).
+/// day's ([`super::bound`]): the allocation it points to is a start, and stage 1 ends once
+/// the plan is within [`CLOSE_ENOUGH`] of its bound (a plan on it is optimal).
 pub(super) fn optimise(
     roster: &Roster,
     members: &mut [Vec<usize>],
@@ -226,7 +230,7 @@ pub(super) fn optimise(
         if Key::of(&search.epts).better_than(&Key::of(&best.epts)) {
             best = search;
         }
-        if !finished {
+        if !finished || best.longest() <= bound_s * (1.0 + CLOSE_ENOUGH) {
             break;
         }
     }
@@ -527,8 +531,8 @@ impl<'r, 'a> Search<'r, 'a> {
         let mut step = FIRST_STEP;
         let mut idle = 0;
         loop {
-            // Within the smallest step of the best possible: nothing left to chase.
-            if best_longest <= self.bound_s * (1.0 + LAST_STEP) {
+            // Close enough to the best possible: what is left is not worth the search.
+            if best_longest <= self.bound_s * (1.0 + CLOSE_ENOUGH) {
                 self.restore(&best);
                 return true;
             }
