@@ -134,7 +134,10 @@ fn teams(rng: &mut ChaCha8Rng, farm: &Farm, crew: usize) -> Vec<TeamWork> {
         .collect()
 }
 
-fn farm_days(farm: &Farm, seed: u64) -> (WorkerModel, Vec<(Vec<TeamWork>, Vec<String>)>) {
+/// One planned day: its teams' work and its crew.
+type Day = (Vec<TeamWork>, Vec<String>);
+
+fn farm_days(farm: &Farm, seed: u64) -> (WorkerModel, Vec<Day>) {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let known: Vec<String> = (0..farm.workers).map(|w| format!("K{w:04}")).collect();
     let model = WorkerModelParams::new()

@@ -126,6 +126,10 @@ db_test! {
         assert!(form.contains("<option value=\"fastest\" selected>The lowest execution time of all methods"), "{form}");
         assert!(shown.contains("id=\"execution-time\""), "{shown}");
         assert!(shown.contains("id=\"metrics\""));
+        // The plan says how good it is, beside the metrics (issue 28).
+        assert!(shown.contains("<th scope=\"row\">Above the best possible (at most)</th><td class=\"num\" id=\"gap-to-bound\">"), "{shown}");
+        assert!(shown.contains("LP bound (workers free across teams)"), "{shown}");
+        assert!(shown.contains("above the best possible (no allocation of these workers finishes before"), "{shown}");
         assert!(shown.contains("<p class=\"method-note\" id=\"method-note\">RR3 "), "{shown}");
         for method in ["RR0", "RR1", "RR2", "RR3", "OPT"] {
             assert!(shown.contains(&format!("{method} as generated")), "{method} missing");

@@ -119,7 +119,9 @@ db_test! {
             for method in variants {
                 assert!(at(method, "lower_bound_s") <= at(method, "execution_time_s") + 1e-6, "{mode}: {method}");
             }
-            assert_eq!(report["tests"].as_array().expect("tests").len(), 7);
+            // One Kruskal–Wallis test per metric: the seven of the paper's and ours, and each
+            // plan's gap to the best possible (issue 28).
+            assert_eq!(report["tests"].as_array().expect("tests").len(), 8);
         }
     }
 }

@@ -52,9 +52,13 @@ db_test! {
         let gap = number(&opt["search"]["gap_to_bound"]);
         assert!((time(opt) / best - 1.0 - gap).abs() < 1e-9 || (gap == 0.0 && opt["search"]["proved_optimal"] == true), "{opt}");
         assert!(best >= bound * (1.0 - 1e-3), "the best possible {best} under the LP bound {bound}");
+        assert_eq!(number(&rr3["metrics"]["bound_s"]), best, "RR3 keeps opt's rules: one bound");
         for c in comparison {
-            assert_eq!(number(&c["metrics"]["bound_s"]), best, "one bound for the day: {c}");
-            assert!(best <= time(c) * (1.0 + 1e-9), "{c}");
+            // A method that places more workers on fruits they have no data for than RR3
+            // (RR0, RR2) is held to the bound on every allocation, at most opt's.
+            let own = number(&c["metrics"]["bound_s"]);
+            assert!(own <= best * (1.0 + 1e-9) && own >= bound, "{c}");
+            assert!(own <= time(c) * (1.0 + 1e-9), "{c}");
         }
         // On the sample season's days of a hundred-odd workers opt is within 1 % of it.
         assert!(gap <= 0.01, "opt {:.3} % above the best possible", 100.0 * gap);

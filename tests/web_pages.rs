@@ -279,8 +279,12 @@ db_test! {
             page = get(&manager, app.url("/review")).await.1;
         }
         assert!(!page.contains("http-equiv=\"refresh\""), "finished: {page}");
-        assert_eq!(page.matches("<svg").count(), 10, "five metrics, two modes");
-        assert_eq!(page.matches("<span class=\"kruskal-wallis\">Kruskal–Wallis H = ").count(), 10);
+        assert_eq!(page.matches("<svg").count(), 12, "five metrics and the gap to the best possible, two modes");
+        assert_eq!(page.matches("<span class=\"kruskal-wallis\">Kruskal–Wallis H = ").count(), 12);
+        // How good the plans are: each method's median gap, opt's days proven or not (issue 28).
+        assert_eq!(page.matches("<table class=\"quality\">").count(), 2, "{page}");
+        assert!(page.contains("<th scope=\"row\">OPT</th>") && page.contains("OPT day by day"), "{page}");
+        assert!(page.contains("above the best possible (no allocation") || page.contains("Proven optimal"), "{page}");
         assert!(page.contains("Historic: 2026-05-04 – 2026-06-06") && page.contains("Live: "), "{page}");
         for method in ["actual", "rr0", "rr1", "rr2", "rr3", "opt"] {
             assert!(page.contains(&format!("{method}\n</text>")), "{method} labels a box");

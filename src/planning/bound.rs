@@ -94,6 +94,10 @@ struct Group {
     workers: Vec<usize>,
 }
 
+/// What makes workers one group: their speeds' bits, their [`Group::unskilled`] and
+/// [`Group::idle`].
+type GroupKey = ([u64; 4], Vec<bool>, Option<bool>);
+
 /// The day, as the bound sees it.
 struct Day {
     /// Per team with fruit to pick, its terms' indices in `terms`.
@@ -313,7 +317,7 @@ impl Day {
         for term in &terms {
             day_fruit[term.fruit] = true;
         }
-        let mut groups: BTreeMap<([u64; 4], Vec<bool>, Option<bool>), Group> = BTreeMap::new();
+        let mut groups: BTreeMap<GroupKey, Group> = BTreeMap::new();
         for worker in 0..roster.workers.len() {
             let mut speeds = *roster.speeds(worker);
             for (speed, &used) in speeds.iter_mut().zip(&day_fruit) {
@@ -449,17 +453,7 @@ impl Day {
                     .collect();
             }
         }
-        let n = self
-            .teams
-            .iter()
-            .map(|own| {
-                let roots: f64 = own
-                    .iter()
-                    .map(|&i| (weight[i] * self.terms[i].yield_g).sqrt())
-                    .sum();
-                roots * roots
-            })
-            .sum();
+        let n = self.n(&weight);
         Dual {
             n,
             constant: alpha * self.limit.unwrap_or(0.0) - beta.iter().sum::<f64>(),
@@ -529,24 +523,15 @@ impl Day {
         step: f64,
         scale: f64,
     ) -> (Vec<f64>, Vec<f64>) {
-        // Per team, Σ_f √(λ_tf Y_tf): N's term is its square.
-        let roots: Vec<f64> = self
-            .teams
-            .iter()
-            .map(|own| {
-                own.iter()
-                    .map(|&i| (log_weight[i].exp() * self.terms[i].yield_g).sqrt())
-                    .sum()
-            })
-            .collect();
+        let weight: Vec<f64> = log_weight.iter().map(|w| w.exp()).collect();
+        let roots = self.roots(&weight);
         let mut weights: Vec<f64> = self
             .terms
             .iter()
             .enumerate()
             .map(|(i, term)| {
-                let weight = log_weight[i].exp();
-                let share_n = roots[term.team] * (weight * term.yield_g).sqrt() / here.n;
-                let share_d = weight * here.speed[i] / here.d_smooth;
+                let share_n = roots[term.team] * (weight[i] * term.yield_g).sqrt() / here.n;
+                let share_d = weight[i] * here.speed[i] / here.d_smooth;
                 let change = if share_d > 0.0 {
                     (share_n / share_d).ln()
                 } else {
@@ -578,19 +563,26 @@ impl Day {
         (weights, prices)
     }
 
-    fn evaluate(&self, log_weight: &[f64], price: &[f64], temperature: f64) -> Evaluation {
-        let weight: Vec<f64> = log_weight.iter().map(|w| w.exp()).collect();
-        let n: f64 = self
-            .teams
+    /// Per team, Σ_f √(λ_tf Y_tf): N's term is its square.
+    fn roots(&self, weight: &[f64]) -> Vec<f64> {
+        self.teams
             .iter()
             .map(|own| {
-                let roots: f64 = own
-                    .iter()
+                own.iter()
                     .map(|&i| (weight[i] * self.terms[i].yield_g).sqrt())
-                    .sum();
-                roots * roots
+                    .sum()
             })
-            .sum();
+            .collect()
+    }
+
+    /// N = Σ_t (Σ_f √(λ_tf Y_tf))².
+    fn n(&self, weight: &[f64]) -> f64 {
+        self.roots(weight).iter().map(|r| r * r).sum()
+    }
+
+    fn evaluate(&self, log_weight: &[f64], price: &[f64], temperature: f64) -> Evaluation {
+        let weight: Vec<f64> = log_weight.iter().map(|w| w.exp()).collect();
+        let n = self.n(&weight);
         let terms = self.terms.len();
         let mut speed = vec![0.0; terms];
         let mut staffed = vec![0.0; self.teams.len()];

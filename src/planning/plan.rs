@@ -163,7 +163,8 @@ pub fn allocate<M: SpeedModel + ?Sized>(
     let roster = Roster::new(teams, workers.iter().map(String::as_str), model)?;
     // `opt` starts from the relaxation and stops at its bound; the others do not read it.
     let relaxation = if method == Method::Opt {
-        day_relaxation(&roster, options)
+        // Its bound only stops the search here: the LP bound is left out.
+        day_relaxation(&roster, options, 0.0)
     } else {
         Relaxation::none()
     };
@@ -197,8 +198,8 @@ pub fn plan_each<M: SpeedModel + ?Sized>(
     options: &PlanOptions,
 ) -> Vec<Result<Plan, PlanError>> {
     let day = Roster::new(teams, workers.iter().map(String::as_str), model).and_then(|roster| {
-        let relaxation = day_relaxation(&roster, options);
-        Ok((lower_bound_s(&roster)?, relaxation, roster))
+        let lp_s = lower_bound_s(&roster)?;
+        Ok((lp_s, day_relaxation(&roster, options, lp_s), roster))
     });
     let (lp_s, relaxation, roster) = match day {
         Ok(day) => day,
@@ -338,11 +339,14 @@ fn opt_limit(roster: &Roster, members: &[Vec<usize>]) -> usize {
 /// The day relaxed under `opt`'s rules ([`opt_limit`] of RR3's teams; no team empty): its
 /// bound holds for every plan that keeps them, and, without the limit's price, for every
 /// allocation ([`Relaxation::bound_for`]). A day too small to deal is relaxed without the
-/// limit.
-fn day_relaxation(roster: &Roster, options: &PlanOptions) -> Relaxation {
+/// limit. The day's LP bound `lp_s` holds for every allocation too, so the bound is at
+/// least that.
+fn day_relaxation(roster: &Roster, options: &PlanOptions, lp_s: f64) -> Relaxation {
     let limit = (roster.workers.len() >= roster.teams.len())
         .then(|| opt_limit(roster, &rr3(roster, options)));
-    relax(roster, limit)
+    let mut relaxation = relax(roster, limit);
+    relaxation.bound_s = relaxation.bound_s.max(lp_s);
+    relaxation
 }
 
 /// Workers on a team whose fruits they have no data for.
@@ -371,7 +375,7 @@ fn score_on(
     options: &PlanOptions,
 ) -> Result<Plan, PlanError> {
     let lp_s = lower_bound_s(roster)?;
-    let relaxation = day_relaxation(roster, options);
+    let relaxation = day_relaxation(roster, options, lp_s);
     Ok(scored(
         date,
         method,
@@ -393,9 +397,11 @@ fn scored(
     relaxation: &Relaxation,
     pay: &PayRates,
 ) -> Plan {
+    // The LP bound holds for every allocation too: where the relaxation's weights without
+    // the limit's price give less (a plan that breaks `opt`'s limit), it is the better bound.
     let bounds = Bounds {
         lp_s,
-        best_s: relaxation.bound_for(roster, members),
+        best_s: relaxation.bound_for(roster, members).max(lp_s),
     };
     let teams = roster
         .teams

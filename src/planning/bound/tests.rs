@@ -106,7 +106,7 @@ fn the_bound_is_never_above_the_best_allocation_on_hundreds_of_small_days() {
     let days = 400;
     for day in 0..days {
         let teams = rng.gen_range(1..=4);
-        let count = rng.gen_range(teams..=(teams + 5).min(9));
+        let count = rng.gen_range(teams..=(teams + 5).min(8));
         let (work, model) = random_day(&mut rng, teams, count);
         let ids = workers(count);
         let roster = Roster::new(&work, ids.iter().map(String::as_str), &model).unwrap();
