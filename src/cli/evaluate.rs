@@ -45,8 +45,9 @@ pub struct EvaluateArgs {
     /// The pay rates of the top-up cost.
     #[command(flatten)]
     pub pay: PayArgs,
-    /// How long opt may search each day, in milliseconds.
-    #[arg(long, value_name = "MS", default_value_t = crate::planning::DEFAULT_BUDGET_MS)]
+    /// How long opt may search each day at most, in milliseconds: a safety cap, so that its
+    /// evaluations end each search and the rows are the same on every run.
+    #[arg(long, value_name = "MS", default_value_t = crate::planning::REPLAY_BUDGET_MS)]
     pub opt_budget_ms: u64,
     /// Print one JSON document (per-day rows and the summary) instead of text.
     #[arg(long)]

@@ -40,7 +40,8 @@ pub use bound::best_possible_s;
 pub use input::{DataMode, FieldWork, SpeedModel, TeamWork};
 pub use metrics::{Metrics, PayRates, UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01};
 pub use optimise::{
-    DEFAULT_BUDGET, DEFAULT_BUDGET_MS, DEFAULT_EVALUATIONS, EXHAUSTIVE_LIMIT, IDLE_KICKS,
+    CLOSE_ENOUGH, DEFAULT_BUDGET, DEFAULT_BUDGET_MS, DEFAULT_EVALUATIONS, EXHAUSTIVE_LIMIT,
+    IDLE_KICKS, MOST_BRANCHED_WORKERS, MOST_PROOF_NODES, REPLAY_BUDGET_MS,
     SearchOutcome, relaxed_bound_s,
 };
 pub use plan::{

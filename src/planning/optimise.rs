@@ -66,6 +66,13 @@ pub const DEFAULT_BUDGET_MS: u64 = 200;
 /// [`DEFAULT_BUDGET_MS`] as a duration.
 pub const DEFAULT_BUDGET: Duration = Duration::from_millis(DEFAULT_BUDGET_MS);
 
+/// The wall-clock cap of `opt` on each day of a season replay, in milliseconds: a safety cap
+/// only, far above what a day's evaluations take (tens of milliseconds on the 600-worker
+/// season), so that the evaluations end every search and a replay's rows are the same on
+/// every run whatever the machine's load (issue 28). `harvest evaluate --opt-budget-ms` and
+/// the Season review use it.
+pub const REPLAY_BUDGET_MS: u64 = 10_000;
+
 /// The evaluations the search may make when no count is given: about 100 ms of the 600-worker,
 /// 20-team day on the development machine (BENCHMARKS.md), so that the wall-clock cap rarely
 /// cuts and the result is reproducible.

@@ -368,8 +368,9 @@ async fn start(
     to: Option<NaiveDate>,
 ) -> Result<(), WebError> {
     let db = state.db.clone();
-    // The server's `--opt-budget-ms`, as its plans use.
-    let opt_budget = state.config.opt_budget;
+    // A safety cap only: the evaluations end each day's search, so the review is the same
+    // whatever the load.
+    let opt_budget = std::time::Duration::from_millis(crate::planning::REPLAY_BUDGET_MS);
     let job_key = key.clone();
     state
         .jobs
