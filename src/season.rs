@@ -189,6 +189,7 @@ impl SeasonInput {
         let options = PlanOptions {
             mode: request.mode,
             opt_budget: request.opt_budget,
+            opt_evaluations: Some(crate::planning::REPLAY_EVALUATIONS),
             ..PlanOptions::default()
         };
         let result = replay(&replay_days, &request.methods, &options);

@@ -184,6 +184,12 @@ pub(super) struct Dual {
     pub alpha: f64,
     /// `values[worker][team]`.
     pub values: Vec<Vec<f64>>,
+    /// Per roster team, λ per fruit (0 where it has none to pick).
+    pub weights: Vec<[f64; 4]>,
+    /// Per roster team, β (0 for a team with nothing to pick).
+    pub beta: Vec<f64>,
+    /// The relaxed day's workers, by id.
+    pub workers: Vec<String>,
 }
 
 impl Dual {
@@ -228,35 +234,43 @@ impl Relaxation {
         }
     }
 
-    /// The bound on `members` (each team's workers): [`Relaxation::bound_s`] when they keep
-    /// its limit; else the same weights without the limit's price, a bound on every
-    /// allocation.
+    /// The bound on `members`, an allocation of `roster`'s workers to the same teams (the
+    /// relaxed day's, or another list of workers: the farm's own teams): the weights' N / D
+    /// over those workers. With the limit's price when the allocation keeps the limit
+    /// ([`Relaxation::bound_s`] itself for the relaxed workers), else without it, a bound on
+    /// every allocation.
     pub fn bound_for(&self, roster: &Roster, members: &[Vec<usize>]) -> f64 {
-        let unskilled = |t: usize, w: usize| !roster.skilled(w, t);
-        let count = members
+        let Some(dual) = &self.dual else {
+            return self.bound_s;
+        };
+        let count: usize = members
             .iter()
             .enumerate()
-            .map(|(t, m)| m.iter().filter(|&&w| unskilled(t, w)).count())
-            .sum::<usize>();
-        match (&self.dual, self.limit) {
-            (Some(dual), Some(limit)) if count > limit && dual.alpha > 0.0 => {
-                let d: f64 = dual
-                    .values
-                    .iter()
-                    .enumerate()
-                    .map(|(w, row)| {
-                        row.iter()
-                            .enumerate()
-                            .map(|(t, v)| v + if unskilled(t, w) { dual.alpha } else { 0.0 })
-                            .fold(f64::NEG_INFINITY, f64::max)
-                    })
-                    .sum::<f64>()
-                    + dual.constant
-                    - dual.alpha * limit as f64;
-                dual.bound_s(d)
-            }
-            _ => self.bound_s,
+            .map(|(t, m)| m.iter().filter(|&&w| !roster.skilled(w, t)).count())
+            .sum();
+        let keeps = self.limit.is_none_or(|limit| count <= limit);
+        if keeps && roster.workers.iter().eq(dual.workers.iter()) {
+            return self.bound_s;
         }
+        let alpha = if keeps { dual.alpha } else { 0.0 };
+        let d: f64 = (0..roster.workers.len())
+            .map(|w| {
+                (0..roster.teams.len())
+                    .map(|t| {
+                        let picked: f64 = dual.weights[t]
+                            .iter()
+                            .zip(roster.speeds(w))
+                            .map(|(l, s)| l * s)
+                            .sum();
+                        let new = self.limit.is_some() && !roster.skilled(w, t);
+                        picked + dual.beta[t] - if new { alpha } else { 0.0 }
+                    })
+                    .fold(f64::NEG_INFINITY, f64::max)
+            })
+            .sum::<f64>()
+            + alpha * self.limit.unwrap_or(0) as f64
+            - dual.beta.iter().sum::<f64>();
+        dual.bound_s(d)
     }
 }
 
@@ -453,12 +467,22 @@ impl Day {
                     .collect();
             }
         }
-        let n = self.n(&weight);
+        let mut weights = vec![[0.0; 4]; teams];
+        for (i, term) in self.terms.iter().enumerate() {
+            weights[self.roster_team[term.team]][term.fruit] = weight[i];
+        }
+        let mut team_beta = vec![0.0; teams];
+        for (t, &b) in beta.iter().enumerate() {
+            team_beta[self.roster_team[t]] = b;
+        }
         Dual {
-            n,
+            n: self.n(&weight),
             constant: alpha * self.limit.unwrap_or(0.0) - beta.iter().sum::<f64>(),
             alpha,
             values,
+            weights,
+            beta: team_beta,
+            workers: roster.workers.iter().map(|w| (*w).to_owned()).collect(),
         }
     }
 

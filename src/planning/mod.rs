@@ -41,12 +41,12 @@ pub use input::{DataMode, FieldWork, SpeedModel, TeamWork};
 pub use metrics::{Metrics, PayRates, UK_NATIONAL_LIVING_WAGE_FROM_2024_04_01};
 pub use optimise::{
     CLOSE_ENOUGH, DEFAULT_BUDGET, DEFAULT_BUDGET_MS, DEFAULT_EVALUATIONS, EXHAUSTIVE_LIMIT,
-    IDLE_KICKS, MOST_BRANCHED_WORKERS, MOST_PROOF_NODES, REPLAY_BUDGET_MS,
+    IDLE_KICKS, MOST_BRANCHED_WORKERS, MOST_PROOF_NODES, REPLAY_BUDGET_MS, REPLAY_EVALUATIONS,
     SearchOutcome, relaxed_bound_s,
 };
 pub use plan::{
     Allocation, Method, Plan, PlanOptions, PlannedTeam, PlannedWorker, allocate, plan, plan_each,
-    score,
+    plan_each_and_score, score,
 };
 pub use replay::{
     KruskalWallis, MethodSummary, Metric, MetricQuartiles, Replay, ReplayDay, ReplayRow,

@@ -66,6 +66,12 @@ pub const DEFAULT_BUDGET_MS: u64 = 200;
 /// [`DEFAULT_BUDGET_MS`] as a duration.
 pub const DEFAULT_BUDGET: Duration = Duration::from_millis(DEFAULT_BUDGET_MS);
 
+/// The evaluations `opt` may make on each day of a season replay: an eighth of a plan's
+/// ([`DEFAULT_EVALUATIONS`]). Most days end well before, within [`CLOSE_ENOUGH`] of the best
+/// possible; the few that do not would otherwise make the review with `opt` cost more than
+/// twice the review without it (issue 28; BENCHMARKS.md gives both, RESULTS.md the gaps).
+pub const REPLAY_EVALUATIONS: u64 = DEFAULT_EVALUATIONS / 8;
+
 /// The wall-clock cap of `opt` on each day of a season replay, in milliseconds: a safety cap
 /// only, far above what a day's evaluations take (tens of milliseconds on the 600-worker
 /// season), so that the evaluations end every search and a replay's rows are the same on

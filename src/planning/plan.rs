@@ -197,15 +197,39 @@ pub fn plan_each<M: SpeedModel + ?Sized>(
     model: &M,
     options: &PlanOptions,
 ) -> Vec<Result<Plan, PlanError>> {
+    plan_each_and_score(date, methods, teams, workers, model, options, None).0
+}
+
+/// [`plan_each`], and `scored` — another allocation of the day's teams with its method (the
+/// farm's own, of the workers who came) — scored against the same relaxation's weights
+/// ([`Relaxation::bound_for`]) instead of relaxing the day again; as [`score`] when the
+/// day's workers cannot be planned.
+#[allow(clippy::type_complexity)]
+pub fn plan_each_and_score<M: SpeedModel + ?Sized>(
+    date: NaiveDate,
+    methods: &[Method],
+    teams: &[TeamWork],
+    workers: &[String],
+    model: &M,
+    options: &PlanOptions,
+    scored_too: Option<(Method, &Allocation)>,
+) -> (
+    Vec<Result<Plan, PlanError>>,
+    Option<Result<Plan, PlanError>>,
+) {
     let day = Roster::new(teams, workers.iter().map(String::as_str), model).and_then(|roster| {
         let lp_s = lower_bound_s(&roster)?;
         Ok((lp_s, day_relaxation(&roster, options, lp_s), roster))
     });
     let (lp_s, relaxation, roster) = match day {
         Ok(day) => day,
-        Err(error) => return methods.iter().map(|_| Err(error.clone())).collect(),
+        Err(error) => {
+            let other = scored_too
+                .map(|(method, allocation)| score(date, method, teams, allocation, model, options));
+            return (methods.iter().map(|_| Err(error.clone())).collect(), other);
+        }
     };
-    methods
+    let plans = methods
         .iter()
         .map(|&method| {
             let (members, search) = allocate_on(&roster, method, &relaxation, options)?;
@@ -222,7 +246,21 @@ pub fn plan_each<M: SpeedModel + ?Sized>(
                 )
             })
         })
-        .collect()
+        .collect();
+    let other = scored_too.map(|(method, allocation)| {
+        let (roster, members) = allocation_roster(teams, allocation, model)?;
+        let lp_s = lower_bound_s(&roster)?;
+        Ok(scored(
+            date,
+            method,
+            &roster,
+            &members,
+            lp_s,
+            &relaxation,
+            &options.pay,
+        ))
+    });
+    (plans, other)
 }
 
 /// Scores any allocation of the day (the farm's own, or one edited by hand) with the model.
@@ -235,6 +273,16 @@ pub fn score<M: SpeedModel + ?Sized>(
     model: &M,
     options: &PlanOptions,
 ) -> Result<Plan, PlanError> {
+    let (roster, members) = allocation_roster(teams, allocation, model)?;
+    score_on(date, method, &roster, &members, options)
+}
+
+/// The roster of an allocation's workers, and its members as indices.
+fn allocation_roster<'a, M: SpeedModel + ?Sized>(
+    teams: &'a [TeamWork],
+    allocation: &'a Allocation,
+    model: &M,
+) -> Result<(Roster<'a>, Vec<Vec<usize>>), PlanError> {
     if allocation.members.len() != teams.len() {
         return Err(PlanError::AllocationShape {
             got: allocation.members.len(),
@@ -243,12 +291,12 @@ pub fn score<M: SpeedModel + ?Sized>(
     }
     let workers = allocation.members.iter().flatten().map(String::as_str);
     let roster = Roster::new(teams, workers, model)?;
-    let members: Vec<Vec<usize>> = allocation
+    let members = allocation
         .members
         .iter()
         .map(|team| team.iter().filter_map(|w| roster.worker_index(w)).collect())
         .collect();
-    score_on(date, method, &roster, &members, options)
+    Ok((roster, members))
 }
 
 /// The members of each team by `method`, and what `opt`'s search did; `opt` starts from the

@@ -7,7 +7,7 @@ use serde::Serialize;
 use super::stats::{Quartiles, kruskal_wallis, quartiles};
 use super::{
     FieldDay, Method, Metrics, ObservedMetrics, PayRates, Plan, PlanError, PlanOptions,
-    SearchOutcome, SpeedModel, TeamWork, actual_teams_of, plan_each, score,
+    SearchOutcome, SpeedModel, TeamWork, actual_teams_of, plan_each_and_score,
 };
 
 /// One day of the season as the replay sees it.
@@ -263,15 +263,21 @@ fn replay_day<M: SpeedModel + ?Sized>(
         .copied()
         .filter(|&m| m != Method::Actual)
         .collect();
-    let mut planned = plan_each(
+    // The farm's own teams are scored against the day's relaxation too: relaxing once.
+    let actual = methods
+        .contains(&Method::Actual)
+        .then(|| actual_teams_of(&day.teams, &day.field_days));
+    let (planned, actual_plan) = plan_each_and_score(
         day.date,
         &allocating,
         &day.teams,
         &day.workers,
         day.model,
         options,
-    )
-    .into_iter();
+        actual.as_ref().map(|a| (Method::Actual, &a.allocation)),
+    );
+    let mut planned = planned.into_iter();
+    let actual_plan = actual_plan.zip(actual.map(|a| a.observed));
     let row = |method: Method, plan: Plan, observed: Option<ObservedMetrics>| ReplayRow {
         date: day.date,
         method,
@@ -283,16 +289,12 @@ fn replay_day<M: SpeedModel + ?Sized>(
         .iter()
         .map(|&method| {
             let outcome = if method == Method::Actual {
-                let actual = actual_teams_of(&day.teams, &day.field_days);
-                score(
-                    day.date,
-                    method,
-                    &day.teams,
-                    &actual.allocation,
-                    day.model,
-                    options,
-                )
-                .map(|scored| row(method, scored, Some(actual.observed)))
+                match actual_plan.clone() {
+                    Some((scored, observed)) => {
+                        scored.map(|scored| row(method, scored, Some(observed)))
+                    }
+                    None => Err(PlanError::NotAnAllocationMethod(method)),
+                }
             } else {
                 planned
                     .next()
