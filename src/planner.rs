@@ -382,8 +382,9 @@ pub fn method_note(method: Method, comparison: &[MethodMetrics]) -> Option<Strin
             "Every allocation was searched: no plan of these workers is faster.".to_owned()
         } else {
             format!(
-                "The search moved {} workers from RR3's teams, until no change helped.",
-                search.changes
+                "The search moved {} workers from RR3's teams, until no change helped or the plan was within {} of the best possible.",
+                search.changes,
+                gap_text(crate::planning::CLOSE_ENOUGH)
             )
         });
     }

@@ -7,9 +7,11 @@
 //! never empties a team. (On a tiny day RR3 can leave a team empty, which never finishes; each
 //! such team allows one more worker new to its fruit, so that it can be staffed.)
 //!
-//! The search runs from two starts and keeps the better plan: the rounded optimum of the
+//! The search runs from up to three starts and keeps the best plan: the allocation the best
+//! possible's weights point to ([`super::bound`], issue 28), the rounded optimum of the
 //! day's linear relaxation (`relaxed`: workers split freely between teams; on days of up to
-//! [`relaxed::MOST_PAIRS`] worker × team pairs) and RR3's teams. From RR3 alone the descent
+//! [`relaxed::MOST_PAIRS`] worker × team pairs) and RR3's teams; once a plan is within
+//! [`CLOSE_ENOUGH`] of the best possible, stage 1 ends and no further start is searched. From RR3 alone the descent
 //! stalls on multi-fruit days about 1 % above the optimum (the demo's 2026-06-06: 14,610 s
 //! against the 14,453 s an exact solver found, issue 13); from the relaxation it reaches
 //! 14,451 s. Stages 1 and 2 run from each start, stage 3 once on the better plan; all are
@@ -30,7 +32,10 @@
 //!    shortest teams towards a floor (Σ max(0, floor − ept)), raising the floor while it is
 //!    reached: the max − min ept falls, the execution time does not move.
 //! 3. On a small day (teams^workers at most [`EXHAUSTIVE_LIMIT`]) a branch and bound over
-//!    every allocation, started from the search's plan, proves the optimum or finds it.
+//!    every allocation, started from the search's plan, proves the optimum or finds it. On
+//!    days of up to [`MOST_BRANCHED_WORKERS`] it is an attempt at a proof of at most
+//!    [`MOST_PROOF_NODES`] nodes, each node bounded also by the best possible's weights with
+//!    the placed workers' values in their teams. A plan on the best possible is optimal too.
 //!
 //! **Budget and determinism.** The search counts its work in *evaluations* (one candidate move
 //! or swap scored, or one node of the branch and bound) and stops at
@@ -67,9 +72,10 @@ pub const DEFAULT_BUDGET_MS: u64 = 200;
 pub const DEFAULT_BUDGET: Duration = Duration::from_millis(DEFAULT_BUDGET_MS);
 
 /// The evaluations `opt` may make on each day of a season replay: an eighth of a plan's
-/// ([`DEFAULT_EVALUATIONS`]). Most days end well before, within [`CLOSE_ENOUGH`] of the best
-/// possible; the few that do not would otherwise make the review with `opt` cost more than
-/// twice the review without it (issue 28; BENCHMARKS.md gives both, RESULTS.md the gaps).
+/// ([`DEFAULT_EVALUATIONS`]), so that the review with `opt` costs about twice the review
+/// without it (issue 28; BENCHMARKS.md). Days that get within [`CLOSE_ENOUGH`] of the best
+/// possible end before; on the 600-worker bench season the others (about half) end with a
+/// median gap of 0.20 % where a plan's budget reaches 0.185 % (RESULTS.md).
 pub const REPLAY_EVALUATIONS: u64 = DEFAULT_EVALUATIONS / 8;
 
 /// The wall-clock cap of `opt` on each day of a season replay, in milliseconds: a safety cap
