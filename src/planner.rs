@@ -410,9 +410,10 @@ pub fn quality(metrics: &Metrics, search: Option<&SearchOutcome>) -> Option<Stri
     ))
 }
 
-/// A gap to the bound as a percentage with two decimals, e.g. `0.42 %`.
+/// A gap to the bound as a percentage with two decimals, e.g. `0.42 %` (a no-break space
+/// before the sign, so that a narrow column does not part them).
 pub fn gap_text(gap: f64) -> String {
-    format!("{:.2} %", 100.0 * gap)
+    format!("{:.2}\u{a0}%", 100.0 * gap)
 }
 
 /// Why a move was not made.

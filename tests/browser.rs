@@ -539,3 +539,43 @@ db_test! {
         assert_eq!(charts, 1);
     }
 }
+
+db_test! {
+    async fn a_manager_runs_the_season_review_and_reads_how_good_each_methods_plans_are(test: TestDb) {
+        let imported = harvest(&test.url, &["import", SEASON]);
+        assert!(imported.status.success(), "{}", String::from_utf8_lossy(&imported.stderr));
+        let app = TestApp::spawn(&test).await;
+        let password = app.add_user("mira", Role::Manager, None).await;
+        let shot = |name: &str| format!("review-{name}-{}", test.backend());
+        let browser = Browser::start(1366, 1000).await;
+        log_in(&browser, &app, "mira", &password).await;
+
+        // A week of the season keeps the replay short; the page follows it and then shows
+        // each mode's box plots and how good each method's plans are (issue 28).
+        browser.goto(&app.url("/review")).await;
+        // A date input takes its value in the browser's locale when typed: set it as a script.
+        browser.script("document.querySelector('#from').value = '2026-05-25'; document.querySelector('#to').value = '2026-05-31'; return null;").await;
+        browser.click("#run-review").await;
+        browser.wait_for("document.querySelectorAll('table.quality').length === 2", 180).await;
+        let quality = browser.text("table.quality").await;
+        let heading = browser.text("section.review-mode h2").await;
+        let planned: usize = heading
+            .rsplit(", ")
+            .next()
+            .and_then(|d| d.trim_end_matches(" days").parse().ok())
+            .unwrap_or_else(|| panic!("{heading}"));
+        assert!(quality.contains("OPT") && quality.contains(&format!(" of {planned}")), "{quality}");
+        assert!(quality.contains('%'), "the median gaps: {quality}");
+        browser.click("details summary").await;
+        let days = browser.find_all("ul.opt-days li").await;
+        assert_eq!(days.len(), 2 * planned, "OPT's gap day by day, in each mode");
+        let first = browser.text_of(&days[0]).await;
+        assert!(first.starts_with("2026-05-25:") && (first.contains("above the best possible") || first.contains("Proven optimal")), "{first}");
+        assert_lays_out(&browser, &shot("page"), 1366).await;
+        for width in WIDTHS {
+            browser.set_window(width, 1000).await;
+            browser.script("document.querySelector('table.quality').scrollIntoView(); return null;").await;
+            browser.screenshot(&shot(&format!("quality-{width}"))).await;
+        }
+    }
+}
