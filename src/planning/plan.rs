@@ -162,13 +162,19 @@ pub fn allocate<M: SpeedModel + ?Sized>(
 ) -> Result<Allocation, PlanError> {
     let roster = Roster::new(teams, workers.iter().map(String::as_str), model)?;
     // `opt` starts from the relaxation and stops at its bound; the others do not read it.
-    let relaxation = if method == Method::Opt {
+    let (relaxation, rr3_members) = if method == Method::Opt {
         // Its bound only stops the search here: the LP bound is left out.
         day_relaxation(&roster, options, 0.0)
     } else {
-        Relaxation::none()
+        (Relaxation::none(), None)
     };
-    let (members, _) = allocate_on(&roster, method, &relaxation, options)?;
+    let (members, _) = allocate_on(
+        &roster,
+        method,
+        &relaxation,
+        rr3_members.as_deref(),
+        options,
+    )?;
     Ok(allocation_of(&roster, &members))
 }
 
@@ -219,9 +225,10 @@ pub fn plan_each_and_score<M: SpeedModel + ?Sized>(
 ) {
     let day = Roster::new(teams, workers.iter().map(String::as_str), model).and_then(|roster| {
         let lp_s = lower_bound_s(&roster)?;
-        Ok((lp_s, day_relaxation(&roster, options, lp_s), roster))
+        let (relaxation, rr3_members) = day_relaxation(&roster, options, lp_s);
+        Ok((lp_s, relaxation, rr3_members, roster))
     });
-    let (lp_s, relaxation, roster) = match day {
+    let (lp_s, relaxation, rr3_members, roster) = match day {
         Ok(day) => day,
         Err(error) => {
             let other = scored_too
@@ -232,7 +239,13 @@ pub fn plan_each_and_score<M: SpeedModel + ?Sized>(
     let plans = methods
         .iter()
         .map(|&method| {
-            let (members, search) = allocate_on(&roster, method, &relaxation, options)?;
+            let (members, search) = allocate_on(
+                &roster,
+                method,
+                &relaxation,
+                rr3_members.as_deref(),
+                options,
+            )?;
             Ok(Plan {
                 search,
                 ..scored(
@@ -300,11 +313,13 @@ fn allocation_roster<'a, M: SpeedModel + ?Sized>(
 }
 
 /// The members of each team by `method`, and what `opt`'s search did; `opt` starts from the
-/// day's `relaxation` and stops at its bound.
+/// day's `relaxation` and stops at its bound; `rr3_members` are RR3's teams when already
+/// dealt (the relaxation's limit needs them), else they are dealt here.
 fn allocate_on(
     roster: &Roster,
     method: Method,
     relaxation: &Relaxation,
+    rr3_members: Option<&[Vec<usize>]>,
     options: &PlanOptions,
 ) -> Result<(Vec<Vec<usize>>, Option<SearchOutcome>), PlanError> {
     let (workers, teams) = (roster.workers.len(), roster.teams.len());
@@ -326,7 +341,7 @@ fn allocate_on(
             members
         }
         Method::Rr3 | Method::Opt => {
-            let mut members = rr3(roster, options);
+            let mut members = rr3_members.map_or_else(|| rr3(roster, options), <[_]>::to_vec);
             if method == Method::Opt {
                 let unskilled = opt_limit(roster, &members);
                 let budget = Budget {
@@ -388,13 +403,17 @@ fn opt_limit(roster: &Roster, members: &[Vec<usize>]) -> usize {
 /// bound holds for every plan that keeps them, and, without the limit's price, for every
 /// allocation ([`Relaxation::bound_for`]). A day too small to deal is relaxed without the
 /// limit. The day's LP bound `lp_s` holds for every allocation too, so the bound is at
-/// least that.
-fn day_relaxation(roster: &Roster, options: &PlanOptions, lp_s: f64) -> Relaxation {
-    let limit = (roster.workers.len() >= roster.teams.len())
-        .then(|| opt_limit(roster, &rr3(roster, options)));
+/// least that. Also RR3's teams, dealt for the limit.
+fn day_relaxation(
+    roster: &Roster,
+    options: &PlanOptions,
+    lp_s: f64,
+) -> (Relaxation, Option<Vec<Vec<usize>>>) {
+    let rr3_members = (roster.workers.len() >= roster.teams.len()).then(|| rr3(roster, options));
+    let limit = rr3_members.as_ref().map(|m| opt_limit(roster, m));
     let mut relaxation = relax(roster, limit);
     relaxation.bound_s = relaxation.bound_s.max(lp_s);
-    relaxation
+    (relaxation, rr3_members)
 }
 
 /// Workers on a team whose fruits they have no data for.
@@ -423,7 +442,7 @@ fn score_on(
     options: &PlanOptions,
 ) -> Result<Plan, PlanError> {
     let lp_s = lower_bound_s(roster)?;
-    let relaxation = day_relaxation(roster, options, lp_s);
+    let (relaxation, _) = day_relaxation(roster, options, lp_s);
     Ok(scored(
         date,
         method,
