@@ -131,6 +131,35 @@ impl Status {
     }
 }
 
+/// A job's [`Status`] with how long it has left, as a page following it shows them.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Followed {
+    /// Where it is.
+    #[serde(flatten)]
+    pub status: Status,
+    /// Seconds it has left at the pace it has run so far (since it left the queue); known
+    /// once it has finished a step of a known total.
+    pub left_s: Option<u64>,
+}
+
+impl Followed {
+    /// What a page shows of `job` at `now_s` (Unix seconds).
+    fn of(job: StoredJob, now_s: i64) -> Followed {
+        let started_s = chrono::DateTime::parse_from_rfc3339(&job.started_at)
+            .map(|at| at.timestamp())
+            .ok();
+        let status = Status::of(job, now_s);
+        let left_s = match (&status, started_s) {
+            (Status::Running { done, total }, Some(started_s)) if *done > 0 && total > done => {
+                let ran_s = u64::try_from(now_s - started_s).unwrap_or(0);
+                Some(ran_s.saturating_mul(total - done) / done)
+            }
+            _ => None,
+        };
+        Followed { status, left_s }
+    }
+}
+
 /// The background jobs as this server process sees them. Cloning it shares it.
 #[derive(Clone, Debug)]
 pub struct Jobs {
@@ -272,6 +301,21 @@ impl Jobs {
     /// The status of every job whose key starts with `prefix`, by key.
     pub async fn statuses(&self, prefix: &str) -> Result<HashMap<String, Status>> {
         Ok(by_key(stored::with_prefix(&self.db, prefix).await?))
+    }
+
+    /// Each job of `keys` as a page following it shows it, in the order of `keys` (`None`
+    /// for a key never claimed), in one query.
+    pub async fn followed(&self, keys: &[String]) -> Result<Vec<Option<Followed>>> {
+        let now_s = now().unix_s();
+        let mut found: HashMap<String, StoredJob> = stored::find_each(&self.db, keys)
+            .await?
+            .into_iter()
+            .map(|job| (job.key.clone(), job))
+            .collect();
+        Ok(keys
+            .iter()
+            .map(|key| found.remove(key).map(|job| Followed::of(job, now_s)))
+            .collect())
     }
 
     /// Waits until every job this process claimed has ended (for a graceful shutdown).

@@ -7,6 +7,7 @@ mod architecture;
 mod auth;
 mod backup;
 mod browser;
+mod browser_jobs;
 mod browser_print;
 mod cli;
 mod db;

@@ -223,12 +223,12 @@ db_test! {
             assert!(failed.contains("could not be simulated: stopped by the test"), "{failed}");
         }
         assert_eq!(finished, first, "a job finished again shows the page as it was");
-        // The leader is not shown the comparison's progress, but their page follows it.
+        // The leader's page follows the comparison too: it changes their transport.
         assert!(team_comparing.contains("id=\"transport-progress\""), "{team_comparing}");
         for page in [&team_comparing, &leader_comparing] {
-            assert!(page.contains("http-equiv=\"refresh\""), "{page}");
+            assert!(page.contains("id=\"transport-progress\" data-jobs="), "{page}");
         }
-        assert!(!first[2].contains("http-equiv=\"refresh\""), "{}", first[2]);
+        assert!(!first[2].contains("data-jobs="), "{}", first[2]);
         assert_eq!(compared, first);
     }
 }

@@ -109,7 +109,8 @@ db_test! {
         let json = wait_for_split(&app, &token, plan_id, small).await;
 
         assert!(waiting.contains("id=\"split-progress\""), "{waiting}");
-        assert!(waiting.contains("<meta http-equiv=\"refresh\" content=\"2\">"), "{waiting}");
+        assert!(waiting.contains("id=\"split-progress\" data-jobs="), "{waiting}");
+        assert!(!waiting.contains("http-equiv=\"refresh\""), "the page reloads itself: {waiting}");
         assert!(!waiting.contains("id=\"simulate-runners\""), "no second start while running: {waiting}");
         assert_eq!(json["job"]["state"], "finished", "{json}");
         let split = &json["split"];
@@ -184,13 +185,13 @@ db_test! {
 
         publish(&test, plan_id).await;
         let mut page = String::new();
-        // The first look starts the field plan's preparation; the page says so and refreshes.
+        // The first look starts the field plan's preparation; the page says so and follows it.
         for _ in 0..1200 {
             page = leader.get(app.url("/team")).send().await.expect("GET").text().await.expect("body");
             if page.contains("id=\"finish-time\"") {
                 break;
             }
-            assert!(page.contains("is being prepared"), "{page}");
+            assert!(page.contains("Preparing your team's field plan"), "{page}");
             tokio::time::sleep(Duration::from_millis(100)).await;
         }
         let by_date = leader.get(app.url(&format!("/team/{DATE}"))).send().await.expect("GET").text().await.expect("body");
@@ -362,7 +363,8 @@ fn split_line(page: &str, position: i32) -> String {
         .to_owned()
 }
 
-const REFRESH: &str = "<meta http-equiv=\"refresh\" content=\"3\">";
+/// The plan page's box following its teams' split jobs.
+const FOLLOWING: &str = "id=\"splits-progress\" data-jobs=";
 
 db_test! {
     async fn simulating_every_team_at_once_queues_one_job_per_team_and_stores_each_split(test: TestDb) {
@@ -379,7 +381,7 @@ db_test! {
 
         assert!(before.contains("id=\"simulate-runners\""), "{before}");
         assert!(before.contains(&format!("action=\"/plans/{plan_id}/runners\"")), "{before}");
-        assert!(!before.contains(REFRESH), "the page refreshes with no job running");
+        assert!(!before.contains(FOLLOWING), "the page follows jobs with none running");
         for position in 0..teams {
             assert_eq!(split_line(&before, position), "Runner split: not run yet.");
         }
@@ -391,7 +393,7 @@ db_test! {
         assert_eq!(started.headers()["location"], format!("/plans/{plan_id}").as_str());
         assert_eq!(unknown.status(), StatusCode::NOT_FOUND);
         // Jobs run one at a time and the large team takes seconds: the rest are still queued.
-        assert!(running.contains(REFRESH), "{running}");
+        assert!(running.contains(FOLLOWING), "{running}");
         assert!(!running.contains("id=\"simulate-runners\""), "a second start offered while running");
         assert!(running.contains("Runner split: queued."), "{running}");
         for position in 0..teams {
@@ -410,7 +412,7 @@ db_test! {
         }
         assert_eq!(app.count("SELECT COUNT(*) FROM runner_splits").await, i64::from(teams));
         let done = plan_page(&app, &manager, plan_id).await;
-        assert!(!done.contains(REFRESH), "the page still refreshes when every job has finished");
+        assert!(!done.contains(FOLLOWING), "the page still follows jobs when every job has finished");
         assert!(done.contains("id=\"simulate-runners\""));
         for (position, json) in (0..teams).zip(&splits) {
             let split = &json["split"];
@@ -456,5 +458,54 @@ db_test! {
             "SELECT runners FROM runner_splits WHERE plan_id = $1").bind(plan_id).fetch_one(pool).await.expect("split"));
         assert!(runners > 0, "{text}");
         assert_eq!(runners as i32, split, "{text}");
+    }
+}
+
+db_test! {
+    async fn the_job_route_shows_a_split_to_its_team_leader_and_a_manager_and_to_nobody_else(test: TestDb) {
+        let Day { plan_id, small, large } = arrange(&test).await;
+        publish(&test, plan_id).await;
+        let app = TestApp::spawn(&test).await;
+        let manager = app.manager().await;
+        let token = app.api_token(Role::Manager).await;
+        let leader = app.team_leader(SMALL_TEAM).await;
+        let own = format!("/api/v1/jobs?key=runners/{plan_id}/{small}");
+        let json = |client: &Client, url: String| {
+            let request = client.get(url).send();
+            async move {
+                let answer = request.await.expect("GET");
+                let status = answer.status();
+                (status, answer.json::<serde_json::Value>().await.unwrap_or_default())
+            }
+        };
+
+        let (status, never) = json(&manager, app.url(&own)).await;
+        manager.post(app.url(&format!("/plans/{plan_id}/teams/{small}/split"))).send().await.expect("POST");
+        wait_for_split(&app, &token, plan_id, small).await;
+        let (_, finished) = json(&manager, app.url(&own)).await;
+        let (leader_status, leader_sees) = json(&leader, app.url(&own)).await;
+        let other_team = json(&leader, app.url(&format!("/api/v1/jobs?key=runners/{plan_id}/{large}"))).await.0;
+        let review = json(&leader, app.url("/api/v1/jobs?key=review/x")).await.0;
+        let nobody = json(&Client::new(), app.url(&own)).await.0;
+        let none = json(&manager, app.url("/api/v1/jobs")).await.0;
+        let unknown = json(&manager, app.url("/api/v1/jobs?job=1")).await.0;
+        let many: String = (0..65).map(|i| format!("key=k{i}&")).collect();
+        let too_many = json(&manager, app.url(&format!("/api/v1/jobs?{many}"))).await.0;
+        let too_long = json(&manager, app.url(&format!("/api/v1/jobs?key={}", "k".repeat(1025)))).await.0;
+
+        assert_eq!(status, StatusCode::OK);
+        // Never claimed: only its key, and nothing active.
+        assert_eq!(never["jobs"], serde_json::json!([{ "key": format!("runners/{plan_id}/{small}") }]), "{never}");
+        assert_eq!(never["active"], false, "{never}");
+        assert_eq!(finished["jobs"][0]["state"], "finished", "{finished}");
+        assert_eq!(finished["percent"], 100, "{finished}");
+        assert_eq!(finished["text"], "finished", "{finished}");
+        assert_eq!((leader_status, &leader_sees), (StatusCode::OK, &finished), "the leader follows their own team");
+        assert_eq!(other_team, StatusCode::FORBIDDEN, "another team's job");
+        assert_eq!(review, StatusCode::FORBIDDEN, "a manager's job");
+        assert_eq!(nobody, StatusCode::UNAUTHORIZED);
+        for refused in [none, unknown, too_many, too_long] {
+            assert_eq!(refused, StatusCode::BAD_REQUEST);
+        }
     }
 }

@@ -560,7 +560,7 @@ db_test! {
             let client = client.clone();
             async move {
                 let mut page = look(&client).await;
-                // The page reloads itself while the job runs; so does the test (bounded, not timed).
+                // The page follows the job while it runs; so does the test (bounded, not timed).
                 for _ in 0..600 {
                     if !page.contains("Simulating the season") {
                         break;

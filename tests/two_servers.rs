@@ -127,6 +127,27 @@ postgres_test! {
         assert_eq!(claim(&other, &key).await, (claimant, runs), "the second POST claimed nothing");
         assert_eq!(runs, 1);
         assert!(page.contains("id=\"split-progress\""), "{page}");
+        // The route the page follows the job from says the same on both servers: it reads the
+        // one row (read again while a progress write lands between the two looks).
+        let followed = |client: &reqwest::Client, app: &TestApp| {
+            let request = client.get(app.url(&format!("/api/v1/jobs?key={key}"))).send();
+            async move {
+                let mut json: serde_json::Value = request.await.expect("GET").json().await.expect("JSON");
+                json["jobs"][0]["left_s"].take();
+                json["text"].take();
+                json
+            }
+        };
+        let mut both = (followed(&on_one, &one).await, followed(&on_other, &other).await);
+        for _ in 0..50 {
+            if both.0 == both.1 {
+                break;
+            }
+            both = (followed(&on_one, &one).await, followed(&on_other, &other).await);
+        }
+        assert_eq!(both.0, both.1, "the two servers follow the job differently");
+        assert_eq!(both.0["jobs"][0]["state"], "running", "{}", both.0);
+        assert_eq!(both.0["active"], true, "{}", both.0);
         lock.commit().await.expect("release the lock");
         let done = wait_for_split(&other, &token, plan_id, small).await;
         assert_eq!(done["job"]["state"], "finished", "{done}");

@@ -267,7 +267,8 @@ db_test! {
         let running = first.contains("Replaying the season");
         assert!(running || first.contains("Kruskal–Wallis H ="), "{first}");
         if running {
-            assert!(first.contains("<meta http-equiv=\"refresh\" content=\"2; url=/review?from=&amp;to=\">"), "{first}");
+            assert!(first.contains("id=\"review-progress\" data-jobs="), "{first}");
+            assert!(first.contains("<a class=\"job-refresh\" href=\"\">Refresh</a>"), "{first}");
         }
         let mut page = first;
         // The page polls itself while the replay runs; so does the test (bounded, not timed).
@@ -278,7 +279,7 @@ db_test! {
             tokio::time::sleep(std::time::Duration::from_millis(500)).await;
             page = get(&manager, app.url("/review")).await.1;
         }
-        assert!(!page.contains("http-equiv=\"refresh\""), "finished: {page}");
+        assert!(!page.contains("data-jobs="), "finished: {page}");
         assert_eq!(page.matches("<svg").count(), 12, "five metrics and the gap to the best possible, two modes");
         assert_eq!(page.matches("<span class=\"kruskal-wallis\">Kruskal–Wallis H = ").count(), 12);
         // How good the plans are: each method's median gap, opt's days proven or not (issue 28).
@@ -324,4 +325,23 @@ db_test! {
         assert!(page.contains("The replay could not run: no yield estimates in that range"), "{page}");
         assert!(page.contains("“Run the review” tries again.") && page.contains("id=\"run-review\""), "{page}");
     }
+}
+
+/// No page reloads itself (WCAG 2.2.1): the pages follow their jobs in place (static/job.js),
+/// and none of the templates they are rendered from has a meta refresh.
+#[test]
+fn no_template_reloads_its_page() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("templates");
+    let mut looked = 0;
+    for entry in std::fs::read_dir(&dir).expect("templates") {
+        let path = entry.expect("entry").path();
+        let text = std::fs::read_to_string(&path).expect("template");
+        assert!(
+            !text.to_lowercase().contains("http-equiv=\"refresh\""),
+            "{} reloads itself",
+            path.display()
+        );
+        looked += 1;
+    }
+    assert!(looked > 20, "only {looked} templates");
 }

@@ -95,6 +95,8 @@ pub struct StoredJob {
     pub heartbeat_at: i64,
     /// Why it failed.
     pub error: Option<String>,
+    /// When it was claimed, and once it runs, when it started running (RFC 3339).
+    pub started_at: String,
 }
 
 #[derive(sqlx::FromRow)]
@@ -107,6 +109,7 @@ struct JobRow {
     claims: i64,
     heartbeat_at: i64,
     error: Option<String>,
+    started_at: String,
 }
 
 impl TryFrom<JobRow> for StoredJob {
@@ -122,11 +125,13 @@ impl TryFrom<JobRow> for StoredJob {
             claims: row.claims,
             heartbeat_at: row.heartbeat_at,
             error: row.error,
+            started_at: row.started_at,
         })
     }
 }
 
-const COLUMNS: &str = "key, state, done, total, claimed_by, claims, heartbeat_at, error";
+const COLUMNS: &str =
+    "key, state, done, total, claimed_by, claims, heartbeat_at, error, started_at";
 
 /// Claims `key` for `claimant` as a queued job: a new key, or one whose last run finished or
 /// failed, or one whose claimant's heartbeat is older than `abandoned_before` (Unix seconds).
@@ -167,7 +172,8 @@ pub async fn claim(
 /// Writes the state and progress of a job `claimant` holds, as its heartbeat; with
 /// [`JobState::Finished`] or [`JobState::Failed`] (and `error`) it ends the job. Returns false
 /// when the claim is no longer `claimant`'s (another server took it over as abandoned), and
-/// then writes nothing.
+/// then writes nothing. The first write of [`JobState::Running`] sets `started_at` to now, so
+/// that the time a job has run (and so the time it has left) leaves out its wait in the queue.
 pub async fn report(
     db: &Db,
     key: &str,
@@ -183,7 +189,9 @@ pub async fn report(
     let written = on_pool!(db, pool => {
         sqlx::query(
             "UPDATE jobs SET state = $3, done = $4, total = $5, error = $6, heartbeat_at = $7,
-                             finished_at = $8
+                             finished_at = $8,
+                             started_at = CASE WHEN state = 'queued' AND $3 = 'running'
+                                               THEN $9 ELSE started_at END
              WHERE key = $1 AND claimed_by = $2 AND state IN ('queued', 'running')",
         )
         .bind(key)
@@ -194,6 +202,7 @@ pub async fn report(
         .bind(error)
         .bind(now.unix_s())
         .bind(finished_at)
+        .bind(now.text())
         .execute(pool)
         .await?
         .rows_affected()

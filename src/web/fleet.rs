@@ -83,10 +83,6 @@ struct FleetPage {
 }
 
 impl FleetPage {
-    fn refreshing(&self) -> bool {
-        self.shown.running()
-    }
-
     fn rows(&self, sizing: &Sizing) -> Vec<RowView> {
         let pounds = |pence: f64| format!("£{:.2}", pence / 100.0);
         sizing
@@ -248,10 +244,11 @@ async fn page(
     let Some(request) = request else {
         return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
     };
-    let status = state.jobs.status(&request.key).await?;
     page.shown = Shown::of(
+        &state,
+        &request.key,
+        "Simulating the season's fleets",
         stored(&state.db, Some(&request.key)).await?,
-        status,
         stored(&state.db, None),
     )
     .await?;

@@ -175,11 +175,16 @@ pub fn app(state: AppState) -> Router {
         .merge(day_after::router())
         .merge(transport::router())
         .merge(people::router())
+        .merge(job_page::router())
         .route("/healthz", get(health::healthz))
         .route("/static/app.css", get(stylesheet))
         .route(
             "/static/plan-form.js",
             get(|| script(include_str!("../../static/plan-form.js"))),
+        )
+        .route(
+            "/static/job.js",
+            get(|| script(include_str!("../../static/job.js"))),
         )
         .route(
             "/static/team.js",

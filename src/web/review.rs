@@ -9,7 +9,7 @@
 //! on every server sharing the database. A look at the page
 //! (GET) never starts work: it shows the review of its range, else the last one computed
 //! with its range, and a "Run the review" button whose POST starts the replay. While the job
-//! runs the page shows its progress and reloads itself every two seconds (no JavaScript).
+//! runs the page shows its progress, followed in place (`job_page`).
 
 use askama::Template;
 use axum::Router;
@@ -252,12 +252,6 @@ struct ReviewPage {
     shown: Shown<Review>,
 }
 
-impl ReviewPage {
-    fn refreshing(&self) -> bool {
-        self.shown.running()
-    }
-}
-
 fn parse_date(text: &str, which: &str) -> Result<Option<NaiveDate>, String> {
     let text = text.trim();
     if text.is_empty() {
@@ -324,10 +318,11 @@ async fn page(
     let Some(range) = range else {
         return Ok((StatusCode::UNPROCESSABLE_ENTITY, render(&page)?).into_response());
     };
-    let status = state.jobs.status(&range.key).await?;
     page.shown = Shown::of(
+        &state,
+        &range.key,
+        "Replaying the season",
         stored(&state.db, &range.key).await?,
-        status,
         last_stored(&state.db),
     )
     .await?;

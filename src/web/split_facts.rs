@@ -48,7 +48,7 @@ impl SplitFacts {
         }
         let stored = runner_splits::find(db, plan_id, split.position, Detail::FieldPlan).await?;
         // Stored again since the summary was read: its job was shown as running just before,
-        // so the page refreshes and the next view reads the new one.
+        // so the page looks again (job.js) and the next view reads the new one.
         let Some(stored) =
             stored.filter(|s| s.members == split.members && s.computed_at == split.computed_at)
         else {

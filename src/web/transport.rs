@@ -27,7 +27,7 @@ use crate::format::{hours, instant};
 fn clock(seconds_after_midnight: u32) -> String {
     hours(f64::from(seconds_after_midnight))
 }
-use crate::jobs::Status;
+use super::job_page::{self, JobView};
 use crate::team::jobs;
 use crate::team::transport::Transport;
 
@@ -87,10 +87,8 @@ pub(super) struct TableView {
 
 /// What the team page shows of the comparison.
 pub(super) struct TransportView {
-    /// The job is queued or running: "done of total runs".
-    pub(super) running: Option<String>,
-    /// The last job failed with this.
-    pub(super) failed: Option<String>,
+    /// The comparison's job: followed while it runs, or why it failed.
+    pub(super) job: JobView,
     /// The transport in use (the manager's choice, else the comparison's fastest), or `None`
     /// when no comparison was run (the runner split is then the plan).
     pub(super) chosen: Option<ChosenTransport>,
@@ -108,19 +106,17 @@ pub(super) async fn view(
     manager: bool,
 ) -> Result<TransportView, WebError> {
     let key = TeamJob::Transport.key(team.plan_id, team.position);
-    let status = state.jobs.status(&key).await?;
-    let (running, failed) = match status {
-        Some(Status::Queued) => (Some("waiting for its turn".to_owned()), None),
-        Some(Status::Running { done, total }) => (Some(format!("{done} of {total} runs")), None),
-        Some(Status::Failed { message }) => (None, Some(message)),
-        Some(Status::Finished) | None => (None, None),
+    let what = if manager {
+        "Comparing transport"
+    } else {
+        "Working out your team's tray transport"
     };
+    let job = JobView::new(what, key.clone(), job_page::followed(state, &key).await?);
     let members = team.member_ids();
     if !manager {
         let chosen = transport::chosen(&state.db, team.plan_id, team.position).await?;
         return Ok(TransportView {
-            running,
-            failed,
+            job,
             stale: chosen.as_ref().is_some_and(|c| c.members != members),
             chosen,
             table: None,
@@ -128,8 +124,7 @@ pub(super) async fn view(
     }
     let Some(stored) = transport::find(&state.db, team.plan_id, team.position).await? else {
         return Ok(TransportView {
-            running,
-            failed,
+            job,
             stale: false,
             chosen: None,
             table: None,
@@ -177,8 +172,7 @@ pub(super) async fn view(
         })
         .collect();
     Ok(TransportView {
-        running,
-        failed,
+        job,
         stale: comparison.members != members,
         chosen,
         table: Some(TableView {

@@ -4,6 +4,11 @@
 //!
 //! Every [`Browser`] gets its own chromedriver on a free port and a fresh profile folder, and
 //! saves screenshots under `target/browser-screenshots/` (the test artefacts).
+//!
+//! Every page a test opens ([`Browser::goto`] or a click, at 1366 and at 360 px) and every
+//! page state it photographs ([`Browser::screenshot`], at the window's width) is checked with axe-core, which
+//! `scripts/test` fetches from the npm registry (`AXE_CORE_JS` names the file): a violation of
+//! serious or critical impact fails the test, naming the rule and the elements.
 
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
@@ -25,7 +30,38 @@ pub struct Browser {
     shots: PathBuf,
     /// DevTools sessions with service workers kept offline by [`Browser::set_offline`].
     offline_workers: std::sync::Mutex<Vec<String>>,
+    /// The window's size, as [`Browser::set_window`] last set it.
+    window: std::sync::Mutex<(u32, u32)>,
+    /// The URLs checked at both widths already (by [`Browser::goto`] and the clicks).
+    checked: std::sync::Mutex<std::collections::HashSet<String>>,
 }
+
+/// The widths every page opened is checked at: a laptop and a phone.
+const CHECKED_WIDTHS: [u32; 2] = [1366, 360];
+
+/// axe-core's source, read once per test process from `AXE_CORE_JS`.
+fn axe_source() -> &'static str {
+    static SOURCE: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    SOURCE.get_or_init(|| {
+        let path = std::env::var("AXE_CORE_JS").unwrap_or_else(|_| {
+            concat!(env!("CARGO_MANIFEST_DIR"), "/target/axe-core-4.14.1/axe.min.js").to_owned()
+        });
+        std::fs::read_to_string(&path).unwrap_or_else(|e| {
+            panic!("axe-core is missing at {path} ({e}): run the suite with scripts/test, which fetches it from the npm registry")
+        })
+    })
+}
+
+/// Runs axe-core on the page and answers its serious and critical violations, one line each.
+const AXE_RUN: &str = r#"
+const done = arguments[arguments.length - 1];
+axe.run(document, { resultTypes: ['violations'] }).then((results) => {
+  done(results.violations
+    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .map((v) => `${v.impact} ${v.id} (${v.help}): ` + v.nodes.slice(0, 5)
+      .map((n) => `${n.target.join(' ')} ${n.html.slice(0, 120)}`).join('; ')));
+}).catch((error) => done([`axe-core failed: ${error}`]));
+"#;
 
 /// An element found on the page.
 #[derive(Clone, Debug)]
@@ -125,6 +161,8 @@ impl Browser {
             _profile: profile,
             shots,
             offline_workers: std::sync::Mutex::default(),
+            window: std::sync::Mutex::new((width, height)),
+            checked: std::sync::Mutex::default(),
         };
         // Headless windows ignore --window-size for the viewport on some versions.
         browser
@@ -164,9 +202,58 @@ impl Browser {
         Ok(answer["value"].clone())
     }
 
-    /// Opens `url` and waits for it to load.
+    /// Opens `url` and waits for it to load; the first time, checks it with axe-core at each
+    /// of [`CHECKED_WIDTHS`] and leaves the window as it was.
     pub async fn goto(&self, url: &str) {
         self.call("POST", "/url", json!({ "url": url })).await;
+        self.check_new_page().await;
+    }
+
+    /// Checks the page shown with axe-core at each of [`CHECKED_WIDTHS`] unless its URL was
+    /// checked before, and leaves the window as it was.
+    async fn check_new_page(&self) {
+        let url = self.url().await;
+        if !self.checked.lock().expect("checked").insert(url) {
+            return;
+        }
+        self.wait_for("document.readyState === 'complete'", 30)
+            .await;
+        let (width, height) = *self.window.lock().expect("window");
+        for checked in CHECKED_WIDTHS {
+            self.set_window(checked, height).await;
+            self.assert_accessible().await;
+        }
+        self.set_window(width, height).await;
+    }
+
+    /// Fails on any violation of serious or critical impact that axe-core finds on the page
+    /// now, at the window's width, naming the rule and the elements.
+    pub async fn assert_accessible(&self) {
+        let violations = self.accessibility_violations().await;
+        let width = self.window.lock().expect("window").0;
+        assert!(
+            violations.is_empty(),
+            "axe-core on {} at {width} px: {violations:#?}",
+            self.url().await
+        );
+    }
+
+    /// The violations of serious or critical impact that axe-core finds on the page now, one
+    /// line each: impact, rule, what it asks, and the elements.
+    pub async fn accessibility_violations(&self) -> Vec<String> {
+        let violations = self
+            .call(
+                "POST",
+                "/execute/async",
+                json!({ "script": format!("{}\n{AXE_RUN}", axe_source()), "args": [] }),
+            )
+            .await;
+        violations
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter_map(|v| v.as_str().map(str::to_owned))
+            .collect()
     }
 
     /// The current URL.
@@ -248,10 +335,14 @@ impl Browser {
         self.click_element(&element).await;
     }
 
-    /// Clicks `element`.
+    /// Clicks `element`; a page it opens is checked as [`Browser::goto`] checks one.
     pub async fn click_element(&self, element: &Element) {
+        let before = self.url().await;
         self.call("POST", &format!("/element/{}/click", element.0), json!({}))
             .await;
+        if self.url().await != before {
+            self.check_new_page().await;
+        }
     }
 
     /// The value of `element`'s attribute `name` ("" when it has none).
@@ -269,6 +360,7 @@ impl Browser {
 
     /// Resizes the window to `width`×`height` px (a phone, say).
     pub async fn set_window(&self, width: u32, height: u32) {
+        *self.window.lock().expect("window") = (width, height);
         self.call(
             "POST",
             "/window/rect",
@@ -413,7 +505,8 @@ impl Browser {
             .expect("PDF base64")
     }
 
-    /// Saves a PNG of the window as `target/browser-screenshots/NAME.png` and returns its path.
+    /// Saves a PNG of the window as `target/browser-screenshots/NAME.png` and returns its path,
+    /// then checks the page as shown with axe-core.
     pub async fn screenshot(&self, name: &str) -> PathBuf {
         use base64::Engine;
         let data = self.call("GET", "/screenshot", Value::Null).await;
@@ -422,6 +515,7 @@ impl Browser {
             .expect("screenshot base64");
         let path = self.shots.join(format!("{name}.png"));
         std::fs::write(&path, bytes).expect("write screenshot");
+        self.assert_accessible().await;
         path
     }
 }

@@ -25,6 +25,7 @@ use crate::planning::Metrics;
 use crate::team::split::{self, SplitSummary};
 use crate::web::auth::Manager;
 use crate::web::error::{WebError, capitalise};
+use crate::web::job_page::Following;
 use crate::web::people::{EventView, events_of};
 use crate::web::split_facts::PlanFacts;
 use crate::web::{AppState, render};
@@ -112,10 +113,6 @@ impl SplitLine {
                 }
             }
         }
-    }
-
-    fn active(&self) -> bool {
-        matches!(self.state, SplitState::Queued | SplitState::Running)
     }
 
     /// Whether the line offers to run the team's split again.
@@ -270,8 +267,8 @@ struct PlanPage {
     absent: Vec<(Option<String>, String)>,
     workers: usize,
     error: Option<String>,
-    /// A team's split job is queued or running: the page refreshes itself.
-    refreshing: bool,
+    /// The teams' split jobs queued or running, followed in place.
+    following: Option<Following>,
     /// The audit trail of this plan: who planned, moved and published it.
     events: Vec<EventView>,
 }
@@ -375,7 +372,7 @@ impl PlanPage {
             })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(PlanPage {
-            refreshing: teams.iter().any(|t| t.split.active()),
+            following: None,
             signed_in: Some(user),
             id: stored.id,
             date: plan.date,
@@ -412,7 +409,7 @@ async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, We
         .await?
         .ok_or(WebError::NotFound)?;
     // Statuses before the stored splits: a job stores its split before it finishes, so a
-    // split missed here is one whose job is still shown as running (and refreshing).
+    // split missed here is one whose job is still shown as running (and followed).
     let mut jobs = state
         .jobs
         .statuses(&TeamJob::RunnerSplit.plan_prefix(id))
@@ -439,8 +436,20 @@ async fn load_page(state: &AppState, user: User, id: i64) -> Result<PlanPage, We
         };
         splits.push((status, stored));
     }
+    let running: Vec<String> = splits
+        .iter()
+        .enumerate()
+        .filter(|(_, (status, _))| status.as_ref().is_some_and(Status::is_active))
+        .map(|(position, _)| {
+            TeamJob::RunnerSplit.key(id, i32::try_from(position).unwrap_or(i32::MAX))
+        })
+        .collect();
     let names = names::worker_names(&state.db).await?;
     let mut page = PlanPage::new(user, stored, splits, &names).map_err(Error::from)?;
+    if !running.is_empty() {
+        let what = "Simulating the teams' runner splits";
+        page.following = Following::active(state, what, running).await?;
+    }
     page.events = events_of(&state.db, &audit::plan_subject(id)).await?;
     Ok(page)
 }

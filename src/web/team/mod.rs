@@ -31,6 +31,7 @@ use serde::Serialize;
 
 use super::auth::{ApiManager, Manager, SignedIn};
 use super::error::{ApiError, WebError};
+use super::job_page::{self, JobView};
 use super::{AppState, render};
 use crate::db::jobs::TeamJob;
 use crate::db::names::Names;
@@ -43,7 +44,7 @@ use crate::db::users::{Role, User};
 use crate::error::Error;
 use crate::export;
 use crate::format::hours;
-use crate::jobs::Status;
+use crate::jobs::{Followed, Status};
 use crate::team::field_plan::{FieldPlan, PickupStint, Stint};
 use crate::team::jobs;
 use crate::team::split;
@@ -73,6 +74,17 @@ async fn start_job(state: &AppState, plan_id: i64, position: i32) -> Result<(), 
         )
         .await?;
     Ok(())
+}
+
+/// May `user` follow the jobs of the team at `position` of plan `plan_id` (see
+/// `job_page`)? As [`may_see`]; a team that does not exist is not found.
+pub(super) async fn may_follow(
+    state: &AppState,
+    user: &User,
+    plan_id: i64,
+    position: i32,
+) -> Result<(), WebError> {
+    may_see(user, &load_team(state, plan_id, position).await?)
 }
 
 /// May `user` see this team? Managers always; a team leader only their own team's
@@ -267,35 +279,6 @@ fn team_view(
     }
 }
 
-/// The job's status as shown.
-struct JobView {
-    /// Queued or running: "done of total".
-    running: Option<String>,
-    /// The last run failed with this.
-    failed: Option<String>,
-}
-
-fn job_view(status: Option<Status>) -> JobView {
-    match status {
-        Some(Status::Queued) => JobView {
-            running: Some("waiting for its turn".into()),
-            failed: None,
-        },
-        Some(Status::Running { done, total }) => JobView {
-            running: Some(format!("{done} of {total} runs")),
-            failed: None,
-        },
-        Some(Status::Failed { message }) => JobView {
-            running: None,
-            failed: Some(message),
-        },
-        Some(Status::Finished) | None => JobView {
-            running: None,
-            failed: None,
-        },
-    }
-}
-
 #[derive(Template)]
 #[template(path = "team_plan.html")]
 struct TeamPlanPage {
@@ -384,16 +367,22 @@ async fn team_plan_page(
     };
     let key = TeamJob::RunnerSplit.key(team.plan_id, team.position);
     let mut stored = runner_splits::find(&state.db, team.plan_id, team.position, detail).await?;
-    let mut status = state.jobs.status(&key).await?;
-    if stored.is_none() && status == Some(Status::Finished) {
+    let mut job = job_page::followed(state, &key).await?;
+    let status = |job: &Option<Followed>| job.as_ref().map(|j| j.status.clone());
+    if stored.is_none() && status(&job) == Some(Status::Finished) {
         // The job stored its split between the two reads (it stores before it finishes).
         stored = runner_splits::find(&state.db, team.plan_id, team.position, detail).await?;
     }
-    if !manager && stored.is_none() && !matches!(status, Some(Status::Failed { .. })) {
+    if !manager && stored.is_none() && !matches!(status(&job), Some(Status::Failed { .. })) {
         // A team leader's first look at a plan whose split nobody ran: prepare it now.
         start_job(state, team.plan_id, team.position).await?;
-        status = state.jobs.status(&key).await?;
+        job = job_page::followed(state, &key).await?;
     }
+    let what = if manager {
+        "Simulating the runner split"
+    } else {
+        "Preparing your team's field plan"
+    };
     let transport = super::transport::view(state, &team, manager).await?;
     Ok(TeamPlanPage {
         team: team_view(
@@ -404,7 +393,7 @@ async fn team_plan_page(
             picking_start_s,
         ),
         transport,
-        job: job_view(status),
+        job: JobView::new(what, key, job),
         manager,
         signed_in: Some(user),
     })
