@@ -191,7 +191,7 @@ db_test! {
             if page.contains("id=\"finish-time\"") {
                 break;
             }
-            assert!(page.contains("Preparing your team's field plan"), "{page}");
+            assert!(page.contains("<strong>Preparing your team&#39;s field plan</strong>"), "{page}");
             tokio::time::sleep(Duration::from_millis(100)).await;
         }
         let by_date = leader.get(app.url(&format!("/team/{DATE}"))).send().await.expect("GET").text().await.expect("body");

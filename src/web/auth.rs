@@ -20,6 +20,8 @@ use tower_http::csrf::CsrfLayer;
 
 use super::AppState;
 use super::error::{ApiError, WebError};
+use crate::db::plans::PlanStatus;
+use crate::db::teams::PlanTeam;
 use crate::db::users::{self, Role, User};
 
 /// The name of the session cookie.
@@ -240,4 +242,21 @@ pub fn csrf_layer()
         tracing::warn!(%error, "cross-site request refused");
         WebError::CrossSite.into_response()
     })
+}
+
+/// May `user` see this planned team (its page, its jobs)? Managers always; a team leader only
+/// their own team's published plan.
+pub(super) fn may_see_team(user: &User, team: &PlanTeam) -> Result<(), WebError> {
+    match user.role {
+        Role::Manager => Ok(()),
+        Role::TeamLeader
+            if team.status == PlanStatus::Published
+                && user.team_leader.as_deref() == Some(team.team_leader.as_str()) =>
+        {
+            Ok(())
+        }
+        Role::TeamLeader => Err(WebError::Forbidden(
+            "This plan is not one of your team's published plans.",
+        )),
+    }
 }

@@ -340,7 +340,12 @@ async fn may_follow(state: &AppState, user: &User, key: &str) -> Result<(), WebE
         Some((plan.parse::<i64>().ok()?, position.parse::<i32>().ok()?))
     });
     match team {
-        Some((plan_id, position)) => super::team::may_follow(state, user, plan_id, position).await,
+        Some((plan_id, position)) => {
+            let team = crate::db::teams::plan_team(&state.db, plan_id, position)
+                .await?
+                .ok_or(WebError::NotFound)?;
+            super::auth::may_see_team(user, &team)
+        }
         None => Err(WebError::Forbidden(
             "This is for managers; team leaders see their own team's plan.",
         )),

@@ -32,7 +32,7 @@ pub struct Browser {
     offline_workers: std::sync::Mutex<Vec<String>>,
     /// The window's size, as [`Browser::set_window`] last set it.
     window: std::sync::Mutex<(u32, u32)>,
-    /// The URLs checked at both widths already (by [`Browser::goto`] and the clicks).
+    /// The pages checked with axe-core already: width, URL and a print of the markup.
     checked: std::sync::Mutex<std::collections::HashSet<String>>,
 }
 
@@ -51,6 +51,14 @@ fn axe_source() -> &'static str {
         })
     })
 }
+
+/// A print of the page's markup: its length and a 32-bit FNV-1a hash of it.
+const MARKUP_PRINT: &str = r#"
+const html = document.documentElement.outerHTML;
+let hash = 0x811c9dc5;
+for (let i = 0; i < html.length; i += 1) { hash = Math.imul(hash ^ html.charCodeAt(i), 0x01000193); }
+return `${html.length}:${hash >>> 0}`;
+"#;
 
 /// Runs axe-core on the page and answers its serious and critical violations, one line each.
 const AXE_RUN: &str = r#"
@@ -209,13 +217,9 @@ impl Browser {
         self.check_new_page().await;
     }
 
-    /// Checks the page shown with axe-core at each of [`CHECKED_WIDTHS`] unless its URL was
-    /// checked before, and leaves the window as it was.
+    /// Checks the page shown with axe-core at each of [`CHECKED_WIDTHS`] and leaves the
+    /// window as it was.
     async fn check_new_page(&self) {
-        let url = self.url().await;
-        if !self.checked.lock().expect("checked").insert(url) {
-            return;
-        }
         self.wait_for("document.readyState === 'complete'", 30)
             .await;
         let (width, height) = *self.window.lock().expect("window");
@@ -229,8 +233,15 @@ impl Browser {
     /// Fails on any violation of serious or critical impact that axe-core finds on the page
     /// now, at the window's width, naming the rule and the elements.
     pub async fn assert_accessible(&self) {
-        let violations = self.accessibility_violations().await;
+        // A page as it was checked already at this width (the same markup; a test's look at
+        // the page it just opened, say) is not checked again.
         let width = self.window.lock().expect("window").0;
+        let markup = self.script(MARKUP_PRINT).await;
+        let seen = format!("{width} {} {markup}", self.url().await);
+        if !self.checked.lock().expect("checked").insert(seen) {
+            return;
+        }
+        let violations = self.accessibility_violations().await;
         assert!(
             violations.is_empty(),
             "axe-core on {} at {width} px: {violations:#?}",
@@ -241,11 +252,17 @@ impl Browser {
     /// The violations of serious or critical impact that axe-core finds on the page now, one
     /// line each: impact, rule, what it asks, and the elements.
     pub async fn accessibility_violations(&self) -> Vec<String> {
+        // axe-core is sent once per document: a page checked at two widths, or photographed
+        // again, already has it.
+        if self.script("return typeof window.axe === 'object';").await != Value::Bool(true) {
+            self.script(&format!("{}\nreturn null;", axe_source()))
+                .await;
+        }
         let violations = self
             .call(
                 "POST",
                 "/execute/async",
-                json!({ "script": format!("{}\n{AXE_RUN}", axe_source()), "args": [] }),
+                json!({ "script": AXE_RUN, "args": [] }),
             )
             .await;
         violations

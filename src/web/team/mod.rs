@@ -29,7 +29,7 @@ use axum::{Json, Router};
 use chrono::NaiveDate;
 use serde::Serialize;
 
-use super::auth::{ApiManager, Manager, SignedIn};
+use super::auth::{ApiManager, Manager, SignedIn, may_see_team};
 use super::error::{ApiError, WebError};
 use super::job_page::{self, JobView};
 use super::{AppState, render};
@@ -74,34 +74,6 @@ async fn start_job(state: &AppState, plan_id: i64, position: i32) -> Result<(), 
         )
         .await?;
     Ok(())
-}
-
-/// May `user` follow the jobs of the team at `position` of plan `plan_id` (see
-/// `job_page`)? As [`may_see`]; a team that does not exist is not found.
-pub(super) async fn may_follow(
-    state: &AppState,
-    user: &User,
-    plan_id: i64,
-    position: i32,
-) -> Result<(), WebError> {
-    may_see(user, &load_team(state, plan_id, position).await?)
-}
-
-/// May `user` see this team? Managers always; a team leader only their own team's
-/// published plan.
-fn may_see(user: &User, team: &PlanTeam) -> Result<(), WebError> {
-    match user.role {
-        Role::Manager => Ok(()),
-        Role::TeamLeader
-            if team.status == PlanStatus::Published
-                && user.team_leader.as_deref() == Some(team.team_leader.as_str()) =>
-        {
-            Ok(())
-        }
-        Role::TeamLeader => Err(WebError::Forbidden(
-            "This plan is not one of your team's published plans.",
-        )),
-    }
 }
 
 /// One member as shown.
@@ -330,7 +302,7 @@ async fn team_response(
         return Ok(Html(html).into_response());
     }
     let team = load_team(state, plan_id, position).await?;
-    may_see(&user, &team)?;
+    may_see_team(&user, &team)?;
     let page = team_plan_page(state, user.clone(), team, picking_start_s).await?;
     let html = Bytes::from(render(&page)?.0);
     if let Some(version) = version
