@@ -176,3 +176,52 @@ db_test! {
         assert_eq!(statuses["runners/7/0"], Status::Finished);
     }
 }
+
+db_test! {
+    async fn a_followed_job_says_its_time_left_at_its_pace_since_it_left_the_queue(test: TestDb) {
+        let jobs = Jobs::new(test.db.clone(), 1);
+        let now = harvest::db::now().unix_s();
+        let at = |s: i64| chrono::DateTime::from_timestamp(s, 0).expect("time").format("%Y-%m-%dT%H:%M:%SZ").to_string();
+        // 10 of 40 steps in the 20 s since it started running: 60 s left at that pace.
+        on_pool!(&test.db, pool => sqlx::query(
+            "INSERT INTO jobs (key, state, done, total, claimed_by, claims, heartbeat_at, started_at)
+             VALUES ('a', 'running', 10, 40, 'alive/1/0', 1, $1, $2),
+                    ('b', 'running', 0, 40, 'alive/1/0', 1, $1, $2),
+                    ('c', 'queued', 0, 0, 'alive/1/0', 1, $1, $2)")
+            .bind(now).bind(at(now - 20))
+            .execute(pool).await.expect("arrange the jobs").rows_affected());
+
+        let followed = jobs.followed(&["a".into(), "b".into(), "c".into(), "never".into()]).await.expect("followed");
+        let left: Vec<Option<u64>> = followed.iter().map(|f| f.as_ref().and_then(|f| f.left_s)).collect();
+
+        // Within a second or two: the clock moved on between the insert and the read.
+        assert!(matches!(left[0], Some(60..=63)), "{left:?}");
+        assert_eq!(left[1..], [None, None, None], "no step done, queued, never claimed");
+        assert!(followed[3].is_none());
+
+        // A job's running time starts when it leaves the queue, not when it was claimed: `d`
+        // waits behind `blocker` for the one slot, its claim made to look old meanwhile.
+        let (free, blocked) = tokio::sync::oneshot::channel::<()>();
+        jobs.start("blocker", |_| async move {
+            blocked.await.ok();
+            Ok(())
+        }).await.expect("claim");
+        status_once_past(&jobs, "blocker", &[Some(Status::Queued)]).await;
+        let (go, wait) = tokio::sync::oneshot::channel::<()>();
+        jobs.start("d", |progress| async move {
+            progress.set_total(2);
+            wait.await.ok();
+            Ok(())
+        }).await.expect("claim");
+        let aged = on_pool!(&test.db, pool => sqlx::query("UPDATE jobs SET started_at = '2026-01-01T00:00:00Z' WHERE key = 'd' AND state = 'queued'")
+            .execute(pool).await.expect("age the claim").rows_affected());
+        assert_eq!(aged, 1, "d left the queue with the slot taken");
+        free.send(()).expect("the blocker waits");
+        status_once_past(&jobs, "d", &[Some(Status::Queued), Some(Status::Running { done: 0, total: 0 })]).await;
+        let started: String = on_pool!(&test.db, pool => sqlx::query_scalar("SELECT started_at FROM jobs WHERE key = 'd'")
+            .fetch_one(pool).await.expect("the row"));
+        go.send(()).expect("the job waits");
+        jobs.wait_idle().await;
+        assert!(started.as_str() > "2026-06-01", "started_at kept the claim's time: {started}");
+    }
+}
