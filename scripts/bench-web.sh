@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Load figures for BENCHMARKS.md ("Web under load"): the plan page and the team-leader page
-# under 100 concurrent connections (wrk, loopback) on a generated 600-worker season, while
+# Load figures for BENCHMARKS.md ("Web under load"): the plan page, the team-leader page and
+# the others under 100 concurrent connections (wrk, loopback) on a generated 600-worker season, while
 # nightly imports of one day's check-ins are pushed to POST /api/v1/imports alongside.
 # Not a test (nothing here can fail a build): run it by hand.
 #
@@ -138,6 +138,9 @@ load "team-leader page + imports" "/team/$plan_date" "$leader_cookie" "${nightly
 day="$(basename "${nightly[9]}" .csv)"; day="${day#checkins_}"
 load "Pay page, the week to $day" "/pay?from=$(date -d "$day -6 days" +%F)&to=$day" "$manager_cookie"
 load "day-after page /day/$day" "/day/$day" "$manager_cookie"
+# What a page following a job asks once a second: the leader's own team's split (teams[0],
+# position 0), so that the team is read for the leader's authorisation too.
+load "job state /api/v1/jobs (leader)" "/api/v1/jobs?key=runners/$plan_id/0" "$leader_cookie"
 echo "== one nightly file at a time on the idle server again (rows s): $(push "${nightly[10]}"), $(push "${nightly[11]}")"
 # The price of asking the database for the session on every request (what two servers on one
 # database would need for a logout to be seen at once): the same server, same sessions,

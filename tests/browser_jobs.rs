@@ -134,3 +134,38 @@ db_test! {
         assert!(violations.iter().any(|v| v.starts_with("critical button-name") && v.contains("<button>")), "{violations:#?}");
     }
 }
+
+db_test! {
+    async fn every_page_a_manager_or_a_team_leader_opens_passes_axe_core_at_both_widths(test: TestDb) {
+        let plan_id = sample_season_with_a_draft(&test, crate::browser::TOMORROW).await;
+        harvest::db::plans::publish(&test.db, plan_id, "test").await.expect("publish");
+        let app = TestApp::spawn(&test).await;
+        let password = app.add_user("mira", Role::Manager, None).await;
+        let browser = Browser::start(1366, 900).await;
+        log_in(&browser, &app, "mira", &password).await;
+        let day = crate::browser::TOMORROW;
+        // Each `goto` checks the page at 1366 and at 360 px (`Browser::goto`).
+        for path in [
+            "/".to_owned(), "/imports".to_owned(), "/plan".to_owned(), format!("/plan/{day}"),
+            format!("/plans/{plan_id}"), format!("/plans/{plan_id}/teams/0"), format!("/plans/{plan_id}/print"),
+            "/workers".to_owned(), "/workers/W001".to_owned(), "/review".to_owned(), "/robots".to_owned(),
+            "/pay".to_owned(), "/day/2026-06-05".to_owned(), "/settings".to_owned(), "/people".to_owned(),
+            "/password".to_owned(), "/no-such-page".to_owned(),
+        ] {
+            browser.goto(&app.url(&path)).await;
+        }
+        let not_found = browser.text("main").await;
+
+        let leader = Browser::start(360, 800).await;
+        let leader_password = app.add_user("piotr", Role::TeamLeader, Some(crate::team::SMALL_TEAM)).await;
+        log_in(&leader, &app, "piotr", &leader_password).await;
+        leader.goto(&app.url("/team")).await;
+        let heading = leader.text("h1").await;
+        for path in ["/team/yesterday", "/password"] {
+            leader.goto(&app.url(path)).await;
+        }
+
+        assert!(not_found.contains("no such page"), "{not_found}");
+        assert!(heading.contains(crate::team::SMALL_TEAM), "{heading}");
+    }
+}
