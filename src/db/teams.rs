@@ -117,6 +117,28 @@ struct TeamRow {
     fields: String,
 }
 
+/// The status of plan `plan_id` and the team leader of its team at `position`, if there is
+/// one: what deciding who may see the team needs, in one small query.
+pub async fn team_leader_of(
+    db: &Db,
+    plan_id: i64,
+    position: i32,
+) -> Result<Option<(PlanStatus, String)>> {
+    let found: Option<(String, String)> = on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT p.status, t.team_leader FROM plans p
+             JOIN plan_teams t ON t.plan_id = p.id AND t.position = $2 WHERE p.id = $1",
+        )
+        .bind(plan_id)
+        .bind(position)
+        .fetch_optional(pool)
+        .await?
+    });
+    found
+        .map(|(status, leader)| Ok((PlanStatus::parse(&status)?, leader)))
+        .transpose()
+}
+
 /// The team at `position` of plan `plan_id`, with its members.
 #[tracing::instrument(skip(db))]
 pub async fn plan_team(db: &Db, plan_id: i64, position: i32) -> Result<Option<PlanTeam>> {

@@ -21,7 +21,6 @@ use tower_http::csrf::CsrfLayer;
 use super::AppState;
 use super::error::{ApiError, WebError};
 use crate::db::plans::PlanStatus;
-use crate::db::teams::PlanTeam;
 use crate::db::users::{self, Role, User};
 
 /// The name of the session cookie.
@@ -244,14 +243,18 @@ pub fn csrf_layer()
     })
 }
 
-/// May `user` see this planned team (its page, its jobs)? Managers always; a team leader only
-/// their own team's published plan.
-pub(super) fn may_see_team(user: &User, team: &PlanTeam) -> Result<(), WebError> {
+/// May `user` see the team led by `team_leader` on a plan in `status` (its page, its jobs)?
+/// Managers always; a team leader only their own team's published plan.
+pub(super) fn may_see_team(
+    user: &User,
+    status: PlanStatus,
+    team_leader: &str,
+) -> Result<(), WebError> {
     match user.role {
         Role::Manager => Ok(()),
         Role::TeamLeader
-            if team.status == PlanStatus::Published
-                && user.team_leader.as_deref() == Some(team.team_leader.as_str()) =>
+            if status == PlanStatus::Published
+                && user.team_leader.as_deref() == Some(team_leader) =>
         {
             Ok(())
         }

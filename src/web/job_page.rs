@@ -341,10 +341,10 @@ async fn may_follow(state: &AppState, user: &User, key: &str) -> Result<(), WebE
     });
     match team {
         Some((plan_id, position)) => {
-            let team = crate::db::teams::plan_team(&state.db, plan_id, position)
+            let (status, leader) = crate::db::teams::team_leader_of(&state.db, plan_id, position)
                 .await?
                 .ok_or(WebError::NotFound)?;
-            super::auth::may_see_team(user, &team)
+            super::auth::may_see_team(user, status, &leader)
         }
         None => Err(WebError::Forbidden(
             "This is for managers; team leaders see their own team's plan.",

@@ -302,7 +302,7 @@ async fn team_response(
         return Ok(Html(html).into_response());
     }
     let team = load_team(state, plan_id, position).await?;
-    may_see_team(&user, &team)?;
+    may_see_team(&user, team.status, &team.team_leader)?;
     let page = team_plan_page(state, user.clone(), team, picking_start_s).await?;
     let html = Bytes::from(render(&page)?.0);
     if let Some(version) = version
