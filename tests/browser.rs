@@ -251,7 +251,7 @@ db_test! {
 
         // Without signal the page opens again from the copy the service worker kept, with
         // its stylesheet, saying when it was saved.
-        browser.wait_for("navigator.serviceWorker && navigator.serviceWorker.controller !== null", 30).await;
+        browser.wait_for_service_worker(30).await;
         browser.goto(&app.url("/team")).await;
         browser.script("window.kept = null; caches.open('harvest-team-v1').then(c => c.keys()).then(k => { window.kept = k.map(r => new URL(r.url).pathname); }); return null;").await;
         browser.wait_for("window.kept && window.kept.includes('/team') && window.kept.includes('/static/app.css')", 30).await;

@@ -409,6 +409,44 @@ impl Browser {
         .await
     }
 
+    /// Waits up to `seconds` for the page to be controlled by its service worker. The page's
+    /// script registers the worker and the worker claims the page once active; where the
+    /// claim is missed (a loaded machine) a navigation after activation is controlled, so the
+    /// page is opened again, as a person would, once the registration is active or has been
+    /// missing for a while. The failure names the registration's last state.
+    pub async fn wait_for_service_worker(&self, seconds: u64) {
+        const STATE: &str = "if (navigator.serviceWorker.controller) { return 'controlled'; }
+            navigator.serviceWorker.getRegistration().then(function (r) {
+              window.swState = !r ? 'not registered' : r.active ? 'active'
+                : r.installing ? 'installing' : r.waiting ? 'waiting' : 'empty';
+            }, function (e) { window.swState = 'error: ' + e; });
+            return window.swState || 'unknown';";
+        let deadline = Instant::now() + Duration::from_secs(seconds);
+        let mut reopened = Instant::now();
+        loop {
+            let state = self.script(STATE).await;
+            if state == "controlled" {
+                return;
+            }
+            assert!(
+                Instant::now() < deadline,
+                "waited {seconds} s for a service worker to control {} (registration: {state})",
+                self.url().await
+            );
+            let waited = reopened.elapsed();
+            if (state == "active" && waited > Duration::from_secs(1))
+                || waited > Duration::from_secs(10)
+            {
+                let url = self.url().await;
+                self.call("POST", "/url", json!({ "url": url })).await;
+                self.wait_for("document.readyState === 'complete'", 30)
+                    .await;
+                reopened = Instant::now();
+            }
+            tokio::time::sleep(Duration::from_millis(200)).await;
+        }
+    }
+
     /// Waits up to `seconds` for `condition` (a JavaScript expression) to be true.
     pub async fn wait_for(&self, condition: &str, seconds: u64) {
         let deadline = Instant::now() + Duration::from_secs(seconds);
