@@ -1,0 +1,448 @@
+//! Re-planning the rest of a day (issue 31): given each team's remaining work and the workers
+//! now picking for it, the fewest moves between teams that bring the day's end forward most,
+//! each move costing the minutes a walk between fields loses.
+//!
+//! Neither paper re-plans during the day, so the choices are ours:
+//! - **The day's end** is the last team's finish (the execution time of §4.2 over what is
+//!   left). A team's time is Eq. 1 over its remaining grams: Σ over its fruits of remaining
+//!   yield ÷ the members' summed speed at that fruit, as the evening's plan computes it.
+//! - **A move's cost.** A moved worker picks nothing for `move_cost_s` (the farm's setting),
+//!   then picks at their speed in the new team. For a team of one fruit this is exact: with
+//!   stayers' speed `S`, movers' speed `s` and `R` grams left, the team finishes at `R ÷ S` if
+//!   that is before the movers arrive, else at `(R + s·c) ÷ (S + s)`. A team of several
+//!   fruits picks its fields one after another, so the movers' lost grams are counted at the
+//!   fruit of its first field with fruit left.
+//! - **The search** is the one `opt`'s is at heart (`optimise`, moving single workers from a
+//!   start allocation), started from the teams as they are and with the move cost in the
+//!   objective: each step makes the single move that most brings the day's end forward (or,
+//!   of teams tied last, leaves fewer at the end), while fewer than `max_moves` workers are
+//!   moved; a step may also send a moved worker home and move
+//!   another, and on a small day make two moves at once ([`PAIRED_MOVES`]). On a small day
+//!   the search also starts from every single move and keeps the best ([`RESTARTED_MOVES`]). The moves kept are then pruned: one whose undoing
+//!   leaves the end within a second is undone, so each proposed move earns its place.
+//! - **Worth proposing.** A re-plan whose moves bring the end forward by less than
+//!   [`MIN_GAIN_S`] proposes nothing: a walk across the farm for less than a minute is not a
+//!   plan a manager would send.
+
+use serde::Serialize;
+
+use super::{SpeedModel, TeamWork};
+
+/// The least gain in the day's end, in seconds, for which a re-plan proposes moves.
+pub const MIN_GAIN_S: f64 = 60.0;
+
+/// The most single moves whose pairs the search also tries (a small day: 30 workers of 7
+/// teams); a larger day is searched one move at a time.
+const PAIRED_MOVES: usize = 210;
+
+/// The most first moves from each of which the search also starts (a day of about 30
+/// workers in 3 teams); a larger day is searched from the teams as they are only.
+const RESTARTED_MOVES: usize = 64;
+
+/// Ends within this many seconds are the same end: the search's tolerance.
+const SAME_S: f64 = 1.0;
+
+/// One proposed move: a worker from one team to another, by team index.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Move {
+    /// The worker.
+    pub worker_id: String,
+    /// The team they pick for now.
+    pub from: usize,
+    /// The team they should go to.
+    pub to: usize,
+}
+
+/// What a re-plan found: the teams' finishes before and after its moves, in seconds from now
+/// (infinite for a team with grams left and nobody picking them).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Replan {
+    /// The moves, by worker id.
+    pub moves: Vec<Move>,
+    /// Each team's finish without moves.
+    pub finish_before_s: Vec<f64>,
+    /// Each team's finish with the moves.
+    pub finish_after_s: Vec<f64>,
+}
+
+impl Replan {
+    /// The day's end without moves.
+    pub fn end_before_s(&self) -> f64 {
+        latest(&self.finish_before_s)
+    }
+
+    /// The day's end with the moves.
+    pub fn end_after_s(&self) -> f64 {
+        latest(&self.finish_after_s)
+    }
+}
+
+fn latest(finishes: &[f64]) -> f64 {
+    finishes.iter().copied().fold(0.0, f64::max)
+}
+
+/// Per team, the summed speeds at each fruit of its own members (stayers) and of those who
+/// came from other teams (movers).
+type Sums = ([f64; 4], [f64; 4]);
+
+/// Workers sent to teams, one after another: (worker, team).
+type Changes = Vec<(usize, usize)>;
+
+/// The day's remaining work as the search reads it.
+struct Day {
+    /// Per team, (fruit index, remaining grams) of each fruit it has left, in field order.
+    remaining: Vec<Vec<(usize, f64)>>,
+    /// Per worker, speeds at every fruit.
+    speeds: Vec<[f64; 4]>,
+    /// Per worker, the team they pick for now.
+    origin: Vec<usize>,
+    move_cost_s: f64,
+}
+
+impl Day {
+    /// A team's finish with members of summed speeds `sums`.
+    fn finish_s(&self, team: usize, (stayers, movers): &Sums) -> f64 {
+        let left = &self.remaining[team];
+        if left.is_empty() {
+            return 0.0;
+        }
+        let time = |extra_g: f64, with_movers: bool| -> f64 {
+            left.iter()
+                .enumerate()
+                .map(|(i, &(fruit, grams))| {
+                    let grams = if i == 0 { grams + extra_g } else { grams };
+                    let speed = stayers[fruit] + if with_movers { movers[fruit] } else { 0.0 };
+                    if speed > 1e-12 {
+                        grams / speed
+                    } else {
+                        f64::INFINITY
+                    }
+                })
+                .sum()
+        };
+        let alone = time(0.0, false);
+        if movers.iter().all(|&s| s <= 1e-12) || alone <= self.move_cost_s {
+            return alone;
+        }
+        time(movers[left[0].0] * self.move_cost_s, true)
+    }
+
+    /// Adds (`sign` 1) or takes away (−1) worker `w` at `team` in `sums`.
+    fn count(&self, sums: &mut Sums, w: usize, team: usize, sign: f64) {
+        let side = if self.origin[w] == team {
+            &mut sums.0
+        } else {
+            &mut sums.1
+        };
+        for (sum, speed) in side.iter_mut().zip(&self.speeds[w]) {
+            *sum += sign * speed;
+        }
+    }
+}
+
+/// Where the search stands: each worker's team, the teams' sums and finishes.
+#[derive(Clone)]
+struct State<'d> {
+    day: &'d Day,
+    team_of: Vec<usize>,
+    sums: Vec<Sums>,
+    finishes: Vec<f64>,
+}
+
+impl State<'_> {
+    fn moved(&self) -> usize {
+        self.team_of
+            .iter()
+            .zip(&self.day.origin)
+            .filter(|(a, o)| a != o)
+            .count()
+    }
+
+    /// The teams' finishes were `changes` (worker, to team) made, one after another.
+    fn trial(&self, changes: &[(usize, usize)]) -> Vec<f64> {
+        let mut touched: Vec<(usize, Sums)> = Vec::with_capacity(4);
+        let mut team_of: Vec<(usize, usize)> = Vec::with_capacity(2);
+        for &(w, to) in changes {
+            let from = team_of
+                .iter()
+                .find(|(m, _)| *m == w)
+                .map_or(self.team_of[w], |&(_, t)| t);
+            for (team, sign) in [(from, -1.0), (to, 1.0)] {
+                let at = match touched.iter().position(|(t, _)| *t == team) {
+                    Some(at) => at,
+                    None => {
+                        touched.push((team, self.sums[team]));
+                        touched.len() - 1
+                    }
+                };
+                self.day.count(&mut touched[at].1, w, team, sign);
+            }
+            team_of.retain(|(m, _)| *m != w);
+            team_of.push((w, to));
+        }
+        let mut finishes = self.finishes.clone();
+        for (team, sums) in &touched {
+            finishes[*team] = self.day.finish_s(*team, sums);
+        }
+        finishes
+    }
+
+    fn apply(&mut self, changes: &[(usize, usize)], finishes: Vec<f64>) {
+        for &(w, to) in changes {
+            let from = self.team_of[w];
+            let (day, sums) = (self.day, &mut self.sums);
+            day.count(&mut sums[from], w, from, -1.0);
+            day.count(&mut sums[to], w, to, 1.0);
+            self.team_of[w] = to;
+        }
+        self.finishes = finishes;
+    }
+
+    /// Makes the best neighbour's change while one improves the sorted finishes, then undoes
+    /// every move the end does not need, the least useful first.
+    fn descend(&mut self, max_moves: usize) {
+        loop {
+            let mut best: Option<((f64, usize), Vec<f64>, Changes)> = None;
+            let current = key(&self.finishes);
+            for changes in self.neighbours(max_moves) {
+                let trial = self.trial(&changes);
+                let trial_key = key(&trial);
+                let bar = best.as_ref().map_or(current, |(k, ..)| *k);
+                if better(trial_key, bar) {
+                    best = Some((trial_key, trial, changes));
+                }
+            }
+            let Some((_, trial, changes)) = best else {
+                break;
+            };
+            self.apply(&changes, trial);
+        }
+        let end = latest(&self.finishes);
+        loop {
+            let undo = (0..self.team_of.len())
+                .filter(|&w| self.team_of[w] != self.day.origin[w])
+                .map(|w| {
+                    let changes = vec![(w, self.day.origin[w])];
+                    let trial = self.trial(&changes);
+                    (latest(&trial), changes, trial)
+                })
+                .filter(|(trial_end, ..)| *trial_end <= end + SAME_S)
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+            if let Some((_, changes, trial)) = undo {
+                self.apply(&changes, trial);
+                continue;
+            }
+            // Two moves the end needs, made as one: both workers home and another moved.
+            let Some((changes, trial)) = self.merged(end) else {
+                break;
+            };
+            self.apply(&changes, trial);
+        }
+    }
+
+    /// Two moved workers sent home and one worker moved instead, keeping the end within
+    /// [`SAME_S`] of `end`, if there is such a change.
+    fn merged(&self, end: f64) -> Option<(Changes, Vec<f64>)> {
+        let day = self.day;
+        let moved: Vec<usize> = (0..self.team_of.len())
+            .filter(|&w| self.team_of[w] != day.origin[w])
+            .collect();
+        for (i, &a) in moved.iter().enumerate() {
+            for &b in &moved[i + 1..] {
+                for w in 0..self.team_of.len() {
+                    let home = self.team_of[w] == day.origin[w];
+                    if !(home || w == a || w == b) {
+                        continue;
+                    }
+                    for to in (0..self.sums.len()).filter(|&t| t != day.origin[w]) {
+                        if day.remaining[to].is_empty() {
+                            continue;
+                        }
+                        let changes = vec![(a, day.origin[a]), (b, day.origin[b]), (w, to)];
+                        let trial = self.trial(&changes);
+                        if latest(&trial) <= end + SAME_S {
+                            return Some((changes, trial));
+                        }
+                    }
+                }
+            }
+        }
+        None
+    }
+
+    /// Every neighbour of the allocation within `max_moves` moved workers: a worker moved (or
+    /// a moved one sent elsewhere, or home), or a moved worker sent home and another moved.
+    fn neighbours(&self, max_moves: usize) -> Vec<Vec<(usize, usize)>> {
+        let day = self.day;
+        let teams = self.sums.len();
+        let open = |t: usize| !day.remaining[t].is_empty();
+        let moved: Vec<usize> = (0..self.team_of.len())
+            .filter(|&w| self.team_of[w] != day.origin[w])
+            .collect();
+        let count = moved.len();
+        let mut out = Vec::new();
+        for w in 0..self.team_of.len() {
+            let home = self.team_of[w] == day.origin[w];
+            for to in (0..teams).filter(|&t| t != self.team_of[w]) {
+                if !open(to) && to != day.origin[w] {
+                    continue;
+                }
+                if !home || count < max_moves {
+                    out.push(vec![(w, to)]);
+                }
+                if home {
+                    for &m in &moved {
+                        out.push(vec![(m, day.origin[m]), (w, to)]);
+                    }
+                }
+            }
+        }
+        // Two moves at once, where they are few enough to pair: a chain such as a fast
+        // picker leaving a nearly done team for the last one while a slower one takes the
+        // rest of her field, which no single move shows to help.
+        let singles: Vec<(usize, usize)> = out
+            .iter()
+            .filter(|c| c.len() == 1 && day.origin[c[0].0] == self.team_of[c[0].0])
+            .map(|c| c[0])
+            .collect();
+        if singles.len() <= PAIRED_MOVES && count + 2 <= max_moves {
+            for (i, &a) in singles.iter().enumerate() {
+                for &b in singles[i + 1..].iter().filter(|b| b.0 != a.0) {
+                    out.push(vec![a, b]);
+                }
+            }
+        }
+        out
+    }
+}
+
+/// What a step improves: the day's end, then how many teams finish at it (within
+/// [`SAME_S`]), so that of two teams tied last, shortening either counts.
+fn key(finishes: &[f64]) -> (f64, usize) {
+    let end = latest(finishes);
+    let at_end = finishes
+        .iter()
+        .filter(|&&f| f == end || f >= end - SAME_S)
+        .count();
+    (end, at_end)
+}
+
+/// Whether `a` beats `b` (see [`key`]); two never-finishing days compare by how many teams
+/// never finish.
+fn better(a: (f64, usize), b: (f64, usize)) -> bool {
+    if a.0.is_infinite() && b.0.is_infinite() {
+        return a.1 < b.1;
+    }
+    a.0 < b.0 - SAME_S || (a.0 <= b.0 + SAME_S && a.1 < b.1)
+}
+
+/// Re-plans the rest of the day: `teams` with their *remaining* grams per field (in the order
+/// they are picked), `members[i]` the workers picking for `teams[i]` now, their speeds from
+/// `model`; at most `max_moves` workers moved, each losing `move_cost_s`. See the module doc.
+pub fn replan<M: SpeedModel + ?Sized>(
+    teams: &[TeamWork],
+    members: &[Vec<String>],
+    model: &M,
+    move_cost_s: f64,
+    max_moves: usize,
+) -> Replan {
+    let workers: Vec<&str> = members.iter().flatten().map(String::as_str).collect();
+    let day = Day {
+        remaining: teams
+            .iter()
+            .map(|team| {
+                let mut left: Vec<(usize, f64)> = Vec::new();
+                for field in team.fields.iter().filter(|f| f.estimated_yield_g > 0) {
+                    let fruit = field.fruit.index();
+                    match left.iter_mut().find(|(f, _)| *f == fruit) {
+                        Some((_, grams)) => *grams += field.estimated_yield_g as f64,
+                        None => left.push((fruit, field.estimated_yield_g as f64)),
+                    }
+                }
+                left
+            })
+            .collect(),
+        speeds: workers
+            .iter()
+            .map(|w| {
+                importers::Fruit::ALL.map(|fruit| {
+                    let speed = model.speed_g_per_s(w, fruit);
+                    if speed.is_finite() {
+                        speed.max(0.0)
+                    } else {
+                        0.0
+                    }
+                })
+            })
+            .collect(),
+        origin: members
+            .iter()
+            .enumerate()
+            .flat_map(|(team, m)| std::iter::repeat_n(team, m.len()))
+            .collect(),
+        move_cost_s: move_cost_s.max(0.0),
+    };
+    let mut sums: Vec<Sums> = vec![([0.0; 4], [0.0; 4]); teams.len()];
+    for (w, &team) in day.origin.iter().enumerate() {
+        day.count(&mut sums[team], w, team, 1.0);
+    }
+    let finishes: Vec<f64> = (0..teams.len())
+        .map(|t| day.finish_s(t, &sums[t]))
+        .collect();
+    let before = finishes.clone();
+    let state = State {
+        day: &day,
+        team_of: day.origin.clone(),
+        sums,
+        finishes,
+    };
+    let mut best = state.clone();
+    best.descend(max_moves);
+    // On a small day, also from every single move as the first: the best of those starts.
+    let starts: Vec<Vec<(usize, usize)>> = state
+        .neighbours(max_moves)
+        .into_iter()
+        .filter(|c| c.len() == 1)
+        .collect();
+    if starts.len() <= RESTARTED_MOVES {
+        for start in &starts {
+            let mut from = state.clone();
+            let trial = from.trial(start);
+            from.apply(start, trial);
+            from.descend(max_moves);
+            let (end, best_end) = (latest(&from.finishes), latest(&best.finishes));
+            if end < best_end - SAME_S || (end <= best_end + SAME_S && from.moved() < best.moved())
+            {
+                best = from;
+            }
+        }
+    }
+    let state = best;
+    let after = state.finishes.clone();
+    let gain = latest(&before) - latest(&after);
+    let worth = gain >= MIN_GAIN_S || (latest(&before).is_infinite() && latest(&after).is_finite());
+    if !worth || state.moved() == 0 {
+        return Replan {
+            moves: Vec::new(),
+            finish_after_s: before.clone(),
+            finish_before_s: before,
+        };
+    }
+    let mut moves: Vec<Move> = (0..workers.len())
+        .filter(|&w| state.team_of[w] != day.origin[w])
+        .map(|w| Move {
+            worker_id: workers[w].to_owned(),
+            from: day.origin[w],
+            to: state.team_of[w],
+        })
+        .collect();
+    moves.sort_by(|a, b| a.worker_id.cmp(&b.worker_id));
+    Replan {
+        moves,
+        finish_before_s: before,
+        finish_after_s: after,
+    }
+}
+
+#[cfg(test)]
+mod tests;
