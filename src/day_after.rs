@@ -26,6 +26,7 @@ use crate::db::{Db, days, names, settings, teams};
 use crate::error::Result;
 use crate::pay::{PayPeriod, Pence};
 use crate::payroll::{self, PayrollRow, Totals};
+use crate::planning::FieldWork;
 
 /// A worker as the page names them.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -145,22 +146,30 @@ pub struct DayAfter {
     pub totals: Totals,
 }
 
-/// The team plan as the day reads it: per team leader, fields with their estimates, the
-/// members, and the planned finish.
-struct Planned {
-    plan: Option<PlanRef>,
-    teams: Vec<TeamPlan>,
+/// The team plan as the day reads it (the day after, and the day as it goes: `crate::today`):
+/// per team leader, fields with their estimates, the members, and the planned finish.
+pub(crate) struct Planned {
+    /// The plan, if the date has one.
+    pub plan: Option<PlanRef>,
+    /// Its teams, else the field map's.
+    pub teams: Vec<TeamPlan>,
 }
 
-/// A team as planned: its fields with their estimates (grams), its members and its ept.
-struct TeamPlan {
-    leader: String,
-    fields: Vec<(String, u64)>,
-    members: Vec<String>,
-    ept_s: Option<f64>,
+/// A team as planned: its fields with their estimates, its members and its ept.
+pub(crate) struct TeamPlan {
+    /// The team leader.
+    pub leader: String,
+    /// Its fields, in the order they are picked.
+    pub fields: Vec<FieldWork>,
+    /// Its members (none without a plan).
+    pub members: Vec<String>,
+    /// Its estimated picking time (none without a plan).
+    pub ept_s: Option<f64>,
 }
 
-async fn planned(db: &Db, date: NaiveDate) -> Result<Planned> {
+/// What `date` is held against: its published plan, else its draft, else the field map's
+/// teams.
+pub(crate) async fn planned(db: &Db, date: NaiveDate) -> Result<Planned> {
     let id = match teams::published_plan_on(db, date).await? {
         Some(id) => Some(id),
         None => plans::draft_of(db, date).await?,
@@ -181,11 +190,7 @@ async fn planned(db: &Db, date: NaiveDate) -> Result<Planned> {
                 .iter()
                 .map(|t| TeamPlan {
                     leader: t.team_leader.clone(),
-                    fields: t
-                        .fields
-                        .iter()
-                        .map(|f| (f.field_id.clone(), f.estimated_yield_g))
-                        .collect(),
+                    fields: t.fields.clone(),
                     members: t.workers.iter().map(|w| w.worker_id.clone()).collect(),
                     ept_s: Some(t.ept_s),
                 })
@@ -199,11 +204,7 @@ async fn planned(db: &Db, date: NaiveDate) -> Result<Planned> {
             .into_values()
             .flatten()
             .map(|t| TeamPlan {
-                fields: t
-                    .fields
-                    .iter()
-                    .map(|f| (f.field_id.clone(), f.estimated_yield_g))
-                    .collect(),
+                fields: t.fields,
                 leader: t.team_leader,
                 members: Vec::new(),
                 ept_s: None,
@@ -238,7 +239,7 @@ pub async fn load(db: &Db, date: NaiveDate) -> Result<DayAfter> {
         .flat_map(|t| {
             t.fields
                 .iter()
-                .map(|(f, _)| (f.as_str(), t.leader.as_str()))
+                .map(|f| (f.field_id.as_str(), t.leader.as_str()))
         })
         .collect();
     let planned_team: HashMap<&str, &str> = planned
@@ -293,7 +294,10 @@ pub async fn load(db: &Db, date: NaiveDate) -> Result<DayAfter> {
                     .iter()
                     .filter(|t| t.leader == leader)
                     .flat_map(|t| t.fields.iter())
-                    .map(|(f, _)| (f.as_str(), field_picked.get(f.as_str()).map_or(0, |p| p.0)))
+                    .map(|f| {
+                        let id = f.field_id.as_str();
+                        (id, field_picked.get(id).map_or(0, |p| p.0))
+                    })
                     .collect();
                 let sum: u64 = fields.iter().map(|f| f.1).sum();
                 if sum == 0 {
@@ -329,7 +333,12 @@ pub async fn load(db: &Db, date: NaiveDate) -> Result<DayAfter> {
         let mut team_g = 0;
         let mut team_cost = team_extra.get(leader.as_str()).copied().unwrap_or(0.0);
         let mut last: Option<u32> = None;
-        for (field, estimate_g) in team_fields {
+        for FieldWork {
+            field_id: field,
+            estimated_yield_g: estimate_g,
+            ..
+        } in team_fields
+        {
             let (g, trays, last_s) = field_picked
                 .get(field.as_str())
                 .copied()
@@ -360,7 +369,8 @@ pub async fn load(db: &Db, date: NaiveDate) -> Result<DayAfter> {
             team_leader: leader.clone(),
             planned_finish_s: ept_s.map(|ept| picking_start_s + ept.round() as u32),
             actual_finish_s: last,
-            planned_kg: team_fields.iter().map(|f| f.1).sum::<u64>() as f64 / 1000.0,
+            planned_kg: team_fields.iter().map(|f| f.estimated_yield_g).sum::<u64>() as f64
+                / 1000.0,
             picked_kg: team_g as f64 / 1000.0,
             planned: members.len(),
             came: members.iter().filter(|m| came.contains(m.as_str())).count(),

@@ -21,5 +21,6 @@ pub mod planning;
 pub mod sample_data;
 pub mod season;
 pub mod team;
+pub mod today;
 pub mod web;
 pub mod workforce;

@@ -509,22 +509,7 @@ pub async fn move_worker_at_rates(
             fields: t.fields.clone(),
         })
         .collect();
-    let date = stored.plan.date;
-    let method = stored.plan.method;
-    let model = model_for(db, date).await?;
-    let rescored = tokio::task::spawn_blocking(move || {
-        score(
-            date,
-            method,
-            &work,
-            &Allocation { members },
-            &model,
-            &options(pay),
-        )
-    })
-    .await
-    .map_err(|e| Error::Invalid(format!("scoring stopped: {e}")))?
-    .map_err(|e| Error::Invalid(format!("cannot score the moved plan: {e}")))?;
+    let rescored = rescore(db, &stored.plan, work, members, pay).await?;
     let description = format!(
         "{worker} from {} to {}",
         teams[from].team_leader, target.team_leader
@@ -547,6 +532,33 @@ pub async fn move_worker_at_rates(
     plans::load(db, plan_id)
         .await?
         .ok_or(MoveError::NoPlan(plan_id))
+}
+
+/// `plan`'s day with the teams' work `work` and members `members`, scored by the live model
+/// with the top-up at `pay` (metrics and lower bound), as `plan`'s method: a plan changed by
+/// hand, or by a re-plan of the rest of the day (`crate::today`).
+pub async fn rescore(
+    db: &Db,
+    plan: &Plan,
+    work: Vec<TeamWork>,
+    members: Vec<Vec<String>>,
+    pay: PayRates,
+) -> Result<Plan> {
+    let (date, method) = (plan.date, plan.method);
+    let model = model_for(db, date).await?;
+    tokio::task::spawn_blocking(move || {
+        score(
+            date,
+            method,
+            &work,
+            &Allocation { members },
+            &model,
+            &options(pay),
+        )
+    })
+    .await
+    .map_err(|e| Error::Invalid(format!("scoring stopped: {e}")))?
+    .map_err(|e| Error::Invalid(format!("cannot score the changed plan: {e}")))
 }
 
 /// Kilograms as typed (`2100`, `2100.5`, `2 100`, `2100,5`) in whole grams; `None` for

@@ -2,7 +2,7 @@
 
 use crate::util::{harvest, harvest_bin};
 
-const COMMANDS: [&str; 15] = [
+const COMMANDS: [&str; 16] = [
     "demo",
     "serve",
     "import",
@@ -15,6 +15,7 @@ const COMMANDS: [&str; 15] = [
     "sample-data",
     "user",
     "export",
+    "today",
     "backup",
     "restore",
     "pay",

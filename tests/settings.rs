@@ -164,13 +164,13 @@ db_test! {
         assert!(bad.contains("is not a date from 2000 to 2100") && bad.contains("is not an amount of pounds"), "{bad}");
         let bad = manager
             .post(app.url("/settings"))
-            .form(&[("picking_start", "25:00"), ("period", "week"), ("week_starts", "0"), ("assess", "day"), ("fair_pct", "50")])
+            .form(&[("picking_start", "25:00"), ("move_minutes", "300"), ("period", "week"), ("week_starts", "0"), ("assess", "day"), ("fair_pct", "50")])
             .send()
             .await
             .expect("POST");
         assert_eq!(bad.status(), StatusCode::UNPROCESSABLE_ENTITY);
         let bad = bad.text().await.expect("body");
-        assert!(bad.contains("is not a time of day") && bad.contains("from 100 to 300"), "{bad}");
+        assert!(bad.contains("is not a time of day") && bad.contains("from 100 to 300") && bad.contains("Whole minutes from 0 to 240"), "{bad}");
         assert_eq!(app.count("SELECT COUNT(*) FROM settings").await, 0, "nothing stored");
         assert_eq!(app.count("SELECT COUNT(*) FROM minimum_wages").await, wages_before);
 
@@ -185,12 +185,13 @@ db_test! {
         assert_eq!(saved.status(), StatusCode::SEE_OTHER);
         let saved = manager
             .post(app.url("/settings"))
-            .form(&[("picking_start", "05:30"), ("period", "day"), ("week_starts", "0"), ("assess", "period"), ("fair_pct", "115")])
+            .form(&[("picking_start", "05:30"), ("move_minutes", "20"), ("period", "day"), ("week_starts", "0"), ("assess", "period"), ("fair_pct", "115")])
             .send()
             .await
             .expect("POST");
         assert_eq!(saved.headers()["location"], "/settings?saved=1");
         assert_eq!(settings::picking_start_s(&test.db).await.expect("stored start"), 5 * 3600 + 30 * 60);
+        assert_eq!(settings::move_minutes(&test.db).await.expect("stored move minutes"), 20);
         let pay = settings::pay_settings(&test.db).await.expect("pay settings");
         assert_eq!((pay.period, pay.assessment, pay.fair_pct), (harvest::pay::PayPeriod::Day, harvest::pay::Assessment::Period, 115));
         assert!(page("/settings?saved=1").await.contains("value=\"5:30\""));

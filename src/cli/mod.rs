@@ -42,6 +42,7 @@ mod robots;
 mod sample_data;
 mod simulate;
 mod status;
+mod today;
 mod user;
 
 /// The default database: an SQLite file in the working directory, created on first use.
@@ -79,6 +80,8 @@ pub enum Command {
     Simulate(simulate::SimulateArgs),
     /// The season at a glance: the last import, what is stored, the plans, the warnings.
     Status(status::StatusArgs),
+    /// The day as it goes: progress per field and team from the check-ins so far, and a re-plan of the rest of the day.
+    Today(today::TodayArgs),
     /// Write a date's published plan as CSV or XLSX, one row per member.
     Export(export::ExportArgs),
     /// Compare self-transport, human runners and crop-transport robots (priced at the farm's costs), or size a robot fleet for the season (--season).
@@ -224,6 +227,7 @@ async fn run(cli: Cli) -> Result<ExitCode> {
         Command::Simulate(args) => simulate::run(&cli.database_url, &args).await,
         Command::Status(args) => status::run(&cli.database_url, args).await,
         Command::Export(args) => export::run(&cli.database_url, &args).await,
+        Command::Today(args) => today::run(&cli.database_url, &args).await,
         Command::Robots(args) if args.season => fleet::run(&cli.database_url, &args).await,
         Command::Robots(args) => robots::run(&cli.database_url, &args).await,
         Command::Pay(args) => pay::run(&cli.database_url, &args)

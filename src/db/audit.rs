@@ -47,10 +47,12 @@ pub enum Action {
     Hours,
     /// A manager changed the transport costs or a picked-by time.
     TransportCost,
+    /// A manager accepted a re-plan of the rest of a day: a new published version.
+    Replan,
 }
 
 impl Action {
-    const ALL: [Action; 17] = [
+    const ALL: [Action; 18] = [
         Action::Import,
         Action::Replace,
         Action::Plan,
@@ -68,6 +70,7 @@ impl Action {
         Action::PayRule,
         Action::Hours,
         Action::TransportCost,
+        Action::Replan,
     ];
 
     /// The name stored in `audit_events.action`.
@@ -90,6 +93,7 @@ impl Action {
             Action::PayRule => "pay_rule",
             Action::Hours => "hours",
             Action::TransportCost => "transport_cost",
+            Action::Replan => "replan",
         }
     }
 

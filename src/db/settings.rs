@@ -19,6 +19,12 @@ use crate::{on_pool, on_tx};
 /// midnight. The sample season's teams start between 5:50 and 6:20.
 pub const DEFAULT_PICKING_START_S: u32 = 6 * 3600;
 
+/// The minutes a move between fields loses unless the farm sets its own (issue 31).
+pub const DEFAULT_MOVE_MINUTES: u32 = 15;
+
+/// The most minutes a move may be set to lose: half a working day.
+pub const MOST_MOVE_MINUTES: u32 = 240;
+
 /// The tray weight a plan's estimate reads a per-tray or per-punnet rate at when the store
 /// holds no tray of the fruit yet: the simulator's tray (`sim::TRAY_G`), 4 kg.
 const UNMEASURED_TRAY_G: f64 = 4000.0;
@@ -46,19 +52,21 @@ impl Default for PaySettings {
     }
 }
 
-/// The settings row as stored: picking start, period, week start, assessment, fair %.
+/// The settings row as stored: picking start, period, week start, assessment, fair %, the
+/// minutes a move loses.
 type SettingsRow = (
     Option<i32>,
     Option<String>,
     Option<i32>,
     Option<String>,
     Option<i32>,
+    Option<i32>,
 );
 
 async fn settings_row(db: &Db) -> Result<Option<SettingsRow>> {
     Ok(on_pool!(db, pool => {
         sqlx::query_as(
-            "SELECT picking_start_s, pay_period, week_starts, assessment, fair_pct
+            "SELECT picking_start_s, pay_period, week_starts, assessment, fair_pct, move_minutes
              FROM settings WHERE id = 1",
         )
         .fetch_optional(pool)
@@ -67,7 +75,7 @@ async fn settings_row(db: &Db) -> Result<Option<SettingsRow>> {
 }
 
 fn pay_settings_from(row: Option<SettingsRow>) -> Result<PaySettings> {
-    let Some((_, period, week_starts, assessment, fair_pct)) = row else {
+    let Some((_, period, week_starts, assessment, fair_pct, _)) = row else {
         return Ok(PaySettings::default());
     };
     let corrupt = |what: String| Error::Corrupt(format!("settings: {what}"));
@@ -122,11 +130,36 @@ pub(crate) fn picking_start_from(stored: Option<i32>) -> Result<u32> {
     }
 }
 
-/// Stores when the picking day starts (seconds after midnight) and how pay is grouped and
-/// assessed; a start outside the day or a fair percentage outside 100–300 is
-/// [`Error::Invalid`] and changes nothing.
+/// The minutes a move between fields loses (the re-plan of the rest of a day, `crate::today`):
+/// the stored setting, or [`DEFAULT_MOVE_MINUTES`].
 #[tracing::instrument(skip(db))]
-pub async fn save(db: &Db, picking_start_s: u32, pay: &PaySettings, actor: &str) -> Result<()> {
+pub async fn move_minutes(db: &Db) -> Result<u32> {
+    match settings_row(db).await?.and_then(|row| row.5) {
+        None => Ok(DEFAULT_MOVE_MINUTES),
+        Some(m) => u32::try_from(m)
+            .ok()
+            .filter(|m| *m <= MOST_MOVE_MINUTES)
+            .ok_or_else(|| Error::Corrupt(format!("settings: a move loses {m} min"))),
+    }
+}
+
+/// Stores when the picking day starts (seconds after midnight), the minutes a move between
+/// fields loses, and how pay is grouped and assessed; a start outside the day, a move of more
+/// than [`MOST_MOVE_MINUTES`] or a fair percentage outside 100–300 is [`Error::Invalid`] and
+/// changes nothing.
+#[tracing::instrument(skip(db))]
+pub async fn save(
+    db: &Db,
+    picking_start_s: u32,
+    move_minutes: u32,
+    pay: &PaySettings,
+    actor: &str,
+) -> Result<()> {
+    if move_minutes > MOST_MOVE_MINUTES {
+        return Err(Error::Invalid(format!(
+            "a move between fields cannot lose more than {MOST_MOVE_MINUTES} minutes, not {move_minutes}"
+        )));
+    }
     let start = i32::try_from(picking_start_s)
         .ok()
         .filter(|s| *s < 86_400)
@@ -148,10 +181,11 @@ pub async fn save(db: &Db, picking_start_s: u32, pay: &PaySettings, actor: &str)
     let mut tx = db.begin().await?;
     on_tx!(&mut tx, conn => {
         sqlx::query(
-            "INSERT INTO settings (id, picking_start_s, pay_period, week_starts, assessment, fair_pct)
-             VALUES (1, $1, $2, $3, $4, $5)
+            "INSERT INTO settings (id, picking_start_s, pay_period, week_starts, assessment, fair_pct, move_minutes)
+             VALUES (1, $1, $2, $3, $4, $5, $6)
              ON CONFLICT (id) DO UPDATE SET
                  picking_start_s = excluded.picking_start_s,
+                 move_minutes = excluded.move_minutes,
                  pay_period = excluded.pay_period,
                  week_starts = excluded.week_starts,
                  assessment = excluded.assessment,
@@ -162,11 +196,12 @@ pub async fn save(db: &Db, picking_start_s: u32, pay: &PaySettings, actor: &str)
         .bind(week_starts)
         .bind(pay.assessment.as_str())
         .bind(pay.fair_pct as i32)
+        .bind(move_minutes as i32)
         .execute(&mut *conn)
         .await?;
     });
     let detail = format!(
-        "picking starts {}; pay {}, assessed per {}; fair at {} % of the minimum",
+        "picking starts {}; a move loses {move_minutes} min; pay {}, assessed per {}; fair at {} % of the minimum",
         crate::format::hours(f64::from(picking_start_s)),
         pay.period,
         pay.assessment.as_str(),

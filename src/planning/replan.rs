@@ -14,12 +14,18 @@
 //!   fruit of its first field with fruit left.
 //! - **The search** is the one `opt`'s is at heart (`optimise`, moving single workers from a
 //!   start allocation), started from the teams as they are and with the move cost in the
-//!   objective: each step makes the single move that most brings the day's end forward (or,
-//!   of teams tied last, leaves fewer at the end), while fewer than `max_moves` workers are
-//!   moved; a step may also send a moved worker home and move
-//!   another, and on a small day make two moves at once ([`PAIRED_MOVES`]). On a small day
-//!   the search also starts from every single move and keeps the best ([`RESTARTED_MOVES`]). The moves kept are then pruned: one whose undoing
-//!   leaves the end within a second is undone, so each proposed move earns its place.
+//!   objective. Each step makes the change that most brings the day's end forward (or, of
+//!   teams tied last, leaves fewer at the end): a worker moved, a moved worker sent elsewhere
+//!   or home, a moved worker sent home and another moved, and on a small day two moves at
+//!   once ([`PAIRED_MOVES`]), while at most `max_moves` workers are moved. A step must bring
+//!   the end forward by [`MIN_GAIN_S`] (or leave one team fewer at it). On a small day the
+//!   search also starts from every single move and keeps the best ([`RESTARTED_MOVES`]).
+//!   The moves kept are then pruned: moves whose undoing costs the end less than that minute
+//!   in all are undone, and two that one other move can replace are replaced, so each
+//!   proposed move earns its place. It is a local search: on small days checked against
+//!   every allocation it finds the best end on most, not all (the tests give the figures).
+//! - **No team is emptied**, as a move by hand on the plan page may not empty one: a team
+//!   whose fields are done lends all its members but one (who may start on tomorrow's rows).
 //! - **Worth proposing.** A re-plan whose moves bring the end forward by less than
 //!   [`MIN_GAIN_S`] proposes nothing: a walk across the farm for less than a minute is not a
 //!   plan a manager would send.
@@ -146,6 +152,8 @@ struct State<'d> {
     day: &'d Day,
     team_of: Vec<usize>,
     sums: Vec<Sums>,
+    /// Members per team.
+    sizes: Vec<usize>,
     finishes: Vec<f64>,
 }
 
@@ -158,9 +166,10 @@ impl State<'_> {
             .count()
     }
 
-    /// The teams' finishes were `changes` (worker, to team) made, one after another.
-    fn trial(&self, changes: &[(usize, usize)]) -> Vec<f64> {
-        let mut touched: Vec<(usize, Sums)> = Vec::with_capacity(4);
+    /// The teams' finishes were `changes` (worker, to team) made, one after another; `None`
+    /// when they would leave a team with members without any (as a move by hand may not).
+    fn trial(&self, changes: &[(usize, usize)]) -> Option<Vec<f64>> {
+        let mut touched: Vec<(usize, Sums, usize)> = Vec::with_capacity(4);
         let mut team_of: Vec<(usize, usize)> = Vec::with_capacity(2);
         for &(w, to) in changes {
             let from = team_of
@@ -168,23 +177,31 @@ impl State<'_> {
                 .find(|(m, _)| *m == w)
                 .map_or(self.team_of[w], |&(_, t)| t);
             for (team, sign) in [(from, -1.0), (to, 1.0)] {
-                let at = match touched.iter().position(|(t, _)| *t == team) {
+                let at = match touched.iter().position(|(t, ..)| *t == team) {
                     Some(at) => at,
                     None => {
-                        touched.push((team, self.sums[team]));
+                        touched.push((team, self.sums[team], self.sizes[team]));
                         touched.len() - 1
                     }
                 };
                 self.day.count(&mut touched[at].1, w, team, sign);
+                if sign > 0.0 {
+                    touched[at].2 += 1;
+                } else {
+                    touched[at].2 -= 1;
+                }
             }
             team_of.retain(|(m, _)| *m != w);
             team_of.push((w, to));
         }
         let mut finishes = self.finishes.clone();
-        for (team, sums) in &touched {
+        for (team, sums, size) in &touched {
+            if *size == 0 && self.sizes[*team] > 0 {
+                return None;
+            }
             finishes[*team] = self.day.finish_s(*team, sums);
         }
-        finishes
+        Some(finishes)
     }
 
     fn apply(&mut self, changes: &[(usize, usize)], finishes: Vec<f64>) {
@@ -193,6 +210,8 @@ impl State<'_> {
             let (day, sums) = (self.day, &mut self.sums);
             day.count(&mut sums[from], w, from, -1.0);
             day.count(&mut sums[to], w, to, 1.0);
+            self.sizes[from] -= 1;
+            self.sizes[to] += 1;
             self.team_of[w] = to;
         }
         self.finishes = finishes;
@@ -205,14 +224,19 @@ impl State<'_> {
             let mut best: Option<((f64, usize), Vec<f64>, Changes)> = None;
             let current = key(&self.finishes);
             for changes in self.neighbours(max_moves) {
-                let trial = self.trial(&changes);
+                let Some(trial) = self.trial(&changes) else {
+                    continue;
+                };
                 let trial_key = key(&trial);
                 let bar = best.as_ref().map_or(current, |(k, ..)| *k);
                 if better(trial_key, bar) {
                     best = Some((trial_key, trial, changes));
                 }
             }
-            let Some((_, trial, changes)) = best else {
+            // A step must be worth a walk: a minute off the end (or one team fewer at it).
+            let Some((_, trial, changes)) =
+                best.filter(|(k, ..)| better_by(*k, current, MIN_GAIN_S))
+            else {
                 break;
             };
             self.apply(&changes, trial);
@@ -221,12 +245,12 @@ impl State<'_> {
         loop {
             let undo = (0..self.team_of.len())
                 .filter(|&w| self.team_of[w] != self.day.origin[w])
-                .map(|w| {
+                .filter_map(|w| {
                     let changes = vec![(w, self.day.origin[w])];
-                    let trial = self.trial(&changes);
-                    (latest(&trial), changes, trial)
+                    let trial = self.trial(&changes)?;
+                    Some((latest(&trial), changes, trial))
                 })
-                .filter(|(trial_end, ..)| *trial_end <= end + SAME_S)
+                .filter(|(trial_end, ..)| *trial_end <= end + MIN_GAIN_S)
                 .min_by(|a, b| a.0.total_cmp(&b.0));
             if let Some((_, changes, trial)) = undo {
                 self.apply(&changes, trial);
@@ -259,8 +283,9 @@ impl State<'_> {
                             continue;
                         }
                         let changes = vec![(a, day.origin[a]), (b, day.origin[b]), (w, to)];
-                        let trial = self.trial(&changes);
-                        if latest(&trial) <= end + SAME_S {
+                        if let Some(trial) = self.trial(&changes)
+                            && latest(&trial) <= end + MIN_GAIN_S
+                        {
                             return Some((changes, trial));
                         }
                     }
@@ -330,10 +355,15 @@ fn key(finishes: &[f64]) -> (f64, usize) {
 /// Whether `a` beats `b` (see [`key`]); two never-finishing days compare by how many teams
 /// never finish.
 fn better(a: (f64, usize), b: (f64, usize)) -> bool {
+    better_by(a, b, SAME_S)
+}
+
+/// Whether `a` beats `b` by more than `gain_s` in the end (or ties it with fewer teams at it).
+fn better_by(a: (f64, usize), b: (f64, usize), gain_s: f64) -> bool {
     if a.0.is_infinite() && b.0.is_infinite() {
         return a.1 < b.1;
     }
-    a.0 < b.0 - SAME_S || (a.0 <= b.0 + SAME_S && a.1 < b.1)
+    a.0 < b.0 - gain_s || (a.0 <= b.0 + SAME_S && a.1 < b.1)
 }
 
 /// Re-plans the rest of the day: `teams` with their *remaining* grams per field (in the order
@@ -394,6 +424,7 @@ pub fn replan<M: SpeedModel + ?Sized>(
         day: &day,
         team_of: day.origin.clone(),
         sums,
+        sizes: members.iter().map(Vec::len).collect(),
         finishes,
     };
     let mut best = state.clone();
@@ -407,7 +438,9 @@ pub fn replan<M: SpeedModel + ?Sized>(
     if starts.len() <= RESTARTED_MOVES {
         for start in &starts {
             let mut from = state.clone();
-            let trial = from.trial(start);
+            let Some(trial) = from.trial(start) else {
+                continue;
+            };
             from.apply(start, trial);
             from.descend(max_moves);
             let (end, best_end) = (latest(&from.finishes), latest(&best.finishes));

@@ -81,6 +81,7 @@ fn action_label(action: Action) -> &'static str {
         Action::PayRule => "Changed a pay rule",
         Action::Hours => "Corrected hours",
         Action::TransportCost => "Changed transport costs",
+        Action::Replan => "Re-planned the rest of a day",
     }
 }
 

@@ -154,6 +154,7 @@ struct SettingsPage {
     signed_in: Option<User>,
     saved: bool,
     start: Input,
+    move_minutes: Input,
     periods: Vec<Choice>,
     week_starts: Vec<Choice>,
     assessments: Vec<Choice>,
@@ -293,6 +294,11 @@ async fn page(state: &AppState, user: User, saved: bool) -> Result<SettingsPage,
             "picking_start",
             "Picking starts at (hours:minutes)",
             hours(f64::from(settings::picking_start_s(db).await?)),
+        ),
+        move_minutes: Input::new(
+            "move_minutes",
+            "A move between fields loses (minutes)",
+            settings::move_minutes(db).await?.to_string(),
         ),
         periods: menu(choices(&PERIODS), period),
         week_starts: menu(weekdays(), &first.num_days_from_monday().to_string()),
@@ -466,6 +472,8 @@ fn date(text: &str) -> Result<NaiveDate, String> {
 #[serde(default)]
 struct SettingsForm {
     picking_start: String,
+    /// `None` from a form without the field: the stored value stays.
+    move_minutes: Option<String>,
     period: String,
     week_starts: String,
     assess: String,
@@ -482,6 +490,20 @@ async fn save(
     Form(form): Form<SettingsForm>,
 ) -> Result<Response, WebError> {
     let start = time_of_day(&form.picking_start);
+    let move_minutes = match form.move_minutes.as_deref() {
+        None => Ok(settings::move_minutes(&state.db).await?),
+        Some(text) => text
+            .trim()
+            .parse::<u32>()
+            .ok()
+            .filter(|m| *m <= settings::MOST_MOVE_MINUTES)
+            .ok_or_else(|| {
+                format!(
+                    "Whole minutes from 0 to {}, e.g. 15.",
+                    settings::MOST_MOVE_MINUTES
+                )
+            }),
+    };
     let first = form
         .week_starts
         .trim()
@@ -505,19 +527,22 @@ async fn save(
         .ok()
         .filter(|p| (100..=300).contains(p))
         .ok_or_else(|| "A whole percentage from 100 to 300, e.g. 120.".to_owned());
-    match (&start, &period, &assessment, &fair_pct) {
-        (Ok(start), Ok(period), Ok(assessment), Ok(fair_pct)) => {
+    match (&start, &move_minutes, &period, &assessment, &fair_pct) {
+        (Ok(start), Ok(move_minutes), Ok(period), Ok(assessment), Ok(fair_pct)) => {
             let pay = PaySettings {
                 period: *period,
                 assessment: *assessment,
                 fair_pct: *fair_pct,
             };
-            settings::save(&state.db, *start, &pay, &user.login).await?;
+            settings::save(&state.db, *start, *move_minutes, &pay, &user.login).await?;
             Ok(Redirect::to("/settings?saved=1").into_response())
         }
         _ => {
             let mut page = page(&state, user, false).await?;
             page.start = page.start.sent(&form.picking_start, &start);
+            if let Some(sent) = &form.move_minutes {
+                page.move_minutes = page.move_minutes.sent(sent, &move_minutes);
+            }
             page.fair_pct = page.fair_pct.sent(&form.fair_pct, &fair_pct);
             page.problem = period.err().or(assessment.err());
             unprocessable(&page)

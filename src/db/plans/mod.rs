@@ -375,6 +375,77 @@ pub async fn publish(db: &Db, plan_id: i64, actor: &str) -> Result<Option<Public
     Ok(outcome)
 }
 
+/// Publishes `plan` as a new version of its date in place of `published_id`, which becomes
+/// superseded (kept, as every earlier publication is), with `published`'s basis (absences
+/// and comparison); the audit trail records `detail` as a re-plan by `actor`. All of it or
+/// nothing: [`Error::Conflict`] when `published_id` is no longer the date's published plan.
+/// Returns the new plan's id. The date's draft, if any, stays.
+#[tracing::instrument(skip(db, plan, published), fields(date = %plan.date))]
+pub async fn publish_replan(
+    db: &Db,
+    published: &StoredPlan,
+    plan: &Plan,
+    detail: &str,
+    actor: &str,
+) -> Result<i64> {
+    let metrics = json_text(&plan.metrics)?;
+    let comparison = json_text(&published.comparison)?;
+    let previous = json_text(&published.plan.metrics)?;
+    let now = super::now().text();
+    let old = published.id;
+    let mut tx = db.begin().await?;
+    let plan_id: i64 = on_tx!(&mut tx, conn => {
+        let superseded = sqlx::query(
+            "UPDATE plans SET status = 'superseded' WHERE id = $1 AND status = 'published'",
+        )
+        .bind(old)
+        .execute(&mut *conn)
+        .await?
+        .rows_affected();
+        if superseded != 1 {
+            return Err(Error::Conflict(format!(
+                "plan #{old} of {} is no longer the published plan: open the day again",
+                plan.date
+            )));
+        }
+        let plan_id: i64 = sqlx::query_scalar(
+            "INSERT INTO plans (date, method, status, created_at, published_at, metrics, comparison,
+                                previous_metrics, last_move)
+             VALUES ($1, $2, 'published', $3, $3, $4, $5, $6, $7) RETURNING id",
+        )
+        .bind(plan.date)
+        .bind(plan.method.as_str())
+        .bind(&now)
+        .bind(&metrics)
+        .bind(&comparison)
+        .bind(&previous)
+        .bind(detail)
+        .fetch_one(&mut *conn)
+        .await?;
+        insert_teams!(conn, plan_id, plan, fields: true);
+        for worker in &published.absent {
+            sqlx::query("INSERT INTO plan_absences (plan_id, worker_id) VALUES ($1, $2)")
+                .bind(plan_id)
+                .bind(worker)
+                .execute(&mut *conn)
+                .await?;
+        }
+        plan_id
+    });
+    let event = NewEvent {
+        login: actor,
+        action: Action::Replan,
+        subject: audit::plan_subject(plan_id),
+        detail: format!(
+            "re-planned {} (plan #{old} superseded): {detail}",
+            plan.date
+        ),
+    };
+    audit::record_in(&mut tx, &event).await?;
+    tx.commit().await?;
+    Ok(plan_id)
+}
+
 /// The id of `date`'s draft, if it has one.
 #[tracing::instrument(skip(db))]
 pub async fn draft_of(db: &Db, date: NaiveDate) -> Result<Option<i64>> {
