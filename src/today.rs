@@ -12,9 +12,11 @@
 //!   have another last hour's worth left (its estimate grows to what was picked plus that, and
 //!   the field says so); if not, it is taken as finished.
 //! - **A team** is the plan's (published, else draft, else the field map's, as the day after
-//!   reads it); a worker belongs today to the team whose field took their latest tray, so
-//!   that someone the leader sent elsewhere is counted where they pick. Who has not scanned is
-//!   "not scanned yet": absent, late, or running trays (runners do not scan).
+//!   reads it). A worker who has scanned belongs to their team in the plan — the manager's
+//!   word, so that moves just accepted count before the moved workers' first tray on their
+//!   new field — and one the plan does not name to the team whose field took their latest
+//!   tray. Who has not scanned is "not scanned yet": absent, late, or running trays (runners
+//!   do not scan).
 //! - **Rates.** The last hour is the hour up to `at` (the time since the picking start when
 //!   that is shorter); the projected finish is `at` plus what the team has left at its last
 //!   hour's rate (its rate since the start when the last hour had no tray).
@@ -94,7 +96,7 @@ pub struct WorkerToday {
     /// Who.
     #[serde(flatten)]
     pub person: Person,
-    /// The team they pick for now (their latest tray's field's).
+    /// The team they pick for now (the plan's, else their latest tray's field's).
     pub team_leader: Option<String>,
     /// Trays so far.
     pub trays: u64,
@@ -220,6 +222,122 @@ impl TodayReplan {
     }
 }
 
+/// The day so far as one JSON document (`harvest today --json`, `GET /api/v1/today/{date}`):
+/// the fields, the teams, the moves and the day's projected ends. Without a re-plan there are
+/// no moves and both ends are the latest team's projected finish at its observed rate; with
+/// one, the re-plan's ends at the speeds updated with today's trays.
+#[derive(Serialize)]
+pub struct Report<'a> {
+    date: NaiveDate,
+    at: String,
+    plan_id: Option<i64>,
+    fields: Vec<ReportField<'a>>,
+    teams: Vec<ReportTeam<'a>>,
+    moves: Vec<ReportMove<'a>>,
+    projected_end_before: Option<String>,
+    projected_end_after: Option<String>,
+    replan: Option<&'a TodayReplan>,
+    accepted: Option<&'a Accepted>,
+}
+
+#[derive(Serialize)]
+struct ReportField<'a> {
+    field_id: &'a str,
+    team_leader: &'a str,
+    estimated_kg: f64,
+    estimate_grew: bool,
+    picked_kg: f64,
+    remaining_kg: f64,
+}
+
+#[derive(Serialize)]
+struct ReportTeam<'a> {
+    team_leader: &'a str,
+    present: Vec<&'a str>,
+    absent: Vec<&'a str>,
+    rate_kg_per_h: f64,
+    rate_since_start_kg_per_h: f64,
+    planned_finish: Option<String>,
+    projected_finish: Option<String>,
+}
+
+#[derive(Serialize)]
+struct ReportMove<'a> {
+    worker_id: &'a str,
+    from: &'a str,
+    to: &'a str,
+}
+
+impl<'a> Report<'a> {
+    /// The report of `day`, with its re-plan and what accepting it did when there were.
+    pub fn of(
+        day: &'a Today,
+        replan: Option<&'a TodayReplan>,
+        accepted: Option<&'a Accepted>,
+    ) -> Report<'a> {
+        let (before, after) = match replan {
+            Some(r) => (r.end_before_s, r.end_after_s),
+            None => (day.observed_end_s(), day.observed_end_s()),
+        };
+        let at = |s: Option<u32>| s.map(clock);
+        Report {
+            date: day.date,
+            at: clock(day.at_s),
+            plan_id: day.plan.as_ref().map(|p| p.plan_id),
+            fields: day
+                .fields
+                .iter()
+                .map(|f| ReportField {
+                    field_id: &f.field_id,
+                    team_leader: &f.team_leader,
+                    estimated_kg: f.estimated_kg,
+                    estimate_grew: f.estimate_grew,
+                    picked_kg: f.picked_kg,
+                    remaining_kg: f.remaining_kg,
+                })
+                .collect(),
+            teams: day
+                .teams
+                .iter()
+                .map(|t| ReportTeam {
+                    team_leader: &t.team_leader,
+                    present: t.present.iter().map(|p| p.worker_id.as_str()).collect(),
+                    absent: t.absent.iter().map(|p| p.worker_id.as_str()).collect(),
+                    rate_kg_per_h: t.rate_kg_per_h,
+                    rate_since_start_kg_per_h: t.rate_since_start_kg_per_h,
+                    planned_finish: at(t.planned_finish_s),
+                    projected_finish: at(t.projected_finish_s),
+                })
+                .collect(),
+            moves: replan.map_or_else(Vec::new, |r| {
+                r.moves
+                    .iter()
+                    .map(|m| ReportMove {
+                        worker_id: &m.worker_id,
+                        from: &m.from,
+                        to: &m.to,
+                    })
+                    .collect()
+            }),
+            projected_end_before: at(before),
+            projected_end_after: at(after),
+            replan,
+            accepted,
+        }
+    }
+}
+
+impl Today {
+    /// The latest team's projected finish at its observed rate; `None` while a team with work
+    /// left has no tray yet.
+    pub fn observed_end_s(&self) -> Option<u32> {
+        self.teams
+            .iter()
+            .map(|t| t.projected_finish_s)
+            .try_fold(0, |end, s| s.map(|s| end.max(s)))
+    }
+}
+
 /// Seconds after midnight as a clock time, `11:55`.
 pub fn clock(seconds_after_midnight: u32) -> String {
     hours(f64::from(seconds_after_midnight))
@@ -325,9 +443,20 @@ pub(crate) fn progress(
         worker.1 += 1;
         worker.2 += u64::from(c.weight_g);
     }
+    let planned_in: HashMap<&str, usize> = teams
+        .iter()
+        .enumerate()
+        .flat_map(|(t, team)| team.members.iter().map(move |m| (m.as_str(), t)))
+        .collect();
     let team_now: BTreeMap<&str, Option<usize>> = by_worker
         .iter()
-        .map(|(w, ((_, field), ..))| (*w, leader_of_field.get(field).copied()))
+        .map(|(w, ((_, field), ..))| {
+            let team = planned_in
+                .get(w)
+                .or_else(|| leader_of_field.get(field))
+                .copied();
+            (*w, team)
+        })
         .collect();
 
     let kg = |g: u64| g as f64 / 1000.0;

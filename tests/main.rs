@@ -29,6 +29,7 @@ mod settings;
 mod simulate;
 mod team;
 mod timesheets;
+mod today;
 mod transport;
 mod two_servers;
 mod web;

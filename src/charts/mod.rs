@@ -11,6 +11,7 @@ mod days;
 mod field;
 mod fleet;
 mod sweep;
+mod today;
 mod transport;
 mod transport_comparison;
 
@@ -20,6 +21,7 @@ pub use days::{SpeedSeries, daily_kg_svg, speed_days_svg};
 pub use field::field_svg;
 pub use fleet::fleet_svg;
 pub use sweep::sweep_svg;
+pub use today::{PickedLine, today_svg};
 pub use transport::{TransportLine, transport_svg};
 pub use transport_comparison::transport_comparison_svg;
 

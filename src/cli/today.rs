@@ -5,7 +5,6 @@ use std::process::ExitCode;
 
 use chrono::NaiveDate;
 use clap::Args;
-use serde::Serialize;
 
 use crate::db::settings;
 use crate::error::{Error, Result};
@@ -50,49 +49,6 @@ fn parse_clock(text: &str) -> std::result::Result<u32, String> {
     (h < 24 && m < 60 && m.to_string().len() <= 2)
         .then_some(h * 3600 + m * 60)
         .ok_or_else(bad)
-}
-
-/// The JSON document of `--json`.
-#[derive(Serialize)]
-struct Document<'a> {
-    date: NaiveDate,
-    at: String,
-    plan_id: Option<i64>,
-    fields: Vec<FieldJson<'a>>,
-    teams: Vec<TeamJson<'a>>,
-    moves: Vec<MoveJson<'a>>,
-    projected_end_before: Option<String>,
-    projected_end_after: Option<String>,
-    replan: Option<&'a TodayReplan>,
-    accepted: Option<&'a today::Accepted>,
-}
-
-#[derive(Serialize)]
-struct FieldJson<'a> {
-    field_id: &'a str,
-    team_leader: &'a str,
-    estimated_kg: f64,
-    estimate_grew: bool,
-    picked_kg: f64,
-    remaining_kg: f64,
-}
-
-#[derive(Serialize)]
-struct TeamJson<'a> {
-    team_leader: &'a str,
-    present: Vec<&'a str>,
-    absent: Vec<&'a str>,
-    rate_kg_per_h: f64,
-    rate_since_start_kg_per_h: f64,
-    planned_finish: Option<String>,
-    projected_finish: Option<String>,
-}
-
-#[derive(Serialize)]
-struct MoveJson<'a> {
-    worker_id: &'a str,
-    from: &'a str,
-    to: &'a str,
 }
 
 /// Reads the day, re-plans and accepts as asked, and prints it.
@@ -161,60 +117,7 @@ fn print_json(
     replan: Option<&TodayReplan>,
     accepted: Option<&today::Accepted>,
 ) -> Result<()> {
-    let observed_end = day
-        .teams
-        .iter()
-        .map(|t| t.projected_finish_s)
-        .try_fold(0, |end, s| s.map(|s| end.max(s)));
-    let (before, after) = match replan {
-        Some(r) => (r.end_before_s, r.end_after_s),
-        None => (observed_end, observed_end),
-    };
-    let document = Document {
-        date: day.date,
-        at: clock(day.at_s),
-        plan_id: day.plan.as_ref().map(|p| p.plan_id),
-        fields: day
-            .fields
-            .iter()
-            .map(|f| FieldJson {
-                field_id: &f.field_id,
-                team_leader: &f.team_leader,
-                estimated_kg: f.estimated_kg,
-                estimate_grew: f.estimate_grew,
-                picked_kg: f.picked_kg,
-                remaining_kg: f.remaining_kg,
-            })
-            .collect(),
-        teams: day
-            .teams
-            .iter()
-            .map(|t| TeamJson {
-                team_leader: &t.team_leader,
-                present: t.present.iter().map(|p| p.worker_id.as_str()).collect(),
-                absent: t.absent.iter().map(|p| p.worker_id.as_str()).collect(),
-                rate_kg_per_h: t.rate_kg_per_h,
-                rate_since_start_kg_per_h: t.rate_since_start_kg_per_h,
-                planned_finish: at_clock(t.planned_finish_s),
-                projected_finish: at_clock(t.projected_finish_s),
-            })
-            .collect(),
-        moves: replan.map_or_else(Vec::new, |r| {
-            r.moves
-                .iter()
-                .map(|m| MoveJson {
-                    worker_id: &m.worker_id,
-                    from: &m.from,
-                    to: &m.to,
-                })
-                .collect()
-        }),
-        projected_end_before: at_clock(before),
-        projected_end_after: at_clock(after),
-        replan,
-        accepted,
-    };
-    super::json_line(&document)
+    super::json_line(&today::Report::of(day, replan, accepted))
 }
 
 fn print_text(day: &Today, replan: Option<&TodayReplan>, accepted: Option<&today::Accepted>) {

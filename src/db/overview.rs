@@ -89,6 +89,9 @@ pub struct Overview {
     pub first_date: Option<NaiveDate>,
     /// The last date with check-ins.
     pub last_date: Option<NaiveDate>,
+    /// The latest date with check-ins, when it has a published plan: a day under way, which
+    /// the Today page follows (issue 31).
+    pub under_way: Option<NaiveDate>,
     /// The plans of today (the server's date).
     pub today: PlanStatus,
     /// The plans of tomorrow.
@@ -158,6 +161,18 @@ pub async fn overview(db: &Db, today: NaiveDate) -> Result<Overview> {
         .await?;
         (rejects, week, daily)
     });
+    let under_way = match span.2 {
+        Some(last) => {
+            let published: Option<i64> = on_pool!(db, pool => {
+                sqlx::query_scalar("SELECT id FROM plans WHERE date = $1 AND status = 'published'")
+                    .bind(last)
+                    .fetch_optional(pool)
+                    .await?
+            });
+            published.map(|_| last)
+        }
+        None => None,
+    };
     let workers_without_data = match listed_week {
         Some(week) => workers_without_data(db, week_start(week)).await?,
         None => Vec::new(),
@@ -169,6 +184,7 @@ pub async fn overview(db: &Db, today: NaiveDate) -> Result<Overview> {
         days_of_data: span.0,
         first_date: span.1,
         last_date: span.2,
+        under_way,
         today: plan_status(db, today).await?,
         tomorrow: plan_status(db, tomorrow).await?,
         latest_plan: latest_plan.map(|(date, status, id)| PlanStatus {

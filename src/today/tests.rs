@@ -128,17 +128,37 @@ fn a_field_that_yields_more_than_estimated_grows_its_estimate_and_never_has_nega
 }
 
 #[test]
-fn a_worker_counts_for_the_team_whose_field_took_their_latest_tray() {
-    // w4, planned for Dimitar, was sent to Ana's A1 at 7:30.
-    let scans = [scan("w4", "D1", "6:40", 4), scan("w4", "A1", "7:30", 4)];
+fn a_worker_counts_for_their_planned_team_and_one_not_planned_where_they_last_picked() {
+    // w4, planned for Dimitar, picked a tray on Ana's A1 at 7:30: still Dimitar's (the plan
+    // is the manager's word). w9, in no team, picked on A1 last: Ana's.
+    let scans = [
+        scan("w4", "D1", "6:40", 4),
+        scan("w4", "A1", "7:30", 4),
+        scan("w9", "D1", "6:50", 4),
+        scan("w9", "A1", "7:40", 4),
+    ];
     let today = progress(&teams(), &scans, at("6:00"), at("8:00"), &|id| {
         id.to_owned()
     });
-    assert_eq!(today.teams[0].present.len(), 1);
-    assert_eq!(today.teams[0].present[0].worker_id, "w4");
-    assert!(today.teams[1].present.is_empty());
+    let ids = |t: usize| -> Vec<&str> {
+        today.teams[t]
+            .present
+            .iter()
+            .map(|p| p.worker_id.as_str())
+            .collect()
+    };
+    assert_eq!(ids(0), ["w9"]);
+    assert_eq!(ids(1), ["w4"]);
     assert!(today.teams[1].absent.is_empty(), "w4 scanned: not absent");
-    assert_eq!(today.workers[0].team_leader.as_deref(), Some("Ana Horvat"));
+    let team_of = |w: &str| {
+        today
+            .workers
+            .iter()
+            .find(|x| x.person.worker_id == w)
+            .and_then(|x| x.team_leader.clone())
+    };
+    assert_eq!(team_of("w9").as_deref(), Some("Ana Horvat"));
+    assert_eq!(team_of("w4").as_deref(), Some("Dimitar Stan"));
 }
 
 #[test]

@@ -47,6 +47,7 @@ mod review;
 mod settings;
 mod split_facts;
 mod team;
+mod today;
 mod transport;
 mod workers;
 
@@ -173,6 +174,7 @@ pub fn app(state: AppState) -> Router {
         .merge(settings::router())
         .merge(pay::router())
         .merge(day_after::router())
+        .merge(today::router())
         .merge(transport::router())
         .merge(people::router())
         .merge(job_page::router())
