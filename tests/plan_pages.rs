@@ -16,8 +16,8 @@ use crate::web::TestApp;
 const SEASON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/sample_data/season");
 const DATE: &str = "2026-06-06";
 
-/// Imports the sample season without 2026-06-06's check-ins (so that it is "tomorrow") but
-/// with its yield estimates.
+/// Imports the sample season without 2026-06-06's check-ins (the full day's and the morning
+/// push, so that it is "tomorrow") but with its yield estimates.
 fn import_season_before_tomorrow(test: &TestDb) {
     let dir = tempfile::tempdir().expect("temporary folder");
     for entry in std::fs::read_dir(SEASON).expect("the sample season") {
@@ -27,7 +27,11 @@ fn import_season_before_tomorrow(test: &TestDb) {
             .expect("a name")
             .to_string_lossy()
             .into_owned();
-        if path.is_file() && name != "checkins.xlsx" && name != format!("checkins_{DATE}.csv") {
+        let check_ins_of_the_day = [
+            format!("checkins_{DATE}.csv"),
+            format!("checkins_{DATE}_morning.csv"),
+        ];
+        if path.is_file() && name != "checkins.xlsx" && !check_ins_of_the_day.contains(&name) {
             std::fs::copy(&path, dir.path().join(&name)).expect("copy");
         }
     }

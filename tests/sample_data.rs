@@ -37,8 +37,13 @@ fn the_same_seed_twice_writes_byte_identical_files() {
     let (a, b) = (tmp.path().join("a"), tmp.path().join("b"));
     let files = files_under(&a);
     assert_eq!(files, files_under(&b));
-    // fields, 14 days × (check-ins + yields + timesheet), 3 weekly lists, the XLSX, 7 truth files.
-    assert_eq!(files.len(), 1 + 3 * 14 + 3 + 1 + 7, "{files:?}");
+    // fields, 14 days × (check-ins + yields + timesheet), the last day's morning push, 3 weekly
+    // lists, the XLSX, 7 truth files.
+    assert_eq!(files.len(), 1 + 3 * 14 + 1 + 3 + 1 + 7, "{files:?}");
+    assert!(
+        files.iter().any(|f| f == "checkins_2026-05-19_morning.csv"),
+        "{files:?}"
+    );
     for file in &files {
         let one = std::fs::read(a.join(file)).unwrap();
         let two = std::fs::read(b.join(file)).unwrap();
@@ -68,7 +73,7 @@ fn the_json_summary_counts_files_and_rows_per_kind() {
     let run = sample_data(tmp.path(), "out", &["--json"]);
     assert!(run.status.success());
     let summary: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
-    assert_eq!(summary["files_written"], 1 + 3 * 14 + 3 + 1 + 7);
+    assert_eq!(summary["files_written"], 1 + 3 * 14 + 1 + 3 + 1 + 7);
     assert!(summary["rows"]["timesheets"].as_u64().unwrap() > 0);
     assert_eq!(summary["rows"]["fields"], 6);
     let check_ins = summary["rows"]["check_ins"].as_u64().unwrap();

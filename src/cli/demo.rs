@@ -128,9 +128,20 @@ async fn load_sample_season(db: &Db) -> Result<()> {
             .iter()
             .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
             .collect();
+        let morning = morning_push_of(&date);
+        let under_way = if names.contains(&morning) {
+            format!(
+                " After planning and publishing it, upload {morning} (the packhouse's push of \
+                 the trays scanned by 10:00) to see the day under way on the Today page \
+                 (/today); checkins_{date}.csv closes the day."
+            )
+        } else {
+            String::new()
+        };
         outln!(
             "The season's last day, {date}, is left as \"tomorrow\": upload its evening sheet \
-             (yields_{date}.csv in {}) on the Imports page, then plan it. Not loaded: {}.",
+             (yields_{date}.csv in {}) on the Imports page, then plan it.{under_way} \
+             Not loaded: {}.",
             dir.display(),
             names.join(", ")
         );
@@ -138,9 +149,16 @@ async fn load_sample_season(db: &Db) -> Result<()> {
     Ok(())
 }
 
+/// The morning push of `date`'s check-ins that `harvest sample-data` writes for the season's
+/// last day: the trays scanned up to 10:00, the first rows of that day's full file.
+fn morning_push_of(date: &str) -> String {
+    format!("checkins_{date}_morning.csv")
+}
+
 /// The last date with an evening sheet (`yields_D.csv`) among `files`: the demo leaves that
-/// day's sheet and check-ins out, so that the person trying it imports "tomorrow's" yields and
-/// plans the day, as a farm manager would.
+/// day's sheet, check-ins (the full day's and the morning push) and timesheet out, so that the
+/// person trying it imports "tomorrow's" yields and plans the day, as a farm manager would, and
+/// then pushes the morning's check-ins to see the day under way.
 fn last_yield_date(files: &[PathBuf]) -> Option<String> {
     files
         .iter()
@@ -150,11 +168,50 @@ fn last_yield_date(files: &[PathBuf]) -> Option<String> {
         .map(str::to_owned)
 }
 
-/// Whether `path` is that date's evening sheet or check-ins.
+/// Whether `path` is that date's evening sheet, check-ins (the full day's or the morning
+/// push) or timesheet.
 fn is_file_of(path: &std::path::Path, date: &str) -> bool {
     let name = path
         .file_name()
         .and_then(|n| n.to_str())
         .unwrap_or_default();
-    name == format!("yields_{date}.csv") || name == format!("checkins_{date}.csv")
+    [
+        format!("yields_{date}.csv"),
+        format!("checkins_{date}.csv"),
+        morning_push_of(date),
+        format!("timesheet_{date}.csv"),
+    ]
+    .iter()
+    .any(|file| file == name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_demo_holds_back_every_file_of_the_committed_seasons_last_day() {
+        let dir = sample_season_dir().expect("the committed sample season");
+        let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+            .expect("the sample season")
+            .map(|entry| entry.expect("an entry").path())
+            .filter(|path| path.is_file())
+            .collect();
+        files.sort();
+        let date = last_yield_date(&files).expect("a last day");
+        let held_back: Vec<String> = files
+            .iter()
+            .filter(|path| is_file_of(path, &date))
+            .map(|path| path.file_name().unwrap().to_string_lossy().into_owned())
+            .collect();
+        assert_eq!(
+            held_back,
+            [
+                format!("checkins_{date}.csv"),
+                morning_push_of(&date),
+                format!("timesheet_{date}.csv"),
+                format!("yields_{date}.csv"),
+            ]
+        );
+    }
 }

@@ -117,7 +117,8 @@ impl<'a> Report<'a> {
     }
 }
 
-/// The text summary: one line per kind of file.
+/// The text summary: one line per kind of file (the check-in CSVs include the last day's
+/// morning push).
 fn text(report: &Report, summary: &WriteSummary) -> String {
     let mut text = format!(
         "Wrote a season (seed {}) to {}: {} files, {:.1} MB in {:.1} s\n",
@@ -129,7 +130,7 @@ fn text(report: &Report, summary: &WriteSummary) -> String {
     );
     for (what, kind) in [
         ("fields.csv", FileKind::Fields),
-        ("check-in CSVs (one per day)", FileKind::CheckIns),
+        ("check-in CSVs (per day + morning)", FileKind::CheckIns),
         ("checkins.xlsx", FileKind::CheckInsXlsx),
         ("yield sheets", FileKind::YieldEstimates),
         ("weekly worker lists", FileKind::WorkerList),
@@ -137,7 +138,7 @@ fn text(report: &Report, summary: &WriteSummary) -> String {
         ("truth/ files", FileKind::Truth),
     ] {
         let (files, rows) = (summary.count(kind), summary.rows(kind));
-        text.push_str(&format!("  {what:<28} {files:>4} files {rows:>10} rows\n"));
+        text.push_str(&format!("  {what:<33} {files:>4} files {rows:>10} rows\n"));
     }
     text
 }

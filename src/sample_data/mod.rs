@@ -3,7 +3,8 @@
 //!
 //! [`generate`] turns [`SeasonParams`] into a [`Season`] in memory (pure: no I/O);
 //! [`write_season`] writes it as the files a farm sends (field map, nightly check-in
-//! exports, a few weeks of check-ins as XLSX, evening yield sheets, weekly worker lists)
+//! exports, a few weeks of check-ins as XLSX, evening yield sheets, weekly worker lists,
+//! time clock exports, and the last day's morning push of the check-ins scanned by 10:00)
 //! plus a `truth/` folder with the latent values behind them.
 //!
 //! The model, and the choices where the papers are silent:
@@ -64,4 +65,6 @@ pub use farm::{Crop, Field, Growing, Worker};
 pub use generate::{generate, generate_with_progress};
 pub use params::{ParamsError, SeasonParams};
 pub use season::{Attendance, Day, FieldDay, Season, Team, TrayScan, WeeklyList};
-pub use write::{FileKind, WriteError, WriteSummary, WrittenFile, file_count, write_season};
+pub use write::{
+    FileKind, MORNING_PUSH_UNTIL_S, WriteError, WriteSummary, WrittenFile, file_count, write_season,
+};

@@ -421,8 +421,18 @@ fn a_season_written_twice_gives_the_same_bytes_and_the_xlsx_holds_its_weeks() {
     }
     let first_week: usize = season.days[..6].iter().map(|d| d.check_ins.len()).sum();
     assert_eq!(summary.rows(FileKind::CheckInsXlsx), first_week);
-    assert_eq!(summary.rows(FileKind::CheckIns), season.check_in_count());
-    assert_eq!(summary.count(FileKind::CheckIns), 15);
+    let last = season.days.last().unwrap();
+    let morning = last
+        .check_ins
+        .iter()
+        .filter(|s| s.time_s <= MORNING_PUSH_UNTIL_S)
+        .count();
+    assert_eq!(
+        summary.rows(FileKind::CheckIns),
+        season.check_in_count() + morning
+    );
+    // A file a day, and the last day's morning push.
+    assert_eq!(summary.count(FileKind::CheckIns), 16);
     assert_eq!(summary.count(FileKind::YieldEstimates), 15);
     let fields = std::fs::read_to_string(a.path().join("fields.csv")).unwrap();
     assert!(
@@ -498,4 +508,72 @@ fn the_timesheets_cover_every_workers_scans_with_a_few_missing_and_one_clock_out
         "a few workers without a timesheet: {missing}"
     );
     assert!(two_spells > 0, "some workers clock out for lunch");
+}
+
+/// The check-ins of a written check-in file as the import reads them (their natural keys),
+/// with its text lines (header first).
+fn read_check_ins(path: &std::path::Path) -> (Vec<importers::CheckIn>, Vec<String>) {
+    let rows = importers::open(path, &importers::ReadOptions::default()).unwrap();
+    assert_eq!(rows.kind(), importers::Kind::CheckIns);
+    let check_ins = rows
+        .map(|row| match row.unwrap() {
+            importers::Row::Accepted {
+                record: importers::Record::CheckIn(check_in),
+                ..
+            } => check_in,
+            other => panic!("not a check-in: {other:?}"),
+        })
+        .collect();
+    let text = std::fs::read_to_string(path).unwrap();
+    (check_ins, text.lines().map(str::to_owned).collect())
+}
+
+#[test]
+fn the_last_days_morning_push_is_its_full_file_up_to_ten_oclock() {
+    let params = SeasonParams {
+        workers: 40,
+        fields: 6,
+        team_leaders: 3,
+        days: 8,
+        xlsx_weeks: 0,
+        ..SeasonParams::default()
+    };
+    let season = generate(&params).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let summary = write_season(&season, dir.path(), &mut |_| {}).unwrap();
+    let date = season.days.last().unwrap().date;
+    let name = format!("checkins_{date}_morning.csv");
+    let mornings: Vec<&WrittenFile> = summary
+        .files
+        .iter()
+        .filter(|f| f.path.ends_with("_morning.csv"))
+        .collect();
+    assert_eq!(mornings.len(), 1, "one morning push, of the last day");
+    assert_eq!(mornings[0].path, name);
+    assert_eq!(mornings[0].kind, FileKind::CheckIns);
+
+    let (day, day_lines) = read_check_ins(&dir.path().join(format!("checkins_{date}.csv")));
+    let (morning, morning_lines) = read_check_ins(&dir.path().join(&name));
+    assert_eq!(mornings[0].rows, morning.len());
+    // The same header, then the full day's lines up to and including 10:00:00, verbatim.
+    assert_eq!(morning_lines[0], day_lines[0]);
+    let up_to_ten: Vec<&String> = day_lines[1..]
+        .iter()
+        .filter(|line| line.rsplit(',').next().unwrap() <= "10:00:00")
+        .collect();
+    assert_eq!(morning_lines[1..].iter().collect::<Vec<_>>(), up_to_ten);
+    // As the import reads them: the full day's check-ins up to 10:00, by natural key (date,
+    // worker, field, time, weight), so importing the full day afterwards finds them stored.
+    let expected: Vec<&importers::CheckIn> = day
+        .iter()
+        .filter(|c| c.time_s <= MORNING_PUSH_UNTIL_S)
+        .collect();
+    assert_eq!(morning.iter().collect::<Vec<_>>(), expected);
+    assert!(
+        !morning.is_empty() && morning.len() < day.len(),
+        "a day under way: {} of {} check-ins by 10:00",
+        morning.len(),
+        day.len()
+    );
+    assert!(morning.iter().all(|c| c.date == date));
 }

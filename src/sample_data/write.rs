@@ -12,7 +12,7 @@ use importers::Fruit;
 use rust_xlsxwriter::{DocProperties, ExcelDateTime, Format, Workbook, XlsxError};
 use serde::Serialize;
 
-use super::season::{Day, Season};
+use super::season::{Day, Season, TrayScan};
 
 /// What a written file holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
@@ -20,7 +20,9 @@ use super::season::{Day, Season};
 pub enum FileKind {
     /// `fields.csv`, the field map.
     Fields,
-    /// `checkins_YYYY-MM-DD.csv`, one nightly export per picking day.
+    /// `checkins_YYYY-MM-DD.csv`, one nightly export per picking day, and
+    /// `checkins_YYYY-MM-DD_morning.csv`, the season's last day's morning push
+    /// ([`MORNING_PUSH_UNTIL_S`]).
     CheckIns,
     /// `checkins.xlsx`, the first weeks again as one workbook.
     CheckInsXlsx,
@@ -106,6 +108,13 @@ pub enum WriteError {
     },
 }
 
+/// The morning push of the season's last day (`checkins_YYYY-MM-DD_morning.csv`) holds the
+/// check-ins scanned up to and including this time, seconds since midnight (10:00:00): the
+/// packhouse pushes what has been scanned by mid-morning, so that the demo's day can be shown
+/// under way. Its rows are the full day's first rows, byte for byte, so importing the full
+/// day's file afterwards counts them as duplicates and stores only the rest.
+pub const MORNING_PUSH_UNTIL_S: u32 = 10 * 3600;
+
 /// Rows in one worksheet.
 const XLSX_MAX_ROWS: usize = 1_048_576;
 
@@ -133,7 +142,8 @@ const TRUTH_README: &str = "\
 /// How many files [`write_season`] writes for `season` (for a progress bar).
 pub fn file_count(season: &Season) -> usize {
     let xlsx = usize::from(!xlsx_days(season).is_empty());
-    1 + 3 * season.days.len() + season.weekly_lists.len() + xlsx + 7
+    let morning = usize::from(!season.days.is_empty());
+    1 + 3 * season.days.len() + morning + season.weekly_lists.len() + xlsx + 7
 }
 
 /// Writes `season` into `dir` (created if missing), calling `on_file` after each file.
@@ -162,11 +172,25 @@ pub fn write_season(
         on_file,
     };
     out.csv("fields.csv", FileKind::Fields, |w| fields_csv(season, w))?;
+    let last_date = season.days.last().map(|day| day.date);
     for day in &season.days {
         let date = iso(day.date);
         out.csv(&format!("checkins_{date}.csv"), FileKind::CheckIns, |w| {
-            check_ins_csv(season, day, w)
+            check_ins_csv(season, day, &day.check_ins, w)
         })?;
+        if Some(day.date) == last_date {
+            let morning: Vec<TrayScan> = day
+                .check_ins
+                .iter()
+                .filter(|scan| scan.time_s <= MORNING_PUSH_UNTIL_S)
+                .copied()
+                .collect();
+            out.csv(
+                &format!("checkins_{date}_morning.csv"),
+                FileKind::CheckIns,
+                |w| check_ins_csv(season, day, &morning, w),
+            )?;
+        }
         out.csv(
             &format!("yields_{date}.csv"),
             FileKind::YieldEstimates,
@@ -356,11 +380,17 @@ fn fields_csv(season: &Season, w: &mut CsvWriter) -> csv::Result<usize> {
     Ok(season.fields.len())
 }
 
-fn check_ins_csv(season: &Season, day: &Day, w: &mut CsvWriter) -> csv::Result<usize> {
+/// A check-in export of `day` holding `scans` (all of the day's, or its morning's).
+fn check_ins_csv(
+    season: &Season,
+    day: &Day,
+    scans: &[TrayScan],
+    w: &mut CsvWriter,
+) -> csv::Result<usize> {
     w.write_record(["WorkerID", "FieldID", "Weight", "Date", "Time"])?;
     let date = iso(day.date);
     let (mut weight, mut time) = (String::new(), String::new());
-    for scan in &day.check_ins {
+    for scan in scans {
         w.write_record([
             season.workers[scan.worker as usize].id.as_str(),
             season.fields[scan.field as usize].record.id.as_str(),
@@ -369,7 +399,7 @@ fn check_ins_csv(season: &Season, day: &Day, w: &mut CsvWriter) -> csv::Result<u
             clock(&mut time, scan.time_s),
         ])?;
     }
-    Ok(day.check_ins.len())
+    Ok(scans.len())
 }
 
 /// Every `n`-th worker (by index, from the 14th) has no timesheet: the time clock lost them,
