@@ -78,7 +78,7 @@ pub fn today_svg(lines: &[PickedLine], at_h: f64) -> Result<String, ChartError> 
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], colour));
             if let Some(planned) = line.planned {
                 chart.draw_series(DashedLineSeries::new(
-                    planned.into_iter(),
+                    planned,
                     6,
                     4,
                     colour.stroke_width(1),
