@@ -111,7 +111,7 @@ async fn a_morning(test: &TestDb, dir: &Path) {
         .unwrap()
     });
     for (worker, leader) in planned {
-        let home = if worker <= "W3".to_owned() {
+        let home = if worker.as_str() <= "W3" {
             "Ana Horvat"
         } else {
             "Dimitar Stan"
