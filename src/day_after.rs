@@ -153,6 +153,8 @@ pub(crate) struct Planned {
     pub plan: Option<PlanRef>,
     /// Its teams, else the field map's.
     pub teams: Vec<TeamPlan>,
+    /// The re-plan moves in effect with it (`crate::today`).
+    pub moves: Vec<plans::PlanMove>,
 }
 
 /// A team as planned: its fields with their estimates, its members and its ept.
@@ -179,6 +181,7 @@ pub(crate) async fn planned(db: &Db, date: NaiveDate) -> Result<Planned> {
         None => None,
     } {
         return Ok(Planned {
+            moves: plans::moves_of(db, stored.id).await?,
             plan: Some(PlanRef {
                 plan_id: stored.id,
                 status: stored.status,
@@ -200,6 +203,7 @@ pub(crate) async fn planned(db: &Db, date: NaiveDate) -> Result<Planned> {
     let work = days::team_work(db, date, date).await?;
     Ok(Planned {
         plan: None,
+        moves: Vec::new(),
         teams: work
             .into_values()
             .flatten()
@@ -218,6 +222,7 @@ pub async fn load(db: &Db, date: NaiveDate) -> Result<DayAfter> {
     let Planned {
         plan,
         teams: planned,
+        ..
     } = planned(db, date).await?;
     let picking_start_s = settings::picking_start_s(db).await?;
     let mut rules = settings::pay_rules(db).await?;

@@ -12,11 +12,11 @@
 //!   have another last hour's worth left (its estimate grows to what was picked plus that, and
 //!   the field says so); if not, it is taken as finished.
 //! - **A team** is the plan's (published, else draft, else the field map's, as the day after
-//!   reads it). A worker who has scanned belongs to their team in the plan — the manager's
-//!   word, so that moves just accepted count before the moved workers' first tray on their
-//!   new field — and one the plan does not name to the team whose field took their latest
-//!   tray. Who has not scanned is "not scanned yet": absent, late, or running trays (runners
-//!   do not scan).
+//!   reads it). A worker who has scanned picks for the team whose field took their latest
+//!   tray (where they are, whatever the plan said), else for their team in the plan; one an
+//!   accepted re-plan sent elsewhere counts for the team they were sent to until they scan a
+//!   tray after the moment it was read at (`db::plans::PlanMove`). Who has not scanned is
+//!   "not scanned yet": absent, late, or running trays (runners do not scan).
 //! - **Rates.** The last hour is the hour up to `at` (the time since the picking start when
 //!   that is shorter); the projected finish is `at` plus what the team has left at its last
 //!   hour's rate (its rate since the start when the last hour had no tray).
@@ -32,6 +32,7 @@ use chrono::NaiveDate;
 use serde::Serialize;
 
 use crate::day_after::{self, PlanRef, TeamPlan};
+use crate::db::plans::PlanMove;
 use crate::db::{Db, days, names, settings, speed_tallies, worker_model};
 use crate::error::{Error, Result};
 use crate::format::hours;
@@ -71,8 +72,10 @@ pub struct FieldToday {
 pub struct TeamToday {
     /// The team leader.
     pub team_leader: String,
-    /// Who has scanned a tray for it today.
+    /// Who picks for it now, having scanned a tray today.
     pub present: Vec<Person>,
+    /// Of them, who an accepted re-plan sent here and has not scanned since (walking over).
+    pub sent_here: Vec<Person>,
     /// Planned members who have not scanned a tray yet (absent, late, or running).
     pub absent: Vec<Person>,
     /// Kilograms an hour over the last hour.
@@ -367,9 +370,14 @@ pub async fn load(db: &Db, date: NaiveDate, at_s: Option<u32>) -> Result<Today> 
     check_ins.retain(|c| c.time_s <= at_s);
     let names = names::worker_names(db).await?;
     let model = worker_model::for_plan_date(db, date).await?;
-    let mut today = progress(&planned.teams, &check_ins, picking_start_s, at_s, &|id| {
-        names.of(id).to_owned()
-    });
+    let mut today = progress(
+        &planned.teams,
+        &planned.moves,
+        &check_ins,
+        picking_start_s,
+        at_s,
+        &|id| names.of(id).to_owned(),
+    );
     today.date = date;
     today.plan = planned.plan;
     let fruit_of = fruits(&planned.teams);
@@ -396,6 +404,7 @@ fn fruits(teams: &[TeamPlan]) -> HashMap<&str, importers::Fruit> {
 /// modelled speeds and the date are the caller's to fill in).
 pub(crate) fn progress(
     teams: &[TeamPlan],
+    moves: &[PlanMove],
     check_ins: &[CheckIn],
     picking_start_s: u32,
     at_s: u32,
@@ -448,17 +457,30 @@ pub(crate) fn progress(
         .enumerate()
         .flat_map(|(t, team)| team.members.iter().map(move |m| (m.as_str(), t)))
         .collect();
-    let team_now: BTreeMap<&str, Option<usize>> = by_worker
+    let sent: HashMap<&str, (usize, u32)> = moves
         .iter()
-        .map(|(w, ((_, field), ..))| {
-            let team = planned_in
-                .get(w)
-                .or_else(|| leader_of_field.get(field))
-                .copied();
-            (*w, team)
+        .filter_map(|m| {
+            let team = teams.iter().position(|t| t.leader == m.team_leader)?;
+            Some((m.worker_id.as_str(), (team, m.at_s)))
         })
         .collect();
-
+    // Per worker: the team they pick for now, and whether a re-plan sent them there and they
+    // have not scanned since.
+    let team_now: BTreeMap<&str, (Option<usize>, bool)> = by_worker
+        .iter()
+        .map(|(w, ((last_s, field), ..))| {
+            if let Some(&(team, at_s)) = sent.get(w)
+                && *last_s <= at_s
+            {
+                return (*w, (Some(team), true));
+            }
+            let team = leader_of_field
+                .get(field)
+                .or_else(|| planned_in.get(w))
+                .copied();
+            (*w, (team, false))
+        })
+        .collect();
     let kg = |g: u64| g as f64 / 1000.0;
     let elapsed_h = f64::from(at_s.saturating_sub(picking_start_s)) / 3600.0;
     let recent_h = f64::from(at_s - recent_from) / 3600.0;
@@ -539,7 +561,12 @@ pub(crate) fn progress(
         };
         let present: Vec<Person> = team_now
             .iter()
-            .filter(|(_, team)| **team == Some(t))
+            .filter(|(_, (team, _))| *team == Some(t))
+            .map(|(w, _)| person(w))
+            .collect();
+        let sent_here: Vec<Person> = team_now
+            .iter()
+            .filter(|(_, (team, sent))| *team == Some(t) && *sent)
             .map(|(w, _)| person(w))
             .collect();
         let absent: Vec<Person> = team
@@ -551,6 +578,7 @@ pub(crate) fn progress(
         team_days.push(TeamToday {
             team_leader: team.leader.clone(),
             present,
+            sent_here,
             absent,
             rate_kg_per_h: rate_last_hour,
             rate_since_start_kg_per_h: rate_since_start,
@@ -586,7 +614,7 @@ pub(crate) fn progress(
         .iter()
         .map(|(w, (_, trays, grams))| WorkerToday {
             person: person(w),
-            team_leader: team_now[w].map(|t| teams[t].leader.clone()),
+            team_leader: team_now[w].0.map(|t| teams[t].leader.clone()),
             trays: *trays,
             kg: kg(*grams),
             speed_today_g_per_s: speed_today.get(*w).copied(),
@@ -635,6 +663,41 @@ async fn updated_model(db: &Db, today: &Today, teams: &[TeamPlan]) -> Result<Wor
         .map_err(|e| Error::Invalid(e.to_string()))
 }
 
+/// The pace of a team's fields today: its observed rate (the last hour's, else since the
+/// start) over the summed modelled speeds of those picking there (not those a re-plan just
+/// sent, who have not picked there yet), at the fruit of its first field with fruit left;
+/// between a third and three times; 1 without a rate or a speed to compare. It carries what
+/// the model cannot know — a thin crop, heat, a long walk to the station — to everyone who
+/// picks there, movers too, and makes the re-plan's finish without moves the team's projected
+/// finish.
+fn pace(team: &TeamToday, work: &TeamWork, model: &WorkerModel) -> f64 {
+    let observed_kg_per_h = if team.rate_kg_per_h > 0.0 {
+        team.rate_kg_per_h
+    } else {
+        team.rate_since_start_kg_per_h
+    };
+    let Some(fruit) = work
+        .fields
+        .iter()
+        .find(|f| f.estimated_yield_g > 0)
+        .or(work.fields.first())
+        .map(|f| f.fruit)
+    else {
+        return 1.0;
+    };
+    let modelled_g_per_s: f64 = team
+        .present
+        .iter()
+        .filter(|p| !team.sent_here.contains(p))
+        .map(|p| model.speed_g_per_s(&p.worker_id, fruit))
+        .sum();
+    if observed_kg_per_h > 0.0 && modelled_g_per_s > 0.0 {
+        (observed_kg_per_h / 3.6 / modelled_g_per_s).clamp(1.0 / 3.0, 3.0)
+    } else {
+        1.0
+    }
+}
+
 /// Re-plans the rest of `today`: the remaining kg per field, the workers present in the teams
 /// they pick for now, their speeds updated with today's trays, each move costing
 /// `move_minutes`, at most `max_moves` of them (`planning::replan`).
@@ -673,9 +736,15 @@ pub async fn replan(
         .iter()
         .map(|t| t.present.iter().map(|p| p.worker_id.clone()).collect())
         .collect();
+    let pace: Vec<f64> = today
+        .teams
+        .iter()
+        .zip(&work)
+        .map(|(team, work)| pace(team, work, &model))
+        .collect();
     let move_cost_s = f64::from(move_minutes) * 60.0;
     let found = tokio::task::spawn_blocking(move || {
-        planning::replan(&work, &members, &model, move_cost_s, max_moves)
+        planning::replan(&work, &members, &model, &pace, move_cost_s, max_moves)
     })
     .await
     .map_err(|e| Error::Invalid(format!("re-planning stopped: {e}")))?;
@@ -837,7 +906,19 @@ pub async fn accept(
     let pay = settings::pay_rates_on(db, date).await?;
     let plan = crate::planner::rescore(db, &stored.plan, work, members, pay).await?;
     let detail = format!("moved {}", said.join("; "));
-    let new_id = crate::db::plans::publish_replan(db, &stored, &plan, &detail, actor).await?;
+    // The earlier re-plans' moves still in effect, and these.
+    let mut in_effect: Vec<PlanMove> = crate::db::plans::moves_of(db, plan_id)
+        .await?
+        .into_iter()
+        .filter(|m| !moves.iter().any(|(w, _)| *w == m.worker_id))
+        .collect();
+    in_effect.extend(moves.iter().map(|(worker_id, to)| PlanMove {
+        worker_id: worker_id.clone(),
+        team_leader: to.clone(),
+        at_s: today.at_s,
+    }));
+    let new_id =
+        crate::db::plans::publish_replan(db, &stored, &plan, &in_effect, &detail, actor).await?;
     Ok(Accepted {
         plan_id: new_id,
         superseded: plan_id,

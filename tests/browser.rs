@@ -62,7 +62,7 @@ const WIDTHS: [u32; 2] = [1366, 360];
 
 /// At each of [`WIDTHS`]: every input in its column, nothing scrolling sideways; saves a
 /// screenshot of each (`NAME-WIDTH`), and leaves the window at `back_to` px wide.
-async fn assert_lays_out(browser: &Browser, name: &str, back_to: u32) {
+pub(crate) async fn assert_lays_out(browser: &Browser, name: &str, back_to: u32) {
     for width in WIDTHS {
         browser.set_window(width, 1000).await;
         let problems = browser.layout_problems().await;

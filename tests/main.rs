@@ -9,6 +9,7 @@ mod backup;
 mod browser;
 mod browser_jobs;
 mod browser_print;
+mod browser_today;
 mod cli;
 mod db;
 mod faults;

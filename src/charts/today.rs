@@ -77,12 +77,7 @@ pub fn today_svg(lines: &[PickedLine], at_h: f64) -> Result<String, ChartError> 
                 .label(line.field_id.clone())
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], colour));
             if let Some(planned) = line.planned {
-                chart.draw_series(DashedLineSeries::new(
-                    planned,
-                    6,
-                    4,
-                    colour.stroke_width(1),
-                ))?;
+                chart.draw_series(DashedLineSeries::new(planned, 6, 4, colour.stroke_width(1)))?;
             }
         }
         chart

@@ -27,7 +27,7 @@ use crate::error::{Error, Result};
 use crate::on_pool;
 
 /// Every stored table, parents before children (the order rows are written and restored in).
-pub const TABLES: [&str; 33] = [
+pub const TABLES: [&str; 34] = [
     "workers",
     "fields",
     "imports",
@@ -50,6 +50,7 @@ pub const TABLES: [&str; 33] = [
     "plan_members",
     "plan_fields",
     "plan_absences",
+    "plan_moves",
     "runner_splits",
     "settings",
     "minimum_wages",

@@ -6,6 +6,9 @@
 //! - **The day's end** is the last team's finish (the execution time of §4.2 over what is
 //!   left). A team's time is Eq. 1 over its remaining grams: Σ over its fruits of remaining
 //!   yield ÷ the members' summed speed at that fruit, as the evening's plan computes it.
+//! - **A field's pace.** Every speed at a team's fields is the model's times the team's
+//!   `pace` (the caller's: `crate::today` gives its observed rate over the modelled one), so
+//!   that what the model cannot know of a field today slows or speeds its movers too.
 //! - **A move's cost.** A moved worker picks nothing for `move_cost_s` (the farm's setting),
 //!   then picks at their speed in the new team. For a team of one fruit this is exact: with
 //!   stayers' speed `S`, movers' speed `s` and `R` grams left, the team finishes at `R ÷ S` if
@@ -102,6 +105,8 @@ struct Day {
     speeds: Vec<[f64; 4]>,
     /// Per worker, the team they pick for now.
     origin: Vec<usize>,
+    /// Per team, the pace of its fields: every speed there times this.
+    pace: Vec<f64>,
     move_cost_s: f64,
 }
 
@@ -117,7 +122,8 @@ impl Day {
                 .enumerate()
                 .map(|(i, &(fruit, grams))| {
                     let grams = if i == 0 { grams + extra_g } else { grams };
-                    let speed = stayers[fruit] + if with_movers { movers[fruit] } else { 0.0 };
+                    let speed = self.pace[team]
+                        * (stayers[fruit] + if with_movers { movers[fruit] } else { 0.0 });
                     if speed > 1e-12 {
                         grams / speed
                     } else {
@@ -130,7 +136,7 @@ impl Day {
         if movers.iter().all(|&s| s <= 1e-12) || alone <= self.move_cost_s {
             return alone;
         }
-        time(movers[left[0].0] * self.move_cost_s, true)
+        time(self.pace[team] * movers[left[0].0] * self.move_cost_s, true)
     }
 
     /// Adds (`sign` 1) or takes away (−1) worker `w` at `team` in `sums`.
@@ -368,11 +374,13 @@ fn better_by(a: (f64, usize), b: (f64, usize), gain_s: f64) -> bool {
 
 /// Re-plans the rest of the day: `teams` with their *remaining* grams per field (in the order
 /// they are picked), `members[i]` the workers picking for `teams[i]` now, their speeds from
-/// `model`; at most `max_moves` workers moved, each losing `move_cost_s`. See the module doc.
+/// `model` times `pace[i]` while they pick there (1 for the model as it is; missing: 1); at
+/// most `max_moves` workers moved, each losing `move_cost_s`. See the module doc.
 pub fn replan<M: SpeedModel + ?Sized>(
     teams: &[TeamWork],
     members: &[Vec<String>],
     model: &M,
+    pace: &[f64],
     move_cost_s: f64,
     max_moves: usize,
 ) -> Replan {
@@ -409,6 +417,14 @@ pub fn replan<M: SpeedModel + ?Sized>(
             .iter()
             .enumerate()
             .flat_map(|(team, m)| std::iter::repeat_n(team, m.len()))
+            .collect(),
+        pace: (0..teams.len())
+            .map(|t| {
+                pace.get(t)
+                    .copied()
+                    .filter(|p| p.is_finite() && *p > 0.0)
+                    .unwrap_or(1.0)
+            })
             .collect(),
         move_cost_s: move_cost_s.max(0.0),
     };

@@ -59,7 +59,7 @@ fn a_teams_projected_finish_is_its_last_hours_rate_over_what_is_left() {
         scan("w2", "A1", "7:40", 12),
         scan("w1", "A1", "8:00", 12),
     ];
-    let today = progress(&teams(), &scans, at("6:00"), at("8:00"), &|id| {
+    let today = progress(&teams(), &[], &scans, at("6:00"), at("8:00"), &|id| {
         id.to_uppercase()
     });
     let ana = &today.teams[0];
@@ -107,7 +107,7 @@ fn a_field_that_yields_more_than_estimated_grows_its_estimate_and_never_has_nega
         scan("w4", "D1", "7:30", 6),
         scan("w1", "A2", "6:20", 25),
     ];
-    let today = progress(&teams(), &scans, at("6:00"), at("8:00"), &|id| {
+    let today = progress(&teams(), &[], &scans, at("6:00"), at("8:00"), &|id| {
         id.to_owned()
     });
     let d1 = today.fields.iter().find(|f| f.field_id == "D1").unwrap();
@@ -128,27 +128,35 @@ fn a_field_that_yields_more_than_estimated_grows_its_estimate_and_never_has_nega
 }
 
 #[test]
-fn a_worker_counts_for_their_planned_team_and_one_not_planned_where_they_last_picked() {
-    // w4, planned for Dimitar, picked a tray on Ana's A1 at 7:30: still Dimitar's (the plan
-    // is the manager's word). w9, in no team, picked on A1 last: Ana's.
+fn a_worker_counts_where_they_last_picked_and_one_sent_by_a_re_plan_where_they_were_sent() {
+    // w4, planned for Dimitar, picked a tray on Ana's A1 at 7:30: Ana's now. w1, planned for
+    // Ana, was sent to Dimitar's by a re-plan read at 7:45 and has not scanned since: his.
+    // w2 was sent there too but scanned on A1 at 7:50, after: Ana's.
     let scans = [
         scan("w4", "D1", "6:40", 4),
         scan("w4", "A1", "7:30", 4),
-        scan("w9", "D1", "6:50", 4),
-        scan("w9", "A1", "7:40", 4),
+        scan("w1", "A1", "7:40", 4),
+        scan("w2", "A1", "7:50", 4),
     ];
-    let today = progress(&teams(), &scans, at("6:00"), at("8:00"), &|id| {
-        id.to_owned()
-    });
-    let ids = |t: usize| -> Vec<&str> {
-        today.teams[t]
-            .present
-            .iter()
-            .map(|p| p.worker_id.as_str())
-            .collect()
+    let sent = |w: &str| PlanMove {
+        worker_id: w.into(),
+        team_leader: "Dimitar Stan".into(),
+        at_s: at("7:45"),
     };
-    assert_eq!(ids(0), ["w9"]);
-    assert_eq!(ids(1), ["w4"]);
+    let today = progress(
+        &teams(),
+        &[sent("w1"), sent("w2")],
+        &scans,
+        at("6:00"),
+        at("8:00"),
+        &|id| id.to_owned(),
+    );
+    let ids =
+        |people: &[Person]| -> Vec<String> { people.iter().map(|p| p.worker_id.clone()).collect() };
+    assert_eq!(ids(&today.teams[0].present), ["w2", "w4"]);
+    assert_eq!(ids(&today.teams[1].present), ["w1"]);
+    assert_eq!(ids(&today.teams[1].sent_here), ["w1"]);
+    assert!(today.teams[0].sent_here.is_empty());
     assert!(today.teams[1].absent.is_empty(), "w4 scanned: not absent");
     let team_of = |w: &str| {
         today
@@ -157,8 +165,8 @@ fn a_worker_counts_for_their_planned_team_and_one_not_planned_where_they_last_pi
             .find(|x| x.person.worker_id == w)
             .and_then(|x| x.team_leader.clone())
     };
-    assert_eq!(team_of("w9").as_deref(), Some("Ana Horvat"));
-    assert_eq!(team_of("w4").as_deref(), Some("Dimitar Stan"));
+    assert_eq!(team_of("w4").as_deref(), Some("Ana Horvat"));
+    assert_eq!(team_of("w1").as_deref(), Some("Dimitar Stan"));
 }
 
 #[test]
@@ -166,7 +174,7 @@ fn only_the_scans_by_the_moment_asked_count() {
     let scans = [scan("w1", "A1", "6:30", 12), scan("w1", "A1", "9:30", 12)];
     let mut early: Vec<CheckIn> = scans.to_vec();
     early.retain(|c| c.time_s <= at("8:00"));
-    let today = progress(&teams(), &early, at("6:00"), at("8:00"), &|id| {
+    let today = progress(&teams(), &[], &early, at("6:00"), at("8:00"), &|id| {
         id.to_owned()
     });
     assert_eq!(today.teams[0].picked_kg, 12.0);

@@ -375,9 +375,45 @@ pub async fn publish(db: &Db, plan_id: i64, actor: &str) -> Result<Option<Public
     Ok(outcome)
 }
 
-/// Publishes `plan` as a new version of its date in place of `published_id`, which becomes
+/// A worker a re-plan of the rest of a day moved, kept with the version it published: they
+/// count for `team_leader`'s team until they scan a tray after `at_s` (`crate::today`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct PlanMove {
+    /// The worker.
+    pub worker_id: String,
+    /// The team leader they were sent to.
+    pub team_leader: String,
+    /// The moment of the day the re-plan was read at, seconds after midnight.
+    pub at_s: u32,
+}
+
+/// The moves in effect with plan `plan_id` (a re-plan's version), by worker.
+#[tracing::instrument(skip(db))]
+pub async fn moves_of(db: &Db, plan_id: i64) -> Result<Vec<PlanMove>> {
+    let rows: Vec<(String, String, i32)> = on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT worker_id, team_leader, at_s FROM plan_moves WHERE plan_id = $1 ORDER BY worker_id",
+        )
+        .bind(plan_id)
+        .fetch_all(pool)
+        .await?
+    });
+    rows.into_iter()
+        .map(|(worker_id, team_leader, at_s)| {
+            Ok(PlanMove {
+                worker_id,
+                team_leader,
+                at_s: u32::try_from(at_s)
+                    .map_err(|_| Error::Corrupt(format!("a plan move at {at_s} s")))?,
+            })
+        })
+        .collect()
+}
+
+/// Publishes `plan` as a new version of its date in place of `published`, which becomes
 /// superseded (kept, as every earlier publication is), with `published`'s basis (absences
-/// and comparison); the audit trail records `detail` as a re-plan by `actor`. All of it or
+/// and comparison) and `moves` in effect (the re-plan's, and the earlier ones it carries);
+/// the audit trail records `detail` as a re-plan by `actor`. All of it or
 /// nothing: [`Error::Conflict`] when `published_id` is no longer the date's published plan.
 /// Returns the new plan's id. The date's draft, if any, stays.
 #[tracing::instrument(skip(db, plan, published), fields(date = %plan.date))]
@@ -385,6 +421,7 @@ pub async fn publish_replan(
     db: &Db,
     published: &StoredPlan,
     plan: &Plan,
+    moves: &[PlanMove],
     detail: &str,
     actor: &str,
 ) -> Result<i64> {
@@ -429,6 +466,17 @@ pub async fn publish_replan(
                 .bind(worker)
                 .execute(&mut *conn)
                 .await?;
+        }
+        for moved in moves {
+            sqlx::query(
+                "INSERT INTO plan_moves (plan_id, worker_id, team_leader, at_s) VALUES ($1, $2, $3, $4)",
+            )
+            .bind(plan_id)
+            .bind(&moved.worker_id)
+            .bind(&moved.team_leader)
+            .bind(moved.at_s as i32)
+            .execute(&mut *conn)
+            .await?;
         }
         plan_id
     });

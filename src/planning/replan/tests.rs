@@ -20,12 +20,35 @@ fn a_team_far_behind_gets_the_fewest_helpers_that_bring_the_end_forward_most() {
     ];
     let members = [ids(&["a1", "a2"]), ids(&["d1", "d2"])];
     let model = TableModel::new(5.0);
-    let replan = replan(&teams, &members, &model, 900.0, 10);
+    let replan = replan(&teams, &members, &model, &[], 900.0, 10);
     assert_eq!(replan.moves.len(), 1, "{replan:?}");
     assert_eq!((replan.moves[0].from, replan.moves[0].to), (1, 0));
     assert!((replan.end_before_s() - 3_600.0).abs() < 1e-9);
     assert!((replan.end_after_s() - 2_700.0).abs() < 1e-9, "{replan:?}");
     assert!((replan.finish_after_s[1] - 800.0).abs() < 1e-9);
+}
+
+#[test]
+fn a_slow_fields_pace_slows_its_movers_too() {
+    // Ana's field picks at half the model's pace: 36 kg at 2 × 5 × 0.5 g/s is 7,200 s. d1
+    // moving there picks at 2.5 g/s after the walk: (36,000 + 2.5·900) ÷ 7.5 = 5,100 s, and
+    // Dimitar's 4 kg at 5 g/s is 800 s.
+    let teams = [
+        team("Ana", &[("a", S, 36_000)]),
+        team("Dimitar", &[("d", S, 4_000)]),
+    ];
+    let members = [ids(&["a1", "a2"]), ids(&["d1", "d2"])];
+    let replan = replan(
+        &teams,
+        &members,
+        &TableModel::new(5.0),
+        &[0.5, 1.0],
+        900.0,
+        10,
+    );
+    assert!((replan.end_before_s() - 7_200.0).abs() < 1e-9, "{replan:?}");
+    assert_eq!(replan.moves.len(), 1, "{replan:?}");
+    assert!((replan.end_after_s() - 5_100.0).abs() < 1e-9, "{replan:?}");
 }
 
 #[test]
@@ -36,7 +59,7 @@ fn a_mover_who_would_arrive_after_the_team_finishes_is_not_sent() {
         team("Dimitar", &[("d", S, 1_000)]),
     ];
     let members = [ids(&["a1", "a2"]), ids(&["d1", "d2"])];
-    let replan = replan(&teams, &members, &TableModel::new(5.0), 900.0, 10);
+    let replan = replan(&teams, &members, &TableModel::new(5.0), &[], 900.0, 10);
     assert!(replan.moves.is_empty(), "{replan:?}");
     assert_eq!(replan.finish_before_s, replan.finish_after_s);
 }
@@ -48,7 +71,7 @@ fn no_moves_allowed_proposes_nothing() {
         team("Dimitar", &[("d", S, 4_000)]),
     ];
     let members = [ids(&["a1", "a2"]), ids(&["d1", "d2"])];
-    let replan = replan(&teams, &members, &TableModel::new(5.0), 900.0, 0);
+    let replan = replan(&teams, &members, &TableModel::new(5.0), &[], 900.0, 0);
     assert!(replan.moves.is_empty());
     assert_eq!(replan.end_before_s(), replan.end_after_s());
 }
@@ -61,7 +84,7 @@ fn a_gain_under_a_minute_proposes_nothing() {
         team("Dimitar", &[("d", S, 34_000)]),
     ];
     let members = [ids(&["a1", "a2"]), ids(&["d1", "d2"])];
-    let replan = replan(&teams, &members, &TableModel::new(5.0), 900.0, 10);
+    let replan = replan(&teams, &members, &TableModel::new(5.0), &[], 900.0, 10);
     assert!(replan.moves.is_empty(), "{replan:?}");
 }
 
@@ -74,7 +97,7 @@ fn a_team_with_nothing_left_lends_all_but_one_and_a_team_without_pickers_is_staf
     ];
     let members = [Vec::new(), ids(&["d1", "d2", "d3"])];
     let model = TableModel::new(2.0);
-    let replan = replan(&teams, &members, &model, 600.0, 10);
+    let replan = replan(&teams, &members, &model, &[], 600.0, 10);
     assert!(replan.end_before_s().is_infinite());
     assert_eq!(replan.moves.len(), 2, "{replan:?}");
     // Two arrive after 600 s and pick 10 kg at 4 g/s: 600 + 2,500 s; one stays.
@@ -96,7 +119,7 @@ fn a_mover_at_another_fruit_picks_at_their_speed_there() {
         .known("r1", S, 1.0, 0)
         .known("r2", R, 4.0, 3)
         .known("r2", S, 1.0, 0);
-    let replan = replan(&teams, &members, &model, 300.0, 10);
+    let replan = replan(&teams, &members, &model, &[], 300.0, 10);
     // Ana's alone: 20,000 ÷ 5 = 4,000 s. With r1: (20,000 + 300) ÷ 6 = 3,383 s; with both:
     // (20,000 + 600) ÷ 7 = 2,943 s, and Radu's team never finishes. So one moves.
     assert_eq!(replan.moves.len(), 1, "{replan:?}");
@@ -200,7 +223,7 @@ fn a_re_plan_of_a_small_day_takes_the_fewest_moves_for_its_end_and_comes_close_t
             members[rng.gen_range(0..3)].push(id);
         }
         let cost_s = rng.gen_range(0.0..1_800.0);
-        let found = replan(&teams, &members, &model, cost_s, usize::MAX);
+        let found = replan(&teams, &members, &model, &[], cost_s, usize::MAX);
         let by_moves = exhaustive(&teams, &members, &model, cost_s);
         let before = found.end_before_s();
         assert_eq!(before, by_moves[0]);
@@ -269,7 +292,7 @@ fn a_re_plan_never_ends_later_than_none() {
             members[rng.gen_range(0..4)].push(id);
         }
         let max_moves = rng.gen_range(0..5);
-        let found = replan(&teams, &members, &model, 900.0, max_moves);
+        let found = replan(&teams, &members, &model, &[], 900.0, max_moves);
         assert!(
             found.end_after_s() <= found.end_before_s() + SAME_S,
             "{found:?}"
