@@ -1,6 +1,7 @@
 //! RR3 for 600 workers and 40 fields in 20 teams (issue 4: under 20 ms), and `opt` on the
 //! same day (issue 13: within 1 % of the lower bound in 200 ms), with the curves of its gap
-//! to the bound against its evaluation budget and against its wall-clock cap printed first.
+//! to the bound against its evaluation budget and against its wall-clock cap printed first;
+//! and the re-plan of the rest of that day (issue 31: under 1 s).
 
 use std::time::{Duration, Instant};
 
@@ -8,6 +9,7 @@ use chrono::NaiveDate;
 use criterion::{Criterion, criterion_group, criterion_main};
 use harvest::planning::{
     FieldWork, Method, PlanOptions, TeamWork, allocate, best_possible_s, plan, relaxed_bound_s,
+    replan,
 };
 use harvest::workforce::{PickingDay, WorkerModel, WorkerModelParams};
 use importers::Fruit;
@@ -158,5 +160,52 @@ fn opt(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, rr3, opt);
+/// The same day at mid-morning: RR3's teams, each field with 10–90 % of its estimate left,
+/// so that some teams are nearly done and others far behind; re-planned with up to 20 moves
+/// of 15 minutes.
+fn rest_of_the_day(c: &mut Criterion) {
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    let (model, workers) = model(&mut rng);
+    let teams = teams(&mut rng);
+    let members = allocate(
+        Method::Rr3,
+        &teams,
+        &workers,
+        &model,
+        &PlanOptions::default(),
+    )
+    .unwrap()
+    .members;
+    let left: Vec<TeamWork> = teams
+        .iter()
+        .map(|t| TeamWork {
+            team_leader: t.team_leader.clone(),
+            fields: t
+                .fields
+                .iter()
+                .map(|f| FieldWork {
+                    estimated_yield_g: (f.estimated_yield_g as f64 * rng.gen_range(0.1..0.9))
+                        as u64,
+                    ..f.clone()
+                })
+                .collect(),
+        })
+        .collect();
+    let found = replan(&left, &members, &model, &[], 900.0, 20);
+    println!(
+        "re-plan of the rest of the day: {} moves, the end {:.0} s → {:.0} s from now",
+        found.moves.len(),
+        found.end_before_s(),
+        found.end_after_s()
+    );
+    let mut group = c.benchmark_group("planning");
+    group.sample_size(10);
+    group.bench_function(
+        "re-plan the rest of the day, 600 workers, 20 teams, 20 moves",
+        |b| b.iter(|| replan(&left, &members, &model, &[], 900.0, 20)),
+    );
+    group.finish();
+}
+
+criterion_group!(benches, rr3, opt, rest_of_the_day);
 criterion_main!(benches);

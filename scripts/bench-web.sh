@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Load figures for BENCHMARKS.md ("Web under load"): the plan page, the team-leader page and
-# the others under 100 concurrent connections (wrk, loopback) on a generated 600-worker season, while
+# Load figures for BENCHMARKS.md ("Web under load"): the plan page, the team-leader page,
+# the Today page and the others under 100 concurrent connections (wrk, loopback) on a generated 600-worker season, while
 # nightly imports of one day's check-ins are pushed to POST /api/v1/imports alongside.
 # Not a test (nothing here can fail a build): run it by hand.
 #
@@ -142,6 +142,8 @@ load "day-after page /day/$day" "/day/$day" "$manager_cookie"
 # position 0), so that the team is read for the leader's authorisation too.
 load "job state /api/v1/jobs (leader)" "/api/v1/jobs?key=runners/$plan_id/0" "$leader_cookie"
 echo "== one nightly file at a time on the idle server again (rows s): $(push "${nightly[10]}"), $(push "${nightly[11]}")"
+# The Today page of the planned day, now that its scans are in, read at mid-morning.
+load "Today page /today/$plan_date" "/today/$plan_date?at=10:00" "$manager_cookie"
 # The price of asking the database for the session on every request (what two servers on one
 # database would need for a logout to be seen at once): the same server, same sessions,
 # with --session-cache-s 0 instead of the default 5 s.

@@ -175,6 +175,8 @@ pub struct TodayReplan {
     pub end_before_s: Option<u32>,
     /// The day's end with the moves.
     pub end_after_s: Option<u32>,
+    /// Whether the search stopped at its budget (`planning::MOST_EVALUATIONS`).
+    pub stopped_early: bool,
 }
 
 impl TodayReplan {
@@ -216,8 +218,13 @@ impl TodayReplan {
                 format!("{names} from {from}'s team to {to}'s")
             })
             .collect();
+        let cut = if self.stopped_early {
+            " The search stopped at its budget: fewer moves or a later look may find more."
+        } else {
+            ""
+        };
         format!(
-            "Move {}: the day ends {} instead of {}.",
+            "Move {}: the day ends {} instead of {}.{cut}",
             parts.join("; "),
             clock(self.end_after_s),
             clock(self.end_before_s)
@@ -774,11 +781,13 @@ pub async fn replan(
         finish_after_s: found.finish_after_s.iter().map(|&s| at(s)).collect(),
         end_before_s: at(found.end_before_s()),
         end_after_s: at(found.end_after_s()),
+        stopped_early: found.stopped_early,
     })
 }
 
-/// The most moves one acceptance may make: more than any farm's crew.
-pub const MOST_MOVES: usize = 2_000;
+/// The most moves one re-plan may propose or one acceptance make: more than a farm sends
+/// across its fields at once.
+pub const MOST_MOVES: usize = 200;
 
 /// What accepting a re-plan did.
 #[derive(Clone, Debug, PartialEq, Serialize)]

@@ -23,8 +23,8 @@ pub struct TodayArgs {
     /// forward most.
     #[arg(long)]
     pub replan: bool,
-    /// With --replan: the most workers it may move.
-    #[arg(long, value_name = "N", default_value_t = 20, requires = "replan")]
+    /// With --replan: the most workers it may move (at most 200).
+    #[arg(long, value_name = "N", default_value_t = 20, requires = "replan", value_parser = parse_moves)]
     pub max_moves: usize,
     /// With --replan: the minutes a move between fields loses (default: the farm's setting,
     /// else 15).
@@ -40,6 +40,19 @@ pub struct TodayArgs {
     /// re-plan's ends at the speeds updated with today's trays.
     #[arg(long)]
     pub json: bool,
+}
+
+fn parse_moves(text: &str) -> std::result::Result<usize, String> {
+    text.trim()
+        .parse::<usize>()
+        .ok()
+        .filter(|n| *n <= today::MOST_MOVES)
+        .ok_or_else(|| {
+            format!(
+                "'{text}' is not a number of moves from 0 to {}",
+                today::MOST_MOVES
+            )
+        })
 }
 
 fn parse_clock(text: &str) -> std::result::Result<u32, String> {

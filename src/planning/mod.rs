@@ -49,7 +49,7 @@ pub use plan::{
     Allocation, Method, Plan, PlanOptions, PlannedTeam, PlannedWorker, allocate, plan, plan_each,
     plan_each_and_score, score,
 };
-pub use replan::{MIN_GAIN_S, Move, Replan, replan};
+pub use replan::{MIN_GAIN_S, MOST_EVALUATIONS, Move, Replan, replan};
 pub use replay::{
     KruskalWallis, MethodSummary, Metric, MetricQuartiles, Replay, ReplayDay, ReplayRow,
     SkippedDay, replay,

@@ -40,6 +40,10 @@ use super::{SpeedModel, TeamWork};
 /// The least gain in the day's end, in seconds, for which a re-plan proposes moves.
 pub const MIN_GAIN_S: f64 = 60.0;
 
+/// The most allocations one re-plan tries: its bound in time (about a second at the most on
+/// these machines, whatever the day's size or the moves allowed); a search cut short says so.
+pub const MOST_EVALUATIONS: u64 = 4_000_000;
+
 /// The most single moves whose pairs the search also tries (a small day: 30 workers of 7
 /// teams); a larger day is searched one move at a time.
 const PAIRED_MOVES: usize = 210;
@@ -72,6 +76,8 @@ pub struct Replan {
     pub finish_before_s: Vec<f64>,
     /// Each team's finish with the moves.
     pub finish_after_s: Vec<f64>,
+    /// Whether the search stopped at [`MOST_EVALUATIONS`] (a larger budget may gain more).
+    pub stopped_early: bool,
 }
 
 impl Replan {
@@ -108,9 +114,16 @@ struct Day {
     /// Per team, the pace of its fields: every speed there times this.
     pace: Vec<f64>,
     move_cost_s: f64,
+    /// Allocations tried so far, against [`MOST_EVALUATIONS`].
+    evaluations: std::cell::Cell<u64>,
 }
 
 impl Day {
+    /// Whether the search has tried as many allocations as it may.
+    fn spent(&self) -> bool {
+        self.evaluations.get() >= MOST_EVALUATIONS
+    }
+
     /// A team's finish with members of summed speeds `sums`.
     fn finish_s(&self, team: usize, (stayers, movers): &Sums) -> f64 {
         let left = &self.remaining[team];
@@ -175,6 +188,7 @@ impl State<'_> {
     /// The teams' finishes were `changes` (worker, to team) made, one after another; `None`
     /// when they would leave a team with members without any (as a move by hand may not).
     fn trial(&self, changes: &[(usize, usize)]) -> Option<Vec<f64>> {
+        self.day.evaluations.set(self.day.evaluations.get() + 1);
         let mut touched: Vec<(usize, Sums, usize)> = Vec::with_capacity(4);
         let mut team_of: Vec<(usize, usize)> = Vec::with_capacity(2);
         for &(w, to) in changes {
@@ -230,6 +244,9 @@ impl State<'_> {
             let mut best: Option<((f64, usize), Vec<f64>, Changes)> = None;
             let current = key(&self.finishes);
             for changes in self.neighbours(max_moves) {
+                if self.day.spent() {
+                    break;
+                }
                 let Some(trial) = self.trial(&changes) else {
                     continue;
                 };
@@ -285,6 +302,9 @@ impl State<'_> {
                         continue;
                     }
                     for to in (0..self.sums.len()).filter(|&t| t != day.origin[w]) {
+                        if day.spent() {
+                            return None;
+                        }
                         if day.remaining[to].is_empty() {
                             continue;
                         }
@@ -427,6 +447,7 @@ pub fn replan<M: SpeedModel + ?Sized>(
             })
             .collect(),
         move_cost_s: move_cost_s.max(0.0),
+        evaluations: std::cell::Cell::new(0),
     };
     let mut sums: Vec<Sums> = vec![([0.0; 4], [0.0; 4]); teams.len()];
     for (w, &team) in day.origin.iter().enumerate() {
@@ -452,7 +473,7 @@ pub fn replan<M: SpeedModel + ?Sized>(
         .filter(|c| c.len() == 1)
         .collect();
     if starts.len() <= RESTARTED_MOVES {
-        for start in &starts {
+        for start in starts.iter().take_while(|_| !day.spent()) {
             let mut from = state.clone();
             let Some(trial) = from.trial(start) else {
                 continue;
@@ -470,11 +491,13 @@ pub fn replan<M: SpeedModel + ?Sized>(
     let after = state.finishes.clone();
     let gain = latest(&before) - latest(&after);
     let worth = gain >= MIN_GAIN_S || (latest(&before).is_infinite() && latest(&after).is_finite());
+    let stopped_early = day.spent();
     if !worth || state.moved() == 0 {
         return Replan {
             moves: Vec::new(),
             finish_after_s: before.clone(),
             finish_before_s: before,
+            stopped_early,
         };
     }
     let mut moves: Vec<Move> = (0..workers.len())
@@ -490,6 +513,7 @@ pub fn replan<M: SpeedModel + ?Sized>(
         moves,
         finish_before_s: before,
         finish_after_s: after,
+        stopped_early,
     }
 }
 

@@ -210,6 +210,7 @@ fn a_re_plans_summary_names_the_moves_and_the_ends() {
         finish_after_s: vec![],
         end_before_s: Some(at("12:40")),
         end_after_s: Some(at("11:55")),
+        stopped_early: false,
     };
     assert_eq!(
         replan.summary(),
