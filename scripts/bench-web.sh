@@ -39,6 +39,8 @@ echo "== database: ${db%%\?*}"
 # that the check-ins held back below really are missing until they are pushed.
 "$harvest" sample-data --out "$work/season" --seed 1 --workers 600 --fields 40 \
     --team-leaders 20 --days 60 --xlsx-weeks 0 > /dev/null
+# The last day's morning push is the Today page's (scripts/bench-today.sh), not a nightly file.
+rm -f "$work/season"/checkins_*_morning.csv
 # The last 12 days' check-ins are held back: they are the nightly files pushed while the
 # pages are under load (and one on an idle server, for comparison).
 mkdir "$work/nightly"

@@ -43,6 +43,9 @@ use importers::CheckIn;
 /// One hour, the window of a team's recent rate.
 pub const LAST_HOUR_S: u32 = 3600;
 
+/// The chart's lines keep one point per this many seconds of the day.
+const LINE_STEP_S: u32 = 300;
+
 /// A worker as the page names them.
 pub use crate::day_after::Person;
 
@@ -116,7 +119,8 @@ pub struct WorkerToday {
 pub struct FieldLine {
     /// The field.
     pub field_id: String,
-    /// (seconds after midnight, kg picked by then) at each tray, from the picking start.
+    /// (seconds after midnight, kg picked by then) from the picking start, at the last tray of
+    /// each five minutes with one.
     pub picked: Vec<(u32, f64)>,
     /// The plan's line: from the picking start to the team's planned finish, picking the
     /// field's estimate at the team's planned pace (its share of the team's ept).
@@ -524,12 +528,19 @@ pub(crate) fn progress(
             });
             let mut scans = got.scans.clone();
             scans.sort_unstable();
-            let mut sum = 0;
+            // One point per tray would be thousands a field by noon: the kg picked at the last
+            // tray of each few minutes draws the same line.
             let mut picked = vec![(picking_start_s.min(at_s), 0.0)];
-            picked.extend(scans.iter().map(|&(time, g)| {
+            let mut sum = 0;
+            for (i, &(time, g)) in scans.iter().enumerate() {
                 sum += g;
-                (time, kg(sum))
-            }));
+                let last_of_its_span = scans
+                    .get(i + 1)
+                    .is_none_or(|next| next.0 / LINE_STEP_S != time / LINE_STEP_S);
+                if last_of_its_span {
+                    picked.push((time, kg(sum)));
+                }
+            }
             let planned = team
                 .ept_s
                 .filter(|e| e.is_finite() && team_estimate_g > 0)

@@ -1,14 +1,15 @@
-//! The Today page (managers only), linked from the overview while a published plan's day is
-//! under way: the day so far per team, field and worker (`crate::today`) with the chart of
+//! The Today page (managers only; kept like the day-after page, `kept`), linked from the
+//! overview while a published plan's day is under way: the day so far per team, field and worker (`crate::today`) with the chart of
 //! picked kg against the plan's line, a re-plan of the rest of the day on request, and the
 //! form that accepts it as the plan's new published version. `GET /today` opens the latest
 //! day with scans; `GET /api/v1/today/{date}` gives `harvest today --json`'s document by API
 //! token.
 
 use askama::Template;
+use axum::body::Bytes;
 use axum::extract::{Form, Path, Query, State};
 use axum::http::StatusCode;
-use axum::response::{IntoResponse, Redirect, Response};
+use axum::response::{Html, IntoResponse, Redirect, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
 use chrono::NaiveDate;
@@ -16,6 +17,7 @@ use serde::Deserialize;
 
 use super::auth::{ApiManager, Manager};
 use super::error::{ApiError, WebError};
+use super::kept::pay_fingerprint;
 use super::{AppState, embed_chart, render};
 use crate::charts::{PickedLine, today_svg};
 use crate::db::pay as pay_db;
@@ -197,7 +199,21 @@ async fn page(
     Query(query): Query<TodayQuery>,
 ) -> Result<Response, WebError> {
     let date = date_of(&date)?;
-    Ok(render(&view(&state, user, date, &query).await?)?.into_response())
+    // Kept by what it was worked out from: the check-ins, the plan, the settings and the model
+    // (`kept`), so that a page under load is read once per change.
+    let fingerprint = pay_fingerprint(&state.db).await?;
+    let key = format!(
+        "today/{}/{date}/{}/{}/{}/{}",
+        user.login, query.at, query.replan, query.max_moves, query.accepted
+    );
+    if let Some(html) = state.pay_pages.get(&key, &fingerprint) {
+        return Ok(Html(html).into_response());
+    }
+    let html = render(&view(&state, user, date, &query).await?)?.0;
+    state
+        .pay_pages
+        .put(key, fingerprint, Bytes::from(html.clone()));
+    Ok(Html(html).into_response())
 }
 
 /// An acceptance as sent: the moment the re-plan was read at and its moves, as JSON pairs of
