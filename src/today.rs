@@ -102,8 +102,10 @@ pub struct WorkerToday {
     /// Who.
     #[serde(flatten)]
     pub person: Person,
-    /// The team they pick for now (the plan's, else their latest tray's field's).
+    /// The team they pick for now (see the module doc).
     pub team_leader: Option<String>,
+    /// The field of their latest tray.
+    pub last_field_id: String,
     /// Trays so far.
     pub trays: u64,
     /// Kilograms so far.
@@ -393,13 +395,8 @@ pub async fn load(db: &Db, date: NaiveDate, at_s: Option<u32>) -> Result<Today> 
     today.plan = planned.plan;
     let fruit_of = fruits(&planned.teams);
     for worker in &mut today.workers {
-        let last_fruit = check_ins
-            .iter()
-            .filter(|c| c.worker_id == worker.person.worker_id)
-            .max_by_key(|c| c.time_s)
-            .and_then(|c| fruit_of.get(c.field_id.as_str()).copied());
-        worker.modelled_g_per_s =
-            last_fruit.map(|f| model.speed_g_per_s(&worker.person.worker_id, f));
+        let fruit = fruit_of.get(worker.last_field_id.as_str()).copied();
+        worker.modelled_g_per_s = fruit.map(|f| model.speed_g_per_s(&worker.person.worker_id, f));
     }
     Ok(today)
 }
@@ -630,8 +627,9 @@ pub(crate) fn progress(
     }
     let workers = by_worker
         .iter()
-        .map(|(w, (_, trays, grams))| WorkerToday {
+        .map(|(w, ((_, field), trays, grams))| WorkerToday {
             person: person(w),
+            last_field_id: (*field).to_owned(),
             team_leader: team_now[w].0.map(|t| teams[t].leader.clone()),
             trays: *trays,
             kg: kg(*grams),
