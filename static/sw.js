@@ -6,8 +6,10 @@
 
 var CACHE = "harvest-team-v1";
 var SAVED_AT = "x-harvest-saved-at";
-// The page's empty marker that the copy's notice replaces (templates/team_plan.html).
-var MARKER = '<p id="saved-copy" class="saved-copy" role="status" hidden></p>';
+// The page's empty marker that the copy's notice replaces (templates/team_plan.html). Its
+// data-notice is the notice in the page's language, "{time}" standing for the time it was
+// saved, so that the copy says it in the language it was saved in.
+var MARKER = /<p id="saved-copy" class="saved-copy" role="status" hidden data-notice="([^"<>]*)"><\/p>/;
 
 self.addEventListener("install", function () { self.skipWaiting(); });
 self.addEventListener("activate", function (event) { event.waitUntil(self.clients.claim()); });
@@ -35,9 +37,11 @@ function asCopy(response) {
   var type = response.headers.get("content-type") || "";
   if (type.indexOf("text/html") === -1) { return Promise.resolve(response); }
   return response.text().then(function (html) {
-    var notice = '<p id="saved-copy" class="saved-copy" role="status">saved at ' +
-      two(saved.getHours()) + ":" + two(saved.getMinutes()) + " — may be out of date</p>";
-    return new Response(html.replace(MARKER, notice), { status: 200, headers: response.headers });
+    var time = two(saved.getHours()) + ":" + two(saved.getMinutes());
+    var copy = html.replace(MARKER, function (marker, notice) {
+      return '<p id="saved-copy" class="saved-copy" role="status">' + notice.replace("{time}", time) + "</p>";
+    });
+    return new Response(copy, { status: 200, headers: response.headers });
   });
 }
 

@@ -296,7 +296,8 @@ db_test! {
         let plan_id = listed[0]["id"].as_i64().expect("a plan id");
         let hash = users::hash_password("the manager's password").expect("hash");
         let login = Login::parse("boss").expect("login");
-        users::create_user(&test.db, &login, Role::Manager, None, &hash, harvest::db::now().unix_s(), "test").await.expect("user");
+        let new = users::NewUser { login: &login, role: Role::Manager, team_leader: None, language: None };
+        users::create_user(&test.db, new, &hash, harvest::db::now().unix_s(), "test").await.expect("user");
         let (mut server, base) = crate::util::servers::harvest_serve(&test.url, Stdio::null());
         let manager = reqwest::Client::builder().cookie_store(true).redirect(reqwest::redirect::Policy::none()).build().expect("client");
         let logged_in = manager

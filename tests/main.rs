@@ -15,6 +15,7 @@ mod db;
 mod faults;
 mod field_days;
 mod hardening;
+mod i18n;
 mod import_command;
 mod imports;
 mod jobs;

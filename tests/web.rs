@@ -70,17 +70,15 @@ impl TestApp {
         let password = format!("{login}-secret-password");
         let hash = users::hash_password(&password).expect("hash");
         let login = Login::parse(login).expect("login");
-        users::create_user(
-            &self.db,
-            &login,
+        let new = users::NewUser {
+            login: &login,
             role,
             team_leader,
-            &hash,
-            harvest::db::now().unix_s(),
-            "test",
-        )
-        .await
-        .expect("create user");
+            language: None,
+        };
+        users::create_user(&self.db, new, &hash, harvest::db::now().unix_s(), "test")
+            .await
+            .expect("create user");
         password
     }
 

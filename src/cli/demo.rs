@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use super::ServeArgs;
-use crate::db::users::{Login, Role};
+use crate::db::users::{Login, NewUser, Role};
 use crate::db::{Db, stats};
 use crate::error::{Error, Result};
 use crate::import::{ImportOptions, data_files_in, import_file};
@@ -47,14 +47,25 @@ async fn create_demo_users(db: &Db) -> Result<()> {
         return Ok(());
     }
     let manager = Login::parse(DEMO_MANAGER)?;
-    let (user, password) = super::user::add(db, &manager, Role::Manager, None, None).await?;
+    let new = NewUser {
+        login: &manager,
+        role: Role::Manager,
+        team_leader: None,
+        language: None,
+    };
+    let (user, password) = super::user::add(db, new, None).await?;
     super::user::print_created(&user, password.as_deref());
     let team_leader = stats::first_team_leader(db).await?;
     match team_leader {
         Some(name) => {
             let login = Login::parse(DEMO_TEAM_LEADER)?;
-            let (user, password) =
-                super::user::add(db, &login, Role::TeamLeader, Some(&name), None).await?;
+            let new = NewUser {
+                login: &login,
+                role: Role::TeamLeader,
+                team_leader: Some(&name),
+                language: None,
+            };
+            let (user, password) = super::user::add(db, new, None).await?;
             super::user::print_created(&user, password.as_deref());
         }
         None => outln!("No field names a team leader, so no demo team leader was created."),

@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use clap::{Args, Subcommand};
 
 use crate::db::Db;
-use crate::db::users::{self, Login, Role, User};
+use crate::db::users::{self, Login, NewUser, Role, User};
 use crate::error::{Error, Result};
 
 /// Options of `user`.
@@ -35,6 +35,8 @@ pub enum UserCommand {
     /// Enable a disabled login again, with a new password (generated and printed once
     /// without --password-stdin); its old sessions and API tokens stay ended.
     Enable(PasswordArgs),
+    /// Set the language a user's pages and printed sheets are in.
+    Language(LanguageArgs),
 }
 
 /// Options of `user password` and `user enable`.
@@ -74,9 +76,25 @@ pub struct AddArgs {
     /// For a team leader: their name as the farm's files write it (the TeamLeader column).
     #[arg(long, value_name = "NAME")]
     pub team_leader: Option<String>,
+    /// The language of their pages and printed sheets, as the code of a file in locales/
+    /// (en, ru, uk, ro, bg, pl, ne, es); without it, their browser's.
+    #[arg(long, value_name = "CODE")]
+    pub language: Option<String>,
     /// Read the password from the first line of standard input instead of generating one.
     #[arg(long)]
     pub password_stdin: bool,
+}
+
+/// Options of `user language`.
+#[derive(Debug, Args)]
+pub struct LanguageArgs {
+    /// The user whose language to set.
+    #[arg(long)]
+    pub login: String,
+    /// The code of a file in locales/ (en, ru, uk, ro, bg, pl, ne, es); without it, their
+    /// browser's language again.
+    #[arg(long, value_name = "CODE")]
+    pub language: Option<String>,
 }
 
 /// Options of `user token`.
@@ -113,17 +131,30 @@ pub(super) async fn run(database_url: &str, args: UserArgs) -> Result<ExitCode> 
                 None
             };
             let db = super::connect(database_url).await?;
-            let created = add(
-                &db,
-                &login,
-                args.role,
-                args.team_leader.as_deref(),
-                password,
-            )
-            .await;
+            let new = NewUser {
+                login: &login,
+                role: args.role,
+                team_leader: args.team_leader.as_deref(),
+                language: args.language.as_deref(),
+            };
+            let created = add(&db, new, password).await;
             db.close().await;
             let (user, generated) = created?;
             print_created(&user, generated.as_deref());
+        }
+        UserCommand::Language(args) => {
+            let login = Login::parse(&args.login)?;
+            let db = super::connect(database_url).await?;
+            let set =
+                users::set_language(&db, &login, args.language.as_deref(), &super::cli_actor())
+                    .await;
+            db.close().await;
+            let user = set?;
+            let language = match user.language.as_deref().and_then(crate::i18n::Lang::find) {
+                Some(lang) => format!("{} ({})", lang.name(), lang.code()),
+                None => "their browser's language".to_owned(),
+            };
+            outln!("{} sees their pages in {language}.", user.login);
         }
         UserCommand::Token(args) => {
             let login = Login::parse(&args.login)?;
@@ -247,9 +278,7 @@ pub(super) async fn run(database_url: &str, args: UserArgs) -> Result<ExitCode> 
 /// Creates a user with `password`, or with a generated one, which is returned.
 pub(super) async fn add(
     db: &Db,
-    login: &Login,
-    role: Role,
-    team_leader: Option<&str>,
+    new: NewUser<'_>,
     password: Option<String>,
 ) -> Result<(User, Option<String>)> {
     let (password, generated) = match password {
@@ -262,9 +291,7 @@ pub(super) async fn add(
     let hash = users::hash_password(&password)?;
     let user = users::create_user(
         db,
-        login,
-        role,
-        team_leader,
+        new,
         &hash,
         crate::db::now().unix_s(),
         &super::cli_actor(),
@@ -280,7 +307,16 @@ pub(super) fn print_created(user: &User, generated_password: Option<&str>) {
         .as_ref()
         .map(|name| format!(" for the team of {name}"))
         .unwrap_or_default();
-    outln!("Created {} {}{team}.", user.role.as_str(), user.login);
+    let language = user
+        .language
+        .as_deref()
+        .map(|code| format!(", in {code}"))
+        .unwrap_or_default();
+    outln!(
+        "Created {} {}{team}{language}.",
+        user.role.as_str(),
+        user.login
+    );
     if let Some(password) = generated_password {
         outln!("Password (shown once): {password}");
     }

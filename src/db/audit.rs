@@ -49,10 +49,12 @@ pub enum Action {
     TransportCost,
     /// A manager accepted a re-plan of the rest of a day: a new published version.
     Replan,
+    /// A person's language was set (by themselves or by a manager).
+    UserLanguage,
 }
 
 impl Action {
-    const ALL: [Action; 18] = [
+    const ALL: [Action; 19] = [
         Action::Import,
         Action::Replace,
         Action::Plan,
@@ -71,6 +73,7 @@ impl Action {
         Action::Hours,
         Action::TransportCost,
         Action::Replan,
+        Action::UserLanguage,
     ];
 
     /// The name stored in `audit_events.action`.
@@ -94,6 +97,7 @@ impl Action {
             Action::Hours => "hours",
             Action::TransportCost => "transport_cost",
             Action::Replan => "replan",
+            Action::UserLanguage => "user_language",
         }
     }
 

@@ -5,6 +5,7 @@
 //! with scans; `GET /api/v1/day/{date}` gives the same facts as
 //! JSON, by API token.
 
+use crate::i18n::Lang;
 use askama::Template;
 use axum::body::Bytes;
 use axum::extract::{Form, Path, State};
@@ -46,6 +47,8 @@ fn date_of(text: &str) -> Result<NaiveDate, WebError> {
 #[template(path = "day_after.html")]
 struct DayAfterPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     day: DayAfter,
     finish_chart: Option<String>,
     topup_chart: Option<String>,
@@ -108,6 +111,7 @@ async fn view(state: &AppState, user: User, date: NaiveDate) -> Result<DayAfterP
         .collect();
     Ok(DayAfterPage {
         signed_in: Some(user),
+        lang: Lang::english(),
         finish_chart: embed_chart(finish_svg(
             &finishes,
             f64::from(day.picking_start_s) / 3600.0,

@@ -2,6 +2,7 @@
 //! HTML page (or a redirect to the login), the API with `{"error": "…"}`; server errors are
 //! logged with their cause and shown to the user only as a plain sentence.
 
+use crate::i18n::Lang;
 use askama::Template;
 use axum::Json;
 use axum::http::{HeaderValue, StatusCode, header};
@@ -121,6 +122,8 @@ impl WebError {
 #[template(path = "error.html")]
 struct ErrorPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     status: u16,
     reason: &'static str,
     message: String,
@@ -135,6 +138,7 @@ impl IntoResponse for WebError {
         let status = self.status();
         let page = ErrorPage {
             signed_in: None,
+            lang: Lang::english(),
             status: status.as_u16(),
             reason: status.canonical_reason().unwrap_or("Error"),
             message: capitalise(&self.public_message()),

@@ -9,6 +9,7 @@
 //! While the job runs the page reloads itself every two seconds (no JavaScript), as the
 //! Season review does.
 
+use crate::i18n::Lang;
 use askama::Template;
 use axum::Router;
 use axum::extract::{Form, Query, State};
@@ -73,6 +74,8 @@ struct RowView {
 #[template(path = "fleet.html")]
 struct FleetPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     from_text: String,
     to_text: String,
     fleets_text: String,
@@ -192,6 +195,7 @@ async fn form_page(
     let fleets = parse_fleets(&query.fleets);
     let page = FleetPage {
         signed_in: Some(user),
+        lang: Lang::english(),
         from_text: query.from.trim().to_owned(),
         to_text: query.to.trim().to_owned(),
         fleets_text: if query.fleets.trim().is_empty() {

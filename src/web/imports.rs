@@ -9,6 +9,7 @@
 //! "Check first" (`dry_run`, also `?dry_run=1` on the API) reads and reports everything —
 //! the header row, encoding, date forms, weight unit and rejects — and stores nothing.
 
+use crate::i18n::Lang;
 use askama::Template;
 use axum::body::Bytes;
 use axum::extract::multipart::MultipartError;
@@ -360,6 +361,8 @@ impl HistoryPage {
 #[template(path = "imports.html")]
 struct ImportsPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     kind_choices: Vec<Choice>,
     encoding_choices: Vec<Choice>,
     replace: bool,
@@ -385,6 +388,7 @@ impl ImportsPage {
     ) -> Result<ImportsPage, WebError> {
         Ok(ImportsPage {
             signed_in: Some(user),
+            lang: Lang::english(),
             kind_choices: Choice::kinds(""),
             encoding_choices: Choice::encodings(""),
             replace: false,
@@ -461,6 +465,8 @@ async fn upload(
 #[template(path = "import.html")]
 struct ImportPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     import: ImportRecord,
     rejects: Vec<StoredReject>,
     events: Vec<super::people::EventView>,
@@ -478,6 +484,7 @@ async fn import_page(
     let subject = crate::db::audit::import_subject(id);
     let page = ImportPage {
         signed_in: Some(user),
+        lang: Lang::english(),
         import,
         rejects,
         events: super::people::events_of(&state.db, &subject).await?,

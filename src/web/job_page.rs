@@ -54,7 +54,7 @@ impl<R> Shown<R> {
         if let Some(result) = result {
             return Ok(Shown::Result(result));
         }
-        let view = JobView::new(what, key.to_owned(), followed(state, key).await?);
+        let view = JobView::new(what.to_owned(), key.to_owned(), followed(state, key).await?);
         Ok(match view {
             JobView {
                 failed: Some(message),
@@ -73,7 +73,7 @@ impl<R> Shown<R> {
 #[derive(Debug)]
 pub(super) struct Following {
     /// What runs, for a person: "Replaying the season".
-    pub(super) what: &'static str,
+    pub(super) what: String,
     /// The jobs' keys as a JSON array (the box's `data-jobs`).
     pub(super) keys: String,
     /// How far they have come, 0–100; `None` while unknown (the bar is indeterminate).
@@ -84,7 +84,7 @@ pub(super) struct Following {
 
 impl Following {
     /// The box of `keys`, whose jobs are `jobs` (in order).
-    fn new(what: &'static str, keys: &[String], jobs: &[Option<Followed>]) -> Following {
+    fn new(what: String, keys: &[String], jobs: &[Option<Followed>]) -> Following {
         let summary = Summary::of(keys, jobs);
         Following {
             what,
@@ -106,7 +106,7 @@ impl Following {
             .zip(jobs)
             .filter(|(_, job)| job.as_ref().is_some_and(|j| j.status.is_active()))
             .unzip();
-        Ok((!keys.is_empty()).then(|| Following::new(what, &keys, &jobs)))
+        Ok((!keys.is_empty()).then(|| Following::new(what.to_owned(), &keys, &jobs)))
     }
 }
 
@@ -121,7 +121,7 @@ pub(super) struct JobView {
 
 impl JobView {
     /// The view of the job of `key` (`job` as read by [`followed`]), followed as `what`.
-    pub(super) fn new(what: &'static str, key: String, job: Option<Followed>) -> JobView {
+    pub(super) fn new(what: String, key: String, job: Option<Followed>) -> JobView {
         match job.as_ref().map(|j| &j.status) {
             Some(Status::Failed { message }) => JobView {
                 running: None,

@@ -23,9 +23,11 @@ use axum::routing::{get, post};
 use serde::Deserialize;
 
 use super::auth::{SignedIn, cleared_session_cookie, session_cookie, session_token, session_user};
-use super::error::{WebError, capitalise};
+use super::error::WebError;
+use super::language::Asked;
 use super::{AppState, render};
 use crate::db::users::{self, Login, Role, User};
+use crate::i18n::Lang;
 
 pub(super) fn router() -> Router<AppState> {
     Router::new()
@@ -38,6 +40,7 @@ pub(super) fn router() -> Router<AppState> {
 #[template(path = "login.html")]
 struct LoginPage {
     signed_in: Option<User>,
+    lang: Lang,
     login: String,
     next: String,
     login_error: Option<String>,
@@ -45,9 +48,10 @@ struct LoginPage {
 }
 
 impl LoginPage {
-    fn new(login: String, next: String) -> LoginPage {
+    fn new(lang: Lang, login: String, next: String) -> LoginPage {
         LoginPage {
             signed_in: None,
+            lang,
             login,
             next,
             login_error: None,
@@ -78,42 +82,47 @@ struct NextQuery {
 async fn login_page(
     State(state): State<AppState>,
     headers: HeaderMap,
+    asked: Asked,
     Query(query): Query<NextQuery>,
 ) -> Result<Response, WebError> {
     if let Some(user) = session_user(&headers, &state).await? {
         return Ok(Redirect::to(&landing(&query.next, user.role)).into_response());
     }
-    LoginPage::new(String::new(), query.next).answer(StatusCode::OK)
+    LoginPage::new(asked.lang(None), String::new(), query.next).answer(StatusCode::OK)
 }
 
 async fn log_in(
     State(state): State<AppState>,
     extensions: Extensions,
+    asked: Asked,
     Form(form): Form<LoginForm>,
 ) -> Result<Response, WebError> {
-    let mut page = LoginPage::new(form.login.clone(), form.next.clone());
+    let lang = asked.lang(None);
+    let mut page = LoginPage::new(lang, form.login.clone(), form.next.clone());
     let address = client_address(&extensions);
     if let Some(wait_s) = address.and_then(|ip| state.login_rate.take(ip, Instant::now())) {
-        page.password_error = Some(format!(
-            "Too many logins from this address; try again in {}.",
-            duration_words(i64::try_from(wait_s).unwrap_or(i64::MAX))
-        ));
+        let wait = duration_words(lang, i64::try_from(wait_s).unwrap_or(i64::MAX));
+        page.password_error = Some(lang.t1("login-too-many-here", "wait", wait));
         let response = page.answer(StatusCode::TOO_MANY_REQUESTS)?;
         return Ok(retry_after(response, wait_s));
     }
     let login = match Login::parse(&form.login) {
         Ok(login) => login,
-        Err(error) => {
-            page.login_error = Some(capitalise(&error.to_string()));
+        Err(_) => {
+            page.login_error = Some(if form.login.trim().is_empty() {
+                lang.t("login-enter-login")
+            } else {
+                lang.t("login-invalid")
+            });
             return page.answer(StatusCode::BAD_REQUEST);
         }
     };
     if form.password.is_empty() {
-        page.password_error = Some("Enter your password.".into());
+        page.password_error = Some(lang.t("login-enter-password"));
         return page.answer(StatusCode::BAD_REQUEST);
     }
     let Some(slot) = state.hasher.slot().await else {
-        page.password_error = Some(BUSY.into());
+        page.password_error = Some(lang.t("busy"));
         let response = page.answer(StatusCode::SERVICE_UNAVAILABLE)?;
         return Ok(retry_after(response, state.hasher.wait().as_secs().max(1)));
     };
@@ -136,10 +145,8 @@ async fn log_in(
     }
     if let Some(locked) = locked {
         let locked_s = locked.seconds_locked(now).max(1);
-        page.password_error = Some(format!(
-            "Too many failed attempts for this login; try again in {}.",
-            duration_words(locked_s)
-        ));
+        let wait = duration_words(lang, locked_s);
+        page.password_error = Some(lang.t1("login-locked", "wait", wait));
         let response = page.answer(StatusCode::TOO_MANY_REQUESTS)?;
         return Ok(retry_after(response, locked_s.unsigned_abs()));
     }
@@ -156,7 +163,7 @@ async fn log_in(
     });
     let Some(user) = checked.await.ok_or(WebError::Panicked)? else {
         tracing::warn!(login = login.as_str(), "failed login");
-        page.password_error = Some("Wrong login or password.".into());
+        page.password_error = Some(lang.t("login-wrong"));
         return page.answer(StatusCode::UNAUTHORIZED);
     };
     users::clear_login_failures(&state.db, &from_here).await?;
@@ -204,6 +211,7 @@ async fn log_out(State(state): State<AppState>, headers: HeaderMap) -> Result<Re
 #[template(path = "password.html")]
 struct PasswordPage {
     signed_in: Option<User>,
+    lang: Lang,
     current_error: Option<String>,
     new_error: Option<String>,
     repeat_error: Option<String>,
@@ -211,9 +219,10 @@ struct PasswordPage {
 }
 
 impl PasswordPage {
-    fn new(user: User) -> PasswordPage {
+    fn new(user: User, lang: Lang) -> PasswordPage {
         PasswordPage {
             signed_in: Some(user),
+            lang,
             current_error: None,
             new_error: None,
             repeat_error: None,
@@ -231,8 +240,9 @@ struct PasswordForm {
     repeat: String,
 }
 
-async fn password_page(SignedIn(user): SignedIn) -> Result<Response, WebError> {
-    Ok(render(&PasswordPage::new(user))?.into_response())
+async fn password_page(SignedIn(user): SignedIn, asked: Asked) -> Result<Response, WebError> {
+    let lang = asked.lang(Some(&user));
+    Ok(render(&PasswordPage::new(user, lang))?.into_response())
 }
 
 /// Changes the signed-in user's password: the current one, then the new one twice. Every
@@ -242,21 +252,24 @@ async fn change_password(
     State(state): State<AppState>,
     SignedIn(user): SignedIn,
     headers: HeaderMap,
+    asked: Asked,
     Form(form): Form<PasswordForm>,
 ) -> Result<Response, WebError> {
     let login = Login::parse(&user.login)?;
-    let mut page = PasswordPage::new(user.clone());
-    if let Err(error) = users::check_password_strength(&form.new) {
-        page.new_error = Some(capitalise(&error.to_string()));
+    let lang = asked.lang(Some(&user));
+    let mut page = PasswordPage::new(user.clone(), lang);
+    if users::check_password_strength(&form.new).is_err() {
+        let least = users::SHORTEST_PASSWORD;
+        page.new_error = Some(lang.t1("password-too-short", "count", least));
     } else if form.new != form.repeat {
-        page.repeat_error = Some("The two new passwords differ; type it again.".into());
+        page.repeat_error = Some(lang.t("password-differ"));
     }
     let stored = users::find_user(&state.db, &login).await?;
     let current = form.current;
     let new = form.new;
     let checked_new = page.new_error.is_none() && page.repeat_error.is_none();
     let Some(slot) = state.hasher.slot().await else {
-        page.current_error = Some(BUSY.into());
+        page.current_error = Some(lang.t("busy"));
         let response = (StatusCode::SERVICE_UNAVAILABLE, render(&page)?).into_response();
         return Ok(retry_after(response, state.hasher.wait().as_secs().max(1)));
     };
@@ -268,10 +281,8 @@ async fn change_password(
         users::claim_login_attempt(&state.db, &guesses, users::FREE_FAILURES, now).await?
     {
         let locked_s = locked.seconds_locked(now).max(1);
-        page.current_error = Some(format!(
-            "Too many wrong current passwords; try again in {}.",
-            duration_words(locked_s)
-        ));
+        let wait = duration_words(lang, locked_s);
+        page.current_error = Some(lang.t1("password-locked", "wait", wait));
         let response = (StatusCode::TOO_MANY_REQUESTS, render(&page)?).into_response();
         return Ok(retry_after(response, locked_s.unsigned_abs()));
     }
@@ -285,7 +296,7 @@ async fn change_password(
     if matches {
         users::clear_login_failures(&state.db, &guesses).await?;
     } else {
-        page.current_error = Some("This is not your current password.".into());
+        page.current_error = Some(lang.t("password-wrong"));
     }
     let Some(hash) = hash else {
         return Ok((StatusCode::BAD_REQUEST, render(&page)?).into_response());
@@ -298,17 +309,20 @@ async fn change_password(
     Ok(render(&page)?.into_response())
 }
 
+/// Whether `path` is a path on this site, safe to redirect to (see [`landing`]).
+pub(super) fn local_path(path: &str) -> bool {
+    path.starts_with('/')
+        && !path.starts_with("//")
+        && !path.contains('\\')
+        && !path.chars().any(char::is_control)
+}
+
 /// Where to go after logging in: `next` when it is a path on this site, else the role's
 /// home page. Anything else (`//evil.example`, `https://…`) would be an open redirect; so
 /// would a control character, which browsers drop from a `Location` (`/\t/evil.example` is
 /// followed to `//evil.example`), and which a header cannot carry at all (`%0A`).
 fn landing(next: &str, role: Role) -> String {
-    let local = next.starts_with('/')
-        && !next.starts_with("//")
-        && !next.contains('\\')
-        && !next.chars().any(char::is_control)
-        && !next.starts_with("/login");
-    if local {
+    if local_path(next) && !next.starts_with("/login") {
         next.to_owned()
     } else {
         match role {
@@ -318,14 +332,13 @@ fn landing(next: &str, role: Role) -> String {
     }
 }
 
-fn duration_words(seconds: i64) -> String {
+/// A wait in seconds, or in whole minutes (rounded up) from 90 s.
+fn duration_words(lang: Lang, seconds: i64) -> String {
     if seconds < 90 {
-        format!("{seconds} seconds")
+        lang.t1("duration-seconds", "count", seconds)
     } else {
-        format!(
-            "{} minutes",
-            seconds.div_euclid(60) + i64::from(seconds % 60 > 0)
-        )
+        let minutes = seconds.div_euclid(60) + i64::from(seconds % 60 > 0);
+        lang.t1("duration-minutes", "count", minutes)
     }
 }
 
@@ -354,8 +367,12 @@ mod tests {
 
     #[test]
     fn lockouts_are_told_in_seconds_or_whole_minutes() {
-        assert_eq!(duration_words(30), "30 seconds");
-        assert_eq!(duration_words(120), "2 minutes");
-        assert_eq!(duration_words(121), "3 minutes");
+        let english = Lang::english();
+        assert_eq!(duration_words(english, 30), "30 seconds");
+        assert_eq!(duration_words(english, 120), "2 minutes");
+        assert_eq!(duration_words(english, 121), "3 minutes");
+        let russian = Lang::find("ru").expect("Russian");
+        assert_eq!(duration_words(russian, 121), "3 минуты");
+        assert_eq!(duration_words(russian, 300), "5 минут");
     }
 }

@@ -36,6 +36,7 @@ mod health;
 mod imports;
 mod job_page;
 mod kept;
+mod language;
 mod login;
 mod login_rate;
 mod overview;
@@ -164,6 +165,7 @@ pub fn app(state: AppState) -> Router {
     let config = state.config.clone();
     let pages = Router::new()
         .merge(login::router())
+        .merge(language::router())
         .merge(overview::router())
         .merge(workers::router())
         .merge(review::router())

@@ -3,6 +3,7 @@
 //! and the kilograms picked per day.
 //! Managers only; `GET /api/v1/stats` gives the same facts as JSON.
 
+use crate::i18n::Lang;
 use askama::Template;
 use axum::extract::State;
 use axum::response::Html;
@@ -40,6 +41,8 @@ fn today() -> NaiveDate {
 #[template(path = "overview.html")]
 struct OverviewPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     overview: Overview,
     backend: &'static str,
     /// The kilograms-per-day chart (SVG from plotters), when there are check-ins.
@@ -158,6 +161,7 @@ async fn page(
     };
     Ok(render(&OverviewPage {
         signed_in: Some(user),
+        lang: Lang::english(),
         overview,
         backend,
         daily_chart,

@@ -15,6 +15,7 @@ use std::sync::{Arc, Mutex, PoisonError};
 use axum::body::Bytes;
 
 use crate::db::users::User;
+use crate::i18n::Lang;
 
 /// Pages kept at most; when full, the cache starts again empty (it refills on demand).
 const KEPT_PAGES: usize = 256;
@@ -25,7 +26,10 @@ pub(super) type PageKey = (&'static str, i64, i64);
 
 /// Rendered pages by what they show and who they were rendered for.
 #[derive(Clone, Debug, Default)]
-pub(super) struct PageCache(Arc<Mutex<HashMap<(PageKey, i64), Entry>>>);
+pub(super) struct PageCache(Arc<Mutex<HashMap<Kept, Entry>>>);
+
+/// A kept page: what it shows, whom it was rendered for (their id) and in which language.
+type Kept = (PageKey, i64, &'static str);
 
 #[derive(Debug)]
 struct Entry {
@@ -35,22 +39,22 @@ struct Entry {
 }
 
 impl PageCache {
-    /// The page rendered for `user` from this `version`, if it is kept.
-    pub(super) fn get(&self, key: PageKey, user: &User, version: i64) -> Option<Bytes> {
+    /// The page rendered for `user` in `lang` from this `version`, if it is kept.
+    pub(super) fn get(&self, key: PageKey, user: &User, lang: Lang, version: i64) -> Option<Bytes> {
         self.lock()
-            .get(&(key, user.id))
+            .get(&(key, user.id, lang.code()))
             .filter(|entry| entry.version == version && entry.user == *user)
             .map(|entry| entry.html.clone())
     }
 
-    /// Keeps the page rendered for `user` from `version`, replacing any older one.
-    pub(super) fn insert(&self, key: PageKey, user: &User, version: i64, html: Bytes) {
+    /// Keeps the page rendered for `user` in `lang` from `version`, replacing any older one.
+    pub(super) fn insert(&self, key: PageKey, user: &User, lang: Lang, version: i64, html: Bytes) {
         let mut pages = self.lock();
         if pages.len() >= KEPT_PAGES {
             pages.clear();
         }
         pages.insert(
-            (key, user.id),
+            (key, user.id, lang.code()),
             Entry {
                 version,
                 user: user.clone(),
@@ -59,7 +63,7 @@ impl PageCache {
         );
     }
 
-    fn lock(&self) -> std::sync::MutexGuard<'_, HashMap<(PageKey, i64), Entry>> {
+    fn lock(&self) -> std::sync::MutexGuard<'_, HashMap<Kept, Entry>> {
         self.0.lock().unwrap_or_else(PoisonError::into_inner)
     }
 }

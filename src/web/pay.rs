@@ -3,6 +3,7 @@
 //! would pay, and the payroll CSV to download; `GET /api/v1/pay` gives the same document as
 //! `harvest pay --json`, by API token.
 
+use crate::i18n::Lang;
 use askama::Template;
 use axum::body::Bytes;
 use axum::extract::{Query, State};
@@ -145,6 +146,8 @@ fn menu(choices: &[(&'static str, &'static str)], selected: &str) -> Vec<Choice>
 #[template(path = "pay.html")]
 struct PayPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     from: String,
     to: String,
     periods: Vec<Choice>,
@@ -232,6 +235,7 @@ async fn rendered(
     };
     let page = PayPage {
         signed_in: Some(user),
+        lang: Lang::english(),
         query: format!(
             "from={from}&to={to}&period={period}&week_starts={week_value}&assess={}",
             assess.as_str()

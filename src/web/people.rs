@@ -10,6 +10,7 @@
 //! `POST /people/{login}/password` gives another login a new password (both generated and
 //! shown once), `POST /people/tokens` and `POST /people/tokens/{id}/revoke`.
 
+use crate::i18n::Lang;
 use askama::Template;
 use axum::Router;
 use axum::extract::{Form, Path, Query, State};
@@ -38,6 +39,7 @@ pub(super) fn router() -> Router<AppState> {
         .route("/people/tokens", post(create_token))
         .route("/people/tokens/{id}/revoke", post(revoke_token))
         .route("/people/{login}/team", post(link_team))
+        .route("/people/{login}/language", post(set_language))
         .route("/people/{login}/disable", post(disable))
         .route("/people/{login}/enable", post(enable))
         .route("/people/{login}/password", post(new_password))
@@ -82,6 +84,7 @@ fn action_label(action: Action) -> &'static str {
         Action::Hours => "Corrected hours",
         Action::TransportCost => "Changed transport costs",
         Action::Replan => "Re-planned the rest of a day",
+        Action::UserLanguage => "Set a language",
     }
 }
 
@@ -99,6 +102,8 @@ struct PersonView {
     login: String,
     role: &'static str,
     team_leader: Option<String>,
+    /// Their language's code; empty for their browser's.
+    language: String,
     last_login: String,
     disabled: Option<String>,
     is_me: bool,
@@ -115,6 +120,7 @@ impl PersonView {
             },
             login: user.login,
             team_leader: user.team_leader,
+            language: user.language.unwrap_or_default(),
             last_login: listing
                 .last_login_at
                 .map_or_else(|| "never".to_owned(), crate::format::unix_instant),
@@ -159,6 +165,8 @@ struct Created {
 #[template(path = "people.html")]
 struct PeoplePage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     people: Vec<PersonView>,
     team_leaders: Vec<String>,
     add: AddForm,
@@ -195,6 +203,7 @@ impl PeoplePage {
         });
         Ok(PeoplePage {
             signed_in: Some(user),
+            lang: Lang::english(),
             people,
             team_leaders: users::known_team_leaders(&state.db).await?,
             add: AddForm::default(),
@@ -274,6 +283,7 @@ fn notice(done: &str) -> Option<String> {
     let (what, login) = done.split_once(':')?;
     match what {
         "team" => Some(format!("{login} is linked to their team.")),
+        "language" => Some(format!("{login}'s language is set.")),
         "disabled" => Some(format!(
             "{login} is disabled: logged out everywhere, API tokens revoked."
         )),
@@ -299,6 +309,8 @@ struct AddForm {
     login: String,
     role: String,
     team_leader: String,
+    /// A language code; empty for their browser's.
+    language: String,
 }
 
 impl AddForm {
@@ -336,7 +348,13 @@ async fn add(
     };
     let (password, hash) = generated_password(&state).await?;
     let now = crate::db::now().unix_s();
-    match users::create_user(&state.db, &login, role, team_leader, &hash, now, &actor).await {
+    let new = users::NewUser {
+        login: &login,
+        role,
+        team_leader,
+        language: Some(form.language.as_str()),
+    };
+    match users::create_user(&state.db, new, &hash, now, &actor).await {
         Ok(created) => {
             tracing::info!(login = created.login, by = actor, "login added");
             // Read again, so that the list and the trail hold the new login.
@@ -377,6 +395,30 @@ async fn link_team(
             // this server kept of their session names the old team.
             state.sessions.forget_user(linked.id);
             Ok(Redirect::to(&format!("/people?done=team:{}", linked.login)).into_response())
+        }
+        Err(error) => refused(&state, user, error).await,
+    }
+}
+
+#[derive(Debug, Deserialize)]
+struct LanguageForm {
+    /// A language code; empty for their browser's.
+    language: String,
+}
+
+/// Sets a person's language (their pages and their team's printed sheet).
+async fn set_language(
+    State(state): State<AppState>,
+    Manager(user): Manager,
+    Path(login): Path<String>,
+    Form(form): Form<LanguageForm>,
+) -> Result<Response, WebError> {
+    let login = Login::parse(&login).map_err(|_| WebError::NotFound)?;
+    match users::set_language(&state.db, &login, Some(&form.language), &user.login).await {
+        Ok(set) => {
+            // What this server kept of their session has the old language.
+            state.sessions.forget_user(set.id);
+            Ok(Redirect::to(&format!("/people?done=language:{}", set.login)).into_response())
         }
         Err(error) => refused(&state, user, error).await,
     }

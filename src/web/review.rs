@@ -11,6 +11,7 @@
 //! with its range, and a "Run the review" button whose POST starts the replay. While the job
 //! runs the page shows its progress, followed in place (`job_page`).
 
+use crate::i18n::Lang;
 use askama::Template;
 use axum::Router;
 use axum::extract::{Form, Query, State};
@@ -245,6 +246,8 @@ struct RangeQuery {
 #[template(path = "review.html")]
 struct ReviewPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     from_text: String,
     to_text: String,
     from_error: Option<String>,
@@ -280,6 +283,7 @@ async fn range_page(
     }
     let page = ReviewPage {
         signed_in: Some(user),
+        lang: Lang::english(),
         from_text: query.from.trim().to_owned(),
         to_text: query.to.trim().to_owned(),
         from_error: from.as_ref().err().cloned(),

@@ -12,6 +12,7 @@
 //! are dated the same way (`/settings/transport-costs`, `…/remove`), and each field may have
 //! its own picked-by time (`/settings/field-picked-by`).
 
+use crate::i18n::Lang;
 use askama::Template;
 use axum::Router;
 use axum::extract::{Form, Query, State};
@@ -152,6 +153,8 @@ struct Checked {
 #[template(path = "settings.html")]
 struct SettingsPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     saved: bool,
     start: Input,
     move_minutes: Input,
@@ -289,6 +292,7 @@ async fn page(state: &AppState, user: User, saved: bool) -> Result<SettingsPage,
     }
     Ok(SettingsPage {
         signed_in: Some(user),
+        lang: Lang::english(),
         saved,
         start: Input::new(
             "picking_start",

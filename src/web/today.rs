@@ -5,6 +5,7 @@
 //! day with scans; `GET /api/v1/today/{date}` gives `harvest today --json`'s document by API
 //! token.
 
+use crate::i18n::Lang;
 use askama::Template;
 use axum::body::Bytes;
 use axum::extract::{Form, Path, Query, State};
@@ -91,6 +92,8 @@ impl TodayQuery {
 #[template(path = "today.html")]
 struct TodayPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     day: Today,
     chart: Option<String>,
     replan: Option<TodayReplan>,
@@ -174,6 +177,7 @@ async fn view(
         .collect();
     Ok(TodayPage {
         signed_in: Some(user),
+        lang: Lang::english(),
         chart: embed_chart(today_svg(&lines, hours(day.at_s))),
         accepted: query.accepted.trim().parse().ok(),
         day,

@@ -22,6 +22,7 @@ use crate::db::jobs::TeamJob;
 use crate::db::teams::{self, PlanTeam};
 use crate::db::transport::{self, ChosenTransport};
 use crate::format::{hours, instant};
+use crate::i18n::Lang;
 
 /// A time of day, `H:MM`.
 fn clock(seconds_after_midnight: u32) -> String {
@@ -92,10 +93,21 @@ pub(super) struct TransportView {
     /// The transport in use (the manager's choice, else the comparison's fastest), or `None`
     /// when no comparison was run (the runner split is then the plan).
     pub(super) chosen: Option<ChosenTransport>,
+    /// The transport in use as the page's language says it ("2 runners").
+    pub(super) chosen_label: String,
     /// Whether the team changed since it was computed.
     pub(super) stale: bool,
     /// For a manager: the table and chart.
     pub(super) table: Option<TableView>,
+}
+
+/// `transport` in `lang`: "self-transport", "2 runners", "1 robot".
+pub(super) fn label(lang: Lang, transport: Transport) -> String {
+    match transport {
+        Transport::SelfTransport => lang.t("transport-self"),
+        Transport::Runners(count) => lang.t1("count-runners", "count", count),
+        Transport::Robots(count) => lang.t1("count-robots", "count", count),
+    }
 }
 
 /// The comparison part of `team`'s page: the whole table for a manager, the transport in use
@@ -104,12 +116,13 @@ pub(super) async fn view(
     state: &AppState,
     team: &PlanTeam,
     manager: bool,
+    lang: Lang,
 ) -> Result<TransportView, WebError> {
     let key = TeamJob::Transport.key(team.plan_id, team.position);
     let what = if manager {
-        "Comparing transport"
+        "Comparing transport".to_owned()
     } else {
-        "Working out your team's tray transport"
+        lang.t("team-working-transport")
     };
     let job = JobView::new(what, key.clone(), job_page::followed(state, &key).await?);
     let members = team.member_ids();
@@ -118,6 +131,10 @@ pub(super) async fn view(
         return Ok(TransportView {
             job,
             stale: chosen.as_ref().is_some_and(|c| c.members != members),
+            chosen_label: chosen
+                .as_ref()
+                .map(|c| label(lang, c.transport))
+                .unwrap_or_default(),
             chosen,
             table: None,
         });
@@ -127,6 +144,7 @@ pub(super) async fn view(
             job,
             stale: false,
             chosen: None,
+            chosen_label: String::new(),
             table: None,
         });
     };
@@ -174,6 +192,10 @@ pub(super) async fn view(
     Ok(TransportView {
         job,
         stale: comparison.members != members,
+        chosen_label: chosen
+            .as_ref()
+            .map(|c| label(lang, c.transport))
+            .unwrap_or_default(),
         chosen,
         table: Some(TableView {
             rows,

@@ -6,6 +6,7 @@
 //! The pages read the stored model (`worker_skills`), never refit it; an override is stored
 //! and the model rebuilt at once, so the next page shows it (and later rebuilds keep it).
 
+use crate::i18n::Lang;
 use std::cmp::Ordering;
 
 use askama::Template;
@@ -297,6 +298,8 @@ struct Column {
 #[template(path = "workers.html")]
 struct WorkersPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     filter: Filter,
     fruit_text: String,
     min_level_text: String,
@@ -342,6 +345,7 @@ impl WorkersPage {
         let rows = filter.apply(rows);
         WorkersPage {
             signed_in: Some(user),
+            lang: Lang::english(),
             fruit_text: query.fruit.clone(),
             min_level_text: query.min_level.clone(),
             filter,
@@ -407,6 +411,8 @@ struct LevelError {
 #[template(path = "worker.html")]
 struct WorkerPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     worker: StoredWorker,
     cells: Vec<FruitCell>,
     chart: Option<String>,
@@ -484,6 +490,7 @@ async fn worker_page_for(
     };
     Ok(WorkerPage {
         signed_in: Some(user),
+        lang: Lang::english(),
         worker,
         cells,
         chart,

@@ -16,7 +16,9 @@ pub use lockouts::{
     FIRST_LOCKOUT_S, FREE_FAILURES, FREE_FAILURES_PER_LOGIN, LoginFailures, MAX_LOCKOUT_S,
     claim_login_attempt, clear_login_failures, lockout_s, login_failures,
 };
-pub use passwords::{check_password_strength, generate_password, hash_password, verify_password};
+pub use passwords::{
+    SHORTEST_PASSWORD, check_password_strength, generate_password, hash_password, verify_password,
+};
 pub use sessions::{
     LAST_SEEN_RESOLUTION_S, SESSION_IDLE_S, SESSION_LIFETIME_S, SessionLimits, create_session,
     delete_session, session_user,
@@ -102,6 +104,9 @@ pub struct User {
     pub role: Role,
     /// For a team leader, the team-leader name as the farm's files write it.
     pub team_leader: Option<String>,
+    /// Their language's code ([`crate::i18n::Lang::code`]), if they chose one; else their
+    /// browser's is used.
+    pub language: Option<String>,
 }
 
 /// One line of `harvest user list` and of the People page.
@@ -124,6 +129,7 @@ struct UserRow {
     login: String,
     role: String,
     team_leader: Option<String>,
+    language: Option<String>,
 }
 
 impl UserRow {
@@ -135,22 +141,42 @@ impl UserRow {
             })?,
             login: self.login,
             team_leader: self.team_leader,
+            language: self.language,
         })
     }
 }
 
+/// Who a new login is for.
+#[derive(Clone, Copy, Debug)]
+pub struct NewUser<'a> {
+    /// The login.
+    pub login: &'a Login,
+    /// What they may do.
+    pub role: Role,
+    /// A team leader's name as the farm's files write it (a manager has none).
+    pub team_leader: Option<&'a str>,
+    /// Their language, if chosen ([`language_setting`] reads it).
+    pub language: Option<&'a str>,
+}
+
 /// Creates a user with an already hashed password, recording that `actor` did. A team
-/// leader must have a team-leader name and a manager must not.
+/// leader must have a team-leader name and a manager must not; a language must be one we
+/// have.
 #[tracing::instrument(skip(db, password_hash))]
 pub async fn create_user(
     db: &Db,
-    login: &Login,
-    role: Role,
-    team_leader: Option<&str>,
+    new: NewUser<'_>,
     password_hash: &str,
     now: i64,
     actor: &str,
 ) -> Result<User> {
+    let NewUser {
+        login,
+        role,
+        team_leader,
+        language,
+    } = new;
+    let language = language_setting(language)?;
     let team_leader = team_leader.map(str::trim).filter(|name| !name.is_empty());
     match (role, team_leader) {
         (Role::TeamLeader, None) => {
@@ -170,13 +196,14 @@ pub async fn create_user(
     let mut tx = db.begin().await?;
     let inserted: std::result::Result<i64, SqlError> = on_tx!(&mut tx, conn => {
         sqlx::query_scalar(
-            "INSERT INTO users (login, password_hash, role, team_leader, created_at)
-             VALUES ($1, $2, $3, $4, $5) RETURNING id",
+            "INSERT INTO users (login, password_hash, role, team_leader, language, created_at)
+             VALUES ($1, $2, $3, $4, $5, $6) RETURNING id",
         )
         .bind(login.as_str())
         .bind(password_hash)
         .bind(role.as_str())
         .bind(team_leader)
+        .bind(language)
         .bind(now)
         .fetch_one(&mut *conn)
         .await
@@ -198,6 +225,65 @@ pub async fn create_user(
         login: login.as_str().to_owned(),
         role,
         team_leader: team_leader.map(str::to_owned),
+        language: language.map(str::to_owned),
+    })
+}
+
+/// A language as a person chose it (`ru`, `pl-PL`, `PL`), as stored: the code of the file we
+/// have for it; nothing for empty (their browser's); an error naming the languages we have
+/// for any other.
+pub fn language_setting(chosen: Option<&str>) -> Result<Option<&'static str>> {
+    let Some(chosen) = chosen.map(str::trim).filter(|c| !c.is_empty()) else {
+        return Ok(None);
+    };
+    crate::i18n::Lang::find(chosen)
+        .map(|lang| Some(lang.code()))
+        .ok_or_else(|| {
+            let codes: Vec<&str> = crate::i18n::Lang::offered().map(|l| l.code()).collect();
+            Error::Invalid(format!(
+                "there is no language {chosen:?}; the languages are {}",
+                codes.join(", ")
+            ))
+        })
+}
+
+/// Sets the language of `login` (`None`: their browser's), recorded as done by `actor`.
+#[tracing::instrument(skip(db))]
+pub async fn set_language(
+    db: &Db,
+    login: &Login,
+    language: Option<&str>,
+    actor: &str,
+) -> Result<User> {
+    let user = user_by_login(db, login).await?;
+    let language = language_setting(language)?;
+    if user.language.as_deref() == language {
+        return Ok(user);
+    }
+    let mut tx = db.begin().await?;
+    on_tx!(&mut tx, conn => {
+        sqlx::query("UPDATE users SET language = $2 WHERE id = $1")
+            .bind(user.id)
+            .bind(language)
+            .execute(&mut *conn)
+            .await?;
+    });
+    let event = NewEvent {
+        login: actor,
+        action: Action::UserLanguage,
+        subject: user_subject(&user.login),
+        detail: format!(
+            "set the language of {} to {} (was {})",
+            user.login,
+            language.unwrap_or("the browser's"),
+            user.language.as_deref().unwrap_or("the browser's")
+        ),
+    };
+    audit::record_in(&mut tx, &event).await?;
+    tx.commit().await?;
+    Ok(User {
+        language: language.map(str::to_owned),
+        ..user
     })
 }
 
@@ -217,7 +303,7 @@ pub async fn find_user(db: &Db, login: &Login) -> Result<Option<(User, String)>>
     }
     let row: Option<Row> = on_pool!(db, pool => {
         sqlx::query_as(
-            "SELECT id, login, role, team_leader, password_hash FROM users
+            "SELECT id, login, role, team_leader, language, password_hash FROM users
              WHERE login = $1 AND disabled_at IS NULL",
         )
         .bind(login.as_str())
@@ -241,7 +327,7 @@ pub async fn list_users(db: &Db) -> Result<Vec<UserListing>> {
     }
     let rows: Vec<Row> = on_pool!(db, pool => {
         sqlx::query_as(
-            "SELECT u.id, u.login, u.role, u.team_leader, u.last_login_at, u.disabled_at,
+            "SELECT u.id, u.login, u.role, u.team_leader, u.language, u.last_login_at, u.disabled_at,
                     (SELECT COUNT(*) FROM api_tokens t WHERE t.user_id = u.id) AS api_tokens
              FROM users u ORDER BY u.login",
         )
@@ -263,7 +349,7 @@ pub async fn list_users(db: &Db) -> Result<Vec<UserListing>> {
 /// A login as a command or the People page names it, disabled or not.
 async fn user_by_login(db: &Db, login: &Login) -> Result<User> {
     let row: Option<UserRow> = on_pool!(db, pool => {
-        sqlx::query_as("SELECT id, login, role, team_leader FROM users WHERE login = $1")
+        sqlx::query_as("SELECT id, login, role, team_leader, language FROM users WHERE login = $1")
             .bind(login.as_str())
             .fetch_optional(pool)
             .await?
@@ -453,6 +539,22 @@ pub async fn set_team_leader(
         team_leader: Some(name.to_owned()),
         ..user
     })
+}
+
+/// The languages team leaders chose, by their team-leader name (logins not disabled, with a
+/// language set): what each team's printed sheet is printed in.
+#[tracing::instrument(skip(db))]
+pub async fn team_leader_languages(db: &Db) -> Result<std::collections::HashMap<String, String>> {
+    let rows: Vec<(String, String)> = on_pool!(db, pool => {
+        sqlx::query_as(
+            "SELECT team_leader, language FROM users
+             WHERE team_leader IS NOT NULL AND language IS NOT NULL AND disabled_at IS NULL
+             ORDER BY id",
+        )
+        .fetch_all(pool)
+        .await?
+    });
+    Ok(rows.into_iter().collect())
 }
 
 /// The team-leader names the farm's data knows (plans, yield estimates, fields), sorted:

@@ -84,12 +84,15 @@ pub fn verify_password(hash: &str, password: &str) -> bool {
     check().unwrap_or(false)
 }
 
-/// Checks a password chosen by a person: at least 10 characters.
+/// The fewest characters a password has.
+pub const SHORTEST_PASSWORD: usize = 10;
+
+/// Checks a password chosen by a person: at least [`SHORTEST_PASSWORD`] characters.
 pub fn check_password_strength(password: &str) -> Result<()> {
-    if password.chars().count() < 10 {
-        return Err(Error::Invalid(
-            "a password has at least 10 characters".into(),
-        ));
+    if password.chars().count() < SHORTEST_PASSWORD {
+        return Err(Error::Invalid(format!(
+            "a password has at least {SHORTEST_PASSWORD} characters"
+        )));
     }
     Ok(())
 }

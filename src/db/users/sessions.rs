@@ -89,7 +89,7 @@ pub async fn session_user(
     let hash = token_hash(token);
     let row: Option<Row> = on_pool!(db, pool => {
         sqlx::query_as(
-            "SELECT u.id, u.login, u.role, u.team_leader, s.expires_at, s.last_seen_at
+            "SELECT u.id, u.login, u.role, u.team_leader, u.language, s.expires_at, s.last_seen_at
              FROM sessions s JOIN users u ON u.id = s.user_id
              WHERE s.token_sha256 = $1 AND s.expires_at > $2 AND s.last_seen_at > $3
                AND u.disabled_at IS NULL",

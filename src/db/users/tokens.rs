@@ -99,7 +99,7 @@ pub async fn api_token_user(db: &Db, token: &str, now: i64) -> Result<Option<Use
     let hash = token_hash(token);
     let row: Option<UserRow> = on_pool!(db, pool => {
         sqlx::query_as(
-            "SELECT u.id, u.login, u.role, u.team_leader
+            "SELECT u.id, u.login, u.role, u.team_leader, u.language
              FROM api_tokens t JOIN users u ON u.id = t.user_id
              WHERE t.token_sha256 = $1 AND u.disabled_at IS NULL",
         )

@@ -1,6 +1,7 @@
 //! `GET/POST /plan/{date}`: the evening's form (yields, team leaders, absences, method) and
 //! generating the date's draft from it, with each problem beside its input.
 
+use crate::i18n::Lang;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use askama::Template;
@@ -128,6 +129,8 @@ impl MethodChoice {
 #[template(path = "plan_form.html")]
 struct FormPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     date: NaiveDate,
     fields: Vec<FieldRow>,
     leaders: Vec<String>,
@@ -153,6 +156,7 @@ impl FormPage {
             .collect();
         Ok(FormPage {
             signed_in: Some(user),
+            lang: Lang::english(),
             date: basis.date,
             fields: basis
                 .fields

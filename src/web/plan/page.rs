@@ -1,6 +1,7 @@
 //! `/plans/{id}`: a stored plan — its teams with each runner split's state in one line, the
 //! day's metrics against the lower bound and every method's, a worker moved by hand, publishing.
 
+use crate::i18n::Lang;
 use askama::Template;
 use axum::Router;
 use axum::body::Bytes;
@@ -248,6 +249,8 @@ fn signed(delta: f64, decimals: usize, unit: &str) -> String {
 #[template(path = "plan_show.html")]
 struct PlanPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     id: i64,
     date: NaiveDate,
     method: String,
@@ -374,6 +377,7 @@ impl PlanPage {
         Ok(PlanPage {
             following: None,
             signed_in: Some(user),
+            lang: Lang::english(),
             id: stored.id,
             date: plan.date,
             method: plan.method.as_str().to_uppercase(),
@@ -466,12 +470,14 @@ async fn plan_page(
         .filter(|kept| kept.jobs_finished)
         .and_then(|kept| kept.version);
     let key = ("plan", id, 0);
-    if let Some(html) = version.and_then(|v| state.pages.get(key, &user, v)) {
+    if let Some(html) = version.and_then(|v| state.pages.get(key, &user, Lang::english(), v)) {
         return Ok(Html(html).into_response());
     }
     let html = Bytes::from(render(&load_page(&state, user.clone(), id).await?)?.0);
     if let Some(version) = version {
-        state.pages.insert(key, &user, version, html.clone());
+        state
+            .pages
+            .insert(key, &user, Lang::english(), version, html.clone());
     }
     Ok(Html(html).into_response())
 }

@@ -1,5 +1,6 @@
 //! `GET /plan`: the date picker and the recent plans.
 
+use crate::i18n::Lang;
 use askama::Template;
 use axum::Router;
 use axum::extract::{Query, State};
@@ -58,6 +59,8 @@ impl From<PlanListing> for ListedPlan {
 #[template(path = "plan_pick.html")]
 struct PickPage {
     signed_in: Option<User>,
+    /// English: this page is not translated yet (crate::i18n).
+    lang: Lang,
     date: String,
     date_error: Option<String>,
     plans: Vec<ListedPlan>,
@@ -82,6 +85,7 @@ async fn pick_page(
     };
     let page = PickPage {
         signed_in: Some(user),
+        lang: Lang::english(),
         date: query.date.clone().unwrap_or_else(|| default.to_string()),
         date_error: date_error.clone(),
         plans: plans::list(&state.db, None, RECENT_PLANS)

@@ -11,6 +11,7 @@ const CHOOSER_LENGTH: i64 = 50;
 #[template(path = "team_home.html")]
 struct TeamHomePage {
     signed_in: Option<User>,
+    lang: Lang,
     heading: String,
     message: String,
     /// For a manager: (date, link, team leader) of published teams.
@@ -20,22 +21,27 @@ struct TeamHomePage {
 pub(super) async fn my_team(
     State(state): State<AppState>,
     SignedIn(user): SignedIn,
+    asked: Asked,
 ) -> Result<Response, WebError> {
-    leader_page(&state, user, None).await
+    let lang = asked.lang(Some(&user));
+    leader_page(&state, user, lang, None).await
 }
 
 pub(super) async fn my_team_on(
     State(state): State<AppState>,
     SignedIn(user): SignedIn,
+    asked: Asked,
     Path(date): Path<String>,
 ) -> Result<Response, WebError> {
     let date = NaiveDate::parse_from_str(&date, "%Y-%m-%d").map_err(|_| WebError::NotFound)?;
-    leader_page(&state, user, Some(date)).await
+    let lang = asked.lang(Some(&user));
+    leader_page(&state, user, lang, Some(date)).await
 }
 
 async fn leader_page(
     state: &AppState,
     user: User,
+    lang: Lang,
     date: Option<NaiveDate>,
 ) -> Result<Response, WebError> {
     let name = match (user.role, user.team_leader.clone()) {
@@ -52,41 +58,42 @@ async fn leader_page(
                 })
                 .collect::<Vec<_>>();
             let message = if chooser.is_empty() {
-                "No plan has been published yet.".into()
+                lang.t("team-none-published")
             } else {
-                "Team leaders see their own team's published plan here. Open a team:".into()
+                lang.t("team-chooser")
             };
-            return home(user, message, chooser);
+            return home(user, lang, message, chooser);
         }
         (Role::TeamLeader, None) => {
-            let message = "Your login is not linked to a team leader yet; ask the manager.";
-            return home(user, message.into(), Vec::new());
+            return home(user, lang, lang.t("team-not-linked"), Vec::new());
         }
         (Role::TeamLeader, Some(name)) => name,
     };
     let today = chrono::Local::now().date_naive();
     let Some(shown) = teams::leader_plan(&state.db, &name, date, today).await? else {
         let message = match date {
-            Some(date) => format!("No plan for your team has been published for {date}."),
-            None => "No plan has been published for your team yet. Check again later.".into(),
+            Some(date) => lang.t1("team-none-for-date", "date", lang.date(date)),
+            None => lang.t("team-none-yet"),
         };
-        return home(user, message, Vec::new());
+        return home(user, lang, message, Vec::new());
     };
-    team_response(state, user, shown.plan_id, shown.position, shown.kept).await
+    team_response(state, user, lang, shown.plan_id, shown.position, shown.kept).await
 }
 
 fn home(
     user: User,
+    lang: Lang,
     message: String,
     chooser: Vec<(String, String, String)>,
 ) -> Result<Response, WebError> {
     let heading = match (&user.role, &user.team_leader) {
-        (Role::Manager, _) => "Team pages".to_owned(),
-        (Role::TeamLeader, Some(name)) => format!("Team of {name}"),
-        (Role::TeamLeader, None) => "My team".to_owned(),
+        (Role::Manager, _) => lang.t("team-pages"),
+        (Role::TeamLeader, Some(name)) => lang.t1("team-of", "leader", name.as_str()),
+        (Role::TeamLeader, None) => lang.t("nav-my-team"),
     };
     Ok(render(&TeamHomePage {
         heading,
+        lang,
         signed_in: Some(user),
         message,
         chooser,
@@ -107,23 +114,31 @@ struct YesterdayRow {
 #[template(path = "team_yesterday.html")]
 struct YesterdayPage {
     signed_in: Option<User>,
+    lang: Lang,
     team_leader: String,
     date: Option<NaiveDate>,
-    /// After the date: `: 812 kg picked of 900 kg planned, last tray at 12:41`.
+    /// `Saturday 6 June 2026: 812 kg picked of 900 kg planned. Last tray at 12:41.`
     summary: String,
     people: Vec<YesterdayRow>,
 }
 
-fn summary_of(team: Option<&crate::day_after::TeamDay>) -> String {
+fn summary_of(lang: Lang, date: NaiveDate, team: Option<&crate::day_after::TeamDay>) -> String {
+    let date = lang.date(date);
     let Some(t) = team else {
-        return String::new();
+        return date;
     };
-    let mut text = format!(": {:.0} kg picked", t.picked_kg);
-    if t.planned_kg > 0.0 {
-        text += &format!(" of {:.0} kg planned", t.planned_kg);
-    }
+    let picked = lang.number(t.picked_kg, 0);
+    let mut text = if t.planned_kg > 0.0 {
+        let planned = lang.number(t.planned_kg, 0);
+        let message = lang.msg("yesterday-picked-of").arg("planned", planned);
+        message.arg("date", date).arg("picked", picked).to_string()
+    } else {
+        let message = lang.msg("yesterday-picked").arg("date", date);
+        message.arg("picked", picked).to_string()
+    };
     if let Some(s) = t.actual_finish_s {
-        text += &format!(", last tray at {}", hours(f64::from(s)));
+        text.push(' ');
+        text += &lang.t1("yesterday-last-tray", "time", hours(f64::from(s)));
     }
     text
 }
@@ -131,13 +146,15 @@ fn summary_of(team: Option<&crate::day_after::TeamDay>) -> String {
 pub(super) async fn yesterday(
     State(state): State<AppState>,
     SignedIn(user): SignedIn,
+    asked: Asked,
 ) -> Result<Response, WebError> {
+    let lang = asked.lang(Some(&user));
     let Some(name) = user.team_leader.clone() else {
         let message = match user.role {
-            Role::Manager => "The day after of every team is on the manager's “Yesterday” page.",
-            Role::TeamLeader => "Your login is not linked to a team leader yet; ask the manager.",
+            Role::Manager => lang.t("yesterday-manager"),
+            Role::TeamLeader => lang.t("team-not-linked"),
         };
-        return home(user, message.into(), Vec::new());
+        return home(user, lang, message, Vec::new());
     };
     let date = crate::db::pay::last_picking_date(&state.db).await?;
     let (summary, people) = match date {
@@ -159,11 +176,12 @@ pub(super) async fn yesterday(
                 })
                 .collect();
             let team = day.teams.iter().find(|t| t.team_leader == name);
-            (summary_of(team), people)
+            (summary_of(lang, date, team), people)
         }
     };
     Ok(render(&YesterdayPage {
         signed_in: Some(user),
+        lang,
         team_leader: name,
         date,
         summary,

@@ -32,6 +32,7 @@ use serde::Serialize;
 use super::auth::{ApiManager, Manager, SignedIn, may_see_team};
 use super::error::{ApiError, WebError};
 use super::job_page::{self, JobView};
+use super::language::Asked;
 use super::{AppState, render};
 use crate::db::jobs::TeamJob;
 use crate::db::names::Names;
@@ -44,6 +45,7 @@ use crate::db::users::{Role, User};
 use crate::error::Error;
 use crate::export;
 use crate::format::hours;
+use crate::i18n::Lang;
 use crate::jobs::{Followed, Status};
 use crate::team::field_plan::{FieldPlan, PickupStint, Stint};
 use crate::team::jobs;
@@ -131,11 +133,11 @@ impl AllPickView {
         team: &PlanTeam,
         plan: Option<&FieldPlan>,
         start_s: f64,
+        lang: Lang,
     ) -> Self {
         let carrying = match chosen.transport {
-            crate::team::transport::Transport::Robots(1) => "1 robot carries the trays".to_owned(),
-            crate::team::transport::Transport::Robots(r) => format!("{r} robots carry the trays"),
-            _ => "Each picker carries their own trays".to_owned(),
+            crate::team::transport::Transport::Robots(r) => lang.t1("carrying-robots", "count", r),
+            _ => lang.t("carrying-self"),
         };
         let planned: Vec<&str> = plan
             .map(|p| p.pickers.iter().map(|p| p.worker_id.as_str()).collect())
@@ -164,10 +166,14 @@ impl AllPickView {
 struct TeamView {
     plan_id: i64,
     position: i32,
+    /// The language the team's part of a page is in (on the print page, its leader's).
+    lang: Lang,
     date: String,
+    day: NaiveDate,
     status: PlanStatus,
     team_leader: String,
     fields: String,
+    field_count: usize,
     members: Vec<MemberView>,
     /// The members' display names, for the field plan's pickers and runners.
     names: Names,
@@ -184,6 +190,7 @@ fn team_view(
     chosen: Option<&ChosenTransport>,
     anchor: String,
     picking_start_s: u32,
+    lang: Lang,
 ) -> TeamView {
     let start_s = f64::from(picking_start_s);
     let split = stored.map(|s| {
@@ -206,7 +213,7 @@ fn team_view(
     });
     let all_pick = chosen
         .filter(|c| c.transport.every_member_picks())
-        .map(|c| AllPickView::of(c, team, split.as_ref().map(|s| &s.plan), start_s));
+        .map(|c| AllPickView::of(c, team, split.as_ref().map(|s| &s.plan), start_s, lang));
     // A fresh split says who runs even when the plan was published before it was computed;
     // with robots or self-transport in use nobody runs.
     let runners: Option<Vec<&str>> = if all_pick.is_some() {
@@ -235,10 +242,13 @@ fn team_view(
     TeamView {
         plan_id: team.plan_id,
         position: team.position,
+        lang,
         date: team.date.to_string(),
+        day: team.date,
         status: team.status,
         team_leader: team.team_leader.clone(),
         fields: team.fields.join(", "),
+        field_count: team.fields.len(),
         members,
         names: team
             .members
@@ -255,6 +265,7 @@ fn team_view(
 #[template(path = "team_plan.html")]
 struct TeamPlanPage {
     signed_in: Option<User>,
+    lang: Lang,
     team: TeamView,
     job: JobView,
     manager: bool,
@@ -270,12 +281,14 @@ async fn load_team(state: &AppState, plan_id: i64, position: i32) -> Result<Plan
 async fn team_page(
     State(state): State<AppState>,
     SignedIn(user): SignedIn,
+    asked: Asked,
     Path((plan_id, position)): Path<(i64, i32)>,
 ) -> Result<Response, WebError> {
     let kept = plans::team_kept_state(&state.db, plan_id, position)
         .await?
         .ok_or(WebError::NotFound)?;
-    team_response(&state, user, plan_id, position, kept).await
+    let lang = asked.lang(Some(&user));
+    team_response(&state, user, lang, plan_id, position, kept).await
 }
 
 /// A team's page for `user`, from memory when neither its plan (at the version `kept` read
@@ -285,6 +298,7 @@ async fn team_page(
 async fn team_response(
     state: &AppState,
     user: User,
+    lang: Lang,
     plan_id: i64,
     position: i32,
     kept: KeptState,
@@ -297,20 +311,20 @@ async fn team_response(
         .version
         .map(|v| v * 86_400 + i64::from(picking_start_s));
     if kept.jobs_finished
-        && let Some(html) = version.and_then(|v| state.pages.get(key, &user, v))
+        && let Some(html) = version.and_then(|v| state.pages.get(key, &user, lang, v))
     {
         return Ok(Html(html).into_response());
     }
     let team = load_team(state, plan_id, position).await?;
     may_see_team(&user, team.status, &team.team_leader)?;
-    let page = team_plan_page(state, user.clone(), team, picking_start_s).await?;
+    let page = team_plan_page(state, user.clone(), lang, team, picking_start_s).await?;
     let html = Bytes::from(render(&page)?.0);
     if let Some(version) = version
         && page.job.running.is_none()
         && page.job.failed.is_none()
         && jobs_idle(state, plan_id, position).await?
     {
-        state.pages.insert(key, &user, version, html.clone());
+        state.pages.insert(key, &user, lang, version, html.clone());
     }
     Ok(Html(html).into_response())
 }
@@ -328,6 +342,7 @@ async fn jobs_idle(state: &AppState, plan_id: i64, position: i32) -> Result<bool
 async fn team_plan_page(
     state: &AppState,
     user: User,
+    lang: Lang,
     team: PlanTeam,
     picking_start_s: u32,
 ) -> Result<TeamPlanPage, WebError> {
@@ -351,18 +366,20 @@ async fn team_plan_page(
         job = job_page::followed(state, &key).await?;
     }
     let what = if manager {
-        "Simulating the runner split"
+        "Simulating the runner split".to_owned()
     } else {
-        "Preparing your team's field plan"
+        lang.t("team-preparing")
     };
-    let transport = super::transport::view(state, &team, manager).await?;
+    let transport = super::transport::view(state, &team, manager, lang).await?;
     Ok(TeamPlanPage {
+        lang,
         team: team_view(
             &team,
             stored,
             transport.chosen.as_ref(),
             String::new(),
             picking_start_s,
+            lang,
         ),
         transport,
         job: JobView::new(what, key, job),
