@@ -126,7 +126,8 @@ transport-by-manager = (избрано от мениджъра).
 transport-by-comparison = (препоръчано от сравнението на извозването).
 transport-stale-note = Изчислено е, преди екипът да се промени.
 transport-not-compared = (по разпределението на носачите; извозването не е сравнявано).
-transport-pending = по разпределението на носачите, когато планът на полето е готов.
+transport-pending = по разпределението на носачите
+transport-when-ready = , когато планът на полето е готов.
 transport-self = всеки сам
 carrying-robots = { $count ->
     [one] { $count } робот извозва щайгите
@@ -196,3 +197,24 @@ yesterday-name = Име
 yesterday-hours = Часове
 yesterday-no-trays = Още не е сканирана нито една щайга.
 yesterday-back = Планът на вашия екип
+
+job-not-started = не е започнато
+job-waiting = чака реда си
+job-starting = започва
+job-steps = { $done } от { $total } { $unit ->
+    [steps] стъпки
+    [team-day] прогона на екипни дни
+   *[runs] прогона
+}
+job-left = { $steps }, остават { $left }
+job-finished = готово
+job-failed = неуспешно: { $why }
+jobs-finished = готови { $ended } от { $count }
+jobs-now = сега { $running }
+jobs-waiting = чакат: { $count }
+left-seconds = около { $count } с
+left-minutes = около { $count } мин
+left-hours = около { $hours } ч { $minutes } мин
+job-refresh = Опресни
+job-announce-finished = готово; резултатът е на страницата.
+job-announce-stopped = спряно; страницата казва защо.

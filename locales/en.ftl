@@ -77,7 +77,7 @@ log-in = Log in
 login-name = Login
 login-password = Password
 login-none = No login yet? A manager adds one on the People page (or with harvest user add).
-login-enter-login = Enter your login.
+login-enter-login = Enter a login.
 login-invalid = A login has only letters, digits and . _ @ - (at most 64 of them).
 login-enter-password = Enter your password.
 login-wrong = Wrong login or password.
@@ -142,7 +142,8 @@ transport-by-manager = (chosen by the manager).
 transport-by-comparison = (recommended by the transport comparison).
 transport-stale-note = It was worked out before the team changed.
 transport-not-compared = (the runner split; the transport has not been compared).
-transport-pending = the runner split's, when the field plan is ready.
+transport-pending = the runner split's
+transport-when-ready = , when the field plan is ready.
 transport-self = self-transport
 carrying-robots = { $count ->
     [one] { $count } robot carries the trays
@@ -216,3 +217,26 @@ yesterday-name = Name
 yesterday-hours = Hours
 yesterday-no-trays = No trays have been scanned yet.
 yesterday-back = Your team's plan
+
+## The progress of a job a page follows (the field plan being prepared).
+job-not-started = not started
+job-waiting = waiting for its turn
+job-starting = starting
+# { $unit } is what the job's steps are: runs of the field simulator, mostly.
+job-steps = { $done } of { $total } { $unit ->
+    [steps] steps
+    [team-day] team-day runs
+   *[runs] runs
+}
+job-left = { $steps }, { $left } left
+job-finished = finished
+job-failed = failed: { $why }
+jobs-finished = { $ended } of { $count } finished
+jobs-now = now { $running }
+jobs-waiting = { $count } waiting
+left-seconds = about { $count } s
+left-minutes = about { $count } min
+left-hours = about { $hours } h { $minutes } min
+job-refresh = Refresh
+job-announce-finished = finished; the result is on the page.
+job-announce-stopped = stopped; the page says why.

@@ -126,7 +126,8 @@ transport-by-manager = (elegido por el encargado).
 transport-by-comparison = (recomendado por la comparación de transporte).
 transport-stale-note = Se calculó antes de que cambiara la cuadrilla.
 transport-not-compared = (el reparto de acarreadores; el transporte no se ha comparado).
-transport-pending = el del reparto de acarreadores, cuando el plan de campo esté listo.
+transport-pending = el del reparto de acarreadores
+transport-when-ready = , cuando el plan de campo esté listo.
 transport-self = cada uno lleva lo suyo
 carrying-robots = { $count ->
     [one] { $count } robot lleva las cajas
@@ -196,3 +197,24 @@ yesterday-name = Nombre
 yesterday-hours = Horas
 yesterday-no-trays = Todavía no se ha escaneado ninguna caja.
 yesterday-back = El plan de su cuadrilla
+
+job-not-started = sin empezar
+job-waiting = esperando su turno
+job-starting = empezando
+job-steps = { $done } de { $total } { $unit ->
+    [steps] pasos
+    [team-day] pasadas de día de cuadrilla
+   *[runs] pasadas
+}
+job-left = { $steps }, quedan { $left }
+job-finished = terminado
+job-failed = falló: { $why }
+jobs-finished = { $ended } de { $count } terminados
+jobs-now = ahora { $running }
+jobs-waiting = { $count } en espera
+left-seconds = unos { $count } s
+left-minutes = unos { $count } min
+left-hours = unas { $hours } h { $minutes } min
+job-refresh = Actualizar
+job-announce-finished = terminado; el resultado está en la página.
+job-announce-stopped = detenido; la página dice por qué.

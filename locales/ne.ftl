@@ -115,7 +115,8 @@ transport-by-manager = (म्यानेजरले छानेको)।
 transport-by-comparison = (ढुवानी तुलनाले सिफारिस गरेको)।
 transport-stale-note = यो टोली बदलिनुअघि गणना गरिएको हो।
 transport-not-compared = (ढुवानी गर्नेहरूको बाँडफाँट; ढुवानी तुलना गरिएको छैन)।
-transport-pending = ढुवानी गर्नेहरूको बाँडफाँट अनुसार, खेत योजना तयार भएपछि।
+transport-pending = ढुवानी गर्नेहरूको बाँडफाँट अनुसार
+transport-when-ready = , खेत योजना तयार भएपछि।
 transport-self = आफैँ बोक्ने
 carrying-robots = { $count ->
     [one] { $count } रोबोटले ट्रे बोक्छ
@@ -182,3 +183,24 @@ yesterday-name = नाम
 yesterday-hours = घण्टा
 yesterday-no-trays = अहिलेसम्म कुनै ट्रे स्क्यान भएको छैन।
 yesterday-back = तपाईंको टोलीको योजना
+
+job-not-started = सुरु भएको छैन
+job-waiting = आफ्नो पालो पर्खिँदै
+job-starting = सुरु हुँदैछ
+job-steps = { $total } मध्ये { $done } { $unit ->
+    [steps] चरण
+    [team-day] टोली-दिन दौड
+   *[runs] दौड
+}
+job-left = { $steps }, { $left } बाँकी
+job-finished = सकियो
+job-failed = असफल: { $why }
+jobs-finished = { $count } मध्ये { $ended } सकिए
+jobs-now = अहिले { $running }
+jobs-waiting = { $count } पर्खिँदै
+left-seconds = करिब { $count } सेकेन्ड
+left-minutes = करिब { $count } मिनेट
+left-hours = करिब { $hours } घण्टा { $minutes } मिनेट
+job-refresh = फेरि लोड गर्नुहोस्
+job-announce-finished = सकियो; नतिजा पृष्ठमा छ।
+job-announce-stopped = रोकियो; कारण पृष्ठमा छ।

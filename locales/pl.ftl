@@ -134,7 +134,8 @@ transport-by-manager = (wybrał kierownik).
 transport-by-comparison = (zalecany przez porównanie wariantów wywozu).
 transport-stale-note = Obliczono przed zmianą składu brygady.
 transport-not-compared = (według podziału na tragarzy; warianty wywozu nie były porównane).
-transport-pending = według podziału na tragarzy, gdy plan pola będzie gotowy.
+transport-pending = według podziału na tragarzy
+transport-when-ready = , gdy plan pola będzie gotowy.
 transport-self = każdy nosi sam
 carrying-robots = { $count ->
     [one] { $count } robot wozi skrzynki
@@ -207,3 +208,24 @@ yesterday-name = Imię
 yesterday-hours = Godziny
 yesterday-no-trays = Nie zeskanowano jeszcze żadnej skrzynki.
 yesterday-back = Plan twojej brygady
+
+job-not-started = nie rozpoczęte
+job-waiting = czeka na swoją kolej
+job-starting = rozpoczyna się
+job-steps = { $done } z { $total } { $unit ->
+    [steps] kroków
+    [team-day] przebiegów dni brygad
+   *[runs] przebiegów
+}
+job-left = { $steps }, zostało { $left }
+job-finished = gotowe
+job-failed = nie powiodło się: { $why }
+jobs-finished = gotowe { $ended } z { $count }
+jobs-now = teraz { $running }
+jobs-waiting = czeka: { $count }
+left-seconds = około { $count } s
+left-minutes = około { $count } min
+left-hours = około { $hours } godz. { $minutes } min
+job-refresh = Odśwież
+job-announce-finished = gotowe; wynik jest na stronie.
+job-announce-stopped = przerwane; strona podaje powód.

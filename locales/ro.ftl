@@ -134,7 +134,8 @@ transport-by-manager = (ales de manager).
 transport-by-comparison = (recomandat de comparația transportului).
 transport-stale-note = A fost calculat înainte ca echipa să se schimbe.
 transport-not-compared = (împărțirea pe cărăuși; transportul nu a fost comparat).
-transport-pending = al împărțirii pe cărăuși, când planul de câmp este gata.
+transport-pending = al împărțirii pe cărăuși
+transport-when-ready = , când planul de câmp este gata.
 transport-self = fiecare își duce singur
 carrying-robots = { $count ->
     [one] { $count } robot duce lăzile
@@ -207,3 +208,24 @@ yesterday-name = Nume
 yesterday-hours = Ore
 yesterday-no-trays = Nu a fost scanată încă nicio ladă.
 yesterday-back = Planul echipei dumneavoastră
+
+job-not-started = neînceput
+job-waiting = își așteaptă rândul
+job-starting = începe
+job-steps = { $done } din { $total } { $unit ->
+    [steps] pași
+    [team-day] rulări de zile-echipă
+   *[runs] rulări
+}
+job-left = { $steps }, mai rămân { $left }
+job-finished = gata
+job-failed = eșuat: { $why }
+jobs-finished = { $ended } din { $count } gata
+jobs-now = acum { $running }
+jobs-waiting = { $count } în așteptare
+left-seconds = cam { $count } s
+left-minutes = cam { $count } min
+left-hours = cam { $hours } h { $minutes } min
+job-refresh = Reîmprospătează
+job-announce-finished = gata; rezultatul este pe pagină.
+job-announce-stopped = oprit; pagina spune de ce.

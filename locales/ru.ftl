@@ -133,7 +133,8 @@ transport-by-manager = (выбрал менеджер).
 transport-by-comparison = (рекомендовано сравнением вариантов вывоза).
 transport-stale-note = Рассчитано до изменения состава бригады.
 transport-not-compared = (по распределению подносчиков; варианты вывоза не сравнивались).
-transport-pending = по распределению подносчиков, когда будет готов план поля.
+transport-pending = по распределению подносчиков
+transport-when-ready = , когда будет готов план поля.
 transport-self = каждый несёт сам
 carrying-robots = { $count ->
     [one] { $count } робот возит лотки
@@ -206,3 +207,24 @@ yesterday-name = Имя
 yesterday-hours = Часы
 yesterday-no-trays = Ещё ни один лоток не отсканирован.
 yesterday-back = План вашей бригады
+
+job-not-started = не начато
+job-waiting = ждёт своей очереди
+job-starting = начинается
+job-steps = { $done } из { $total } { $unit ->
+    [steps] шагов
+    [team-day] прогонов бригадо-дней
+   *[runs] прогонов
+}
+job-left = { $steps }, осталось { $left }
+job-finished = готово
+job-failed = не удалось: { $why }
+jobs-finished = готово { $ended } из { $count }
+jobs-now = сейчас { $running }
+jobs-waiting = ждут: { $count }
+left-seconds = около { $count } с
+left-minutes = около { $count } мин
+left-hours = около { $hours } ч { $minutes } мин
+job-refresh = Обновить
+job-announce-finished = готово; результат на странице.
+job-announce-stopped = остановлено; причина на странице.

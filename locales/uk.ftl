@@ -134,7 +134,8 @@ transport-by-manager = (обрав менеджер).
 transport-by-comparison = (рекомендовано порівнянням варіантів вивезення).
 transport-stale-note = Розраховано до зміни складу бригади.
 transport-not-compared = (за розподілом підносників; варіанти вивезення не порівнювалися).
-transport-pending = за розподілом підносників, коли буде готовий план поля.
+transport-pending = за розподілом підносників
+transport-when-ready = , коли буде готовий план поля.
 transport-self = кожен несе сам
 carrying-robots = { $count ->
     [one] { $count } робот возить лотки
@@ -207,3 +208,24 @@ yesterday-name = Імʼя
 yesterday-hours = Години
 yesterday-no-trays = Ще жоден лоток не відскановано.
 yesterday-back = План вашої бригади
+
+job-not-started = не розпочато
+job-waiting = чекає своєї черги
+job-starting = починається
+job-steps = { $done } з { $total } { $unit ->
+    [steps] кроків
+    [team-day] прогонів бригадо-днів
+   *[runs] прогонів
+}
+job-left = { $steps }, лишилося { $left }
+job-finished = готово
+job-failed = не вдалося: { $why }
+jobs-finished = готово { $ended } з { $count }
+jobs-now = зараз { $running }
+jobs-waiting = чекають: { $count }
+left-seconds = близько { $count } с
+left-minutes = близько { $count } хв
+left-hours = близько { $hours } год { $minutes } хв
+job-refresh = Оновити
+job-announce-finished = готово; результат на сторінці.
+job-announce-stopped = зупинено; причина на сторінці.

@@ -152,8 +152,10 @@
         var after = whats();
         var gone = before.filter(function (what) { return after.indexOf(what) === -1; });
         if (gone.length > 0) {
+          // The words are the page's, in its language (templates/base.html).
+          var region = document.getElementById("job-announce") || { dataset: {} };
           announce(gone.map(function (what) {
-            return what + (failed[what] ? ": stopped; the page says why." : ": finished; the result is on the page.");
+            return what + ": " + (failed[what] ? region.dataset.stopped : region.dataset.finished);
           }).join(" "));
         }
       });

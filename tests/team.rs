@@ -199,14 +199,14 @@ db_test! {
         let others = leader.get(app.url(&format!("/plans/{plan_id}/teams/{other}"))).send().await.expect("GET");
         let own_page = leader.get(app.url(&format!("/plans/{plan_id}/teams/{own}"))).send().await.expect("GET");
 
-        assert!(page.contains(&format!("{SMALL_TEAM}'s team")), "{page}");
+        assert!(page.contains(&format!("Team of {SMALL_TEAM}")), "{page}");
         assert!(page.contains("id=\"team-plan\""), "{page}");
         assert!(page.contains("<li class=\"picker\">"), "{page}");
         assert!(page.contains("<li class=\"runner\">"), "{page}");
         assert!(!page.contains(LARGE_TEAM), "another team shows: {page}");
         assert!(!page.contains("id=\"simulate-runners\""), "a team leader may not start simulations: {page}");
         assert!(by_date.contains("id=\"finish-time\""), "{by_date}");
-        assert!(other_day.contains("No plan for your team has been published for 2026-06-07"), "{other_day}");
+        assert!(other_day.contains("No plan for your team has been published for Sunday 7 June 2026"), "{other_day}");
         assert_eq!(others.status(), StatusCode::FORBIDDEN);
         assert_eq!(own_page.status(), StatusCode::OK);
         let start = leader.post(app.url(&format!("/plans/{plan_id}/teams/{own}/split"))).send().await.expect("POST");
@@ -278,7 +278,7 @@ db_test! {
         }
         assert_eq!(print.status(), StatusCode::OK);
         let print = print.text().await.expect("body");
-        assert_eq!(print.matches("<div class=\"print-team\">").count(), teams);
+        assert_eq!(print.matches("<div class=\"print-team\" lang=\"en\">").count(), teams, "each sheet in its leader's language: none set, English");
         assert!(print.contains("id=\"team-plan-0\""), "{print}");
         assert_eq!(missing.status(), StatusCode::NOT_FOUND);
     }

@@ -322,7 +322,7 @@ db_test! {
         let theirs = client.get(app.url("/team/yesterday")).send().await.expect("GET");
         assert_eq!(theirs.status(), reqwest::StatusCode::OK);
         let theirs = theirs.text().await.expect("page");
-        assert!(theirs.contains("id=\"yesterday-table\"") && theirs.contains("2026-06-06"), "{theirs}");
+        assert!(theirs.contains("id=\"yesterday-table\"") && theirs.contains("Saturday 6 June 2026"), "{theirs}");
         assert!(!theirs.contains('£'), "a team leader sees no pay: {theirs}");
         let refused = client.get(app.url(&format!("/day/{DAY}"))).send().await.expect("GET");
         assert_eq!(refused.status(), reqwest::StatusCode::FORBIDDEN, "the day after is the manager's");

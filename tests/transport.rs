@@ -322,7 +322,7 @@ db_test! {
         on_pool!(&test.db, pool => { sqlx::query("DELETE FROM plan_members WHERE plan_id = $1 AND worker_id = $2")
             .bind(plan_id).bind(moved).execute(pool).await.expect("take a member out"); });
         let stale = page(&leader).await;
-        assert!(stale.contains("(chosen by the manager), worked out before the team changed."), "{stale}");
+        assert!(stale.contains("(chosen by the manager). It was worked out before the team changed."), "{stale}");
         assert!(stale.contains("<strong>2 robots carry the trays</strong>"), "{stale}");
     }
 }

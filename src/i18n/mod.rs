@@ -295,16 +295,6 @@ impl Lang {
         args.set("year", date.year().to_string());
         self.format("date", Some(&args))
     }
-
-    /// Every message key of this language's file.
-    pub fn keys(&self) -> Vec<String> {
-        let file = FILES
-            .iter()
-            .find(|(code, _)| *code == self.0.code)
-            .or_else(|| FILES.iter().find(|(code, _)| *code == ENGLISH))
-            .map_or("", |(_, text)| text);
-        keys_of(file)
-    }
 }
 
 /// A message with its arguments, formatted in its language when shown.

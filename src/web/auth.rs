@@ -195,6 +195,16 @@ impl SessionCache {
     }
 }
 
+/// Whether `path` is a path on this site, safe to redirect to: not another site
+/// (`//evil.example`, `https://…`), no backslash, no control character (browsers drop one
+/// from a `Location`, so `/\t/evil.example` would be followed to `//evil.example`).
+pub(super) fn local_path(path: &str) -> bool {
+    path.starts_with('/')
+        && !path.starts_with("//")
+        && !path.contains('\\')
+        && !path.chars().any(char::is_control)
+}
+
 /// The session token in the request's cookies.
 pub fn session_token(headers: &HeaderMap) -> Option<&str> {
     cookie(headers, SESSION_COOKIE)

@@ -18,8 +18,10 @@ use serde::Serialize;
 
 use super::AppState;
 use super::error::{ApiError, WebError};
+use super::language::Asked;
 use crate::db::jobs::TeamJob;
 use crate::db::users::{Role, User};
+use crate::i18n::Lang;
 use crate::jobs::{Followed, Status};
 
 /// The most keys one look at `/api/v1/jobs` may name: a plan's teams, with room.
@@ -54,7 +56,9 @@ impl<R> Shown<R> {
         if let Some(result) = result {
             return Ok(Shown::Result(result));
         }
-        let view = JobView::new(what.to_owned(), key.to_owned(), followed(state, key).await?);
+        let job = followed(state, key).await?;
+        // The pages that follow jobs this way are the manager's, in English.
+        let view = JobView::new(Lang::english(), what.to_owned(), key.to_owned(), job);
         Ok(match view {
             JobView {
                 failed: Some(message),
@@ -84,8 +88,8 @@ pub(super) struct Following {
 
 impl Following {
     /// The box of `keys`, whose jobs are `jobs` (in order).
-    fn new(what: String, keys: &[String], jobs: &[Option<Followed>]) -> Following {
-        let summary = Summary::of(keys, jobs);
+    fn new(lang: Lang, what: String, keys: &[String], jobs: &[Option<Followed>]) -> Following {
+        let summary = Summary::of(lang, keys, jobs);
         Following {
             what,
             keys: serde_json::to_string(keys).unwrap_or_else(|_| "[]".to_owned()),
@@ -106,7 +110,8 @@ impl Following {
             .zip(jobs)
             .filter(|(_, job)| job.as_ref().is_some_and(|j| j.status.is_active()))
             .unzip();
-        Ok((!keys.is_empty()).then(|| Following::new(what.to_owned(), &keys, &jobs)))
+        let lang = Lang::english();
+        Ok((!keys.is_empty()).then(|| Following::new(lang, what.to_owned(), &keys, &jobs)))
     }
 }
 
@@ -121,14 +126,14 @@ pub(super) struct JobView {
 
 impl JobView {
     /// The view of the job of `key` (`job` as read by [`followed`]), followed as `what`.
-    pub(super) fn new(what: String, key: String, job: Option<Followed>) -> JobView {
+    pub(super) fn new(lang: Lang, what: String, key: String, job: Option<Followed>) -> JobView {
         match job.as_ref().map(|j| &j.status) {
             Some(Status::Failed { message }) => JobView {
                 running: None,
                 failed: Some(message.clone()),
             },
             Some(status) if status.is_active() => JobView {
-                running: Some(Following::new(what, &[key], &[job])),
+                running: Some(Following::new(lang, what, &[key], &[job])),
                 failed: None,
             },
             _ => JobView {
@@ -162,8 +167,9 @@ struct Summary {
 }
 
 impl Summary {
-    /// The summary of the jobs of `keys` (`jobs` in the same order; `None` never claimed).
-    fn of(keys: &[String], jobs: &[Option<Followed>]) -> Summary {
+    /// The summary of the jobs of `keys` (`jobs` in the same order; `None` never claimed),
+    /// in `lang`.
+    fn of(lang: Lang, keys: &[String], jobs: &[Option<Followed>]) -> Summary {
         let active = jobs.iter().flatten().any(|job| job.status.is_active());
         if let [job] = jobs {
             let unit = unit(&keys[0]);
@@ -177,7 +183,7 @@ impl Summary {
             return Summary {
                 active,
                 percent,
-                text: one_text(job.as_ref(), unit),
+                text: one_text(lang, job.as_ref(), unit),
             };
         }
         let ended = jobs
@@ -200,17 +206,20 @@ impl Summary {
                 _ => 0.0,
             })
             .sum();
-        let mut text = format!("{ended} of {} finished", jobs.len());
+        let finished = lang.msg("jobs-finished").arg("ended", ended);
+        let mut text = finished.arg("count", jobs.len()).to_string();
         let running = keys.iter().zip(jobs).find_map(|(key, job)| {
             job.as_ref()
                 .filter(|j| matches!(j.status, Status::Running { .. }))
-                .map(|j| one_text(Some(j), unit(key)))
+                .map(|j| one_text(lang, Some(j), unit(key)))
         });
         if let Some(running) = running {
-            text.push_str(&format!("; now {running}"));
+            text.push_str("; ");
+            text.push_str(&lang.t1("jobs-now", "running", running));
         }
         if waiting > 0 {
-            text.push_str(&format!("; {waiting} waiting"));
+            text.push_str("; ");
+            text.push_str(&lang.t1("jobs-waiting", "count", waiting));
         }
         Summary {
             active,
@@ -220,10 +229,10 @@ impl Summary {
     }
 }
 
-/// What one job's steps are called, by its key's kind.
+/// What one job's steps are called, by its key's kind (the `job-steps` message's `unit`).
 fn unit(key: &str) -> &'static str {
     if key.starts_with("fleet/") {
-        "team-day runs"
+        "team-day"
     } else if key.starts_with("review/") {
         "steps"
     } else {
@@ -232,32 +241,43 @@ fn unit(key: &str) -> &'static str {
 }
 
 /// One job's progress in words.
-fn one_text(job: Option<&Followed>, unit: &str) -> String {
+fn one_text(lang: Lang, job: Option<&Followed>, unit: &str) -> String {
     let Some(job) = job else {
-        return "not started".to_owned();
+        return lang.t("job-not-started");
     };
     match &job.status {
-        Status::Queued => "waiting for its turn".to_owned(),
-        Status::Running { total: 0, .. } => "starting".to_owned(),
-        Status::Running { done, total } => match job.left_s {
-            Some(left_s) => format!("{done} of {total} {unit}, {} left", left_text(left_s)),
-            None => format!("{done} of {total} {unit}"),
-        },
-        Status::Finished => "finished".to_owned(),
-        Status::Failed { message } => format!("failed: {message}"),
+        Status::Queued => lang.t("job-waiting"),
+        Status::Running { total: 0, .. } => lang.t("job-starting"),
+        Status::Running { done, total } => {
+            let steps = lang
+                .msg("job-steps")
+                .arg("done", *done)
+                .arg("total", *total);
+            let steps = steps.arg("unit", unit).to_string();
+            match job.left_s {
+                Some(left_s) => {
+                    let left = lang.msg("job-left").arg("steps", steps);
+                    left.arg("left", left_text(lang, left_s)).to_string()
+                }
+                None => steps,
+            }
+        }
+        Status::Finished => lang.t("job-finished"),
+        Status::Failed { message } => lang.t1("job-failed", "why", message),
     }
 }
 
 /// A time left as a person says it: "about 25 s", "about 3 min", "about 1 h 10 min"
 /// (rounded up, to 5 s under a minute).
-fn left_text(left_s: u64) -> String {
+fn left_text(lang: Lang, left_s: u64) -> String {
     if left_s < 60 {
-        format!("about {} s", (left_s.div_ceil(5) * 5).max(5))
+        lang.t1("left-seconds", "count", (left_s.div_ceil(5) * 5).max(5))
     } else if left_s < 3600 {
-        format!("about {} min", left_s.div_ceil(60))
+        lang.t1("left-minutes", "count", left_s.div_ceil(60))
     } else {
         let minutes = left_s.div_ceil(60);
-        format!("about {} h {} min", minutes / 60, minutes % 60)
+        let left = lang.msg("left-hours").arg("hours", minutes / 60);
+        left.arg("minutes", minutes % 60).to_string()
     }
 }
 
@@ -287,6 +307,7 @@ struct JobJson {
 async fn api_jobs(
     State(state): State<AppState>,
     headers: HeaderMap,
+    asked: Asked,
     Query(pairs): Query<Vec<(String, String)>>,
 ) -> Result<Json<JobsJson>, ApiError> {
     let user = super::auth::session_user(&headers, &state)
@@ -320,7 +341,7 @@ async fn api_jobs(
     }
     let jobs = state.jobs.followed(&keys).await?;
     Ok(Json(JobsJson {
-        summary: Summary::of(&keys, &jobs),
+        summary: Summary::of(asked.lang(Some(&user)), &keys, &jobs),
         jobs: keys
             .into_iter()
             .zip(jobs)
@@ -369,16 +390,21 @@ mod tests {
 
     #[test]
     fn one_job_says_its_steps_and_time_left() {
-        let summary = Summary::of(&["review/x".to_owned()], &[running(14, 40, Some(31))]);
+        let summary = Summary::of(
+            Lang::english(),
+            &["review/x".to_owned()],
+            &[running(14, 40, Some(31))],
+        );
         assert_eq!(summary.text, "14 of 40 steps, about 35 s left");
         assert_eq!(summary.percent, Some(35));
         assert!(summary.active);
-        let starting = Summary::of(&keys(1), &[running(0, 0, None)]);
+        let starting = Summary::of(Lang::english(), &keys(1), &[running(0, 0, None)]);
         assert_eq!(
             (starting.text.as_str(), starting.percent),
             ("starting", None)
         );
         let queued = Summary::of(
+            Lang::english(),
             &keys(1),
             &[Some(Followed {
                 status: Status::Queued,
@@ -387,6 +413,7 @@ mod tests {
         );
         assert_eq!(queued.text, "waiting for its turn");
         let done = Summary::of(
+            Lang::english(),
             &keys(1),
             &[Some(Followed {
                 status: Status::Finished,
@@ -408,6 +435,7 @@ mod tests {
             left_s: None,
         });
         let summary = Summary::of(
+            Lang::english(),
             &keys(4),
             &[finished, running(5, 10, Some(125)), queued.clone(), queued],
         );
@@ -422,10 +450,10 @@ mod tests {
 
     #[test]
     fn time_left_reads_as_a_person_says_it() {
-        assert_eq!(left_text(0), "about 5 s");
-        assert_eq!(left_text(59), "about 60 s");
-        assert_eq!(left_text(60), "about 1 min");
-        assert_eq!(left_text(61), "about 2 min");
-        assert_eq!(left_text(4_000), "about 1 h 7 min");
+        assert_eq!(left_text(Lang::english(), 0), "about 5 s");
+        assert_eq!(left_text(Lang::english(), 59), "about 60 s");
+        assert_eq!(left_text(Lang::english(), 60), "about 1 min");
+        assert_eq!(left_text(Lang::english(), 61), "about 2 min");
+        assert_eq!(left_text(Lang::english(), 4_000), "about 1 h 7 min");
     }
 }

@@ -16,7 +16,7 @@ use axum::{Form, Router};
 use serde::Deserialize;
 
 use super::AppState;
-use super::auth::{cookie, session_user};
+use super::auth::{cookie, local_path, session_user};
 use super::error::WebError;
 use crate::db::users::{self, Login, Role, User};
 use crate::i18n::Lang;
@@ -56,6 +56,17 @@ impl Asked {
             .and_then(|u| u.language.as_deref())
             .or(self.chosen.as_deref());
         Lang::negotiate(setting, self.accept_language.as_deref())
+    }
+}
+
+impl Asked {
+    /// The language of a team's page for `user`: a team leader's, and English for a manager,
+    /// whose view of a team is one of their pages (not translated yet).
+    pub(super) fn team_page_lang(&self, user: &User) -> Lang {
+        match user.role {
+            Role::Manager => Lang::english(),
+            Role::TeamLeader => self.lang(Some(user)),
+        }
     }
 }
 
@@ -111,5 +122,5 @@ fn back_to(headers: &HeaderMap) -> Option<&str> {
     let referer = headers.get(REFERER)?.to_str().ok()?;
     let after_scheme = referer.split_once("://").map_or(referer, |(_, rest)| rest);
     let path = &after_scheme[after_scheme.find('/')?..];
-    super::login::local_path(path).then_some(path)
+    local_path(path).then_some(path)
 }

@@ -22,7 +22,9 @@ use axum::response::{IntoResponse, Redirect, Response};
 use axum::routing::{get, post};
 use serde::Deserialize;
 
-use super::auth::{SignedIn, cleared_session_cookie, session_cookie, session_token, session_user};
+use super::auth::{
+    SignedIn, cleared_session_cookie, local_path, session_cookie, session_token, session_user,
+};
 use super::error::WebError;
 use super::language::Asked;
 use super::{AppState, render};
@@ -307,14 +309,6 @@ async fn change_password(
     tracing::info!(login = user.login, ended, "password changed");
     page.changed = Some(ended);
     Ok(render(&page)?.into_response())
-}
-
-/// Whether `path` is a path on this site, safe to redirect to (see [`landing`]).
-pub(super) fn local_path(path: &str) -> bool {
-    path.starts_with('/')
-        && !path.starts_with("//")
-        && !path.contains('\\')
-        && !path.chars().any(char::is_control)
 }
 
 /// Where to go after logging in: `next` when it is a path on this site, else the role's

@@ -124,7 +124,12 @@ pub(super) async fn view(
     } else {
         lang.t("team-working-transport")
     };
-    let job = JobView::new(what, key.clone(), job_page::followed(state, &key).await?);
+    let job = JobView::new(
+        lang,
+        what,
+        key.clone(),
+        job_page::followed(state, &key).await?,
+    );
     let members = team.member_ids();
     if !manager {
         let chosen = transport::chosen(&state.db, team.plan_id, team.position).await?;

@@ -23,7 +23,7 @@ pub(super) async fn my_team(
     SignedIn(user): SignedIn,
     asked: Asked,
 ) -> Result<Response, WebError> {
-    let lang = asked.lang(Some(&user));
+    let lang = asked.team_page_lang(&user);
     leader_page(&state, user, lang, None).await
 }
 
@@ -34,7 +34,7 @@ pub(super) async fn my_team_on(
     Path(date): Path<String>,
 ) -> Result<Response, WebError> {
     let date = NaiveDate::parse_from_str(&date, "%Y-%m-%d").map_err(|_| WebError::NotFound)?;
-    let lang = asked.lang(Some(&user));
+    let lang = asked.team_page_lang(&user);
     leader_page(&state, user, lang, Some(date)).await
 }
 
@@ -148,7 +148,7 @@ pub(super) async fn yesterday(
     SignedIn(user): SignedIn,
     asked: Asked,
 ) -> Result<Response, WebError> {
-    let lang = asked.lang(Some(&user));
+    let lang = asked.team_page_lang(&user);
     let Some(name) = user.team_leader.clone() else {
         let message = match user.role {
             Role::Manager => lang.t("yesterday-manager"),

@@ -287,7 +287,7 @@ async fn team_page(
     let kept = plans::team_kept_state(&state.db, plan_id, position)
         .await?
         .ok_or(WebError::NotFound)?;
-    let lang = asked.lang(Some(&user));
+    let lang = asked.team_page_lang(&user);
     team_response(&state, user, lang, plan_id, position, kept).await
 }
 
@@ -382,7 +382,7 @@ async fn team_plan_page(
             lang,
         ),
         transport,
-        job: JobView::new(what, key, job),
+        job: JobView::new(lang, what, key, job),
         manager,
         signed_in: Some(user),
     })
