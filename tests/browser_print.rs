@@ -117,6 +117,13 @@ db_test! {
         // Smaller teams' runners get their condensed pickup order on paper.
         assert!(sequences >= 1, "no runner's pickup order is printed");
         assert!(pointers < plan.teams.len(), "every team's pickup order was left off paper");
+        // In another language, and in the pseudo-locale 40 % longer, still a page a team.
+        for lang in ["ru", harvest::i18n::PSEUDO] {
+            browser.goto(&app.url(&format!("/plans/{}/print?lang={lang}", plan.plan_id))).await;
+            let pdf = browser.print_a4().await;
+            browser.screenshot(&shot(&format!("plan-{lang}"))).await;
+            assert_eq!(pdf_page_count(&pdf), plan.teams.len(), "{lang}: one A4 page per team");
+        }
 
         // The manager's team page and the header at 360 px.
         browser.set_window(360, 800).await;
