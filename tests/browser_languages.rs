@@ -8,6 +8,7 @@ use harvest::db::users::Role;
 use harvest::i18n::{Lang, PSEUDO};
 
 use crate::browser::log_in;
+use crate::browser_print::sideways_overflow;
 use crate::db_test;
 use crate::languages::published_small_team;
 use crate::util::browser::{Browser, pdf_page_count};
@@ -45,14 +46,6 @@ async fn choose(browser: &Browser, code: &str) {
     browser.wait_for("window.chosen !== null", 10).await;
 }
 
-async fn sideways(browser: &Browser) -> i64 {
-    browser
-        .script("return document.documentElement.scrollWidth - window.innerWidth;")
-        .await
-        .as_i64()
-        .expect("a number")
-}
-
 db_test! {
     async fn the_team_leaders_page_fits_a_phone_in_every_language_and_keeps_its_language_offline(test: TestDb) {
         published_small_team(&test).await;
@@ -79,7 +72,7 @@ db_test! {
             browser.goto(&app.url("/team")).await;
             browser.wait_for("document.querySelector('#finish-time') !== null", 60).await;
             let lang = browser.script("return document.documentElement.lang;").await;
-            let overflow = sideways(&browser).await;
+            let overflow = sideways_overflow(&browser).await;
             let broken = browser.script(BROKEN_WORDS).await;
             browser.screenshot(&shot(&format!("team-{code}"))).await;
             assert_eq!(lang, code, "the page is tagged with its language");

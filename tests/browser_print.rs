@@ -68,7 +68,7 @@ async fn published_plan_with_splits(test: &TestDb) -> Published {
 }
 
 /// How far the page scrolls sideways, in CSS px (≤ 0 when it fits the window).
-async fn sideways_overflow(browser: &Browser) -> i64 {
+pub(crate) async fn sideways_overflow(browser: &Browser) -> i64 {
     browser
         .script("return document.documentElement.scrollWidth - window.innerWidth;")
         .await
