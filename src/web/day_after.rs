@@ -5,7 +5,6 @@
 //! with scans; `GET /api/v1/day/{date}` gives the same facts as
 //! JSON, by API token.
 
-use crate::i18n::Lang;
 use askama::Template;
 use axum::body::Bytes;
 use axum::extract::{Form, Path, State};
@@ -26,6 +25,7 @@ use crate::db::pay as pay_db;
 use crate::db::users::User;
 use crate::error::Error;
 use crate::format::hours;
+use crate::i18n::Lang;
 
 pub(super) fn router() -> Router<AppState> {
     Router::new()

@@ -2,7 +2,6 @@
 //! HTML page (or a redirect to the login), the API with `{"error": "…"}`; server errors are
 //! logged with their cause and shown to the user only as a plain sentence.
 
-use crate::i18n::Lang;
 use askama::Template;
 use axum::Json;
 use axum::http::{HeaderValue, StatusCode, header};
@@ -10,6 +9,7 @@ use axum::response::{Html, IntoResponse, Redirect, Response};
 
 use crate::db::users::User;
 use crate::error::Error;
+use crate::i18n::Lang;
 
 /// Why a request was not answered as asked.
 #[derive(Debug, thiserror::Error)]

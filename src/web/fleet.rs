@@ -9,7 +9,6 @@
 //! While the job runs the page reloads itself every two seconds (no JavaScript), as the
 //! Season review does.
 
-use crate::i18n::Lang;
 use askama::Template;
 use axum::Router;
 use axum::extract::{Form, Query, State};
@@ -28,6 +27,7 @@ use crate::db::users::User;
 use crate::db::{days, fleet, overview::data_version, settings};
 use crate::error::Error;
 use crate::format::hours;
+use crate::i18n::Lang;
 use crate::team::fleet::{FleetOptions, FleetReport, MOST_FLEETS, MOST_ROBOTS};
 
 /// Fleet sizes the form starts with.

@@ -9,7 +9,6 @@
 //! "Check first" (`dry_run`, also `?dry_run=1` on the API) reads and reports everything —
 //! the header row, encoding, date forms, weight unit and rejects — and stores nothing.
 
-use crate::i18n::Lang;
 use askama::Template;
 use axum::body::Bytes;
 use axum::extract::multipart::MultipartError;
@@ -28,6 +27,7 @@ use crate::db::Db;
 use crate::db::imports::{self, ImportRecord, ImportSummary, StoredReject};
 use crate::db::users::User;
 use crate::error::Error;
+use crate::i18n::Lang;
 use crate::import::{FileReport, ImportOptions, import_bytes, read_as_lines, rebuild_model_after};
 
 /// Rejected rows listed per file in an upload's report; the import's own page lists more.

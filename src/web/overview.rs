@@ -3,7 +3,6 @@
 //! and the kilograms picked per day.
 //! Managers only; `GET /api/v1/stats` gives the same facts as JSON.
 
-use crate::i18n::Lang;
 use askama::Template;
 use axum::extract::State;
 use axum::response::Html;
@@ -24,6 +23,7 @@ use crate::db::overview::{Overview, overview};
 use crate::db::stats::{TableCount, table_counts};
 use crate::db::users::User;
 use crate::db::{Db, settings};
+use crate::i18n::Lang;
 use crate::pay::Pence;
 
 pub(super) fn router() -> Router<AppState> {

@@ -3,7 +3,6 @@
 //! would pay, and the payroll CSV to download; `GET /api/v1/pay` gives the same document as
 //! `harvest pay --json`, by API token.
 
-use crate::i18n::Lang;
 use askama::Template;
 use axum::body::Bytes;
 use axum::extract::{Query, State};
@@ -21,6 +20,7 @@ use super::{AppState, render};
 use crate::db::settings;
 use crate::db::users::User;
 use crate::error::Error;
+use crate::i18n::Lang;
 use crate::pay::{Assessment, PayPeriod, PayRules};
 use crate::payroll::{self, Payroll};
 

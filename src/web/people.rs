@@ -10,7 +10,6 @@
 //! `POST /people/{login}/password` gives another login a new password (both generated and
 //! shown once), `POST /people/tokens` and `POST /people/tokens/{id}/revoke`.
 
-use crate::i18n::Lang;
 use askama::Template;
 use axum::Router;
 use axum::extract::{Form, Path, Query, State};
@@ -26,6 +25,7 @@ use crate::db::Db;
 use crate::db::audit::{self, Action, AuditEvent};
 use crate::db::users::{self, ApiTokenListing, Login, Role, User, UserListing};
 use crate::error::Error;
+use crate::i18n::Lang;
 
 /// Audit events the People page shows at once; older ones are a page back.
 const EVENTS_SHOWN: i64 = 50;

@@ -11,7 +11,6 @@
 //! with its range, and a "Run the review" button whose POST starts the replay. While the job
 //! runs the page shows its progress, followed in place (`job_page`).
 
-use crate::i18n::Lang;
 use askama::Template;
 use axum::Router;
 use axum::extract::{Form, Query, State};
@@ -31,6 +30,7 @@ use crate::db::reviews::{self, Kept};
 use crate::db::settings;
 use crate::db::users::User;
 use crate::error::Error;
+use crate::i18n::Lang;
 use crate::planner::{gap_text, quality};
 use crate::planning::{DataMode, Method, Metric, quartiles};
 use crate::season::{self, ReplayRequest, SeasonReplay};

@@ -12,7 +12,6 @@
 //! are dated the same way (`/settings/transport-costs`, `…/remove`), and each field may have
 //! its own picked-by time (`/settings/field-picked-by`).
 
-use crate::i18n::Lang;
 use askama::Template;
 use axum::Router;
 use axum::extract::{Form, Query, State};
@@ -32,6 +31,7 @@ use crate::db::users::User;
 use crate::db::{pay as pay_db, worker_model};
 use crate::error::Error;
 use crate::format::hours;
+use crate::i18n::Lang;
 use crate::pay::{Assessment, PayPeriod, PayRules, Pence, PieceRate, PieceUnit, weekday_name};
 use crate::team::costs::TransportCostRule;
 

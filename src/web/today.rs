@@ -5,7 +5,6 @@
 //! day with scans; `GET /api/v1/today/{date}` gives `harvest today --json`'s document by API
 //! token.
 
-use crate::i18n::Lang;
 use askama::Template;
 use axum::body::Bytes;
 use axum::extract::{Form, Path, Query, State};
@@ -25,6 +24,7 @@ use crate::db::pay as pay_db;
 use crate::db::settings;
 use crate::db::users::User;
 use crate::error::Error;
+use crate::i18n::Lang;
 use crate::today::{self, Person, Today, TodayReplan, clock};
 
 /// The most moves the page's re-plan may propose unless told otherwise.

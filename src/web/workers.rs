@@ -6,7 +6,6 @@
 //! The pages read the stored model (`worker_skills`), never refit it; an override is stored
 //! and the model rebuilt at once, so the next page shows it (and later rebuilds keep it).
 
-use crate::i18n::Lang;
 use std::cmp::Ordering;
 
 use askama::Template;
@@ -26,6 +25,7 @@ use crate::db::picking_days::worker_picking_days;
 use crate::db::users::User;
 use crate::db::worker_model::{self, StoredWorker, highest_level};
 use crate::error::Error;
+use crate::i18n::Lang;
 use crate::workforce::{UNKNOWN_LEVEL, WorkerFruitDetail};
 
 pub(super) fn router() -> Router<AppState> {

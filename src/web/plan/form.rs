@@ -1,7 +1,6 @@
 //! `GET/POST /plan/{date}`: the evening's form (yields, team leaders, absences, method) and
 //! generating the date's draft from it, with each problem beside its input.
 
-use crate::i18n::Lang;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use askama::Template;
@@ -17,6 +16,7 @@ use crate::db::plans;
 use crate::db::users::User;
 use crate::error::Error;
 use crate::format::{kilograms, parse_date};
+use crate::i18n::Lang;
 use crate::planner::{self, DayBasis, Edits, METHODS, ProblemAt, kilograms_to_grams};
 use crate::planning::Method;
 use crate::web::auth::Manager;

@@ -1,7 +1,6 @@
 //! `/plans/{id}`: a stored plan — its teams with each runner split's state in one line, the
 //! day's metrics against the lower bound and every method's, a worker moved by hand, publishing.
 
-use crate::i18n::Lang;
 use askama::Template;
 use axum::Router;
 use axum::body::Bytes;
@@ -20,6 +19,7 @@ use crate::db::runner_splits;
 use crate::db::users::User;
 use crate::error::Error;
 use crate::format::{hours, hours_change, instant, kilograms};
+use crate::i18n::Lang;
 use crate::jobs::Status;
 use crate::planner::{self, METHODS, MoveError};
 use crate::planning::Metrics;

@@ -1,6 +1,5 @@
 //! `GET /plan`: the date picker and the recent plans.
 
-use crate::i18n::Lang;
 use askama::Template;
 use axum::Router;
 use axum::extract::{Query, State};
@@ -15,6 +14,7 @@ use crate::db::days;
 use crate::db::plans::{self, PlanListing};
 use crate::db::users::User;
 use crate::format::{hours, parse_date};
+use crate::i18n::Lang;
 use crate::web::auth::Manager;
 use crate::web::error::WebError;
 use crate::web::{AppState, render};
