@@ -1,5 +1,5 @@
-//! The crew's languages: every message a translated page shows, from Fluent files
-//! (`locales/CODE.ftl`, one per language, compiled in by `build.rs`), with each language's
+//! The crew's languages: every message a page shows, from Fluent files (`locales/CODE/AREA.ftl`,
+//! a folder per language, compiled in by `build.rs`), with each language's
 //! plural rules (Fluent's, from CLDR: a Polish "2 zbieracze" is not a "5 zbieraczy"), its
 //! decimal separator and its long date.
 //!
@@ -10,9 +10,12 @@
 //!
 //! Which language a person sees ([`Lang::negotiate`]): their own setting (the People page,
 //! `harvest user add --language`), else the first language of their browser's
-//! `Accept-Language` that we have (`pl-PL` finds `pl`), else English. A language missing a
-//! message (a farm's file in progress) shows the English one; `tests/i18n.rs` keeps the
-//! shipped files complete.
+//! `Accept-Language` that we have (`pl-PL` finds `pl`), else English.
+//!
+//! A language's folder holds [`CREW`], everything a team leader sees, which every language
+//! has whole; and, as they are translated, the manager's areas (`plan.ftl`, `imports.ftl`, …),
+//! which only English has whole. A message a language lacks (a manager's page, a farm's file
+//! in progress) is shown in English; `tests/i18n.rs` keeps the shipped files complete.
 //!
 //! Times are the 24-hour `h:mm` of [`crate::format::hours`] in every language, as the
 //! packhouse's scanners print them. Digits stay Latin in Nepali too (CLDR's default for `ne`
@@ -30,8 +33,13 @@ use fluent_bundle::concurrent::FluentBundle;
 use fluent_bundle::{FluentArgs, FluentResource, FluentValue};
 use unic_langid::LanguageIdentifier;
 
-/// The message files as `(language code, text)`, from `locales/*.ftl` (see `build.rs`).
-pub static FILES: &[(&str, &str)] = include!(concat!(env!("OUT_DIR"), "/locales.rs"));
+/// The message files as `(language code, [(area, text)])`, from `locales/CODE/AREA.ftl`
+/// (see `build.rs`).
+pub static FILES: &[(&str, &[(&str, &str)])] = include!(concat!(env!("OUT_DIR"), "/locales.rs"));
+
+/// The area every language has whole: the team leader's pages, the printed sheets, the login
+/// and password pages and the header every page shares.
+pub const CREW: &str = "crew";
 
 /// The language every other falls back to, and the pages' source language.
 pub const ENGLISH: &str = "en";
@@ -91,7 +99,7 @@ static LANGUAGES: LazyLock<Vec<Language>> = LazyLock::new(|| {
     let english = FILES
         .iter()
         .find(|(code, _)| *code == ENGLISH)
-        .expect("locales/en.ftl");
+        .expect("locales/en/");
     let mut pseudo = language(PSEUDO, english.1, false);
     pseudo.bundle.set_transform(Some(pseudo_text));
     pseudo.name = "Ƥşèèũũđố".to_owned();
@@ -99,22 +107,26 @@ static LANGUAGES: LazyLock<Vec<Language>> = LazyLock::new(|| {
     languages
 });
 
-/// Builds a language from its file; a file that does not parse stops the program, naming it
-/// (the files are compiled in, and `tests/i18n.rs` parses every one).
-fn language(code: &'static str, text: &str, offered: bool) -> Language {
+/// Builds a language from its files; a file that does not parse, or defines a message
+/// another of its files has, stops the program, naming it (the files are compiled in, and
+/// `tests/i18n.rs` parses every one).
+fn language(code: &'static str, files: &[(&str, &str)], offered: bool) -> Language {
     let id: LanguageIdentifier = code
         .parse()
-        .unwrap_or_else(|e| panic!("locales/{code}.ftl: {code} is not a language tag: {e}"));
-    let resource = FluentResource::try_new(text.to_owned())
-        .unwrap_or_else(|(_, errors)| panic!("locales/{code}.ftl does not parse: {errors:?}"));
+        .unwrap_or_else(|e| panic!("locales/{code}/: {code} is not a language tag: {e}"));
     let mut bundle = FluentBundle::new_concurrent(vec![id]);
     // The pages are HTML with `lang` set: no invisible isolation marks around names.
     bundle.set_use_isolating(false);
-    bundle
-        .add_resource(resource)
-        .unwrap_or_else(|errors| panic!("locales/{code}.ftl: {errors:?}"));
+    for (area, text) in files {
+        let resource = FluentResource::try_new((*text).to_owned()).unwrap_or_else(|(_, errors)| {
+            panic!("locales/{code}/{area}.ftl does not parse: {errors:?}")
+        });
+        bundle
+            .add_resource(resource)
+            .unwrap_or_else(|errors| panic!("locales/{code}/{area}.ftl: {errors:?}"));
+    }
     let meta = |key: &str| {
-        plain(&bundle, key).unwrap_or_else(|| panic!("locales/{code}.ftl has no {key}"))
+        plain(&bundle, key).unwrap_or_else(|| panic!("locales/{code}/{CREW}.ftl has no {key}"))
     };
     Language {
         code,
