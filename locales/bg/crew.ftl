@@ -218,3 +218,7 @@ left-hours = около { $hours } ч { $minutes } мин
 job-refresh = Опресни
 job-announce-finished = готово; резултатът е на страницата.
 job-announce-stopped = спряно; страницата казва защо.
+
+## The error page (its reason and message are English for now).
+error-back = Към началната страница
+error-log-in-again = Вход като друг човек

@@ -240,3 +240,7 @@ left-hours = about { $hours } h { $minutes } min
 job-refresh = Refresh
 job-announce-finished = finished; the result is on the page.
 job-announce-stopped = stopped; the page says why.
+
+## The error page (its reason and message are English for now).
+error-back = Back to the start page
+error-log-in-again = Log in as someone else

@@ -218,3 +218,7 @@ left-hours = unas { $hours } h { $minutes } min
 job-refresh = Actualizar
 job-announce-finished = terminado; el resultado está en la página.
 job-announce-stopped = detenido; la página dice por qué.
+
+## The error page (its reason and message are English for now).
+error-back = Volver a la página de inicio
+error-log-in-again = Entrar como otra persona

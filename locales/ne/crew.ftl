@@ -204,3 +204,7 @@ left-hours = करिब { $hours } घण्टा { $minutes } मिने�
 job-refresh = फेरि लोड गर्नुहोस्
 job-announce-finished = सकियो; नतिजा पृष्ठमा छ।
 job-announce-stopped = रोकियो; कारण पृष्ठमा छ।
+
+## The error page (its reason and message are English for now).
+error-back = सुरु पृष्ठमा फर्कनुहोस्
+error-log-in-again = अर्को व्यक्तिको रूपमा लग इन गर्नुहोस्

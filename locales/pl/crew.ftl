@@ -229,3 +229,7 @@ left-hours = około { $hours } godz. { $minutes } min
 job-refresh = Odśwież
 job-announce-finished = gotowe; wynik jest na stronie.
 job-announce-stopped = przerwane; strona podaje powód.
+
+## The error page (its reason and message are English for now).
+error-back = Powrót do strony startowej
+error-log-in-again = Zaloguj się jako ktoś inny

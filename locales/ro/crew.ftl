@@ -229,3 +229,7 @@ left-hours = cam { $hours } h { $minutes } min
 job-refresh = Reîmprospătează
 job-announce-finished = gata; rezultatul este pe pagină.
 job-announce-stopped = oprit; pagina spune de ce.
+
+## The error page (its reason and message are English for now).
+error-back = Înapoi la pagina de start
+error-log-in-again = Autentificare ca altă persoană

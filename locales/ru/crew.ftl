@@ -228,3 +228,7 @@ left-hours = около { $hours } ч { $minutes } мин
 job-refresh = Обновить
 job-announce-finished = готово; результат на странице.
 job-announce-stopped = остановлено; причина на странице.
+
+## The error page (its reason and message are English for now).
+error-back = На главную страницу
+error-log-in-again = Войти под другим именем

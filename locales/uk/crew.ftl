@@ -229,3 +229,7 @@ left-hours = близько { $hours } год { $minutes } хв
 job-refresh = Оновити
 job-announce-finished = готово; результат на сторінці.
 job-announce-stopped = зупинено; причина на сторінці.
+
+## The error page (its reason and message are English for now).
+error-back = На головну сторінку
+error-log-in-again = Увійти під іншим іменем

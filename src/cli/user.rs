@@ -76,7 +76,7 @@ pub struct AddArgs {
     /// For a team leader: their name as the farm's files write it (the TeamLeader column).
     #[arg(long, value_name = "NAME")]
     pub team_leader: Option<String>,
-    /// The language of their pages and printed sheets, as the code of a file in locales/
+    /// The language of their pages and printed sheets, as the code of a folder of locales/
     /// (en, ru, uk, ro, bg, pl, ne, es); without it, their browser's.
     #[arg(long, value_name = "CODE")]
     pub language: Option<String>,
@@ -91,7 +91,7 @@ pub struct LanguageArgs {
     /// The user whose language to set.
     #[arg(long)]
     pub login: String,
-    /// The code of a file in locales/ (en, ru, uk, ro, bg, pl, ne, es); without it, their
+    /// The code of a folder of locales/ (en, ru, uk, ro, bg, pl, ne, es); without it, their
     /// browser's language again.
     #[arg(long, value_name = "CODE")]
     pub language: Option<String>,

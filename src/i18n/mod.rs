@@ -13,9 +13,10 @@
 //! `Accept-Language` that we have (`pl-PL` finds `pl`), else English.
 //!
 //! A language's folder holds [`CREW`], everything a team leader sees, which every language
-//! has whole; and, as they are translated, the manager's areas (`plan.ftl`, `imports.ftl`, …),
-//! which only English has whole. A message a language lacks (a manager's page, a farm's file
-//! in progress) is shown in English; `tests/i18n.rs` keeps the shipped files complete.
+//! has whole; and, as they are translated, the manager's areas (`planning.ftl`,
+//! `imports.ftl`, …), which only English has whole. A message a language lacks (a manager's
+//! page, a farm's file in progress) is shown in English; `tests/i18n.rs` keeps the shipped
+//! files complete.
 //!
 //! Times are the 24-hour `h:mm` of [`crate::format::hours`] in every language, as the
 //! packhouse's scanners print them. Digits stay Latin in Nepali too (CLDR's default for `ne`

@@ -122,7 +122,7 @@ impl WebError {
 #[template(path = "error.html")]
 struct ErrorPage {
     signed_in: Option<User>,
-    /// English: this page is not translated yet (crate::i18n).
+    /// English: an error is answered without its request, so without its language.
     lang: Lang,
     status: u16,
     reason: &'static str,
