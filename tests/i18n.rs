@@ -153,12 +153,26 @@ fn every_key_asked_for_is_in_every_language_and_no_file_has_a_key_nobody_asks_fo
         );
         let keys = keys_by_area(code);
         for (area, _) in *files {
-            let theirs: BTreeSet<&String> = keys.iter().filter(|(_, a)| *a == area).map(|(k, _)| k).collect();
-            let ours: BTreeSet<&String> = english.iter().filter(|(_, a)| *a == area).map(|(k, _)| k).collect();
-            assert!(!ours.is_empty(), "locales/{code}/{area}.ftl is an area English lacks");
+            let theirs: BTreeSet<&String> = keys
+                .iter()
+                .filter(|(_, a)| *a == area)
+                .map(|(k, _)| k)
+                .collect();
+            let ours: BTreeSet<&String> = english
+                .iter()
+                .filter(|(_, a)| *a == area)
+                .map(|(k, _)| k)
+                .collect();
+            assert!(
+                !ours.is_empty(),
+                "locales/{code}/{area}.ftl is an area English lacks"
+            );
             let lacking: Vec<&&String> = ours.difference(&theirs).collect();
             let extra: Vec<&&String> = theirs.difference(&ours).collect();
-            assert!(lacking.is_empty(), "locales/{code}/{area}.ftl lacks {lacking:?}");
+            assert!(
+                lacking.is_empty(),
+                "locales/{code}/{area}.ftl lacks {lacking:?}"
+            );
             assert!(
                 extra.is_empty(),
                 "locales/{code}/{area}.ftl has keys English's lacks: {extra:?}"
@@ -218,10 +232,7 @@ fn every_message_formats_in_every_language_with_the_english_messages_arguments()
                     "locales/{code}/ {key} with {n}: {errors:?}"
                 );
                 let shown = lang.format(&key, Some(&args));
-                assert!(
-                    !shown.trim().is_empty(),
-                    "locales/{code}/ {key} is empty"
-                );
+                assert!(!shown.trim().is_empty(), "locales/{code}/ {key} is empty");
             }
         }
     }
