@@ -41,7 +41,7 @@ fn today() -> NaiveDate {
 #[template(path = "overview.html")]
 struct OverviewPage {
     signed_in: Option<User>,
-    /// English: this page is not translated yet (crate::i18n).
+    /// English: the manager's pages stay English (their messages: `locales/en/overview.ftl`).
     lang: Lang,
     overview: Overview,
     backend: &'static str,
@@ -64,6 +64,13 @@ impl OverviewPage {
     /// How many workers without data are only counted.
     fn workers_not_listed(&self) -> usize {
         self.overview.workers_without_data.len() - self.workers_listed().len()
+    }
+
+    /// The week of the workers' list, `2026-06-01` (empty when there is no list).
+    fn listed_week(&self) -> String {
+        self.overview
+            .listed_week
+            .map_or_else(String::new, |week| week.to_string())
     }
 
     fn warnings(&self) -> usize {
