@@ -361,7 +361,7 @@ impl HistoryPage {
 #[template(path = "imports.html")]
 struct ImportsPage {
     signed_in: Option<User>,
-    /// English: this page is not translated yet (crate::i18n).
+    /// English: the manager's pages stay English (their messages: `locales/en/imports.ftl`).
     lang: Lang,
     kind_choices: Vec<Choice>,
     encoding_choices: Vec<Choice>,
@@ -465,7 +465,7 @@ async fn upload(
 #[template(path = "import.html")]
 struct ImportPage {
     signed_in: Option<User>,
-    /// English: this page is not translated yet (crate::i18n).
+    /// English: the manager's pages stay English (their messages: `locales/en/imports.ftl`).
     lang: Lang,
     import: ImportRecord,
     rejects: Vec<StoredReject>,
