@@ -298,7 +298,7 @@ struct Column {
 #[template(path = "workers.html")]
 struct WorkersPage {
     signed_in: Option<User>,
-    /// English: this page is not translated yet (crate::i18n).
+    /// English: the manager's pages stay English (their messages: `locales/en/workers.ftl`).
     lang: Lang,
     filter: Filter,
     fruit_text: String,
@@ -411,7 +411,7 @@ struct LevelError {
 #[template(path = "worker.html")]
 struct WorkerPage {
     signed_in: Option<User>,
-    /// English: this page is not translated yet (crate::i18n).
+    /// English: the manager's pages stay English (their messages: `locales/en/workers.ftl`).
     lang: Lang,
     worker: StoredWorker,
     cells: Vec<FruitCell>,
