@@ -165,7 +165,7 @@ struct Created {
 #[template(path = "people.html")]
 struct PeoplePage {
     signed_in: Option<User>,
-    /// English: this page is not translated yet (crate::i18n).
+    /// English: the manager's pages stay English (their messages: `locales/en/people.ftl`).
     lang: Lang,
     people: Vec<PersonView>,
     team_leaders: Vec<String>,
