@@ -153,7 +153,7 @@ struct Checked {
 #[template(path = "settings.html")]
 struct SettingsPage {
     signed_in: Option<User>,
-    /// English: this page is not translated yet (crate::i18n).
+    /// English: the manager's pages stay English (their messages: `locales/en/settings.ftl`).
     lang: Lang,
     saved: bool,
     start: Input,
