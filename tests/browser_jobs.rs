@@ -68,8 +68,11 @@ db_test! {
         browser.screenshot(&format!("jobs-review-progress-360-{}", test.backend())).await;
         browser.script(WATCH).await;
         let refresh_hidden = browser.script("return document.querySelector('#review-progress .job-refresh').hidden;").await;
-        // The person scrolls the form to the top and starts typing the next range.
-        let before = browser.script("const form = document.querySelector('form.filters'); window.scrollTo(0, form.getBoundingClientRect().top + window.scrollY); const to = document.querySelector('#to'); to.focus(); to.value = '2026-06-02'; return [window.scrollY, form.getBoundingClientRect().top];").await;
+        // The person scrolls the form to the top and starts typing the next range. Room below
+        // the page lets the form reach the top whatever the progress box's height: on a short
+        // page the browser clamps the scroll, and a box that wraps to one line fewer would move
+        // it without the page doing anything.
+        let before = browser.script("document.body.style.paddingBottom = '100vh'; const form = document.querySelector('form.filters'); window.scrollTo(0, form.getBoundingClientRect().top + window.scrollY); const to = document.querySelector('#to'); to.focus(); to.value = '2026-06-02'; return [window.scrollY, form.getBoundingClientRect().top];").await;
         browser.wait_for("document.querySelectorAll('table.quality').length === 2", 240).await;
         let after = browser.script("return [window.scrollY, document.querySelector('form.filters').getBoundingClientRect().top, document.querySelector('#to').value, document.activeElement.id];").await;
         let (not_reloaded, bars, announced) = watched(&browser).await;
