@@ -119,7 +119,14 @@ fn names_are_arguments_kept_as_written_and_not_isolated() {
 
 #[test]
 fn a_message_missing_from_a_language_is_shown_in_english_and_an_unknown_key_as_itself() {
-    // Every shipped file has every key (tests/i18n.rs); the fallback is for a farm's own.
+    // Russian has the crew's area whole but not the manager's: those come in English.
+    assert_eq!(lang("ru").t("overview-heading"), "The season at a glance");
+    assert_eq!(
+        lang("pl").t1("overview-rejects-waiting", "count", 2),
+        "2 rejected rows waiting",
+        "with English's plural rules"
+    );
+    assert_ne!(lang("ru").t("log-in"), Lang::english().t("log-in"));
     assert_eq!(lang("ru").t("no-such-key"), "no-such-key");
     assert_eq!(
         Lang::english()
