@@ -260,14 +260,6 @@ pub async fn set_language(
     if user.language.as_deref() == language {
         return Ok(user);
     }
-    let mut tx = db.begin().await?;
-    on_tx!(&mut tx, conn => {
-        sqlx::query("UPDATE users SET language = $2 WHERE id = $1")
-            .bind(user.id)
-            .bind(language)
-            .execute(&mut *conn)
-            .await?;
-    });
     let event = NewEvent {
         login: actor,
         action: Action::UserLanguage,
@@ -279,8 +271,8 @@ pub async fn set_language(
             user.language.as_deref().unwrap_or("the browser's")
         ),
     };
-    audit::record_in(&mut tx, &event).await?;
-    tx.commit().await?;
+    let sql = "UPDATE users SET language = $2 WHERE id = $1";
+    store_with_event(db, sql, user.id, language, &event).await?;
     Ok(User {
         language: language.map(str::to_owned),
         ..user
@@ -515,14 +507,6 @@ pub async fn set_team_leader(
             "enter the team leader's name as the farm's files write it".into(),
         ));
     }
-    let mut tx = db.begin().await?;
-    on_tx!(&mut tx, conn => {
-        sqlx::query("UPDATE users SET team_leader = $2 WHERE id = $1")
-            .bind(user.id)
-            .bind(name)
-            .execute(&mut *conn)
-            .await?;
-    });
     let event = NewEvent {
         login: actor,
         action: Action::UserTeam,
@@ -533,12 +517,34 @@ pub async fn set_team_leader(
             user.team_leader.as_deref().unwrap_or("none")
         ),
     };
-    audit::record_in(&mut tx, &event).await?;
-    tx.commit().await?;
+    let sql = "UPDATE users SET team_leader = $2 WHERE id = $1";
+    store_with_event(db, sql, user.id, Some(name), &event).await?;
     Ok(User {
         team_leader: Some(name.to_owned()),
         ..user
     })
+}
+
+/// Runs `sql`, an `UPDATE` of one setting of the user `id` to `value` (`$1`, `$2`), and
+/// records its audit `event`, in one transaction: both happen or neither.
+async fn store_with_event(
+    db: &Db,
+    sql: &'static str,
+    id: i64,
+    value: Option<&str>,
+    event: &NewEvent<'_>,
+) -> Result<()> {
+    let mut tx = db.begin().await?;
+    on_tx!(&mut tx, conn => {
+        sqlx::query(sql)
+            .bind(id)
+            .bind(value)
+            .execute(&mut *conn)
+            .await?;
+    });
+    audit::record_in(&mut tx, event).await?;
+    tx.commit().await?;
+    Ok(())
 }
 
 /// The languages team leaders chose, by their team-leader name (logins not disabled, with a
